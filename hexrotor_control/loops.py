@@ -1,0 +1,146 @@
+"""The two loops as the nodes and the ROS-free runner both run them.
+
+* :class:`PositionLoop`: position law -> attitude calculation (with limits), anti-windup
+  from the limits back to the law. One call per position period.
+* :class:`AttitudeLoop`: command filter -> attitude law -> mixer, anti-windup from rotor
+  saturation back to the law. One call per attitude period.
+
+Configuration is the ``ros__parameters`` tree of the ``position_node`` / ``attitude_node``
+entries of a parameter file (``hexrotor_control/config/*.yaml``): the same file a ROS user
+passes with ``--params-file``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from hexrotor_sim.airframe import Airframe
+
+from .attitude_calculation import AttitudeCalculation
+from .baselines import PidAttitude, PidPosition, SmcAttitude, SmcPosition
+from .command_filter import CommandFilter
+from .ga_stsmc import GaStsmc
+from .mixer import Mixer
+from .params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
+from .ta_smrc import TaSmrc
+from .types import AttitudeSetpoint, PositionReference
+
+POSITION_CONTROLLERS = {"ta_smrc": TaSmrc, "smc": SmcPosition, "pid": PidPosition}
+ATTITUDE_CONTROLLERS = {"ga_stsmc": GaStsmc, "smc": SmcAttitude, "pid": PidAttitude}
+
+POSITION_NODE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("controller", "ta_smrc", description="position law", choices=tuple(POSITION_CONTROLLERS)),
+    ParamSpec("rate", 50.0, 1.0, 1000.0, "Hz", "position loop rate"),
+)
+ATTITUDE_NODE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("controller", "ga_stsmc", description="attitude law", choices=tuple(ATTITUDE_CONTROLLERS)),
+    ParamSpec("rate", 250.0, 1.0, 5000.0, "Hz", "attitude loop rate"),
+    ParamSpec("reallocate", True, description="re-allocate over working rotors when told of a rotor fault"),
+)
+
+
+def _split(tree: Mapping[str, Any], own: tuple[ParamSpec, ...], groups: Mapping[str, tuple[ParamSpec, ...]], where: str) -> tuple[dict, dict]:
+    tree = dict(tree or {})
+    top = {k: v for k, v in tree.items() if not isinstance(v, Mapping)}
+    nested = {k: v for k, v in tree.items() if isinstance(v, Mapping)}
+    unknown = sorted(set(nested) - set(groups))
+    if unknown:
+        raise ParameterError(f"unknown parameter group(s) {unknown} for {where}; known: {sorted(groups)}")
+    return resolve(own, top, where), {g: resolve(specs, nested.get(g), g) for g, specs in groups.items()}
+
+
+def position_groups() -> dict[str, tuple[ParamSpec, ...]]:
+    """Parameter groups of the position node (law gains and limits)."""
+    return {**{k: c.PARAMS for k, c in POSITION_CONTROLLERS.items()}, "limits": AttitudeCalculation.PARAMS}
+
+
+def attitude_groups() -> dict[str, tuple[ParamSpec, ...]]:
+    """Parameter groups of the attitude node (law gains and command filter)."""
+    return {**{k: c.PARAMS for k, c in ATTITUDE_CONTROLLERS.items()}, "command_filter": CommandFilter.PARAMS}
+
+
+@dataclass
+class LoopConfig:
+    """Validated parameters of both loops (as read from a ROS parameter file)."""
+
+    position: dict[str, Any]
+    position_groups: dict[str, dict[str, Any]]
+    attitude: dict[str, Any]
+    attitude_groups: dict[str, dict[str, Any]]
+
+    @classmethod
+    def from_trees(cls, position_tree: Mapping | None, attitude_tree: Mapping | None) -> LoopConfig:
+        """Validate two ``ros__parameters`` trees."""
+        p, pg = _split(position_tree or {}, POSITION_NODE_PARAMS, position_groups(), "position_node")
+        a, ag = _split(attitude_tree or {}, ATTITUDE_NODE_PARAMS, attitude_groups(), "attitude_node")
+        return cls(p, pg, a, ag)
+
+    @classmethod
+    def from_file(cls, path_or_name: str, position_controller: str | None = None, attitude_controller: str | None = None) -> LoopConfig:
+        """Read a parameter preset (``paper``, ``bounded``) or file, optionally overriding the laws."""
+        paths = preset_paths(path_or_name)
+        pt = load_ros_params(paths, "position_node")
+        at = load_ros_params(paths, "attitude_node")
+        if position_controller:
+            pt["controller"] = position_controller
+        if attitude_controller:
+            at["controller"] = attitude_controller
+        return cls.from_trees(pt, at)
+
+
+class PositionLoop:
+    """Position law + attitude calculation, with saturation fed back as anti-windup."""
+
+    def __init__(self, config: LoopConfig, airframe: Airframe) -> None:
+        name = config.position["controller"]
+        self.law = POSITION_CONTROLLERS[name](config.position_groups[name], gravity=airframe.gravity)
+        self.calc = AttitudeCalculation(airframe.mass, airframe.gravity, airframe.max_thrust, config.position_groups["limits"])
+        self.dt = 1.0 / config.position["rate"]
+        self.last: AttitudeSetpoint | None = None
+        self.force = np.zeros(3)
+
+    def step(self, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> AttitudeSetpoint:
+        """One position period: setpoint for the attitude loop."""
+        u = self.law.update(self.dt, position, velocity, ref)
+        if not np.all(np.isfinite(u)):
+            raise FloatingPointError(f"position law produced non-finite output {u}")
+        self.force = u
+        sp = self.calc(u, ref.yaw)
+        self.law.freeze_adaptation(sp.saturated)
+        self.last = sp
+        return sp
+
+
+class AttitudeLoop:
+    """Command filter + attitude law + mixer, with rotor saturation fed back as anti-windup."""
+
+    def __init__(self, config: LoopConfig, airframe: Airframe) -> None:
+        name = config.attitude["controller"]
+        self.law = ATTITUDE_CONTROLLERS[name](config.attitude_groups[name], inertia=airframe.inertia)
+        self.dt = 1.0 / config.attitude["rate"]
+        self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"])
+        self.mixer = Mixer(airframe, reallocate=config.attitude["reallocate"])
+        self.setpoint = AttitudeSetpoint(0.0, 0.0, 0.0, airframe.mass * airframe.gravity)
+        self.torque = np.zeros(3)
+        self.filtered = (np.zeros(3), np.zeros(3), np.zeros(3))
+
+    def set_setpoint(self, sp: AttitudeSetpoint) -> None:
+        """Latest setpoint from the position loop (held until the next)."""
+        self.setpoint = sp
+
+    def step(self, eta: np.ndarray, omega: np.ndarray) -> np.ndarray:
+        """One attitude period: six rotor speeds (rad/s)."""
+        sp = self.setpoint
+        eta_d, deta_d, ddeta_d = self.filter.update(np.array([sp.roll, sp.pitch, sp.yaw]))
+        self.filtered = (eta_d, deta_d, ddeta_d)
+        tau = self.law.update(self.dt, eta, omega, eta_d, deta_d, ddeta_d)
+        if not np.all(np.isfinite(tau)):
+            raise FloatingPointError(f"attitude law produced non-finite torque {tau}")
+        self.torque = tau
+        w = self.mixer.mix(sp.thrust, tau)
+        self.law.freeze_adaptation(self.mixer.saturated)
+        return w

@@ -1,0 +1,160 @@
+"""Parameter specifications: one declaration per controller parameter.
+
+Each control law lists its parameters as :class:`ParamSpec` entries (name, default, range,
+unit, description). The same list drives
+
+* validation in the ROS-free runner (:func:`resolve`), and
+* the ROS parameter declarations with descriptors and ranges in the nodes,
+
+so a gain has one definition, one range and one unit everywhere. Values come from ROS
+parameter YAML files (``/**: ros__parameters: ...``), see :func:`load_ros_params`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class ParameterError(ValueError):
+    """A parameter is missing, of the wrong type or out of its declared range."""
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    """Declaration of one parameter.
+
+    Parameters
+    ----------
+    name : str
+        Name inside its group (e.g. ``c1``); the ROS name is ``<group>.<name>``.
+    default : float, int, bool, str or tuple of float
+        Default value; a tuple means a fixed-length float array.
+    lo, hi : float
+        Inclusive range for every element (ignored for bool and str).
+    unit : str
+        SI unit, shown in descriptors and docs.
+    description : str
+        One line: what it is, with the paper's equation where there is one.
+    choices : tuple of str, optional
+        Allowed values of a string parameter.
+    """
+
+    name: str
+    default: Any
+    lo: float = -math.inf
+    hi: float = math.inf
+    unit: str = ""
+    description: str = ""
+    choices: tuple[str, ...] = ()
+
+    def check(self, value: Any, where: str) -> Any:
+        """Return ``value`` converted to the declared type, or raise :class:`ParameterError`."""
+        d = self.default
+        full = f"{where}.{self.name}" if where else self.name
+        if isinstance(d, bool):
+            if not isinstance(value, bool):
+                raise ParameterError(f"parameter '{full}' must be a bool, got {value!r}")
+            return value
+        if isinstance(d, str):
+            if not isinstance(value, str) or (self.choices and value not in self.choices):
+                raise ParameterError(f"parameter '{full}' must be one of {self.choices}, got {value!r}")
+            return value
+        if isinstance(d, tuple):
+            if isinstance(value, (str, bytes)) or not isinstance(value, Sequence) or len(value) != len(d):
+                raise ParameterError(f"parameter '{full}' must be a list of {len(d)} numbers, got {value!r}")
+            return tuple(self._number(v, full) for v in value)
+        if isinstance(d, int):
+            if isinstance(value, bool) or not isinstance(value, int):
+                raise ParameterError(f"parameter '{full}' must be an integer, got {value!r}")
+            self._number(value, full)
+            return int(value)
+        return self._number(value, full)
+
+    def _number(self, v: Any, full: str) -> float:
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ParameterError(f"parameter '{full}' must be a number, got {v!r}")
+        v = float(v)
+        if not math.isfinite(v) or not (self.lo <= v <= self.hi):
+            raise ParameterError(f"parameter '{full}' = {v} is outside its range [{self.lo}, {self.hi}]")
+        return v
+
+
+def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any] | None, where: str) -> dict[str, Any]:
+    """Defaults overlaid with ``values``, each checked; unknown names are refused."""
+    values = dict(values or {})
+    known = {s.name for s in specs}
+    unknown = sorted(set(values) - known)
+    if unknown:
+        raise ParameterError(f"unknown parameter(s) {', '.join(f'{where}.{u}' for u in unknown)}; known: {sorted(known)}")
+    return {s.name: s.check(values.get(s.name, s.default), where) for s in specs}
+
+
+#: Shipped parameter sets: a name -> the files layered in order (later files win, as with
+#: several ``--params-file`` arguments to a ROS node).
+PRESETS: dict[str, tuple[str, ...]] = {"paper": ("paper",), "bounded": ("paper", "bounded")}
+
+
+def preset_paths(name_or_path: str) -> list[Path]:
+    """Files of a shipped preset name, or ``[path]`` for a path to a parameter YAML."""
+    if name_or_path in PRESETS:
+        return [config_path(n) for n in PRESETS[name_or_path]]
+    p = Path(name_or_path)
+    if not p.exists():
+        raise FileNotFoundError(f"no parameter file {p}; shipped presets: {', '.join(PRESETS)}")
+    return [p]
+
+
+def config_path(name: str) -> Path:
+    """Path of a parameter file shipped in ``hexrotor_control/config`` (``name`` without .yaml)."""
+    p = Path(str(resources.files("hexrotor_control") / "config" / f"{name}.yaml"))
+    if not p.exists():
+        raise FileNotFoundError(f"no parameter file {p}")
+    return p
+
+
+def load_ros_params(paths: str | Path | Sequence[str | Path], node: str = "/**") -> dict[str, Any]:
+    """Read ROS 2 parameter YAML file(s) and return the nested ``ros__parameters`` of ``node``.
+
+    Entries under ``/**`` apply to every node and are overlaid by the node's own entry;
+    with several files, later files override earlier ones (as ``--params-file`` does).
+    """
+    if isinstance(paths, (str, Path)):
+        paths = [paths]
+    out: dict[str, Any] = {}
+    for path in paths:
+        with open(path, encoding="utf-8") as f:
+            doc = yaml.safe_load(f) or {}
+        if not isinstance(doc, dict):
+            raise ParameterError(f"{path}: not a ROS parameter file")
+        for key in ("/**", node.lstrip("/"), node):
+            block = doc.get(key)
+            if isinstance(block, dict):
+                _merge(out, block.get("ros__parameters", {}) or {})
+    return out
+
+
+def _merge(dst: dict, src: Mapping) -> None:
+    for k, v in src.items():
+        if isinstance(v, Mapping) and isinstance(dst.get(k), dict):
+            _merge(dst[k], v)
+        else:
+            dst[k] = dict(v) if isinstance(v, Mapping) else v
+
+
+def flatten(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """``{'a': {'b': 1}}`` -> ``{'a.b': 1}`` (ROS parameter names)."""
+    out: dict[str, Any] = {}
+    for k, v in tree.items():
+        name = f"{prefix}{k}"
+        if isinstance(v, Mapping):
+            out.update(flatten(v, name + "."))
+        else:
+            out[name] = v
+    return out

@@ -1,0 +1,352 @@
+"""ROS-free closed-loop runner, with exactly the multirate semantics of the node graph.
+
+Timing (``docs/architecture.md`` has the same protocol for the nodes):
+
+* control ticks at ``t_k = k / attitude_rate`` (k = 0, 1, ...), the plant integrates
+  ``1 / (attitude_rate dt)`` fixed steps between ticks with the rotor command held (ZOH);
+* at a tick the odometry sample of ``t_k`` is taken (with noise if the scenario has any);
+* on every ``attitude_rate / position_rate``-th tick (including t = 0) the reference is
+  evaluated at ``t_k`` and the position loop computes a new setpoint from that sample;
+* then the attitude loop computes the rotor speeds from the same sample and the latest
+  setpoint; they act on ``[t_k, t_k+1)``.
+
+Usage::
+
+    python -m hexrotor_sim.run --scenario helix --position-controller ta_smrc --attitude-controller ga_stsmc
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from hexrotor_control.loops import AttitudeLoop, LoopConfig, PositionLoop
+from hexrotor_control.trajectory import ScenarioReference
+from hexrotor_control.types import AttitudeSetpoint
+
+from . import metrics as mt
+from .airframe import Airframe
+from .disturbances import SampledDisturbance
+from .dynamics import Plant, RotorFault
+from .rotation import quat_to_euler
+from .scenario import Scenario, ScenarioError, load
+
+DEFAULT_PARAMS = "bounded"
+
+
+@dataclass
+class RunResult:
+    """Outcome of one run: status, time series at the attitude rate, and metrics."""
+
+    scenario: str
+    position_controller: str
+    attitude_controller: str
+    status: str
+    series: dict[str, np.ndarray] = field(repr=False)
+    metrics: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        """True when the run reached its end without diverging."""
+        return self.status == "ok"
+
+    def save(self, path: str | Path) -> Path:
+        """Write the series and metrics to an ``.npz`` file."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        names, values = np.array(list(self.metrics)), np.array(list(self.metrics.values()))
+        np.savez_compressed(path, **self.series, metric_names=names, metric_values=values)
+        return path
+
+
+def nominal_airframe() -> Airframe:
+    """The controllers' model of the vehicle (paper Table 2)."""
+    return Airframe()
+
+
+def true_airframe(sc: Scenario) -> Airframe:
+    """The plant's vehicle: nominal with the scenario's parameter errors."""
+    af = nominal_airframe().scaled(sc.vehicle.mass_scale, tuple(sc.vehicle.inertia_scale))
+    if sc.vehicle.rotor_speed_max is not None:
+        from dataclasses import replace
+
+        af = replace(af, rotor_speed_max=sc.vehicle.rotor_speed_max)
+    return af
+
+
+def build_plant(sc: Scenario, dt: float = 1e-3) -> Plant:
+    """Plant of a scenario, reset to its initial state."""
+    c = sc.compile()
+    af = true_airframe(sc)
+    plant = Plant(
+        af,
+        dt=dt,
+        disturbance=SampledDisturbance(c.acceleration, c.angular_acceleration, dt),
+        motor_time_constant=sc.vehicle.motor_time_constant,
+        faults=[RotorFault(f.rotor, f.time, f.efficiency) for f in sc.faults],
+    )
+    from .rotation import euler_to_quat
+
+    ini = sc.initial_state
+    plant.reset(ini.position, ini.velocity, euler_to_quat(*ini.attitude), ini.angular_velocity)
+    return plant
+
+
+class Odometry:
+    """Sampled measurement of the plant (noise per the scenario, deterministic seed)."""
+
+    def __init__(self, sc: Scenario) -> None:
+        n = sc.odometry_noise
+        self.std = (n.position, n.velocity, n.attitude, n.angular_velocity)
+        self.noisy = any(s > 0 for s in self.std)
+        self.rng = np.random.default_rng(n.seed)
+
+    def __call__(self, plant: Plant) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Position, velocity (world), Euler angles, body rates."""
+        s = plant.state
+        p, v, w = np.array(s[0:3]), np.array(s[3:6]), np.array(s[10:13])
+        eta = np.array(quat_to_euler(*s[6:10]))
+        if self.noisy:
+            sp, sv, sa, sw = self.std
+            p = p + sp * self.rng.standard_normal(3)
+            v = v + sv * self.rng.standard_normal(3)
+            eta = eta + sa * self.rng.standard_normal(3)
+            w = w + sw * self.rng.standard_normal(3)
+        return p, v, eta, w
+
+
+def attitude_setpoint(sc: Scenario, t: float, mass: float, gravity: float) -> AttitudeSetpoint:
+    """Setpoint of an attitude-only scenario at ``t`` (thrust held as the scenario says)."""
+    r, p, y = sc.compile().attitude(t, 0)
+    thrust = mass * gravity
+    if sc.reference.thrust == "tilt_compensated":
+        thrust /= max(math.cos(r) * math.cos(p), 0.2)
+    return AttitudeSetpoint(r, p, y, thrust)
+
+
+def simulate(
+    sc: Scenario,
+    config: LoopConfig,
+    dt: float = 1e-3,
+    duration: float | None = None,
+    divergence_error: float = 50.0,
+) -> RunResult:
+    """Run one scenario closed-loop without ROS.
+
+    Parameters
+    ----------
+    sc : Scenario
+        What to fly.
+    config : LoopConfig
+        Both loops' parameters (laws and rates).
+    dt : float
+        Plant step, s; must divide the attitude period.
+    duration : float, optional
+        Override the scenario's duration, s.
+    divergence_error : float
+        Position error (m) beyond which the run is stopped as diverged.
+
+    Returns
+    -------
+    RunResult
+    """
+    af = nominal_airframe()
+    plant = build_plant(sc, dt)
+    pos_loop = None if sc.is_attitude_only else PositionLoop(config, af)
+    att_loop = AttitudeLoop(config, af)
+    ref_fn = None if sc.is_attitude_only else ScenarioReference(sc.compile())
+    odo = Odometry(sc)
+    dt_att = att_loop.dt
+    sub = round(dt_att / dt)
+    if abs(sub * dt - dt_att) > 1e-12:
+        raise ValueError(f"plant step {dt} does not divide the attitude period {dt_att}")
+    every = round(config.attitude["rate"] / config.position["rate"])
+    if abs(every * config.position["rate"] - config.attitude["rate"]) > 1e-9:
+        raise ValueError("attitude rate must be an integer multiple of the position rate")
+    n = int(round((duration or sc.duration) / dt_att))
+    fault_times = [] if not sc.allocation.reallocate else sorted({f.time + sc.allocation.detection_delay for f in sc.faults})
+    rec = _Recorder(n, pos_loop is not None, att_loop.law)
+    status = "ok"
+    ref = None
+    for k in range(n):
+        t = k * dt_att
+        p, v, eta, w = odo(plant)
+        try:
+            if k % every == 0:
+                if pos_loop is not None:
+                    ref = ref_fn(t)
+                    att_loop.set_setpoint(pos_loop.step(p, v, ref))
+                else:
+                    att_loop.set_setpoint(attitude_setpoint(sc, t, af.mass, af.gravity))
+            if fault_times and t + 1e-12 >= fault_times[0]:
+                fault_times.pop(0)
+                eff = [1.0] * 6
+                for f in sc.faults:
+                    if f.time + sc.allocation.detection_delay <= t + 1e-12:
+                        eff[f.rotor - 1] = f.efficiency
+                att_loop.mixer.set_efficiency(eff)
+            cmd = att_loop.step(eta, w)
+            rec.add(k, t, plant, eta, ref, pos_loop, att_loop, cmd)
+            plant.set_command(cmd)
+            for _ in range(sub):
+                plant.step()
+        except (FloatingPointError, ValueError) as exc:
+            status = f"diverged at t={t:.3f} s: {exc}"
+            break
+        s = plant.state
+        if not all(math.isfinite(x) for x in s):
+            status = f"diverged at t={t:.3f} s: non-finite state"
+            break
+        if ref is not None and math.dist(s[0:3], ref.position) > divergence_error:
+            status = f"diverged at t={t:.3f} s: position error above {divergence_error} m"
+            break
+        if 1.0 - 2.0 * (s[6] ** 2 + s[7] ** 2) < 0.0:
+            status = f"diverged at t={t:.3f} s: vehicle upside down"
+            break
+    series = rec.finish()
+    res = RunResult(sc.name, config.position["controller"], config.attitude["controller"], status, series)
+    if len(series["t"]) > 1:
+        res.metrics = mt.score(series, sc.metrics.transient, sc.is_attitude_only, af.gravity, af.inertia)
+    return res
+
+
+class _Recorder:
+    """Preallocated time series at the attitude rate."""
+
+    def __init__(self, n: int, position: bool, law: object) -> None:
+        z = lambda *s: np.full((n, *s), np.nan)  # noqa: E731
+        self.n = 0
+        self.d = {
+            "t": z(),
+            "position": z(3),
+            "velocity": z(3),
+            "quaternion": z(4),
+            "euler": z(3),
+            "angular_velocity": z(3),
+            "ref_position": z(3),
+            "ref_velocity": z(3),
+            "pos_error": z(3),
+            "force": z(3),
+            "setpoint": z(3),
+            "thrust": z(),
+            "setpoint_filtered": z(3),
+            "att_error": z(3),
+            "torque": z(3),
+            "rotor_cmd": z(6),
+            "rotor_saturated": z(),
+            "att_surface": z(3),
+            "pos_surface": z(3),
+            "disturbance_estimate": z(3),
+        }
+        if hasattr(law, "k1"):
+            self.d["k1"], self.d["k2"] = z(3), z(3)
+
+    def add(self, k, t, plant, eta, ref, pos_loop, att_loop, cmd) -> None:  # noqa: ANN001
+        d = self.d
+        s = plant.state
+        d["t"][k] = t
+        d["position"][k], d["velocity"][k], d["quaternion"][k], d["angular_velocity"][k] = s[0:3], s[3:6], s[6:10], s[10:13]
+        true_eta = np.array(quat_to_euler(*s[6:10]))
+        d["euler"][k] = true_eta
+        sp = att_loop.setpoint
+        d["setpoint"][k] = (sp.roll, sp.pitch, sp.yaw)
+        d["thrust"][k] = sp.thrust
+        d["setpoint_filtered"][k] = att_loop.filtered[0]
+        d["att_error"][k] = (true_eta - d["setpoint"][k] + np.pi) % (2 * np.pi) - np.pi
+        d["torque"][k] = att_loop.torque
+        d["rotor_cmd"][k] = cmd
+        d["rotor_saturated"][k] = att_loop.mixer.saturated
+        d["att_surface"][k] = att_loop.law.sliding_surface if hasattr(att_loop.law, "sliding_surface") else np.nan
+        if "k1" in d:
+            d["k1"][k], d["k2"][k] = att_loop.law.k1, att_loop.law.k2
+        if ref is not None:
+            d["ref_position"][k], d["ref_velocity"][k] = ref.position, ref.velocity
+            d["pos_error"][k] = np.array(s[0:3]) - ref.position
+            d["force"][k] = pos_loop.force
+            law = pos_loop.law
+            d["pos_surface"][k] = getattr(law, "sliding_surface", np.full(3, np.nan))
+            d["disturbance_estimate"][k] = getattr(law, "disturbance_estimate", np.full(3, np.nan))
+        else:
+            d["force"][k] = 0.0
+        self.n = k + 1
+
+    def finish(self) -> dict[str, np.ndarray]:
+        return {k: v[: self.n] for k, v in self.d.items()}
+
+
+# ---------------------------------------------------------------------------- CLI
+SUMMARY = [
+    ("pos_max_x", "max ex (m)", "{:.4f}"),
+    ("pos_max_y", "max ey (m)", "{:.4f}"),
+    ("pos_max_z", "max ez (m)", "{:.4f}"),
+    ("pos_rms_x", "rms ex", "{:.4f}"),
+    ("pos_rms_y", "rms ey", "{:.4f}"),
+    ("pos_rms_z", "rms ez", "{:.4f}"),
+    ("att_max_roll_deg", "max e_roll (deg)", "{:.3f}"),
+    ("att_max_pitch_deg", "max e_pitch (deg)", "{:.3f}"),
+    ("att_max_yaw_deg", "max e_yaw (deg)", "{:.3f}"),
+    ("att_settle_roll_s", "settle roll (s)", "{:.3f}"),
+    ("att_overshoot_roll_pct", "overshoot roll (%)", "{:.1f}"),
+    ("rotor_tv_rate", "rotor TV ((rad/s)/s)", "{:.0f}"),
+    ("rotor_saturated_frac", "rotor sat. frac", "{:.3f}"),
+]
+
+
+def format_table(results: list[RunResult], keys: list[tuple[str, str, str]] | None = None) -> str:
+    """Markdown table of runs (rows) by metrics (columns)."""
+    keys = keys or SUMMARY
+    keys = [k for k in keys if any(k[0] in r.metrics for r in results)]
+    head = "| scenario | position | attitude | status | " + " | ".join(k[1] for k in keys) + " |"
+    sep = "|" + "---|" * (4 + len(keys))
+    rows = [head, sep]
+    for r in results:
+        cells = []
+        for key, _, fmt in keys:
+            v = r.metrics.get(key)
+            cells.append("-" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v))
+        status = r.status if r.ok else r.status.split(":")[0]
+        rows.append(f"| {r.scenario} | {r.position_controller} | {r.attitude_controller} | {status} | " + " | ".join(cells) + " |")
+    return "\n".join(rows)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command-line entry point; returns the process exit code."""
+    ap = argparse.ArgumentParser(prog="python -m hexrotor_sim.run", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--scenario", default="helix", help="shipped scenario name or path to a scenario YAML")
+    ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
+    ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
+    ap.add_argument(
+        "--params",
+        default=DEFAULT_PARAMS,
+        help="parameter preset (paper = Table 3 as printed, bounded = Table 3 + bounded local gain; default) or a ROS params YAML path",
+    )
+    ap.add_argument("--dt", type=float, default=1e-3, help="plant step, s (default 1 ms)")
+    ap.add_argument("--out", help="write the time series here (.npz)")
+    ap.add_argument("--all-metrics", action="store_true", help="print every metric, not the summary")
+    a = ap.parse_args(argv)
+    try:
+        sc = load(a.scenario)
+        cfg = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller)
+    except (ScenarioError, ValueError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    res = simulate(sc, cfg, dt=a.dt)
+    print(format_table([res]))
+    if a.all_metrics:
+        for k, v in res.metrics.items():
+            print(f"{k:28s} {v:.6g}")
+    if a.out:
+        print(f"series written to {res.save(a.out)}")
+    if not res.ok:
+        print(f"run ended early: {res.status}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

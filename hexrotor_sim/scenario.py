@@ -1,0 +1,215 @@
+"""Scenario files: the user's unit of work, as validated YAML data.
+
+A scenario holds the reference, the disturbances, the initial state, the plant's
+parameter errors against the controllers' nominal model, faults, sensor noise and the
+duration. Loading validates everything: an unknown key, a wrong type or a value out of
+range is refused with a message naming the field (e.g. ``faults.0.rotor``).
+The paper's scenarios ship in ``hexrotor_sim/scenarios``; ``docs/scenarios.md`` documents
+every field.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from .expressions import ExpressionError, VectorFunction, parse, vector
+
+Expr = str | float
+Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+Expr3 = Annotated[list[Expr], Field(min_length=3, max_length=3)]
+
+
+class ScenarioError(ValueError):
+    """A scenario file is invalid; the message names the field."""
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=False, frozen=True)
+
+
+class PositionReferenceSpec(_Strict):
+    """A position reference ``p_d(t)`` (m, world ENU) and yaw ``psi_d(t)`` (rad)."""
+
+    kind: Literal["position"] = "position"
+    position: Expr3
+    yaw: Expr = 0.0
+
+
+class AttitudeReferenceSpec(_Strict):
+    """Attitude-only scenario: ``eta_d(t)`` (rad) and how the collective thrust is held."""
+
+    kind: Literal["attitude"]
+    attitude: Expr3
+    thrust: Literal["weight", "tilt_compensated"] = "tilt_compensated"
+
+
+class DisturbanceSpec(_Strict):
+    """``d_v`` as an acceleration (m/s^2, world) and ``d_w`` as an angular acceleration (rad/s^2, body)."""
+
+    acceleration: Expr3 = [0.0, 0.0, 0.0]
+    angular_acceleration: Expr3 = [0.0, 0.0, 0.0]
+
+
+class InitialState(_Strict):
+    """Initial state; rotors start at the hover speed of the true vehicle."""
+
+    position: Vec3 = [0.0, 0.0, 0.0]
+    velocity: Vec3 = [0.0, 0.0, 0.0]
+    attitude: Vec3 = [0.0, 0.0, 0.0]  # roll, pitch, yaw in rad
+    angular_velocity: Vec3 = [0.0, 0.0, 0.0]
+
+
+class VehicleSpec(_Strict):
+    """The plant's truth relative to the controllers' nominal airframe."""
+
+    mass_scale: float = Field(1.0, gt=0.1, le=10.0)
+    inertia_scale: Annotated[list[Annotated[float, Field(gt=0.1, le=10.0)]], Field(min_length=3, max_length=3)] = [1.0, 1.0, 1.0]
+    motor_time_constant: float = Field(0.0, ge=0.0, le=1.0)
+    rotor_speed_max: float | None = Field(None, gt=0.0, le=5000.0)
+
+
+class FaultSpec(_Strict):
+    """From ``time`` (s), rotor ``rotor`` (1..6) keeps ``efficiency`` of its thrust (0 = failed)."""
+
+    rotor: int = Field(ge=1, le=6)
+    time: float = Field(ge=0.0)
+    efficiency: float = Field(0.0, ge=0.0, le=1.0)
+
+
+class AllocationSpec(_Strict):
+    """Whether the mixer learns of faults and re-allocates over the working rotors."""
+
+    reallocate: bool = False
+    detection_delay: float = Field(0.0, ge=0.0)
+
+
+class NoiseSpec(_Strict):
+    """White Gaussian noise on odometry (standard deviations, SI)."""
+
+    position: float = Field(0.0, ge=0.0)
+    velocity: float = Field(0.0, ge=0.0)
+    attitude: float = Field(0.0, ge=0.0)
+    angular_velocity: float = Field(0.0, ge=0.0)
+    seed: int = Field(0, ge=0)
+
+
+class MetricsSpec(_Strict):
+    """How metrics are computed for this scenario."""
+
+    transient: float = Field(2.0, ge=0.0)
+
+
+class Scenario(_Strict):
+    """One scenario (see module docstring and ``docs/scenarios.md``)."""
+
+    name: str
+    description: str = ""
+    duration: float = Field(gt=0.0, le=86400.0)
+    constants: dict[str, float] = {}
+    reference: PositionReferenceSpec | AttitudeReferenceSpec = Field(discriminator="kind")
+    disturbance: DisturbanceSpec = DisturbanceSpec()
+    initial_state: InitialState = InitialState()
+    vehicle: VehicleSpec = VehicleSpec()
+    faults: list[FaultSpec] = []
+    allocation: AllocationSpec = AllocationSpec()
+    odometry_noise: NoiseSpec = NoiseSpec()
+    metrics: MetricsSpec = MetricsSpec()
+
+    @field_validator("constants")
+    @classmethod
+    def _names(cls, v: dict[str, float]) -> dict[str, float]:
+        for k in v:
+            if not k.isidentifier() or k == "t":
+                raise ValueError(f"constant name {k!r} must be an identifier other than 't'")
+        return v
+
+    @model_validator(mode="after")
+    def _expressions(self) -> Scenario:
+        # compile once to report bad expressions at load time, naming the field
+        try:
+            self.compile()
+        except ExpressionError as exc:
+            raise ValueError(str(exc)) from None
+        return self
+
+    # ------------------------------------------------------------------ compiled
+    def compile(self) -> CompiledScenario:
+        """Parse every expression (cached on the instance)."""
+        cached = self.__dict__.get("_compiled")
+        if cached is None:
+            cached = CompiledScenario(self)
+            self.__dict__["_compiled"] = cached
+        return cached
+
+    @property
+    def is_attitude_only(self) -> bool:
+        """True when the position loop is off (attitude scenario)."""
+        return self.reference.kind == "attitude"
+
+
+class CompiledScenario:
+    """Expressions of a scenario compiled to callables."""
+
+    def __init__(self, sc: Scenario) -> None:
+        c = sc.constants
+        ref = sc.reference
+        if isinstance(ref, PositionReferenceSpec):
+            self.position = vector(ref.position, c, "reference.position", derivatives=2)
+            self.yaw = VectorFunction([parse(ref.yaw, c, "reference.yaw")], derivatives=1)
+            self.attitude = None
+        else:
+            self.attitude = vector(ref.attitude, c, "reference.attitude", derivatives=2)
+            self.position = self.yaw = None
+        self.acceleration = vector(sc.disturbance.acceleration, c, "disturbance.acceleration")
+        self.angular_acceleration = vector(sc.disturbance.angular_acceleration, c, "disturbance.angular_acceleration")
+
+
+def _format(err: ValidationError, source: str) -> str:
+    lines = [f"invalid scenario {source}:"]
+    for e in err.errors():
+        loc = ".".join(str(x) for x in e["loc"])
+        msg = e["msg"].removeprefix("Value error, ")
+        lines.append(f"  {loc or '(top level)'}: {msg}")
+    return "\n".join(lines)
+
+
+def scenario_dir() -> Path:
+    """Folder of the scenarios shipped with the package."""
+    return Path(str(resources.files("hexrotor_sim") / "scenarios"))
+
+
+def available() -> list[str]:
+    """Names of the shipped scenarios."""
+    return sorted(p.stem for p in scenario_dir().glob("*.yaml"))
+
+
+def load(name_or_path: str | Path) -> Scenario:
+    """Load a shipped scenario by name, or any scenario file by path."""
+    p = Path(name_or_path)
+    if not p.suffix and not p.exists():
+        p = scenario_dir() / f"{name_or_path}.yaml"
+        if not p.exists():
+            raise ScenarioError(f"no scenario named {name_or_path!r}; shipped: {', '.join(available())}")
+    try:
+        with open(p, encoding="utf-8") as f:
+            data = yaml.safe_load(f)
+    except OSError as exc:
+        raise ScenarioError(f"cannot read scenario {p}: {exc}") from None
+    except yaml.YAMLError as exc:
+        raise ScenarioError(f"scenario {p} is not valid YAML: {exc}") from None
+    return from_dict(data, str(p))
+
+
+def from_dict(data: object, source: str = "<dict>") -> Scenario:
+    """Validate a scenario given as a mapping."""
+    if not isinstance(data, dict):
+        raise ScenarioError(f"invalid scenario {source}: top level must be a mapping")
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        raise ScenarioError(_format(exc, source)) from None

@@ -1,0 +1,38 @@
+"""ament_python package: ``colcon build`` on a ROS 2 Jazzy machine, or ``pip install .`` anywhere.
+
+ROS packages (rclpy, message packages) are deliberately not in ``install_requires``: on an
+apt-installed ROS they exist without pip metadata, and the console-script wrappers would
+refuse to start. Off a ROS machine they come from PyPI wheels: ``requirements-ros.txt``.
+"""
+
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = "hexrotor_control"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test", "test.*"]),
+    package_data={"hexrotor_control": ["config/*.yaml"], "hexrotor_sim": ["scenarios/*.yaml"]},
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
+        ("share/" + package_name, ["package.xml"]),
+        ("share/" + package_name + "/config", glob("hexrotor_control/config/*.yaml")),
+        ("share/" + package_name + "/scenarios", glob("hexrotor_sim/scenarios/*.yaml")),
+    ],
+    install_requires=["setuptools", "numpy", "scipy", "PyYAML", "sympy", "pydantic"],
+    zip_safe=True,
+    maintainer="hexrotor developers",
+    maintainer_email="maintainers@hexrotor.dev",
+    description="Simulation-in-the-loop X-hexarotor with hierarchical adaptive sliding-mode control",
+    license="Apache-2.0",
+    python_requires=">=3.10",
+    entry_points={
+        "console_scripts": [
+            "hexrotor-run = hexrotor_sim.run:main",
+            "hexrotor-compare = hexrotor_sim.compare:main",
+        ],
+    },
+)

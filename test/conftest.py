@@ -1,0 +1,1 @@
+"""Shared fixtures: every test sees the package from the checkout."""
