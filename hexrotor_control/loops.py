@@ -32,15 +32,28 @@ from .types import AttitudeSetpoint, PositionReference
 POSITION_CONTROLLERS = {"ta_smrc": TaSmrc, "smc": SmcPosition, "pid": PidPosition}
 ATTITUDE_CONTROLLERS = {"ga_stsmc": GaStsmc, "smc": SmcAttitude, "pid": PidAttitude}
 
+#: Loop rates, shared by every node (``/**`` in the parameter files).
+RATE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("position_rate", 50.0, 1.0, 1000.0, "Hz", "position loop rate (trajectory and position nodes)"),
+    ParamSpec("attitude_rate", 250.0, 1.0, 5000.0, "Hz", "attitude loop rate (attitude node; sim odometry rate)"),
+)
 POSITION_NODE_PARAMS: tuple[ParamSpec, ...] = (
+    *RATE_PARAMS,
     ParamSpec("controller", "ta_smrc", description="position law", choices=tuple(POSITION_CONTROLLERS)),
-    ParamSpec("rate", 50.0, 1.0, 1000.0, "Hz", "position loop rate"),
 )
 ATTITUDE_NODE_PARAMS: tuple[ParamSpec, ...] = (
+    *RATE_PARAMS,
     ParamSpec("controller", "ga_stsmc", description="attitude law", choices=tuple(ATTITUDE_CONTROLLERS)),
-    ParamSpec("rate", 250.0, 1.0, 5000.0, "Hz", "attitude loop rate"),
     ParamSpec("reallocate", True, description="re-allocate over working rotors when told of a rotor fault"),
 )
+
+
+def check_rates(position_rate: float, attitude_rate: float) -> int:
+    """Attitude ticks per position tick; the rates must be integer multiples."""
+    every = round(attitude_rate / position_rate)
+    if every < 1 or abs(every * position_rate - attitude_rate) > 1e-9:
+        raise ParameterError(f"parameter 'attitude_rate' ({attitude_rate}) must be an integer multiple of 'position_rate' ({position_rate})")
+    return every
 
 
 def _split(tree: Mapping[str, Any], own: tuple[ParamSpec, ...], groups: Mapping[str, tuple[ParamSpec, ...]], where: str) -> tuple[dict, dict]:
@@ -77,7 +90,19 @@ class LoopConfig:
         """Validate two ``ros__parameters`` trees."""
         p, pg = _split(position_tree or {}, POSITION_NODE_PARAMS, position_groups(), "position_node")
         a, ag = _split(attitude_tree or {}, ATTITUDE_NODE_PARAMS, attitude_groups(), "attitude_node")
+        check_rates(p["position_rate"], p["attitude_rate"])
+        check_rates(a["position_rate"], a["attitude_rate"])
         return cls(p, pg, a, ag)
+
+    @property
+    def position_rate(self) -> float:
+        """Position loop rate, Hz."""
+        return self.position["position_rate"]
+
+    @property
+    def attitude_rate(self) -> float:
+        """Attitude loop rate, Hz."""
+        return self.attitude["attitude_rate"]
 
     @classmethod
     def from_file(cls, path_or_name: str, position_controller: str | None = None, attitude_controller: str | None = None) -> LoopConfig:
@@ -99,7 +124,7 @@ class PositionLoop:
         name = config.position["controller"]
         self.law = POSITION_CONTROLLERS[name](config.position_groups[name], gravity=airframe.gravity)
         self.calc = AttitudeCalculation(airframe.mass, airframe.gravity, airframe.max_thrust, config.position_groups["limits"])
-        self.dt = 1.0 / config.position["rate"]
+        self.dt = 1.0 / config.position["position_rate"]
         self.last: AttitudeSetpoint | None = None
         self.force = np.zeros(3)
 
@@ -121,7 +146,7 @@ class AttitudeLoop:
     def __init__(self, config: LoopConfig, airframe: Airframe) -> None:
         name = config.attitude["controller"]
         self.law = ATTITUDE_CONTROLLERS[name](config.attitude_groups[name], inertia=airframe.inertia)
-        self.dt = 1.0 / config.attitude["rate"]
+        self.dt = 1.0 / config.attitude["attitude_rate"]
         self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"])
         self.mixer = Mixer(airframe, reallocate=config.attitude["reallocate"])
         self.setpoint = AttitudeSetpoint(0.0, 0.0, 0.0, airframe.mass * airframe.gravity)

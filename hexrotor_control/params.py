@@ -122,7 +122,8 @@ def config_path(name: str) -> Path:
 def load_ros_params(paths: str | Path | Sequence[str | Path], node: str = "/**") -> dict[str, Any]:
     """Read ROS 2 parameter YAML file(s) and return the nested ``ros__parameters`` of ``node``.
 
-    Entries under ``/**`` apply to every node and are overlaid by the node's own entry;
+    Entries under ``/**`` apply to every node and are overlaid by the node's own entry
+    (``/**/<name>``, ``<name>`` or ``/<name>``);
     with several files, later files override earlier ones (as ``--params-file`` does).
     """
     if isinstance(paths, (str, Path)):
@@ -133,7 +134,8 @@ def load_ros_params(paths: str | Path | Sequence[str | Path], node: str = "/**")
             doc = yaml.safe_load(f) or {}
         if not isinstance(doc, dict):
             raise ParameterError(f"{path}: not a ROS parameter file")
-        for key in ("/**", node.lstrip("/"), node):
+        name = node.rsplit("/", 1)[-1]
+        for key in ("/**", f"/**/{name}", name, f"/{name}", node):
             block = doc.get(key)
             if isinstance(block, dict):
                 _merge(out, block.get("ros__parameters", {}) or {})

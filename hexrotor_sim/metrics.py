@@ -128,7 +128,8 @@ def score(
         m[f"att_input_peak_{name}"] = float(pk[j])
         m[f"att_input_peak_{name}_t"] = float(tp[j])
     m["rotor_tv_rate"] = total_variation_rate(t, series["rotor_cmd"])
-    m["rotor_saturated_frac"] = float(np.mean(series["rotor_saturated"]))
+    if "rotor_saturated" in series:  # the runner knows; a recorded graph does not publish it
+        m["rotor_saturated_frac"] = float(np.mean(series["rotor_saturated"]))
     if "k1" in series:
         for j, name in enumerate(AXES_A):
             m[f"k1_final_{name}"] = float(series["k1"][-1, j])

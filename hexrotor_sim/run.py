@@ -25,16 +25,14 @@ from pathlib import Path
 
 import numpy as np
 
-from hexrotor_control.loops import AttitudeLoop, LoopConfig, PositionLoop
+from hexrotor_control.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
 from hexrotor_control.trajectory import ScenarioReference
 from hexrotor_control.types import AttitudeSetpoint
 
 from . import metrics as mt
-from .airframe import Airframe
-from .disturbances import SampledDisturbance
-from .dynamics import Plant, RotorFault
 from .rotation import quat_to_euler
 from .scenario import Scenario, ScenarioError, load
+from .vehicle import SimulatedVehicle, nominal_airframe
 
 DEFAULT_PARAMS = "bounded"
 
@@ -62,62 +60,6 @@ class RunResult:
         names, values = np.array(list(self.metrics)), np.array(list(self.metrics.values()))
         np.savez_compressed(path, **self.series, metric_names=names, metric_values=values)
         return path
-
-
-def nominal_airframe() -> Airframe:
-    """The controllers' model of the vehicle (paper Table 2)."""
-    return Airframe()
-
-
-def true_airframe(sc: Scenario) -> Airframe:
-    """The plant's vehicle: nominal with the scenario's parameter errors."""
-    af = nominal_airframe().scaled(sc.vehicle.mass_scale, tuple(sc.vehicle.inertia_scale))
-    if sc.vehicle.rotor_speed_max is not None:
-        from dataclasses import replace
-
-        af = replace(af, rotor_speed_max=sc.vehicle.rotor_speed_max)
-    return af
-
-
-def build_plant(sc: Scenario, dt: float = 1e-3) -> Plant:
-    """Plant of a scenario, reset to its initial state."""
-    c = sc.compile()
-    af = true_airframe(sc)
-    plant = Plant(
-        af,
-        dt=dt,
-        disturbance=SampledDisturbance(c.acceleration, c.angular_acceleration, dt),
-        motor_time_constant=sc.vehicle.motor_time_constant,
-        faults=[RotorFault(f.rotor, f.time, f.efficiency) for f in sc.faults],
-    )
-    from .rotation import euler_to_quat
-
-    ini = sc.initial_state
-    plant.reset(ini.position, ini.velocity, euler_to_quat(*ini.attitude), ini.angular_velocity)
-    return plant
-
-
-class Odometry:
-    """Sampled measurement of the plant (noise per the scenario, deterministic seed)."""
-
-    def __init__(self, sc: Scenario) -> None:
-        n = sc.odometry_noise
-        self.std = (n.position, n.velocity, n.attitude, n.angular_velocity)
-        self.noisy = any(s > 0 for s in self.std)
-        self.rng = np.random.default_rng(n.seed)
-
-    def __call__(self, plant: Plant) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Position, velocity (world), Euler angles, body rates."""
-        s = plant.state
-        p, v, w = np.array(s[0:3]), np.array(s[3:6]), np.array(s[10:13])
-        eta = np.array(quat_to_euler(*s[6:10]))
-        if self.noisy:
-            sp, sv, sa, sw = self.std
-            p = p + sp * self.rng.standard_normal(3)
-            v = v + sv * self.rng.standard_normal(3)
-            eta = eta + sa * self.rng.standard_normal(3)
-            w = w + sw * self.rng.standard_normal(3)
-        return p, v, eta, w
 
 
 def attitude_setpoint(sc: Scenario, t: float, mass: float, gravity: float) -> AttitudeSetpoint:
@@ -156,26 +98,21 @@ def simulate(
     RunResult
     """
     af = nominal_airframe()
-    plant = build_plant(sc, dt)
+    veh = SimulatedVehicle(sc, config.attitude_rate, dt, divergence_error)
+    if duration is not None:
+        veh.ticks = int(round(duration / veh.period))
     pos_loop = None if sc.is_attitude_only else PositionLoop(config, af)
     att_loop = AttitudeLoop(config, af)
     ref_fn = None if sc.is_attitude_only else ScenarioReference(sc.compile())
-    odo = Odometry(sc)
-    dt_att = att_loop.dt
-    sub = round(dt_att / dt)
-    if abs(sub * dt - dt_att) > 1e-12:
-        raise ValueError(f"plant step {dt} does not divide the attitude period {dt_att}")
-    every = round(config.attitude["rate"] / config.position["rate"])
-    if abs(every * config.position["rate"] - config.attitude["rate"]) > 1e-9:
-        raise ValueError("attitude rate must be an integer multiple of the position rate")
-    n = int(round((duration or sc.duration) / dt_att))
-    fault_times = [] if not sc.allocation.reallocate else sorted({f.time + sc.allocation.detection_delay for f in sc.faults})
-    rec = _Recorder(n, pos_loop is not None, att_loop.law)
+    every = check_rates(config.position_rate, config.attitude_rate)
+    rec = _Recorder(veh.ticks, att_loop.law)
     status = "ok"
     ref = None
-    for k in range(n):
-        t = k * dt_att
-        p, v, eta, w = odo(plant)
+    efficiency = None
+    for k in range(veh.ticks):
+        t = veh.t
+        p, v, q, w = veh.measure()
+        eta = np.array(quat_to_euler(*q))
         try:
             if k % every == 0:
                 if pos_loop is not None:
@@ -183,30 +120,19 @@ def simulate(
                     att_loop.set_setpoint(pos_loop.step(p, v, ref))
                 else:
                     att_loop.set_setpoint(attitude_setpoint(sc, t, af.mass, af.gravity))
-            if fault_times and t + 1e-12 >= fault_times[0]:
-                fault_times.pop(0)
-                eff = [1.0] * 6
-                for f in sc.faults:
-                    if f.time + sc.allocation.detection_delay <= t + 1e-12:
-                        eff[f.rotor - 1] = f.efficiency
+            eff = veh.known_efficiency(t)
+            if eff is not None and eff != efficiency:
                 att_loop.mixer.set_efficiency(eff)
+                efficiency = eff
             cmd = att_loop.step(eta, w)
-            rec.add(k, t, plant, eta, ref, pos_loop, att_loop, cmd)
-            plant.set_command(cmd)
-            for _ in range(sub):
-                plant.step()
+            rec.add(k, t, veh.plant, ref, pos_loop, att_loop, cmd)
+            veh.apply(cmd)
         except (FloatingPointError, ValueError) as exc:
             status = f"diverged at t={t:.3f} s: {exc}"
             break
-        s = plant.state
-        if not all(math.isfinite(x) for x in s):
-            status = f"diverged at t={t:.3f} s: non-finite state"
-            break
-        if ref is not None and math.dist(s[0:3], ref.position) > divergence_error:
-            status = f"diverged at t={t:.3f} s: position error above {divergence_error} m"
-            break
-        if 1.0 - 2.0 * (s[6] ** 2 + s[7] ** 2) < 0.0:
-            status = f"diverged at t={t:.3f} s: vehicle upside down"
+        reason = veh.health(None if ref is None else ref.position)
+        if reason:
+            status = f"diverged at t={t:.3f} s: {reason}"
             break
     series = rec.finish()
     res = RunResult(sc.name, config.position["controller"], config.attitude["controller"], status, series)
@@ -218,7 +144,7 @@ def simulate(
 class _Recorder:
     """Preallocated time series at the attitude rate."""
 
-    def __init__(self, n: int, position: bool, law: object) -> None:
+    def __init__(self, n: int, law: object) -> None:
         z = lambda *s: np.full((n, *s), np.nan)  # noqa: E731
         self.n = 0
         self.d = {
@@ -246,7 +172,7 @@ class _Recorder:
         if hasattr(law, "k1"):
             self.d["k1"], self.d["k2"] = z(3), z(3)
 
-    def add(self, k, t, plant, eta, ref, pos_loop, att_loop, cmd) -> None:  # noqa: ANN001
+    def add(self, k, t, plant, ref, pos_loop, att_loop, cmd) -> None:  # noqa: ANN001
         d = self.d
         s = plant.state
         d["t"][k] = t

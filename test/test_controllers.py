@@ -177,7 +177,9 @@ def test_parameters_refused_with_their_name():
         GaStsmc({"gamma1": float("nan")})
     with pytest.raises(ParameterError, match="ta_smrc.bogus"):
         TaSmrc({"bogus": 1.0})
-    with pytest.raises(ParameterError, match="position_node.rate"):
-        LoopConfig.from_trees({"rate": 0.0}, {})
+    with pytest.raises(ParameterError, match="position_node.position_rate"):
+        LoopConfig.from_trees({"position_rate": 0.0}, {})
+    with pytest.raises(ParameterError, match="attitude_rate"):
+        LoopConfig.from_trees({"attitude_rate": 240.0}, {})
     with pytest.raises(ParameterError, match="controller"):
         LoopConfig.from_trees({"controller": "lqr"}, {})

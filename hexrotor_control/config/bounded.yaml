@@ -3,7 +3,7 @@
 # powers near zero changes, which bounds TA-SMRC's local gain so that the cascade over the
 # Table-3 attitude loop and this airframe's torque authority stops limit-cycling
 # between the tilt limits. Why and how much: docs/controllers.md ("Why the Table-3 run fails").
-position_node:
+/**/position_node:
   ros__parameters:
     ta_smrc:
       singularity_eps: 2.0       # m   (paper set: 0.01, the smallest that is non-singular)

@@ -1,9 +1,13 @@
 # Paper Table 3 gains, as printed, for both loops; baselines as stated in docs/controllers.md.
 # Standard ROS 2 parameter file: ros2 run hexrotor_control position_node --ros-args --params-file paper.yaml
-position_node:
+# Keys match the nodes under any namespace (/**/position_node); rates are shared by all nodes.
+/**:
+  ros__parameters:
+    position_rate: 50.0          # Hz
+    attitude_rate: 250.0         # Hz
+/**/position_node:
   ros__parameters:
     controller: ta_smrc          # ta_smrc | smc | pid
-    rate: 50.0                   # Hz
     ta_smrc:
       c1: [4.0, 4.0, 5.0]        # 1/s
       c2: [4.0, 5.0, 1.0]
@@ -28,10 +32,9 @@ position_node:
       tilt_max_deg: 35.0         # deg
       thrust_min_ratio: 0.1      # of the weight
       thrust_max_ratio: 0.85     # of the rotors' maximum
-attitude_node:
+/**/attitude_node:
   ros__parameters:
     controller: ga_stsmc         # ga_stsmc | smc | pid
-    rate: 250.0                  # Hz
     reallocate: true
     ga_stsmc:
       c3: [5.0, 5.0, 7.0]        # 1/s

@@ -1,0 +1,297 @@
+"""hexrotor-bringup: start the whole node graph for one scenario, run it to the end, print the metrics.
+
+There is no ``launch`` package off a ROS machine, so this is plain Python::
+
+    hexrotor-bringup --scenario helix --position-controller ta_smrc --attitude-controller ga_stsmc
+
+* each node in its own process by default (``python -m hexrotor_control.nodes.<node>``,
+  the same modules ``ros2 run hexrotor_control <node>`` starts), or all in one process with
+  one executor (``--single-process``, ``--executor events|single``);
+* lockstep sim time by default, ``--real-time`` for 1x wall clock;
+* the scenario runs to its end, then every node is stopped and the bringup exits 0;
+  Ctrl-C stops everything; a node that dies makes the bringup stop the others and exit
+  non-zero. Children are tied to the bringup (``PR_SET_PDEATHSIG``), so none is orphaned
+  even if the bringup itself is killed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import ctypes
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import rclpy
+from rclpy.context import Context
+from rclpy.executors import SingleThreadedExecutor
+
+from hexrotor_control.loops import LoopConfig
+from hexrotor_control.params import preset_paths
+from hexrotor_sim import metrics as mt
+from hexrotor_sim.run import RunResult, format_table
+from hexrotor_sim.scenario import ScenarioError, load
+
+NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
+
+
+@dataclass
+class GraphSpec:
+    """What to start: scenario, laws, parameter files, namespace, time mode."""
+
+    scenario: str = "helix"
+    position_controller: str | None = None
+    attitude_controller: str | None = None
+    params: str = "bounded"
+    namespace: str = ""
+    lockstep: bool = True
+    publish_clock: bool = True
+    observers: int = 1
+    extra: dict[str, list[str]] = field(default_factory=dict)
+
+    def nodes(self) -> list[str]:
+        """Nodes of this scenario (no position node when the position loop is off)."""
+        sc = load(self.scenario)
+        return [n for n in NODES if not (sc.is_attitude_only and n == "position_node")]
+
+    def ros_args(self, node: str) -> list[str]:
+        """``--ros-args ...`` for one node: namespace, parameter files, overrides."""
+        args = ["--ros-args"]
+        if self.namespace:
+            args += ["-r", f"__ns:=/{self.namespace.strip('/')}"]
+        for f in preset_paths(self.params):
+            args += ["--params-file", str(f)]
+        sets = {"lockstep": str(self.lockstep).lower()}
+        if node in ("sim_node", "trajectory_node"):
+            sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
+        if node == "sim_node":
+            sets["publish_clock"] = str(self.publish_clock).lower()
+            # every other node subscribes to odometry, and so does the monitor/recorder
+            sets["min_subscribers"] = str(len(self.nodes()) - 1 + self.observers)
+        else:
+            sets["use_sim_time"] = "true"
+        if node == "position_node" and self.position_controller:
+            sets["controller"] = self.position_controller
+        if node == "attitude_node" and self.attitude_controller:
+            sets["controller"] = self.attitude_controller
+        for k, v in sets.items():
+            args += ["-p", f"{k}:={v}"]
+        return args + self.extra.get(node, [])
+
+
+def _pdeathsig() -> None:  # runs in the child before exec
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
+def node_class(name: str):  # noqa: ANN201
+    """The node class of a node module (for in-process graphs)."""
+    from .nodes import attitude_node, position_node, sim_node, trajectory_node
+
+    return {
+        "sim_node": sim_node.SimNode,
+        "trajectory_node": trajectory_node.TrajectoryNode,
+        "position_node": position_node.PositionNode,
+        "attitude_node": attitude_node.AttitudeNode,
+    }[name]
+
+
+def make_executor(kind: str, context: Context):  # noqa: ANN201
+    """``events`` (rclpy.experimental.EventsExecutor) or ``single`` (SingleThreadedExecutor)."""
+    if kind == "events":
+        from rclpy.experimental import EventsExecutor
+
+        return EventsExecutor(context=context)
+    return SingleThreadedExecutor(context=context)
+
+
+class InProcessGraph:
+    """Every node of one or more vehicles in this process, on one executor (tests, --single-process)."""
+
+    def __init__(self, specs: list[GraphSpec], context: Context, executor: str = "events", monitor: bool = True) -> None:
+        from .nodes.monitor import Monitor
+
+        self.context = context
+        self.executor = make_executor(executor, context)
+        self.nodes = []
+        self.sims = []
+        self.monitors = []
+        for spec in specs:
+            for name in spec.nodes():
+                extra = ["-p", "exit_at_end:=false"] if name == "sim_node" else []
+                node = node_class(name)(context=context, cli_args=spec.ros_args(name) + extra)
+                self.nodes.append(node)
+                if name == "sim_node":
+                    self.sims.append(node)
+            if monitor:
+                ns = ["--ros-args", "-r", f"__ns:=/{spec.namespace.strip('/')}"] if spec.namespace else []
+                mon = Monitor(context=context, cli_args=ns)
+                self.monitors.append(mon)
+                self.nodes.append(mon)
+        for n in self.nodes:
+            self.executor.add_node(n)
+
+    def spin_until_done(self, timeout: float = 600.0) -> bool:
+        """Spin until every sim finished its scenario; False on timeout."""
+        end = time.monotonic() + timeout
+        while not all(s.finished for s in self.sims):
+            if time.monotonic() > end:
+                return False
+            self.executor.spin_once(timeout_sec=0.1)
+        for _ in range(20):  # let the last messages reach the monitors
+            self.executor.spin_once(timeout_sec=0.0)
+        return True
+
+    def close(self) -> None:
+        """Destroy every node and the executor."""
+        self.executor.shutdown()
+        for n in self.nodes:
+            n.destroy_node()
+
+
+def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: ANN001
+    """Metrics of a monitored run, in the runner's result type."""
+    sc = load(scenario_name)
+    cfg = LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller)
+    series = monitor.series()
+    from hexrotor_sim.vehicle import nominal_airframe
+
+    af = nominal_airframe()
+    res = RunResult(sc.name, cfg.position["controller"] if not sc.is_attitude_only else "-", cfg.attitude["controller"], "ok", series)
+    if len(series["t"]) > 1:
+        res.metrics = mt.score(series, sc.metrics.transient, sc.is_attitude_only, af.gravity, af.inertia)
+    return res
+
+
+def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[int, RunResult | None]:
+    """Start each node as a process, monitor from here, stop everything at the end."""
+    from .nodes.monitor import Monitor
+
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=domain_id)
+    ns = ["--ros-args", "-r", f"__ns:=/{spec.namespace.strip('/')}"] if spec.namespace else []
+    mon = Monitor(context=ctx, cli_args=ns)
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(mon)
+    procs: dict[str, subprocess.Popen] = {}
+    code = 0
+    try:
+        for name in spec.nodes():
+            cmd = [sys.executable, "-m", f"hexrotor_control.nodes.{name}", *spec.ros_args(name)]
+            procs[name] = subprocess.Popen(cmd, env=env, preexec_fn=_pdeathsig)
+        end = time.monotonic() + timeout
+        while True:
+            ex.spin_once(timeout_sec=0.05)
+            sim = procs["sim_node"].poll()
+            dead = {n: p.returncode for n, p in procs.items() if n != "sim_node" and p.poll() is not None}
+            if dead:
+                print(f"error: node(s) exited early: {dead}; stopping the graph", file=sys.stderr)
+                code = 1
+                break
+            if sim is not None:
+                if sim != 0:
+                    print(f"error: sim_node exited with code {sim}", file=sys.stderr)
+                    code = 1
+                break
+            if time.monotonic() > end:
+                print(f"error: scenario did not finish within {timeout} s", file=sys.stderr)
+                code = 1
+                break
+        expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params).attitude_rate
+        drain_end = time.monotonic() + 10.0
+        while code == 0 and mon.ticks() < round(expected) and time.monotonic() < drain_end:
+            ex.spin_once(timeout_sec=0.05)
+    except KeyboardInterrupt:
+        print("interrupted: stopping the graph", file=sys.stderr)
+        code = 130
+    finally:
+        stop(procs)
+    result = score(mon, spec.scenario, spec) if code == 0 else None
+    if result is not None:
+        result.status = "ok" if mon.ticks() == round(expected) else f"incomplete: {mon.ticks()} of {round(expected)} ticks"
+    ex.shutdown()
+    mon.destroy_node()
+    rclpy.shutdown(context=ctx)
+    return code, result
+
+
+def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0) -> None:
+    """SIGINT every live child, then SIGKILL what is still alive after ``grace`` seconds."""
+    for p in procs.values():
+        if p.poll() is None:
+            p.send_signal(signal.SIGINT)
+    end = time.monotonic() + grace
+    for p in procs.values():
+        try:
+            p.wait(timeout=max(0.0, end - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
+
+
+def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: float) -> tuple[int, RunResult | None]:
+    """All nodes in this process on one executor."""
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=domain_id)
+    graph = InProcessGraph([spec], ctx, executor)
+    try:
+        ok = graph.spin_until_done(timeout)
+        result = score(graph.monitors[0], spec.scenario, spec)
+        code = 0 if ok else 1
+    except KeyboardInterrupt:
+        code, result = 130, None
+    finally:
+        graph.close()
+        rclpy.shutdown(context=ctx)
+    return code, result
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point ``hexrotor-bringup``."""
+    ap = argparse.ArgumentParser(prog="hexrotor-bringup", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--scenario", default="helix", help="shipped scenario name or path to a scenario YAML")
+    ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
+    ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
+    ap.add_argument("--params", default="bounded", help="parameter preset (bounded, paper) or a ROS params YAML path")
+    ap.add_argument("--namespace", default="", help="namespace of every node and topic, e.g. uav1")
+    ap.add_argument("--single-process", action="store_true", help="all nodes in this process, one executor")
+    ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor for --single-process")
+    ap.add_argument("--real-time", action="store_true", help="1x wall clock instead of lockstep")
+    ap.add_argument("--domain-id", type=int, default=int(os.environ.get("ROS_DOMAIN_ID", "0")), help="ROS domain id")
+    ap.add_argument("--timeout", type=float, default=600.0, help="give up after this many seconds of wall time")
+    a = ap.parse_args(argv)
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    spec = GraphSpec(a.scenario, a.position_controller, a.attitude_controller, a.params, a.namespace, lockstep=not a.real_time)
+    try:
+        spec.nodes()
+        preset_paths(a.params)
+    except (ScenarioError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    t0 = time.monotonic()
+    if a.single_process:
+        code, result = run_single_process(spec, a.domain_id, a.executor, a.timeout)
+    else:
+        code, result = run_multiprocess(spec, a.domain_id, a.timeout)
+    wall = time.monotonic() - t0
+    if result is not None:
+        print(format_table([result]))
+        sim_s = result.series["t"][-1] + 1.0 / LoopConfig.from_file(a.params).attitude_rate if len(result.series["t"]) else 0.0
+        mode = "single process" if a.single_process else "multi-process"
+        print(f"{mode}, {'wall clock' if a.real_time else 'lockstep'}: {sim_s:.2f} s simulated in {wall:.2f} s wall ({sim_s / wall:.2f}x real time)")
+        if not result.ok:
+            print(f"error: {result.status}", file=sys.stderr)
+            code = code or 1
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Thin rclpy nodes: messages in, a call into the core, messages out."""

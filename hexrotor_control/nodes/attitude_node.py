@@ -1,0 +1,140 @@
+"""attitude_node: command filter + attitude law + mixer.
+
+Subscribes ``odometry``, ``command/attitude`` and ``command/thrust``; publishes
+``command/motor_speed`` (sensor_msgs/JointState, ``velocity`` = six rotor speeds in rad/s)
+stamped with the tick it answers, and ``debug/attitude/{sliding_surface,k1,k2,torque}``.
+
+Lockstep: answers every odometry tick; on ticks of the position grid it first waits for
+the setpoint stamped with the same tick. Wall clock: a ROS timer at ``attitude_rate``.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from sensor_msgs.msg import JointState
+
+from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups
+from hexrotor_control.params import ParameterError, ParamSpec
+from hexrotor_sim.vehicle import nominal_airframe
+
+from .common import (
+    BODY_FRAME,
+    NS_PER_S,
+    StartupError,
+    declare,
+    declare_groups,
+    from_msg_time,
+    motor_msg,
+    odometry_arrays,
+    qos,
+    run_node,
+    setpoint_from_msgs,
+    vector_msg,
+)
+from .lockstep import TickCache
+
+PARAMS: tuple[ParamSpec, ...] = (*ATTITUDE_NODE_PARAMS, ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer"))
+
+
+class AttitudeNode(Node):
+    """Attitude controller node (see module docstring)."""
+
+    def __init__(self, **kwargs) -> None:  # noqa: ANN003
+        super().__init__("attitude_node", **kwargs)
+        own = declare(self, PARAMS)
+        groups = declare_groups(self, attitude_groups())
+        lockstep = own.pop("lockstep")
+        q = qos(lockstep)
+        try:
+            cfg = LoopConfig.from_trees(None, {**own, **groups})
+        except (ParameterError, ValueError) as exc:
+            raise StartupError(str(exc)) from None
+        self.loop = AttitudeLoop(cfg, nominal_airframe())
+        self.tick = TickCache(round(NS_PER_S / cfg.attitude_rate))
+        self.setpoint_period_ns = round(NS_PER_S / cfg.attitude["position_rate"])
+        self.lockstep = lockstep
+        self.odom: tuple[int, Odometry] | None = None
+        self.att: tuple[int, QuaternionStamped] | None = None
+        self.thrust: tuple[int, Vector3Stamped] | None = None
+        self.setpoint_ns: int | None = None
+        self.motor_pub = self.create_publisher(JointState, "command/motor_speed", q)
+        self.debug_pubs = {k: self.create_publisher(Vector3Stamped, f"debug/attitude/{k}", q) for k in ("sliding_surface", "k1", "k2", "torque")}
+        self.create_subscription(Odometry, "odometry", self._on_odometry, q)
+        self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
+        self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)
+        if not lockstep:
+            self.create_timer(1.0 / cfg.attitude_rate, self._on_timer)
+
+    def _on_odometry(self, msg: Odometry) -> None:
+        ns = from_msg_time(msg.header.stamp)
+        self.odom = (ns, msg)
+        if self.lockstep and self.tick.on_grid(ns) and not self.tick.answered(ns):
+            self._try()
+
+    def _on_attitude(self, msg: QuaternionStamped) -> None:
+        self.att = (from_msg_time(msg.header.stamp), msg)
+        self._take_setpoint()
+
+    def _on_thrust(self, msg: Vector3Stamped) -> None:
+        self.thrust = (from_msg_time(msg.header.stamp), msg)
+        self._take_setpoint()
+
+    def _take_setpoint(self) -> None:
+        """Adopt a setpoint once both halves with the same stamp are in."""
+        if self.att is None or self.thrust is None or self.att[0] != self.thrust[0]:
+            return
+        if self.setpoint_ns is not None and self.att[0] <= self.setpoint_ns:
+            return
+        sp = setpoint_from_msgs(self.att[1], self.thrust[1])
+        if not all(np.isfinite([sp.roll, sp.pitch, sp.yaw, sp.thrust])):
+            self.get_logger().error("ignoring non-finite setpoint")
+            return
+        self.loop.set_setpoint(sp)
+        self.setpoint_ns = self.att[0]
+        if self.lockstep:
+            self._try()
+
+    def _try(self) -> None:
+        if self.odom is None:
+            return
+        ns = self.odom[0]
+        if not self.tick.on_grid(ns) or self.tick.answered(ns):
+            return
+        if ns % self.setpoint_period_ns == 0 and self.setpoint_ns != ns:
+            return  # a position tick: wait for its setpoint
+        self._compute(ns)
+
+    def _on_timer(self) -> None:
+        if self.odom is not None:
+            self._compute(self.get_clock().now().nanoseconds)
+
+    def _compute(self, ns: int) -> None:
+        _, _, eta, w = odometry_arrays(self.odom[1])
+        cmd = self.loop.step(eta, w)
+        dbg = self.loop.law.debug()
+        out = [(self.debug_pubs["torque"], vector_msg(ns, BODY_FRAME, self.loop.torque))]
+        for k in ("sliding_surface", "k1", "k2"):
+            if k in dbg:
+                out.append((self.debug_pubs[k], vector_msg(ns, BODY_FRAME, dbg[k])))
+        out.append((self.motor_pub, motor_msg(ns, cmd)))
+
+        def publish() -> None:
+            for pub, m in out:
+                pub.publish(m)
+
+        publish()
+        self.tick.done(ns, publish)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Console entry point ``attitude_node``."""
+    return run_node(AttitudeNode, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,241 @@
+"""Shared node plumbing: parameter declaration from :class:`ParamSpec`, QoS, message conversion, main().
+
+Nothing here computes control; it turns messages into arrays and back.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+import rclpy
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint
+
+from hexrotor_control.params import ParameterError, ParamSpec
+from hexrotor_control.types import AttitudeSetpoint, PositionReference
+from hexrotor_sim.rotation import euler_to_quat, quat_to_euler, rotate
+
+WORLD_FRAME = "world"
+BODY_FRAME = "base_link"
+ROTOR_NAMES = [f"rotor_{i}" for i in range(1, 7)]
+
+#: Wall-clock traffic: reliable, short queue; a slow subscriber must not stall the vehicle.
+CONTROL_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST)
+#: Lockstep traffic: reliable and KEEP_ALL, so nothing is dropped for a slow subscriber
+#: (the recorder included): the graph runs at the pace of its slowest member instead.
+LOCKSTEP_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
+
+
+def qos(lockstep: bool) -> QoSProfile:
+    """QoS of every control topic in the given time mode."""
+    return LOCKSTEP_QOS if lockstep else CONTROL_QOS
+
+
+NS_PER_S = 1_000_000_000
+
+
+class StartupError(RuntimeError):
+    """A node cannot start (bad parameter, missing scenario); the message says why."""
+
+
+# ------------------------------------------------------------------- parameters
+def declare(node: Node, specs: Sequence[ParamSpec], prefix: str = "") -> dict[str, Any]:
+    """Declare ``specs`` as ROS parameters (with descriptors and ranges) and return checked values.
+
+    Scalars carry their range in the descriptor, so ``ros2 param describe`` shows it and
+    rclpy refuses out-of-range values at declaration; arrays, strings and choices are
+    checked by :meth:`ParamSpec.check`. Either way the error names the parameter.
+    """
+    group = prefix.rstrip(".")
+    out: dict[str, Any] = {}
+    for s in specs:
+        name = f"{prefix}{s.name}"
+        d = s.default
+        desc = ParameterDescriptor(name=name, description=f"{s.description}" + (f" [{s.unit}]" if s.unit else ""))
+        finite = math.isfinite(s.lo) and math.isfinite(s.hi)
+        if isinstance(d, bool):
+            desc.type = ParameterType.PARAMETER_BOOL
+        elif isinstance(d, str):
+            desc.type = ParameterType.PARAMETER_STRING
+            if s.choices:
+                desc.additional_constraints = "one of: " + ", ".join(s.choices)
+        elif isinstance(d, tuple):
+            desc.type = ParameterType.PARAMETER_DOUBLE_ARRAY
+            desc.additional_constraints = f"{len(d)} values, each in [{s.lo}, {s.hi}]"
+        elif isinstance(d, int):
+            desc.type = ParameterType.PARAMETER_INTEGER
+            if finite:
+                desc.integer_range = [IntegerRange(from_value=int(s.lo), to_value=int(s.hi), step=1)]
+        else:
+            desc.type = ParameterType.PARAMETER_DOUBLE
+            if finite:
+                desc.floating_point_range = [FloatingPointRange(from_value=float(s.lo), to_value=float(s.hi), step=0.0)]
+        default = list(d) if isinstance(d, tuple) else d
+        try:
+            value = node.declare_parameter(name, default, desc).value
+        except Exception as exc:  # rclpy raises several types; all mean "this parameter is bad"
+            raise StartupError(f"parameter '{name}': {exc}") from None
+        if isinstance(d, tuple):
+            value = tuple(value)
+        try:
+            out[s.name] = s.check(value, group)
+        except ParameterError as exc:
+            raise StartupError(str(exc)) from None
+    return out
+
+
+def declare_groups(node: Node, groups: dict[str, Sequence[ParamSpec]]) -> dict[str, dict[str, Any]]:
+    """Declare every parameter of every group (``group.name``)."""
+    return {g: declare(node, specs, f"{g}.") for g, specs in groups.items()}
+
+
+# ------------------------------------------------------------------------ time
+def to_msg_time(ns: int) -> Time:
+    """Integer nanoseconds -> builtin_interfaces/Time."""
+    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
+
+
+def from_msg_time(t: Time) -> int:
+    """builtin_interfaces/Time -> integer nanoseconds."""
+    return t.sec * NS_PER_S + t.nanosec
+
+
+# -------------------------------------------------------------------- messages
+def odometry_msg(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float]) -> Odometry:
+    """nav_msgs/Odometry: pose in ``world``, twist in ``base_link`` (REP 103/105 convention)."""
+    m = Odometry()
+    m.header.stamp = to_msg_time(ns)
+    m.header.frame_id = WORLD_FRAME
+    m.child_frame_id = BODY_FRAME
+    pp, oo = m.pose.pose.position, m.pose.pose.orientation
+    pp.x, pp.y, pp.z = (float(c) for c in p)
+    oo.x, oo.y, oo.z, oo.w = (float(c) for c in q)
+    qi = (-oo.x, -oo.y, -oo.z, oo.w)
+    vb = rotate(qi, tuple(float(c) for c in v_world))
+    lin, ang = m.twist.twist.linear, m.twist.twist.angular
+    lin.x, lin.y, lin.z = vb
+    ang.x, ang.y, ang.z = (float(c) for c in w_body)
+    return m
+
+
+def odometry_arrays(m: Odometry) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Position, velocity (world), ZYX Euler angles and body rates from an Odometry message."""
+    pp, oo = m.pose.pose.position, m.pose.pose.orientation
+    q = (oo.x, oo.y, oo.z, oo.w)
+    lin, ang = m.twist.twist.linear, m.twist.twist.angular
+    v = rotate(q, (lin.x, lin.y, lin.z))
+    return np.array([pp.x, pp.y, pp.z]), np.array(v), np.array(quat_to_euler(*q)), np.array([ang.x, ang.y, ang.z])
+
+
+def trajectory_msg(ns: int, ref: PositionReference) -> MultiDOFJointTrajectory:
+    """One-point MultiDOFJointTrajectory: pose, velocity (yaw rate as angular z), acceleration."""
+    m = MultiDOFJointTrajectory()
+    m.header.stamp = to_msg_time(ns)
+    m.header.frame_id = WORLD_FRAME
+    m.joint_names = [BODY_FRAME]
+    pt = MultiDOFJointTrajectoryPoint()
+    from geometry_msgs.msg import Transform, Twist
+
+    tf = Transform()
+    tf.translation.x, tf.translation.y, tf.translation.z = (float(c) for c in ref.position)
+    tf.rotation.x, tf.rotation.y, tf.rotation.z, tf.rotation.w = euler_to_quat(0.0, 0.0, ref.yaw)
+    vel, acc = Twist(), Twist()
+    vel.linear.x, vel.linear.y, vel.linear.z = (float(c) for c in ref.velocity)
+    vel.angular.z = float(ref.yaw_rate)
+    acc.linear.x, acc.linear.y, acc.linear.z = (float(c) for c in ref.acceleration)
+    pt.transforms, pt.velocities, pt.accelerations = [tf], [vel], [acc]
+    m.points = [pt]
+    return m
+
+
+def trajectory_reference(m: MultiDOFJointTrajectory) -> PositionReference:
+    """PositionReference from the first point of a MultiDOFJointTrajectory."""
+    pt = m.points[0]
+    tf = pt.transforms[0]
+    tr, ro = tf.translation, tf.rotation
+    yaw = quat_to_euler(ro.x, ro.y, ro.z, ro.w)[2]
+    vel = pt.velocities[0] if pt.velocities else None
+    acc = pt.accelerations[0] if pt.accelerations else None
+    v = np.array([vel.linear.x, vel.linear.y, vel.linear.z]) if vel else np.zeros(3)
+    a = np.array([acc.linear.x, acc.linear.y, acc.linear.z]) if acc else np.zeros(3)
+    return PositionReference(np.array([tr.x, tr.y, tr.z]), v, a, yaw, vel.angular.z if vel else 0.0)
+
+
+def setpoint_msgs(ns: int, sp: AttitudeSetpoint) -> tuple[QuaternionStamped, Vector3Stamped]:
+    """Attitude setpoint as QuaternionStamped (world) and collective thrust as Vector3Stamped (base_link z, N)."""
+    q = QuaternionStamped()
+    q.header.stamp = to_msg_time(ns)
+    q.header.frame_id = WORLD_FRAME
+    q.quaternion.x, q.quaternion.y, q.quaternion.z, q.quaternion.w = euler_to_quat(sp.roll, sp.pitch, sp.yaw)
+    t = Vector3Stamped()
+    t.header.stamp = q.header.stamp
+    t.header.frame_id = BODY_FRAME
+    t.vector.z = float(sp.thrust)
+    return q, t
+
+
+def setpoint_from_msgs(q: QuaternionStamped, t: Vector3Stamped) -> AttitudeSetpoint:
+    """AttitudeSetpoint from the two setpoint messages."""
+    qq = q.quaternion
+    r, p, y = quat_to_euler(qq.x, qq.y, qq.z, qq.w)
+    return AttitudeSetpoint(r, p, y, t.vector.z)
+
+
+def motor_msg(ns: int, speeds: Sequence[float]) -> JointState:
+    """sensor_msgs/JointState with the six rotor speeds (rad/s) in ``velocity``."""
+    m = JointState()
+    m.header.stamp = to_msg_time(ns)
+    m.header.frame_id = BODY_FRAME
+    m.name = ROTOR_NAMES
+    m.velocity = [float(w) for w in speeds]
+    return m
+
+
+def vector_msg(ns: int, frame: str, v: Sequence[float]) -> Vector3Stamped:
+    """geometry_msgs/Vector3Stamped (debug quantities)."""
+    m = Vector3Stamped()
+    m.header.stamp = to_msg_time(ns)
+    m.header.frame_id = frame
+    m.vector.x, m.vector.y, m.vector.z = (float(c) for c in v)
+    return m
+
+
+def vector_array(m: Vector3Stamped) -> np.ndarray:
+    """Vector3Stamped -> array."""
+    return np.array([m.vector.x, m.vector.y, m.vector.z])
+
+
+# ------------------------------------------------------------------------ main
+def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
+    """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
+    args = sys.argv if argv is None else argv
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = factory()
+        rclpy.spin(node)
+    except StartupError as exc:
+        print(f"[ERROR] {exc}", file=sys.stderr)
+        code = 2
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = 0
+    except SystemExit as exc:  # a node ends its own run (the sim at the end of the scenario)
+        code = int(exc.code or 0)
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return code

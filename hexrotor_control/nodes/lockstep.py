@@ -1,0 +1,37 @@
+"""The lockstep rule shared by the controller nodes.
+
+A node acts on the odometry sample whose stamp lies on its period grid. Its answer is
+cached with the stamp: when the simulator re-sends the same tick (because a late node
+missed it), the node publishes the cached answer again instead of computing twice, so the
+controllers' internal state advances exactly once per tick.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+
+class TickCache:
+    """Remember the last tick answered and how to publish that answer again."""
+
+    def __init__(self, period_ns: int) -> None:
+        self.period_ns = period_ns
+        self.last_ns: int | None = None
+        self._replay: Callable[[], None] | None = None
+
+    def on_grid(self, ns: int) -> bool:
+        """True when ``ns`` is a tick of this loop."""
+        return ns % self.period_ns == 0
+
+    def answered(self, ns: int) -> bool:
+        """True (and the cached answer is re-published) when ``ns`` was answered already."""
+        if self.last_ns is not None and ns <= self.last_ns:
+            if ns == self.last_ns and self._replay is not None:
+                self._replay()
+            return True
+        return False
+
+    def done(self, ns: int, replay: Callable[[], None]) -> None:
+        """Record that ``ns`` is answered; ``replay`` publishes the answer again."""
+        self.last_ns = ns
+        self._replay = replay

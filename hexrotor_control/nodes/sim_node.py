@@ -1,0 +1,158 @@
+"""sim_node: the plant. Publishes ``odometry`` and ``/clock``, takes ``command/motor_speed``.
+
+Lockstep (default): the node owns time. At tick ``k`` it publishes ``/clock`` and the
+odometry stamped ``t_k``, then waits for the motor command stamped ``t_k``; when it
+arrives, it integrates the plant over the tick and moves on. While waiting it re-sends the
+current tick every ``resend_period`` seconds of wall time, so nodes that start late catch
+up and no start-up order is needed. At the end of the scenario the node exits with code 0.
+
+Wall clock (``lockstep:=false``): a steady wall timer advances the plant at
+``real_time_factor`` times real time, publishing ``/clock`` and odometry every tick with the
+latest motor command held.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+from nav_msgs.msg import Odometry
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock as ClockMsg
+from sensor_msgs.msg import JointState
+
+from hexrotor_control.loops import RATE_PARAMS
+from hexrotor_control.params import ParamSpec
+from hexrotor_sim.scenario import ScenarioError, load
+from hexrotor_sim.vehicle import SimulatedVehicle
+
+from .common import StartupError, declare, from_msg_time, odometry_msg, qos, run_node, to_msg_time
+
+PARAMS: tuple[ParamSpec, ...] = (
+    *RATE_PARAMS,
+    ParamSpec("scenario", "helix", description="shipped scenario name or path to a scenario YAML"),
+    ParamSpec("lockstep", True, description="advance only when the tick's motor command has arrived (deterministic)"),
+    ParamSpec("plant_dt", 1e-3, 1e-5, 4e-3, "s", "fixed RK4 step of the plant"),
+    ParamSpec("publish_clock", True, description="publish /clock (one clock source per graph)"),
+    ParamSpec("resend_period", 0.5, 0.01, 60.0, "s", "lockstep: wall time between re-sends of the current tick while waiting"),
+    ParamSpec("real_time_factor", 1.0, 0.01, 100.0, "", "wall-clock mode: simulated seconds per wall second"),
+    ParamSpec("exit_at_end", True, description="exit (code 0) when the scenario's duration is reached"),
+    ParamSpec("min_subscribers", 0, 0, 1000, "", "lockstep: wait for this many odometry subscribers before tick 0"),
+)
+
+
+class SimNode(Node):
+    """The plant as a ROS node (see module docstring)."""
+
+    def __init__(self, **kwargs) -> None:  # noqa: ANN003
+        super().__init__("sim_node", **kwargs)
+        p = declare(self, PARAMS)
+        try:
+            sc = load(p["scenario"])
+        except ScenarioError as exc:
+            raise StartupError(f"parameter 'scenario': {exc}") from None
+        self.vehicle = SimulatedVehicle(sc, p["attitude_rate"], p["plant_dt"])
+        self.lockstep = p["lockstep"]
+        self.min_subscribers = p["min_subscribers"]
+        q = qos(self.lockstep)
+        self.exit_at_end = p["exit_at_end"]
+        self.finished = False
+        self.odom_pub = self.create_publisher(Odometry, "odometry", q)
+        self.clock_pub = self.create_publisher(ClockMsg, "/clock", q) if p["publish_clock"] else None
+        self.create_subscription(JointState, "command/motor_speed", self._on_command, q)
+        self.commands_received = 0
+        self.odometry_published = 0
+        self.ticks_published = 0
+        self.resends = 0
+        self._command = None
+        self._steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self._resend_period = p["resend_period"]
+        self.started = False
+        if self.lockstep:
+            self._last_send = time.monotonic()
+            self.create_timer(self._resend_period, self._resend, clock=self._steady)
+            self.create_timer(0.01, self._start, clock=self._steady)
+        else:
+            self._rtf = p["real_time_factor"]
+            self._t0 = self.wall_start = time.monotonic()
+            self.started = True
+            self._publish_tick()
+            self.create_timer(self.vehicle.period / self._rtf, self._wall_tick, clock=self._steady)
+
+    # ---------------------------------------------------------------- publish
+    def _publish_tick(self, count: bool = True) -> None:
+        v = self.vehicle
+        ns = v.stamp_ns
+        if self.clock_pub is not None:
+            self.clock_pub.publish(ClockMsg(clock=to_msg_time(ns)))
+        p, vel, q, w = v.measure()
+        self.odom_pub.publish(odometry_msg(ns, p, vel, q, w))
+        self.odometry_published += 1
+        self.ticks_published += count
+        self._last_send = time.monotonic()
+
+    def _start(self) -> None:
+        """Lockstep: publish tick 0 once the expected subscribers have matched."""
+        if self.started or self.odom_pub.get_subscription_count() < self.min_subscribers:
+            return
+        self.started = True
+        self.wall_start = time.monotonic()
+        self._publish_tick()
+
+    def _resend(self) -> None:
+        """Lockstep: the tick has waited a while; send it again (same sample, same stamp)."""
+        if self.started and not self.finished and time.monotonic() - self._last_send >= 0.5 * self._resend_period:
+            self.resends += 1
+            self._publish_tick(count=False)
+
+    # ---------------------------------------------------------------- advance
+    def _advance(self, command: np.ndarray) -> None:
+        v = self.vehicle
+        v.apply(command)
+        if v.done:
+            self._finish()
+            return
+        self._publish_tick()
+
+    def _on_command(self, msg: JointState) -> None:
+        if self.finished:
+            return
+        speeds = np.asarray(msg.velocity, dtype=float)
+        if speeds.shape != (6,) or not np.all(np.isfinite(speeds)):
+            self.get_logger().error(f"ignoring malformed motor command: {list(msg.velocity)}")
+            return
+        self.commands_received += 1
+        if not self.lockstep:
+            self._command = speeds
+            return
+        if from_msg_time(msg.header.stamp) != self.vehicle.stamp_ns:
+            return  # an answer to an earlier (re-sent) tick
+        self._advance(speeds)
+
+    def _wall_tick(self) -> None:
+        if self.finished:
+            return
+        v = self.vehicle
+        due = int((time.monotonic() - self._t0) * self._rtf / v.period)
+        while v.tick < due and not self.finished:
+            cmd = self._command if self._command is not None else np.array(v.plant.command)
+            self._advance(cmd)
+
+    def _finish(self) -> None:
+        self.finished = True
+        wall = time.monotonic() - self.wall_start
+        v = self.vehicle
+        self.get_logger().info(f"scenario '{v.scenario.name}' complete: {v.t:.3f} s simulated in {wall:.3f} s of wall time ({v.t / wall:.2f}x real time)")
+        if self.exit_at_end:
+            raise SystemExit(0)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Console entry point ``sim_node``."""
+    return run_node(SimNode, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,122 @@
+"""trajectory_node: plays the scenario's reference on ``command/trajectory``; flies to goals on ``command/pose``.
+
+For a position scenario it publishes a one-point trajectory_msgs/MultiDOFJointTrajectory
+(pose, velocity, acceleration) at the position rate. For an attitude-only scenario it
+publishes the attitude setpoint and held thrust directly (``command/attitude``,
+``command/thrust``). A geometry_msgs/PoseStamped on ``command/pose`` starts a
+minimum-jerk move from the current reference to that pose, which is then held.
+
+Lockstep: answers the odometry ticks on the position grid. Wall clock: a ROS timer.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+from geometry_msgs.msg import PoseStamped, QuaternionStamped, Vector3Stamped
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from trajectory_msgs.msg import MultiDOFJointTrajectory
+
+from hexrotor_control.loops import RATE_PARAMS
+from hexrotor_control.params import ParamSpec
+from hexrotor_control.trajectory import MinimumJerk, ScenarioReference
+from hexrotor_sim.rotation import quat_to_euler
+from hexrotor_sim.run import attitude_setpoint
+from hexrotor_sim.scenario import ScenarioError, load
+from hexrotor_sim.vehicle import nominal_airframe
+
+from .common import NS_PER_S, StartupError, declare, from_msg_time, qos, run_node, setpoint_msgs, trajectory_msg
+from .lockstep import TickCache
+
+PARAMS: tuple[ParamSpec, ...] = (
+    *RATE_PARAMS,
+    ParamSpec("scenario", "helix", description="shipped scenario name or path to a scenario YAML"),
+    ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer (deterministic)"),
+    ParamSpec("goal_max_speed", 1.0, 0.05, 20.0, "m/s", "peak speed of a minimum-jerk move to a command/pose goal"),
+)
+
+
+class TrajectoryNode(Node):
+    """Reference generator node (see module docstring)."""
+
+    def __init__(self, **kwargs) -> None:  # noqa: ANN003
+        super().__init__("trajectory_node", **kwargs)
+        p = declare(self, PARAMS)
+        try:
+            self.scenario = load(p["scenario"])
+        except ScenarioError as exc:
+            raise StartupError(f"parameter 'scenario': {exc}") from None
+        self.goal_max_speed = p["goal_max_speed"]
+        self.attitude_only = self.scenario.is_attitude_only
+        self.reference = None if self.attitude_only else ScenarioReference(self.scenario.compile())
+        self.goal: MinimumJerk | None = None
+        self.airframe = nominal_airframe()
+        self.period_ns = round(NS_PER_S / p["position_rate"])
+        self.tick = TickCache(self.period_ns)
+        self.last_ns = 0
+        q = qos(p["lockstep"])
+        if self.attitude_only:
+            self.att_pub = self.create_publisher(QuaternionStamped, "command/attitude", q)
+            self.thrust_pub = self.create_publisher(Vector3Stamped, "command/thrust", q)
+        else:
+            self.traj_pub = self.create_publisher(MultiDOFJointTrajectory, "command/trajectory", q)
+        self.create_subscription(PoseStamped, "command/pose", self._on_goal, q)
+        if p["lockstep"]:
+            self.create_subscription(Odometry, "odometry", self._on_odometry, q)
+        else:
+            self.create_timer(1.0 / p["position_rate"], self._on_timer)
+
+    def reference_at(self, t: float):  # noqa: ANN201
+        """PositionReference at scenario time ``t`` (goal move if one is active)."""
+        if self.goal is not None:
+            return self.goal(t)
+        return self.reference(t)
+
+    def _publish(self, ns: int) -> None:
+        t = ns / NS_PER_S
+        self.last_ns = ns
+        if self.attitude_only:
+            af = self.airframe
+            q, th = setpoint_msgs(ns, attitude_setpoint(self.scenario, t, af.mass, af.gravity))
+            self.att_pub.publish(q)
+            self.thrust_pub.publish(th)
+            replay = lambda: (self.att_pub.publish(q), self.thrust_pub.publish(th))  # noqa: E731
+        else:
+            msg = trajectory_msg(ns, self.reference_at(t))
+            self.traj_pub.publish(msg)
+            replay = lambda: self.traj_pub.publish(msg)  # noqa: E731
+        self.tick.done(ns, replay)
+
+    def _on_odometry(self, msg: Odometry) -> None:
+        ns = from_msg_time(msg.header.stamp)
+        if not self.tick.on_grid(ns) or self.tick.answered(ns):
+            return
+        self._publish(ns)
+
+    def _on_timer(self) -> None:
+        self._publish(self.get_clock().now().nanoseconds)
+
+    def _on_goal(self, msg: PoseStamped) -> None:
+        if self.attitude_only:
+            self.get_logger().warning("attitude-only scenario: command/pose ignored")
+            return
+        p, o = msg.pose.position, msg.pose.orientation
+        goal = np.array([p.x, p.y, p.z])
+        if not np.all(np.isfinite(goal)):
+            self.get_logger().error("ignoring non-finite goal")
+            return
+        yaw = quat_to_euler(o.x, o.y, o.z, o.w)[2] if (o.x, o.y, o.z, o.w) != (0.0, 0.0, 0.0, 0.0) else 0.0
+        t = self.last_ns / NS_PER_S
+        self.goal = MinimumJerk(self.reference_at(t), goal, yaw, t, self.goal_max_speed)
+        self.get_logger().info(f"goal {goal.round(3).tolist()} yaw {yaw:.3f}: minimum-jerk move of {self.goal.duration:.2f} s")
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Console entry point ``trajectory_node``."""
+    return run_node(TrajectoryNode, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

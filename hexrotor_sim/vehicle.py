@@ -1,0 +1,144 @@
+"""A scenario's vehicle advanced tick by tick: the one stepping logic of the runner and the sim node.
+
+A *tick* is one attitude period. At tick ``k`` (time ``k / attitude_rate``) the vehicle
+gives its odometry sample (with the scenario's noise, drawn once per tick), takes a rotor
+command and integrates the plant over the period with the command held.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from .airframe import Airframe
+from .disturbances import SampledDisturbance
+from .dynamics import Plant, RotorFault
+from .rotation import euler_to_quat, quat_to_euler
+from .scenario import Scenario
+
+
+def nominal_airframe() -> Airframe:
+    """The controllers' model of the vehicle (paper Table 2)."""
+    return Airframe()
+
+
+def true_airframe(sc: Scenario) -> Airframe:
+    """The plant's vehicle: nominal with the scenario's parameter errors."""
+    af = nominal_airframe().scaled(sc.vehicle.mass_scale, tuple(sc.vehicle.inertia_scale))
+    if sc.vehicle.rotor_speed_max is not None:
+        af = replace(af, rotor_speed_max=sc.vehicle.rotor_speed_max)
+    return af
+
+
+class SimulatedVehicle:
+    """Plant + odometry sampling of one scenario, stepped one attitude period at a time.
+
+    Parameters
+    ----------
+    sc : Scenario
+        What to simulate.
+    attitude_rate : float
+        Ticks per second, Hz.
+    dt : float
+        Plant step, s; must divide the tick period.
+    divergence_error : float
+        Distance (m) from ``reference_position`` beyond which :meth:`health` reports divergence.
+    """
+
+    def __init__(self, sc: Scenario, attitude_rate: float, dt: float = 1e-3, divergence_error: float = 50.0) -> None:
+        c = sc.compile()
+        self.scenario = sc
+        self.plant = Plant(
+            true_airframe(sc),
+            dt=dt,
+            disturbance=SampledDisturbance(c.acceleration, c.angular_acceleration, dt),
+            motor_time_constant=sc.vehicle.motor_time_constant,
+            faults=[RotorFault(f.rotor, f.time, f.efficiency) for f in sc.faults],
+        )
+        ini = sc.initial_state
+        self.plant.reset(ini.position, ini.velocity, euler_to_quat(*ini.attitude), ini.angular_velocity)
+        self.period = 1.0 / attitude_rate
+        self.sub = round(self.period / dt)
+        if self.sub < 1 or abs(self.sub * dt - self.period) > 1e-12:
+            raise ValueError(f"plant step {dt} does not divide the attitude period {self.period}")
+        self.period_ns = round(self.period * 1e9)
+        self.ticks = int(round(sc.duration / self.period))
+        self.tick = 0
+        self.divergence_error = divergence_error
+        n = sc.odometry_noise
+        self._std = (n.position, n.velocity, n.attitude, n.angular_velocity)
+        self.noisy = any(s > 0 for s in self._std)
+        self._rng = np.random.default_rng(n.seed)
+        self._sample: tuple | None = None
+
+    @property
+    def t(self) -> float:
+        """Time of the current tick, s."""
+        return self.tick * self.period
+
+    @property
+    def stamp_ns(self) -> int:
+        """Time of the current tick, integer ns (message stamps)."""
+        return self.tick * self.period_ns
+
+    @property
+    def done(self) -> bool:
+        """True once every tick of the scenario has been simulated."""
+        return self.tick >= self.ticks
+
+    def truth(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """True position, velocity (world), quaternion [x y z w] and body rates."""
+        s = self.plant.state
+        return np.array(s[0:3]), np.array(s[3:6]), np.array(s[6:10]), np.array(s[10:13])
+
+    def measure(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Odometry sample of this tick: position, velocity (world), quaternion, body rates.
+
+        Noise is drawn once per tick, so asking again in the same tick gives the same sample.
+        Attitude noise is a small rotation about a random axis (std in rad per axis).
+        """
+        if self._sample is None:
+            p, v, q, w = self.truth()
+            if self.noisy:
+                sp, sv, sa, sw = self._std
+                rng = self._rng
+                p = p + sp * rng.standard_normal(3)
+                v = v + sv * rng.standard_normal(3)
+                r, pi, y = quat_to_euler(*q)
+                dr, dp, dy = sa * rng.standard_normal(3)
+                q = np.array(euler_to_quat(r + dr, pi + dp, y + dy))
+                w = w + sw * rng.standard_normal(3)
+            self._sample = (p, v, q, w)
+        return self._sample
+
+    def apply(self, rotor_speed: np.ndarray) -> None:
+        """Hold this command over the current tick and advance to the next tick."""
+        self.plant.set_command(rotor_speed)
+        for _ in range(self.sub):
+            self.plant.step()
+        self.tick += 1
+        self._sample = None
+
+    def known_efficiency(self, t: float) -> list[float] | None:
+        """Rotor efficiencies the mixer is told of at ``t`` (None when it is not told)."""
+        sc = self.scenario
+        if not sc.allocation.reallocate or not sc.faults:
+            return None
+        eff = [1.0] * 6
+        for f in sc.faults:
+            if f.time + sc.allocation.detection_delay <= t + 1e-12:
+                eff[f.rotor - 1] = f.efficiency
+        return eff
+
+    def health(self, reference_position: np.ndarray | None) -> str | None:
+        """None while the flight is sane, else the reason it is not."""
+        s = self.plant.state
+        if not all(math.isfinite(x) for x in s):
+            return "non-finite state"
+        if reference_position is not None and math.dist(s[0:3], reference_position) > self.divergence_error:
+            return f"position error above {self.divergence_error} m"
+        if 1.0 - 2.0 * (s[6] ** 2 + s[7] ** 2) < 0.0:
+            return "vehicle upside down"
+        return None
