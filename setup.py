@@ -31,6 +31,13 @@ setup(
     python_requires=">=3.10",
     entry_points={
         "console_scripts": [
+            # ros2 run hexrotor_control <node> (installed to lib/hexrotor_control by setup.cfg)
+            "sim_node = hexrotor_control.nodes.sim_node:main",
+            "trajectory_node = hexrotor_control.nodes.trajectory_node:main",
+            "position_node = hexrotor_control.nodes.position_node:main",
+            "attitude_node = hexrotor_control.nodes.attitude_node:main",
+            # tools
+            "hexrotor-bringup = hexrotor_control.bringup:main",
             "hexrotor-run = hexrotor_sim.run:main",
             "hexrotor-compare = hexrotor_sim.compare:main",
         ],

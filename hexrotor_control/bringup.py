@@ -22,11 +22,13 @@ import os
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import rclpy
+import yaml
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 
@@ -52,35 +54,51 @@ class GraphSpec:
     publish_clock: bool = True
     observers: int = 1
     extra: dict[str, list[str]] = field(default_factory=dict)
+    _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
 
     def nodes(self) -> list[str]:
         """Nodes of this scenario (no position node when the position loop is off)."""
         sc = load(self.scenario)
         return [n for n in NODES if not (sc.is_attitude_only and n == "position_node")]
 
+    def overrides(self, node: str) -> dict[str, object]:
+        """Parameters the bringup sets for one node on top of the preset's files."""
+        sets: dict[str, object] = {"lockstep": self.lockstep}
+        if node in ("sim_node", "trajectory_node"):
+            sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
+        if node == "sim_node":
+            sets["publish_clock"] = self.publish_clock
+            # every other node subscribes to odometry, and so does the monitor/recorder
+            sets["min_subscribers"] = len(self.nodes()) - 1 + self.observers
+        else:
+            sets["use_sim_time"] = True
+        if node == "position_node" and self.position_controller:
+            sets["controller"] = self.position_controller
+        if node == "attitude_node" and self.attitude_controller:
+            sets["controller"] = self.attitude_controller
+        return sets
+
     def ros_args(self, node: str) -> list[str]:
-        """``--ros-args ...`` for one node: namespace, parameter files, overrides."""
+        """``--ros-args ...`` for one node: namespace, the preset's files, then the overrides file.
+
+        Overrides go in a generated parameter file keyed ``/**/<node>`` and passed last: in
+        rclpy a node-specific entry of a file beats a global ``-p name:=value``, so ``-p``
+        would silently lose against the preset (e.g. ``controller``).
+        """
         args = ["--ros-args"]
         if self.namespace:
             args += ["-r", f"__ns:=/{self.namespace.strip('/')}"]
         for f in preset_paths(self.params):
             args += ["--params-file", str(f)]
-        sets = {"lockstep": str(self.lockstep).lower()}
-        if node in ("sim_node", "trajectory_node"):
-            sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
-        if node == "sim_node":
-            sets["publish_clock"] = str(self.publish_clock).lower()
-            # every other node subscribes to odometry, and so does the monitor/recorder
-            sets["min_subscribers"] = str(len(self.nodes()) - 1 + self.observers)
-        else:
-            sets["use_sim_time"] = "true"
-        if node == "position_node" and self.position_controller:
-            sets["controller"] = self.position_controller
-        if node == "attitude_node" and self.attitude_controller:
-            sets["controller"] = self.attitude_controller
-        for k, v in sets.items():
-            args += ["-p", f"{k}:={v}"]
+        args += ["--params-file", str(self._overrides_file(node))]
         return args + self.extra.get(node, [])
+
+    def _overrides_file(self, node: str) -> Path:
+        if self._tmp is None:
+            self._tmp = tempfile.TemporaryDirectory(prefix="hexrotor-bringup-")
+        path = Path(self._tmp.name) / f"{node}.yaml"
+        path.write_text(yaml.safe_dump({f"/**/{node}": {"ros__parameters": self.overrides(node)}}), encoding="utf-8")
+        return path
 
 
 def _pdeathsig() -> None:  # runs in the child before exec
@@ -124,8 +142,9 @@ class InProcessGraph:
         self.monitors = []
         for spec in specs:
             for name in spec.nodes():
-                extra = ["-p", "exit_at_end:=false"] if name == "sim_node" else []
-                node = node_class(name)(context=context, cli_args=spec.ros_args(name) + extra)
+                if name == "sim_node":
+                    spec.extra.setdefault(name, ["-p", "exit_at_end:=false"])  # this process keeps running
+                node = node_class(name)(context=context, cli_args=spec.ros_args(name))
                 self.nodes.append(node)
                 if name == "sim_node":
                     self.sims.append(node)

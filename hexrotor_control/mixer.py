@@ -21,6 +21,7 @@ from scipy.optimize import lsq_linear
 from hexrotor_sim.airframe import Airframe
 
 _WEIGHTS = np.array([1e4, 1e2, 1e2, 1.0])
+_TIKHONOV = 1e-1  # weight of the pull towards the pseudo-inverse solution (unknowns scaled to ~1)
 
 
 class Mixer:
@@ -65,37 +66,28 @@ class Mixer:
         w2 = base + rp + yaw
         self.saturated = False
         if w2.min() < lo or w2.max() > hi:
-            fit = self._bounded_lsq(thrust, torque)
-            if fit is not None:
-                w2, yaw_met = fit
-                self.saturated = not yaw_met
-                return np.sqrt(w2)
-            self.saturated = True
-            alpha = _fit(np.clip(base, lo, hi), rp, lo, hi)
-            first = np.clip(base + alpha * rp, lo, hi)
-            w2 = np.clip(first + _fit(first, yaw, lo, hi) * yaw, lo, hi)
+            w2, met = self._bounded_lsq(thrust, torque)
+            self.saturated = not met.all()
         return np.sqrt(w2)
 
-    def _bounded_lsq(self, thrust: float, torque: np.ndarray) -> tuple[np.ndarray, bool] | None:
-        """Squared speeds within range meeting thrust, roll and pitch (and whether yaw too), or None."""
+    def _bounded_lsq(self, thrust: float, torque: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Best squared speeds within range, and which of thrust/roll/pitch/yaw they meet.
+
+        The redundant rotors make the bounded problem's solution set a segment or polygon;
+        a small Tikhonov term towards the (unbounded) pseudo-inverse solution makes it
+        strictly convex, so the answer is unique and continuous in the request (no jumps
+        between equally good allocations, which would be rotor chatter).
+        """
         working = self.efficiency > 1e-3
-        a = (self.m * self.efficiency)[:, working] * _WEIGHTS[:, None]
-        b = np.array([thrust, *torque]) * _WEIGHTS
         scale = 1.0 / self.w2_max  # condition the problem: unknowns in units of w_max^2
-        res = lsq_linear(a / scale, b, bounds=(self.w2_min * scale, 1.0), method="bvls")
+        want = np.array([thrust, *torque])
+        a = (self.m * self.efficiency)[:, working] * _WEIGHTS[:, None] / scale
+        prior = (self._pinv @ want)[working] * scale
+        k = int(working.sum())
+        a = np.vstack([a, _TIKHONOV * np.eye(k)])
+        b = np.concatenate([want * _WEIGHTS, _TIKHONOV * prior])
+        res = lsq_linear(a, b, bounds=(self.w2_min * scale, 1.0), method="bvls")
         out = np.zeros(6)
         out[working] = np.clip(res.x / scale, self.w2_min, self.w2_max)
-        want = np.array([thrust, *torque])
-        ok = np.abs((self.m * self.efficiency) @ out - want) <= 1e-5 * np.maximum(1.0, np.abs(want))
-        return (out, bool(ok[3])) if ok[:3].all() else None
-
-
-def _fit(base: np.ndarray, d: np.ndarray, lo: float, hi: float) -> float:
-    """Largest ``a in [0, 1]`` with ``lo <= base + a d <= hi`` for every rotor."""
-    a = 1.0
-    for b, x in zip(base.tolist(), d.tolist()):
-        if x > 0.0 and b + x > hi:
-            a = min(a, max(0.0, (hi - b) / x))
-        elif x < 0.0 and b + x < lo:
-            a = min(a, max(0.0, (lo - b) / x))
-    return a
+        met = np.abs((self.m * self.efficiency) @ out - want) <= 1e-6 * np.maximum(1.0, np.abs(want))
+        return out, met

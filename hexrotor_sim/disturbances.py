@@ -27,7 +27,7 @@ class SampledDisturbance:
         Number of grid points evaluated at once.
     """
 
-    def __init__(self, acceleration: VectorFunction, angular_acceleration: VectorFunction, dt: float, block: int = 4096) -> None:
+    def __init__(self, acceleration: VectorFunction, angular_acceleration: VectorFunction, dt: float, block: int = 256) -> None:
         self.acc, self.ang = acceleration, angular_acceleration
         self.half = dt / 2.0
         self.block = block

@@ -5,7 +5,9 @@ Subscribes ``odometry``, ``command/attitude`` and ``command/thrust``; publishes
 stamped with the tick it answers, and ``debug/attitude/{sliding_surface,k1,k2,torque}``.
 
 Lockstep: answers every odometry tick; on ticks of the position grid it first waits for
-the setpoint stamped with the same tick. Wall clock: a ROS timer at ``attitude_rate``.
+the setpoint stamped with the same tick. Wall clock: a ROS timer at ``attitude_rate``,
+which starts computing once the first setpoint is in (as in lockstep, the law and its
+command filter start from the first real setpoint; the sim holds hover until then).
 """
 
 from __future__ import annotations
@@ -110,7 +112,8 @@ class AttitudeNode(Node):
         self._compute(ns)
 
     def _on_timer(self) -> None:
-        if self.odom is not None:
+        # as in lockstep: no law update before the first setpoint (the sim holds hover)
+        if self.odom is not None and self.setpoint_ns is not None:
             self._compute(self.get_clock().now().nanoseconds)
 
     def _compute(self, ns: int) -> None:

@@ -6,7 +6,9 @@ z = collective thrust in N), stamped with the tick they answer, and the law's in
 ``debug/position/{sliding_surface,disturbance_estimate,force}`` (Vector3Stamped).
 
 Lockstep: computes when the odometry and the reference stamped with the same position
-tick are both in. Wall clock: a ROS timer at ``position_rate`` with the latest of each.
+tick are both in. Wall clock: a ROS timer at ``position_rate`` with the latest of each; the
+reference is shifted to the odometry sample's stamp with its own velocity and acceleration
+(second order), so a reference up to a period older does not show up as a tracking error.
 """
 
 from __future__ import annotations
@@ -96,7 +98,13 @@ class PositionNode(Node):
 
     def _compute(self, ns: int) -> None:
         p, v, _, _ = odometry_arrays(self.odom[1])
-        sp = self.loop.step(p, v, trajectory_reference(self.ref[1]))
+        ref = trajectory_reference(self.ref[1])
+        dt = (self.odom[0] - self.ref[0]) / NS_PER_S
+        if dt != 0.0:  # wall clock only: align the reference with the odometry sample's time
+            ref.position = ref.position + ref.velocity * dt + 0.5 * ref.acceleration * dt * dt
+            ref.velocity = ref.velocity + ref.acceleration * dt
+            ref.yaw += ref.yaw_rate * dt
+        sp = self.loop.step(p, v, ref)
         q, th = setpoint_msgs(ns, sp)
         dbg = self.loop.law.debug()
         out = [

@@ -1,0 +1,79 @@
+"""The node graph: real nodes in one process on one executor, lockstep sim time."""
+
+import math
+
+import numpy as np
+import pytest
+
+pytest.importorskip("rclpy")
+from rclpy.serialization import serialize_message  # noqa: E402
+
+from hexrotor_control.bringup import GraphSpec, InProcessGraph, score  # noqa: E402
+from hexrotor_control.loops import LoopConfig  # noqa: E402
+from hexrotor_sim.run import simulate  # noqa: E402
+from hexrotor_sim.scenario import load  # noqa: E402
+
+
+def fly(ctx, specs, executor="events"):
+    """Run the graph to the end; return the topics it had, the monitors' counts and the scores."""
+    graph = InProcessGraph(specs, ctx, executor)
+    try:
+        assert graph.spin_until_done(timeout=300)
+        topics = {name for name, _ in graph.nodes[0].get_topic_names_and_types()}
+        counts = [len(m.by_stamp["odometry"]) for m in graph.monitors]
+        return topics, counts, [score(m, s.scenario, s) for m, s in zip(graph.monitors, specs)]
+    finally:
+        graph.close()
+
+
+def assert_same_metrics(graph_metrics, runner_metrics, tol=1e-6):
+    common = set(graph_metrics) & set(runner_metrics)
+    assert len(common) > 20
+    for k in sorted(common):
+        a, b = graph_metrics[k], runner_metrics[k]
+        if math.isnan(a) and math.isnan(b):
+            continue
+        assert abs(a - b) <= tol * max(1.0, abs(b)), (k, a, b)
+
+
+def test_helix_through_real_nodes_meets_bounds_and_equals_runner(ros_context):
+    spec = GraphSpec("helix", "ta_smrc", "ga_stsmc", "bounded")
+    _, _, (res,) = fly(ros_context, [spec])
+    m = res.metrics
+    assert len(res.series["t"]) == 2500
+    assert max(m["pos_max_x"], m["pos_max_y"], m["pos_max_z"]) < 0.05
+    assert m["att_max_deg"] < 0.2
+    runner = simulate(load("helix"), LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc"))
+    np.testing.assert_allclose(res.series["position"], runner.series["position"], atol=1e-9)
+    assert_same_metrics(m, runner.metrics)
+
+
+def test_lockstep_is_deterministic(ros_context):
+    # Field-by-field, bit-exact equality (generated __eq__). Raw CDR bytes are not compared:
+    # Fast CDR leaves alignment padding uninitialised (e.g. the 6 bytes between
+    # child_frame_id and the first double), so identical messages can differ there.
+    payloads = []
+    for _ in range(2):
+        spec = GraphSpec("helix", "pid", "pid", "bounded")
+        graph = InProcessGraph([spec], ros_context, "single")
+        try:
+            assert graph.spin_until_done(timeout=300)
+            odo = graph.monitors[0].by_stamp["odometry"]
+            payloads.append([odo[k] for k in sorted(odo)])
+        finally:
+            graph.close()
+    assert len(payloads[0]) == 2500
+    assert payloads[0] == payloads[1]
+    assert [serialize_message(m)[-48:] for m in payloads[0]] == [serialize_message(m)[-48:] for m in payloads[1]]  # the twist: no padding
+
+
+def test_two_vehicles_under_namespaces_do_not_talk(ros_context):
+    uav1 = GraphSpec("helix", "ta_smrc", "ga_stsmc", "bounded", namespace="uav1")
+    uav2 = GraphSpec("attitude", None, "smc", "bounded", namespace="uav2", publish_clock=False)
+    topics, counts, (r1, r2) = fly(ros_context, [uav1, uav2])
+    assert {"/uav1/odometry", "/uav2/odometry", "/uav1/command/motor_speed", "/uav2/command/motor_speed"} <= topics
+    assert "/odometry" not in topics
+    assert_same_metrics(r1.metrics, simulate(load("helix"), LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc")).metrics)
+    assert_same_metrics(r2.metrics, simulate(load("attitude"), LoopConfig.from_file("bounded", None, "smc")).metrics)
+    # each monitor heard exactly its own vehicle: one odometry message per tick
+    assert counts == [2500, 2500]
