@@ -53,7 +53,7 @@ class GraphSpec:
     lockstep: bool = True
     publish_clock: bool = True
     observers: int = 1
-    extra: dict[str, list[str]] = field(default_factory=dict)
+    parameters: dict[str, dict[str, object]] = field(default_factory=dict)  # more per-node settings
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
 
     def nodes(self) -> list[str]:
@@ -68,14 +68,17 @@ class GraphSpec:
             sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
         if node == "sim_node":
             sets["publish_clock"] = self.publish_clock
-            # every other node subscribes to odometry, and so does the monitor/recorder
-            sets["min_subscribers"] = len(self.nodes()) - 1 + self.observers
+            # every other node subscribes to odometry; observers (monitor, recorder) announce
+            # themselves on recorder/ready once their own subscriptions have matched
+            sets["min_subscribers"] = len(self.nodes()) - 1
+            sets["observers"] = self.observers
         else:
             sets["use_sim_time"] = True
         if node == "position_node" and self.position_controller:
             sets["controller"] = self.position_controller
         if node == "attitude_node" and self.attitude_controller:
             sets["controller"] = self.attitude_controller
+        sets.update(self.parameters.get(node, {}))
         return sets
 
     def ros_args(self, node: str) -> list[str]:
@@ -91,7 +94,7 @@ class GraphSpec:
         for f in preset_paths(self.params):
             args += ["--params-file", str(f)]
         args += ["--params-file", str(self._overrides_file(node))]
-        return args + self.extra.get(node, [])
+        return args
 
     def _overrides_file(self, node: str) -> Path:
         if self._tmp is None:
@@ -133,7 +136,7 @@ class InProcessGraph:
     """Every node of one or more vehicles in this process, on one executor (tests, --single-process)."""
 
     def __init__(self, specs: list[GraphSpec], context: Context, executor: str = "events", monitor: bool = True) -> None:
-        from .nodes.monitor import Monitor
+        from .nodes.monitor import Monitor, expected_topics
 
         self.context = context
         self.executor = make_executor(executor, context)
@@ -143,14 +146,14 @@ class InProcessGraph:
         for spec in specs:
             for name in spec.nodes():
                 if name == "sim_node":
-                    spec.extra.setdefault(name, ["-p", "exit_at_end:=false"])  # this process keeps running
+                    spec.parameters.setdefault(name, {})["exit_at_end"] = False  # this process keeps running
                 node = node_class(name)(context=context, cli_args=spec.ros_args(name))
                 self.nodes.append(node)
                 if name == "sim_node":
                     self.sims.append(node)
             if monitor:
                 ns = ["--ros-args", "-r", f"__ns:=/{spec.namespace.strip('/')}"] if spec.namespace else []
-                mon = Monitor(context=context, cli_args=ns)
+                mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=context, cli_args=ns)
                 self.monitors.append(mon)
                 self.nodes.append(mon)
         for n in self.nodes:
@@ -190,14 +193,14 @@ def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: A
 
 def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[int, RunResult | None]:
     """Start each node as a process, monitor from here, stop everything at the end."""
-    from .nodes.monitor import Monitor
+    from .nodes.monitor import Monitor, expected_topics
 
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
     ns = ["--ros-args", "-r", f"__ns:=/{spec.namespace.strip('/')}"] if spec.namespace else []
-    mon = Monitor(context=ctx, cli_args=ns)
+    mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=ctx, cli_args=ns)
     ex = SingleThreadedExecutor(context=ctx)
     ex.add_node(mon)
     procs: dict[str, subprocess.Popen] = {}
@@ -206,6 +209,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[i
         for name in spec.nodes():
             cmd = [sys.executable, "-m", f"hexrotor_control.nodes.{name}", *spec.ros_args(name)]
             procs[name] = subprocess.Popen(cmd, env=env, preexec_fn=_pdeathsig)
+            print(f"started {name} (pid {procs[name].pid})", file=sys.stderr, flush=True)
         end = time.monotonic() + timeout
         while True:
             ex.spin_once(timeout_sec=0.05)
@@ -260,7 +264,7 @@ def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: 
     """All nodes in this process on one executor."""
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
-    graph = InProcessGraph([spec], ctx, executor)
+    graph = InProcessGraph([spec], ctx, executor)  # its monitor announces itself ready
     try:
         ok = graph.spin_until_done(timeout)
         result = score(graph.monitors[0], spec.scenario, spec)

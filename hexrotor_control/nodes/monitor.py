@@ -14,14 +14,16 @@ from collections import defaultdict
 import numpy as np
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
 from hexrotor_sim.rotation import quat_to_euler
 
-from .common import NS_PER_S, from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array
+from .common import NS_PER_S, READY_QOS, READY_TOPIC, from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array
 
 RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
 
@@ -41,15 +43,40 @@ TOPICS: dict[str, type] = {
 }
 
 
-class Monitor(Node):
-    """Collect every message of one vehicle's graph, keyed by stamp."""
+def expected_topics(attitude_only: bool) -> list[str]:
+    """Topics that have a publisher in a graph (no position node in an attitude-only scenario)."""
+    return [t for t in TOPICS if not (attitude_only and (t.startswith("debug/position/") or t == "command/trajectory"))]
 
-    def __init__(self, **kwargs) -> None:  # noqa: ANN003
+
+class Monitor(Node):
+    """Collect every message of one vehicle's graph, keyed by stamp.
+
+    Parameters
+    ----------
+    expect : list of str, optional
+        Topics whose publishers must have matched this node's subscriptions before it
+        announces itself ready on ``recorder/ready`` (the lockstep sim waits for that, so
+        not even tick 0 can be missed).
+    """
+
+    def __init__(self, expect: list[str] | None = None, **kwargs) -> None:  # noqa: ANN003
         super().__init__("monitor", **kwargs)
         self.by_stamp: dict[str, dict[int, object]] = defaultdict(dict)
         self.counts: dict[str, int] = defaultdict(int)
-        for topic, kind in TOPICS.items():
-            self.create_subscription(kind, topic, self._make(topic), RECORD_QOS)
+        self.subs = {topic: self.create_subscription(kind, topic, self._make(topic), RECORD_QOS) for topic, kind in TOPICS.items()}
+        self.ready = False
+        self._expect = list(expect or [])
+        self._ready_pub = self.create_publisher(Header, READY_TOPIC, READY_QOS)
+        self._ready_timer = self.create_timer(0.02, self._check_ready, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def _check_ready(self) -> None:
+        if self.ready or not all(self.subs[t].get_publisher_count() >= 1 for t in self._expect):
+            return
+        self.ready = True
+        msg = Header(frame_id=self.get_fully_qualified_name())
+        msg.stamp = self.get_clock().now().to_msg()
+        self._ready_pub.publish(msg)
+        self._ready_timer.cancel()
 
     def _make(self, topic: str):  # noqa: ANN202
         def cb(msg) -> None:  # noqa: ANN001

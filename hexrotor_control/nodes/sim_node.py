@@ -22,13 +22,14 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
+from std_msgs.msg import Header
 
 from hexrotor_control.loops import RATE_PARAMS
 from hexrotor_control.params import ParamSpec
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import SimulatedVehicle
 
-from .common import StartupError, declare, from_msg_time, odometry_msg, qos, run_node, to_msg_time
+from .common import READY_QOS, READY_TOPIC, StartupError, declare, from_msg_time, odometry_msg, qos, run_node, to_msg_time
 
 PARAMS: tuple[ParamSpec, ...] = (
     *RATE_PARAMS,
@@ -40,6 +41,7 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("real_time_factor", 1.0, 0.01, 100.0, "", "wall-clock mode: simulated seconds per wall second"),
     ParamSpec("exit_at_end", True, description="exit (code 0) when the scenario's duration is reached"),
     ParamSpec("min_subscribers", 0, 0, 1000, "", "lockstep: wait for this many odometry subscribers before tick 0"),
+    ParamSpec("observers", 0, 0, 1000, "", "lockstep: wait for this many observers (recorder, monitor) to announce ready on recorder/ready"),
 )
 
 
@@ -56,6 +58,9 @@ class SimNode(Node):
         self.vehicle = SimulatedVehicle(sc, p["attitude_rate"], p["plant_dt"])
         self.lockstep = p["lockstep"]
         self.min_subscribers = p["min_subscribers"]
+        self.observers = p["observers"]
+        self.ready_observers: set[str] = set()
+        self.create_subscription(Header, READY_TOPIC, lambda m: self.ready_observers.add(m.frame_id), READY_QOS)
         q = qos(self.lockstep)
         self.exit_at_end = p["exit_at_end"]
         self.finished = False
@@ -94,8 +99,8 @@ class SimNode(Node):
         self._last_send = time.monotonic()
 
     def _start(self) -> None:
-        """Lockstep: publish tick 0 once the expected subscribers have matched."""
-        if self.started or self.odom_pub.get_subscription_count() < self.min_subscribers:
+        """Lockstep: publish tick 0 once the expected subscribers have matched and observers are ready."""
+        if self.started or self.odom_pub.get_subscription_count() < self.min_subscribers or len(self.ready_observers) < self.observers:
             return
         self.started = True
         self.wall_start = time.monotonic()

@@ -1,0 +1,80 @@
+"""hexrotor-bringup as a user runs it: multi-process, to the end, and when things go wrong."""
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("rclpy")
+
+from hexrotor_control.bringup import GraphSpec, run_multiprocess  # noqa: E402
+
+
+def bringup(args, domain_id, **kw):
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    return subprocess.Popen(
+        [sys.executable, "-m", "hexrotor_control.bringup", "--domain-id", str(domain_id), *args],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        **kw,
+    )
+
+
+def alive(pid):
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().split()[2]
+    except FileNotFoundError:
+        return False
+    return state != "Z"
+
+
+def wait_for_pids(proc, n, timeout=60):
+    """Read stderr until n 'started ... (pid N)' lines are seen."""
+    pids, end = [], time.monotonic() + timeout
+    while len(pids) < n and time.monotonic() < end:
+        line = proc.stderr.readline()
+        m = re.search(r"started \w+ \(pid (\d+)\)", line)
+        if m:
+            pids.append(int(m.group(1)))
+    return pids
+
+
+def test_readme_main_command_runs_helix_multiprocess(domain_id):
+    p = bringup(["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc"], domain_id)
+    out, err = p.communicate(timeout=240)
+    assert p.returncode == 0, err
+    row = next(line for line in out.splitlines() if line.startswith("| helix |"))
+    cells = [c.strip() for c in row.strip("|").split("|")]
+    assert cells[:4] == ["helix", "ta_smrc", "ga_stsmc", "ok"]
+    assert max(float(c) for c in cells[4:7]) < 0.05  # max position error per axis after 2 s
+    assert "multi-process, lockstep" in out
+
+
+def test_node_dying_stops_the_graph_nonzero(domain_id):
+    spec = GraphSpec("helix", parameters={"attitude_node": {"ga_stsmc.gamma1": -1.0}})
+    t0 = time.monotonic()
+    code, result = run_multiprocess(spec, domain_id, timeout=120)
+    assert code != 0 and result is None
+    assert time.monotonic() - t0 < 60
+
+
+@pytest.mark.parametrize("how", ["sigint", "sigkill"])
+def test_stopping_the_bringup_leaves_no_orphans(domain_id, how):
+    p = bringup(["--scenario", "helix"], domain_id)
+    pids = wait_for_pids(p, 4)
+    assert len(pids) == 4
+    time.sleep(3.0)  # let the graph get going
+    p.send_signal(signal.SIGINT if how == "sigint" else signal.SIGKILL)
+    p.communicate(timeout=60)
+    assert p.returncode != 0
+    end = time.monotonic() + 15
+    while any(alive(pid) for pid in pids) and time.monotonic() < end:
+        time.sleep(0.1)
+    assert not any(alive(pid) for pid in pids)
