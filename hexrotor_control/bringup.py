@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import ctypes
+import json
 import os
 import signal
 import subprocess
@@ -32,6 +33,7 @@ import yaml
 from rclpy.context import Context
 from rclpy.executors import SingleThreadedExecutor
 
+from hexrotor_control.bag import BagError, check_output
 from hexrotor_control.loops import LoopConfig
 from hexrotor_control.params import preset_paths
 from hexrotor_sim import metrics as mt
@@ -39,6 +41,7 @@ from hexrotor_sim.run import RunResult, format_table
 from hexrotor_sim.scenario import ScenarioError, load
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
+RECORDER = "recorder_node"
 
 
 @dataclass
@@ -52,25 +55,51 @@ class GraphSpec:
     namespace: str = ""
     lockstep: bool = True
     publish_clock: bool = True
-    observers: int = 1
+    record: str | None = None  # output folder of the bag, None = no recording
+    bag_name: str = ""
     parameters: dict[str, dict[str, object]] = field(default_factory=dict)  # more per-node settings
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
 
-    def nodes(self) -> list[str]:
-        """Nodes of this scenario (no position node when the position loop is off)."""
+    def control_nodes(self) -> list[str]:
+        """Nodes of the control graph (no position node when the position loop is off)."""
         sc = load(self.scenario)
         return [n for n in NODES if not (sc.is_attitude_only and n == "position_node")]
 
+    def nodes(self) -> list[str]:
+        """Every node to start: the control graph and, when recording, the recorder."""
+        return self.control_nodes() + ([RECORDER] if self.record else [])
+
+    @property
+    def observers(self) -> int:
+        """Observers the sim waits for: the monitor, and the recorder when recording."""
+        return 1 + bool(self.record)
+
+    def stats_file(self, node: str) -> Path:
+        """Where a node writes its publication counts at shutdown."""
+        return self._dir() / f"{node}.stats.json"
+
+    def _dir(self) -> Path:
+        if self._tmp is None:
+            self._tmp = tempfile.TemporaryDirectory(prefix="hexrotor-bringup-")
+        return Path(self._tmp.name)
+
     def overrides(self, node: str) -> dict[str, object]:
         """Parameters the bringup sets for one node on top of the preset's files."""
-        sets: dict[str, object] = {"lockstep": self.lockstep}
+        sets: dict[str, object] = {"stats_file": str(self.stats_file(node))}
+        if node == RECORDER:
+            from .nodes.monitor import expected_topics
+
+            sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name)
+            sets["expect_topics"] = ",".join(expected_topics(load(self.scenario).is_attitude_only))
+            return {**sets, **self.parameters.get(node, {})}
+        sets["lockstep"] = self.lockstep
         if node in ("sim_node", "trajectory_node"):
             sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
         if node == "sim_node":
             sets["publish_clock"] = self.publish_clock
             # every other node subscribes to odometry; observers (monitor, recorder) announce
             # themselves on recorder/ready once their own subscriptions have matched
-            sets["min_subscribers"] = len(self.nodes()) - 1
+            sets["min_subscribers"] = len(self.control_nodes()) - 1
             sets["observers"] = self.observers
         else:
             sets["use_sim_time"] = True
@@ -97,9 +126,7 @@ class GraphSpec:
         return args
 
     def _overrides_file(self, node: str) -> Path:
-        if self._tmp is None:
-            self._tmp = tempfile.TemporaryDirectory(prefix="hexrotor-bringup-")
-        path = Path(self._tmp.name) / f"{node}.yaml"
+        path = self._dir() / f"{node}.yaml"
         path.write_text(yaml.safe_dump({f"/**/{node}": {"ros__parameters": self.overrides(node)}}), encoding="utf-8")
         return path
 
@@ -113,9 +140,10 @@ def _pdeathsig() -> None:  # runs in the child before exec
 
 def node_class(name: str):  # noqa: ANN201
     """The node class of a node module (for in-process graphs)."""
-    from .nodes import attitude_node, position_node, sim_node, trajectory_node
+    from .nodes import attitude_node, position_node, recorder_node, sim_node, trajectory_node
 
     return {
+        RECORDER: recorder_node.RecorderNode,
         "sim_node": sim_node.SimNode,
         "trajectory_node": trajectory_node.TrajectoryNode,
         "position_node": position_node.PositionNode,
@@ -170,11 +198,44 @@ class InProcessGraph:
             self.executor.spin_once(timeout_sec=0.0)
         return True
 
+    def stats(self) -> list[dict]:
+        """Per-node publication (and recording) counts so far."""
+        return [n.stats() for n in self.nodes if hasattr(n, "stats")]
+
     def close(self) -> None:
         """Destroy every node and the executor."""
         self.executor.shutdown()
         for n in self.nodes:
             n.destroy_node()
+
+
+def traffic(stats: list[dict]) -> tuple[str, bool, str | None]:
+    """Published vs recorded per topic as a markdown table; True when they are all equal.
+
+    Returns the table, the verdict and the bag path (None when nothing was recorded).
+    ``/tf`` is derived by the recorder from odometry and is listed apart.
+    """
+    published: dict[str, int] = {}
+    recorded: dict[str, int] | None = None
+    bag = None
+    for st in stats:
+        for topic, n in st.get("published", {}).items():
+            published[topic] = published.get(topic, 0) + n
+        if "recorded" in st:
+            recorded, bag = st["recorded"], st.get("bag")
+    if recorded is None:
+        return "", True, None
+    rows = ["| topic | published | in the bag |", "|---|---|---|"]
+    ok = True
+    for topic in sorted(set(published) | set(recorded)):
+        if topic == "/tf":
+            continue
+        pub, rec = published.get(topic, 0), recorded.get(topic, 0)
+        ok &= pub == rec
+        rows.append(f"| {topic} | {pub} | {rec}{'' if pub == rec else '  <- MISMATCH'} |")
+    if "/tf" in recorded:
+        rows.append(f"| /tf (derived from odometry) | - | {recorded['/tf']} |")
+    return "\n".join(rows), ok, bag
 
 
 def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: ANN001
@@ -191,7 +252,7 @@ def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: A
     return res
 
 
-def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[int, RunResult | None]:
+def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[int, RunResult | None, list[dict]]:
     """Start each node as a process, monitor from here, stop everything at the end."""
     from .nodes.monitor import Monitor, expected_topics
 
@@ -243,7 +304,12 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[i
     ex.shutdown()
     mon.destroy_node()
     rclpy.shutdown(context=ctx)
-    return code, result
+    stats = []
+    for name in spec.nodes():
+        f = spec.stats_file(name)
+        if f.exists():
+            stats.append(json.loads(f.read_text(encoding="utf-8")))
+    return code, result, stats
 
 
 def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0) -> None:
@@ -260,11 +326,12 @@ def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0) -> None:
             p.wait()
 
 
-def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: float) -> tuple[int, RunResult | None]:
+def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: float) -> tuple[int, RunResult | None, list[dict]]:
     """All nodes in this process on one executor."""
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
     graph = InProcessGraph([spec], ctx, executor)  # its monitor announces itself ready
+    stats: list[dict] = []
     try:
         ok = graph.spin_until_done(timeout)
         result = score(graph.monitors[0], spec.scenario, spec)
@@ -272,9 +339,10 @@ def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: 
     except KeyboardInterrupt:
         code, result = 130, None
     finally:
+        stats = graph.stats()
         graph.close()
         rclpy.shutdown(context=ctx)
-    return code, result
+    return code, result, stats
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -290,20 +358,27 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--real-time", action="store_true", help="1x wall clock instead of lockstep")
     ap.add_argument("--domain-id", type=int, default=int(os.environ.get("ROS_DOMAIN_ID", "0")), help="ROS domain id")
     ap.add_argument("--timeout", type=float, default=600.0, help="give up after this many seconds of wall time")
+    ap.add_argument("--record", metavar="DIR", help="record a rosbag2 MCAP bag of every topic into DIR")
+    ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
     a = ap.parse_args(argv)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    spec = GraphSpec(a.scenario, a.position_controller, a.attitude_controller, a.params, a.namespace, lockstep=not a.real_time)
+    spec = GraphSpec(a.scenario, a.position_controller, a.attitude_controller, a.params, a.namespace, lockstep=not a.real_time, record=a.record)
     try:
         spec.nodes()
-        preset_paths(a.params)
-    except (ScenarioError, FileNotFoundError) as exc:
+        cfg = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller)
+        if a.record:
+            check_output(Path(a.record), 50 * 2**20)
+    except (ScenarioError, FileNotFoundError, BagError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    if a.record:
+        pc = "-" if load(a.scenario).is_attitude_only else cfg.position["controller"]
+        spec.bag_name = a.bag_name or f"{Path(a.scenario).stem}_{pc}_{cfg.attitude['controller']}_{time.strftime('%Y%m%d_%H%M%S')}".replace("-_", "")
     t0 = time.monotonic()
     if a.single_process:
-        code, result = run_single_process(spec, a.domain_id, a.executor, a.timeout)
+        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout)
     else:
-        code, result = run_multiprocess(spec, a.domain_id, a.timeout)
+        code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout)
     wall = time.monotonic() - t0
     if result is not None:
         print(format_table([result]))
@@ -312,6 +387,13 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{mode}, {'wall clock' if a.real_time else 'lockstep'}: {sim_s:.2f} s simulated in {wall:.2f} s wall ({sim_s / wall:.2f}x real time)")
         if not result.ok:
             print(f"error: {result.status}", file=sys.stderr)
+            code = code or 1
+    table, same, bag = traffic(stats)
+    if bag:
+        print("\nmessages per topic, published and recorded:\n" + table)
+        print(f"\nbag: {bag}")
+        if not same:
+            print("error: the bag does not hold every published message", file=sys.stderr)
             code = code or 1
     return code
 

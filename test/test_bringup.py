@@ -60,7 +60,7 @@ def test_readme_main_command_runs_helix_multiprocess(domain_id):
 def test_node_dying_stops_the_graph_nonzero(domain_id):
     spec = GraphSpec("helix", parameters={"attitude_node": {"ga_stsmc.gamma1": -1.0}})
     t0 = time.monotonic()
-    code, result = run_multiprocess(spec, domain_id, timeout=120)
+    code, result, _ = run_multiprocess(spec, domain_id, timeout=120)
     assert code != 0 and result is None
     assert time.monotonic() - t0 < 60
 

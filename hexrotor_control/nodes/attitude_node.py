@@ -17,7 +17,6 @@ import sys
 import numpy as np
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
-from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups
@@ -27,6 +26,7 @@ from hexrotor_sim.vehicle import nominal_airframe
 from .common import (
     BODY_FRAME,
     NS_PER_S,
+    GraphNode,
     StartupError,
     declare,
     declare_groups,
@@ -43,7 +43,7 @@ from .lockstep import TickCache
 PARAMS: tuple[ParamSpec, ...] = (*ATTITUDE_NODE_PARAMS, ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer"))
 
 
-class AttitudeNode(Node):
+class AttitudeNode(GraphNode):
     """Attitude controller node (see module docstring)."""
 
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
@@ -64,8 +64,8 @@ class AttitudeNode(Node):
         self.att: tuple[int, QuaternionStamped] | None = None
         self.thrust: tuple[int, Vector3Stamped] | None = None
         self.setpoint_ns: int | None = None
-        self.motor_pub = self.create_publisher(JointState, "command/motor_speed", q)
-        self.debug_pubs = {k: self.create_publisher(Vector3Stamped, f"debug/attitude/{k}", q) for k in ("sliding_surface", "k1", "k2", "torque")}
+        self.motor_pub = self.counted_publisher(JointState, "command/motor_speed", q)
+        self.debug_pubs = {k: self.counted_publisher(Vector3Stamped, f"debug/attitude/{k}", q) for k in ("sliding_surface", "k1", "k2", "torque")}
         self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
         self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)

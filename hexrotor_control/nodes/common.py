@@ -5,7 +5,9 @@ Nothing here computes control; it turns messages into arrays and back.
 
 from __future__ import annotations
 
+import json
 import math
+import os
 import sys
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -37,8 +39,8 @@ CONTROL_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, histo
 LOCKSTEP_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
 
 
-#: Observer readiness (``recorder/ready``): latched, so a late subscriber still sees it.
-READY_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+#: Latched topics (``recorder/ready``, ``reference_path``): a late subscriber still gets the last message.
+LATCHED_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 READY_TOPIC = "recorder/ready"
 
 
@@ -221,6 +223,49 @@ def vector_array(m: Vector3Stamped) -> np.ndarray:
     return np.array([m.vector.x, m.vector.y, m.vector.z])
 
 
+# ------------------------------------------------------------------ counting
+class _CountedPublisher:
+    """A publisher that counts what it publishes (for 'messages in the bag = messages published')."""
+
+    def __init__(self, pub, counts: dict[str, int]) -> None:  # noqa: ANN001
+        self._pub, self._counts = pub, counts
+        self.topic_name = pub.topic_name
+        counts.setdefault(self.topic_name, 0)
+
+    def publish(self, msg) -> None:  # noqa: ANN001
+        self._pub.publish(msg)
+        self._counts[self.topic_name] += 1
+
+    def get_subscription_count(self) -> int:
+        return self._pub.get_subscription_count()
+
+
+class GraphNode(Node):
+    """A node of the graph: counts its publications per topic and can write them to ``stats_file``."""
+
+    def __init__(self, name: str, **kwargs) -> None:  # noqa: ANN003
+        super().__init__(name, **kwargs)
+        self.published: dict[str, int] = {}
+        desc = ParameterDescriptor(description="write per-topic publication counts here (JSON) at shutdown; empty = off", type=ParameterType.PARAMETER_STRING)
+        self._stats_file = self.declare_parameter("stats_file", "", desc).value
+
+    def counted_publisher(self, msg_type, topic: str, qos: QoSProfile) -> _CountedPublisher:  # noqa: ANN001
+        """``create_publisher`` that counts every publish."""
+        return _CountedPublisher(self.create_publisher(msg_type, topic, qos), self.published)
+
+    def stats(self) -> dict:
+        """What this node did, for the bringup's report."""
+        return {"node": self.get_fully_qualified_name(), "published": dict(self.published)}
+
+    def write_stats(self) -> None:
+        """Write :meth:`stats` to ``stats_file`` if one was given."""
+        if self._stats_file:
+            tmp = f"{self._stats_file}.tmp"
+            with open(tmp, "w", encoding="utf-8") as f:
+                json.dump(self.stats(), f)
+            os.replace(tmp, self._stats_file)
+
+
 # ------------------------------------------------------------------------ main
 def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
     """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
@@ -240,6 +285,8 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
         code = int(exc.code or 0)
     finally:
         if node is not None:
+            if hasattr(node, "write_stats"):
+                node.write_stats()
             node.destroy_node()
         if rclpy.ok():
             rclpy.shutdown()

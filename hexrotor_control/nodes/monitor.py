@@ -23,7 +23,7 @@ from trajectory_msgs.msg import MultiDOFJointTrajectory
 
 from hexrotor_sim.rotation import quat_to_euler
 
-from .common import NS_PER_S, READY_QOS, READY_TOPIC, from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array
+from .common import LATCHED_QOS, NS_PER_S, READY_TOPIC, from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array
 
 RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
 
@@ -66,7 +66,7 @@ class Monitor(Node):
         self.subs = {topic: self.create_subscription(kind, topic, self._make(topic), RECORD_QOS) for topic, kind in TOPICS.items()}
         self.ready = False
         self._expect = list(expect or [])
-        self._ready_pub = self.create_publisher(Header, READY_TOPIC, READY_QOS)
+        self._ready_pub = self.create_publisher(Header, READY_TOPIC, LATCHED_QOS)
         self._ready_timer = self.create_timer(0.02, self._check_ready, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     def _check_ready(self) -> None:

@@ -18,7 +18,6 @@ import sys
 import numpy as np
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
-from rclpy.node import Node
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
 from hexrotor_control.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups
@@ -28,6 +27,7 @@ from hexrotor_sim.vehicle import nominal_airframe
 from .common import (
     NS_PER_S,
     WORLD_FRAME,
+    GraphNode,
     StartupError,
     declare,
     declare_groups,
@@ -44,7 +44,7 @@ from .lockstep import TickCache
 PARAMS: tuple[ParamSpec, ...] = (*POSITION_NODE_PARAMS, ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer"))
 
 
-class PositionNode(Node):
+class PositionNode(GraphNode):
     """Position controller node (see module docstring)."""
 
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
@@ -61,9 +61,9 @@ class PositionNode(Node):
         self.tick = TickCache(round(NS_PER_S / cfg.position_rate))
         self.odom: tuple[int, Odometry] | None = None
         self.ref: tuple[int, MultiDOFJointTrajectory] | None = None
-        self.att_pub = self.create_publisher(QuaternionStamped, "command/attitude", q)
-        self.thrust_pub = self.create_publisher(Vector3Stamped, "command/thrust", q)
-        self.debug_pubs = {k: self.create_publisher(Vector3Stamped, f"debug/position/{k}", q) for k in ("sliding_surface", "disturbance_estimate", "force")}
+        self.att_pub = self.counted_publisher(QuaternionStamped, "command/attitude", q)
+        self.thrust_pub = self.counted_publisher(Vector3Stamped, "command/thrust", q)
+        self.debug_pubs = {k: self.counted_publisher(Vector3Stamped, f"debug/position/{k}", q) for k in ("sliding_surface", "disturbance_estimate", "force")}
         self.lockstep = lockstep
         self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         self.create_subscription(MultiDOFJointTrajectory, "command/trajectory", self._on_reference, q)

@@ -19,7 +19,6 @@ import time
 import numpy as np
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
-from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
@@ -29,7 +28,7 @@ from hexrotor_control.params import ParamSpec
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import SimulatedVehicle
 
-from .common import READY_QOS, READY_TOPIC, StartupError, declare, from_msg_time, odometry_msg, qos, run_node, to_msg_time
+from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, from_msg_time, odometry_msg, qos, run_node, to_msg_time
 
 PARAMS: tuple[ParamSpec, ...] = (
     *RATE_PARAMS,
@@ -45,7 +44,7 @@ PARAMS: tuple[ParamSpec, ...] = (
 )
 
 
-class SimNode(Node):
+class SimNode(GraphNode):
     """The plant as a ROS node (see module docstring)."""
 
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
@@ -60,12 +59,12 @@ class SimNode(Node):
         self.min_subscribers = p["min_subscribers"]
         self.observers = p["observers"]
         self.ready_observers: set[str] = set()
-        self.create_subscription(Header, READY_TOPIC, lambda m: self.ready_observers.add(m.frame_id), READY_QOS)
+        self.create_subscription(Header, READY_TOPIC, lambda m: self.ready_observers.add(m.frame_id), LATCHED_QOS)
         q = qos(self.lockstep)
         self.exit_at_end = p["exit_at_end"]
         self.finished = False
-        self.odom_pub = self.create_publisher(Odometry, "odometry", q)
-        self.clock_pub = self.create_publisher(ClockMsg, "/clock", q) if p["publish_clock"] else None
+        self.odom_pub = self.counted_publisher(Odometry, "odometry", q)
+        self.clock_pub = self.counted_publisher(ClockMsg, "/clock", q) if p["publish_clock"] else None
         self.create_subscription(JointState, "command/motor_speed", self._on_command, q)
         self.commands_received = 0
         self.odometry_published = 0

@@ -15,8 +15,7 @@ import sys
 
 import numpy as np
 from geometry_msgs.msg import PoseStamped, QuaternionStamped, Vector3Stamped
-from nav_msgs.msg import Odometry
-from rclpy.node import Node
+from nav_msgs.msg import Odometry, Path
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
 from hexrotor_control.loops import RATE_PARAMS
@@ -27,7 +26,7 @@ from hexrotor_sim.run import attitude_setpoint
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import nominal_airframe
 
-from .common import NS_PER_S, StartupError, declare, from_msg_time, qos, run_node, setpoint_msgs, trajectory_msg
+from .common import LATCHED_QOS, NS_PER_S, GraphNode, StartupError, declare, from_msg_time, qos, run_node, setpoint_msgs, to_msg_time, trajectory_msg
 from .lockstep import TickCache
 
 PARAMS: tuple[ParamSpec, ...] = (
@@ -38,7 +37,7 @@ PARAMS: tuple[ParamSpec, ...] = (
 )
 
 
-class TrajectoryNode(Node):
+class TrajectoryNode(GraphNode):
     """Reference generator node (see module docstring)."""
 
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
@@ -58,15 +57,34 @@ class TrajectoryNode(Node):
         self.last_ns = 0
         q = qos(p["lockstep"])
         if self.attitude_only:
-            self.att_pub = self.create_publisher(QuaternionStamped, "command/attitude", q)
-            self.thrust_pub = self.create_publisher(Vector3Stamped, "command/thrust", q)
+            self.att_pub = self.counted_publisher(QuaternionStamped, "command/attitude", q)
+            self.thrust_pub = self.counted_publisher(Vector3Stamped, "command/thrust", q)
         else:
-            self.traj_pub = self.create_publisher(MultiDOFJointTrajectory, "command/trajectory", q)
+            self.traj_pub = self.counted_publisher(MultiDOFJointTrajectory, "command/trajectory", q)
+            # the whole reference once, latched, for Foxglove's 3D panel and the analysis
+            self.path_pub = self.counted_publisher(Path, "reference_path", LATCHED_QOS)
+            self.path_pub.publish(self._path())
         self.create_subscription(PoseStamped, "command/pose", self._on_goal, q)
         if p["lockstep"]:
             self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         else:
             self.create_timer(1.0 / p["position_rate"], self._on_timer)
+
+    def _path(self) -> Path:
+        """The scenario's reference sampled at 10 Hz, as nav_msgs/Path in ``world``."""
+        path = Path()
+        path.header.frame_id = "world"
+        n = int(self.scenario.duration * 10) + 1
+        for i in range(n):
+            t = i / 10.0
+            ps = PoseStamped()
+            ps.header.stamp = to_msg_time(round(t * NS_PER_S))
+            ps.header.frame_id = "world"
+            ref = self.reference(t)
+            ps.pose.position.x, ps.pose.position.y, ps.pose.position.z = (float(c) for c in ref.position)
+            ps.pose.orientation.w = 1.0
+            path.poses.append(ps)
+        return path
 
     def reference_at(self, t: float):  # noqa: ANN201
         """PositionReference at scenario time ``t`` (goal move if one is active)."""

@@ -1,0 +1,194 @@
+"""recorder_node: records the graph's topics into a rosbag2-compatible MCAP bag (no rosbag2 needed).
+
+* discovers topics periodically and subscribes to each one matching ``include_regex`` and
+  not ``exclude_regex`` with a *serialized* (raw) subscription: the bag holds the
+  publishers' CDR bytes unchanged;
+* asks for the publisher's reliability and durability, with ``KEEP_ALL`` history, so a
+  reliable lockstep publisher never drops a message for it;
+* adds ``/tf`` (tf2_msgs/TFMessage, ``world`` -> ``base_link``) made from each odometry
+  message, for Foxglove's 3D panel: tf2_msgs has no Python wheel off a ROS machine, so the
+  recorder writes its schema and CDR itself;
+* announces itself on ``recorder/ready`` once every topic in ``expect_topics`` has matched
+  a publisher (the lockstep sim waits for that, so the bag starts at tick 0);
+* on SIGINT or SIGTERM it finishes the bag (summary, indexes, ``metadata.yaml``); after a
+  SIGKILL every chunk written before the kill is on disk and ``hexrotor-bag recover``
+  rebuilds a complete bag from them.
+
+Bad output (missing and uncreatable, unwritable, or less than ``min_free_mb`` free) stops
+the node at start with a message naming the problem.
+"""
+
+from __future__ import annotations
+
+import importlib
+import re
+import sys
+import time
+
+from mcap_ros2._dynamic import serialize_dynamic
+from nav_msgs.msg import Odometry
+from rclpy.clock import Clock, ClockType
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
+from std_msgs.msg import Header
+
+from hexrotor_control.bag import BagError, BagWriter, qos_dict, schema_text
+from hexrotor_control.params import ParamSpec
+
+from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, run_node
+
+PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("output_dir", "bags", description="folder that receives the bag directory"),
+    ParamSpec("bag_name", "", description="bag directory name (default: hexrotor_<date>_<time>)"),
+    ParamSpec("include_regex", ".*", description="record topics whose full name matches this"),
+    ParamSpec("exclude_regex", "^/(rosout|parameter_events)$|/recorder/ready$", description="and does not match this"),
+    ParamSpec("expect_topics", "", description="comma-separated topic names that must be matched before announcing ready"),
+    ParamSpec("record_tf", True, description="write /tf (world -> base_link) derived from odometry"),
+    ParamSpec("chunk_size", 262144, 1024, 2**30, "bytes", "message bytes per MCAP chunk (smaller loses less on SIGKILL)"),
+    ParamSpec("compression", "zstd", description="chunk compression", choices=("zstd", "lz4", "none")),
+    ParamSpec("min_free_mb", 50.0, 0.0, 1e9, "MiB", "refuse to start with less free disk space than this"),
+    ParamSpec("discovery_period", 0.1, 0.01, 60.0, "s", "how often to look for new topics (wall time)"),
+)
+
+TF_TYPE = "tf2_msgs/msg/TFMessage"
+
+
+def message_class(type_name: str):  # noqa: ANN201
+    """Python class of ``pkg/msg/Type``."""
+    pkg, _, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{pkg}.msg"), name)
+
+
+def _policy(p) -> str:  # noqa: ANN001
+    return p.name.lower()
+
+
+class RecorderNode(GraphNode):
+    """Bag recorder (see module docstring)."""
+
+    def __init__(self, **kwargs) -> None:  # noqa: ANN003
+        super().__init__("recorder_node", **kwargs)
+        p = declare(self, PARAMS)
+        try:
+            self.include = re.compile(p["include_regex"])
+            self.exclude = re.compile(p["exclude_regex"]) if p["exclude_regex"] else None
+        except re.error as exc:
+            raise StartupError(f"parameter 'include_regex'/'exclude_regex': {exc}") from None
+        name = p["bag_name"] or time.strftime("hexrotor_%Y%m%d_%H%M%S")
+        try:
+            self.bag = BagWriter(p["output_dir"], name, p["chunk_size"], int(p["min_free_mb"] * 2**20), p["compression"])
+        except BagError as exc:
+            raise StartupError(f"parameter 'output_dir': {exc}") from None
+        self.get_logger().info(f"recording to {self.bag.path}")
+        self.record_tf = p["record_tf"]
+        self.expect = [self.resolve_topic_name(t.strip()) for t in p["expect_topics"].split(",") if t.strip()]
+        self.subs: dict[str, object] = {}
+        self.recorded: dict[str, int] = {}
+        self._tf_topic = None
+        self._tf_encode = None
+        self.ready = False
+        self._ready_pub = self.create_publisher(Header, READY_TOPIC, LATCHED_QOS)
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(p["discovery_period"], self._discover, clock=steady)
+        self._discover()
+
+    # ------------------------------------------------------------ discovery
+    def _discover(self) -> None:
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self.subs or not types or not self.include.search(topic) or (self.exclude and self.exclude.search(topic)):
+                continue
+            infos = self.get_publishers_info_by_topic(topic)
+            if not infos:
+                continue  # only subscribers so far: wait for a publisher to learn its QoS
+            self._subscribe(topic, types[0], infos)
+        if not self.ready and all(t in self.subs and self.subs[t].get_publisher_count() >= 1 for t in self.expect):
+            self.ready = True
+            msg = Header(frame_id=self.get_fully_qualified_name())
+            msg.stamp = self.get_clock().now().to_msg()
+            self._ready_pub.publish(msg)
+            self.get_logger().info(f"ready: {len(self.subs)} topics matched")
+
+    def _subscribe(self, topic: str, type_name: str, infos: list) -> None:  # noqa: ANN001
+        try:
+            cls = message_class(type_name)
+            definition = schema_text(type_name)
+        except (ImportError, AttributeError, BagError) as exc:
+            self.get_logger().warning(f"not recording {topic} ({type_name}): {exc}")
+            self.subs[topic] = None
+            return
+        offered = [
+            qos_dict(
+                _policy(i.qos_profile.history),
+                i.qos_profile.depth,
+                _policy(i.qos_profile.reliability),
+                _policy(i.qos_profile.durability),
+                _policy(i.qos_profile.liveliness),
+            )
+            for i in infos
+        ]
+        reliable = any(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in infos)
+        latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos)
+        qos = QoSProfile(
+            depth=1,
+            history=HistoryPolicy.KEEP_ALL,
+            reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+        )
+        type_hash = str(infos[0].topic_type_hash)
+        entry = self.bag.add_topic(topic, type_name, offered, type_hash, definition)
+        self.recorded[topic] = 0
+        tf = self.record_tf and type_name == "nav_msgs/msg/Odometry"
+        self.subs[topic] = self.create_subscription(cls, topic, self._make_callback(entry, tf), qos, raw=True)
+
+    # ------------------------------------------------------------- writing
+    def _make_callback(self, entry, tf: bool):  # noqa: ANN001, ANN202
+        def cb(data: bytes) -> None:
+            now = time.time_ns()
+            self.bag.write(entry, data, now)
+            self.recorded[entry.name] += 1
+            if tf:
+                self._write_tf(entry.name, data, now)
+
+        return cb
+
+    def _write_tf(self, topic: str, data: bytes, now: int) -> None:
+        if self._tf_topic is None:
+            text = schema_text(TF_TYPE)
+            self._tf_topic = self.bag.add_topic("/tf", TF_TYPE, [qos_dict("keep_last", 100, "reliable", "volatile")], "", text)
+            self._tf_encode = serialize_dynamic(TF_TYPE, text)[TF_TYPE]
+            self.recorded["/tf"] = 0
+        odo = deserialize_message(data, Odometry)
+        ns = topic.rsplit("/", 1)[0].strip("/")
+        child = f"{ns}/{odo.child_frame_id}" if ns else odo.child_frame_id
+        p, q = odo.pose.pose.position, odo.pose.pose.orientation
+        st = odo.header.stamp
+        msg = {
+            "transforms": [
+                {
+                    "header": {"stamp": {"sec": st.sec, "nanosec": st.nanosec}, "frame_id": odo.header.frame_id},
+                    "child_frame_id": child,
+                    "transform": {"translation": {"x": p.x, "y": p.y, "z": p.z}, "rotation": {"x": q.x, "y": q.y, "z": q.z, "w": q.w}},
+                }
+            ]
+        }
+        self.bag.write(self._tf_topic, self._tf_encode(msg), now)
+        self.recorded["/tf"] += 1
+
+    def stats(self) -> dict:
+        """Publication counts plus what was recorded, per topic, and the bag's path."""
+        return {**super().stats(), "recorded": dict(self.recorded), "bag": str(self.bag.path)}
+
+    def destroy_node(self) -> None:
+        """Finish the bag before the node goes."""
+        path = self.bag.close()
+        print(f"[recorder_node] bag complete: {path} ({sum(self.recorded.values())} messages)", file=sys.stderr)  # rosout may be gone
+        super().destroy_node()
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Console entry point ``recorder_node``."""
+    return run_node(RecorderNode, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
