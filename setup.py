@@ -41,6 +41,8 @@ setup(
             "hexrotor-bringup = hexrotor_control.bringup:main",
             "hexrotor-run = hexrotor_sim.run:main",
             "hexrotor-compare = hexrotor_sim.compare:main",
+            "hexrotor-analyze = hexrotor_control.analysis:main",
+            "hexrotor-bag = hexrotor_control.bag:main",
         ],
     },
 )

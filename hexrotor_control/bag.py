@@ -169,6 +169,8 @@ class _Unbuffered:
 
 def check_output(directory: Path, min_free_bytes: int) -> None:
     """Refuse a missing-and-uncreatable, unwritable or (nearly) full output directory."""
+    if directory.exists() and not directory.is_dir():
+        raise BagError(f"output path {directory} is not a directory")
     try:
         directory.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
@@ -217,6 +219,7 @@ class BagWriter:
         self.topics: dict[str, Topic] = {}
         self.start_ns: int | None = None
         self.end_ns: int | None = None
+        self.custom_data: dict[str, str] = {}
         self.closed = False
 
     def add_topic(self, name: str, msgtype: str, qos: list[dict], type_hash: str = "", definition: str | None = None) -> Topic:
@@ -243,7 +246,9 @@ class BagWriter:
         if self.closed:
             return self.path
         self.closed = True
-        meta = metadata(self.path.name, self.mcap_path.name, list(self.topics.values()), self.start_ns, self.end_ns, self.compression)
+        meta = metadata(self.path.name, self.mcap_path.name, list(self.topics.values()), self.start_ns, self.end_ns, self.compression, self.custom_data)
+        if self.custom_data:
+            self._w.add_metadata("hexrotor", dict(self.custom_data))
         self._w.add_metadata("rosbag2", {"serialized_metadata": yaml.safe_dump(meta["rosbag2_bagfile_information"], sort_keys=False), "ROS_DISTRO": "jazzy"})
         self._w.finish()
         self._file.close()
@@ -251,7 +256,9 @@ class BagWriter:
         return self.path
 
 
-def metadata(name: str, file_name: str, topics: Iterable[Topic], start_ns: int | None, end_ns: int | None, compression: str = "zstd") -> dict:
+def metadata(
+    name: str, file_name: str, topics: Iterable[Topic], start_ns: int | None, end_ns: int | None, compression: str = "zstd", custom: dict | None = None
+) -> dict:
     """rosbag2 ``metadata.yaml`` content, version 9."""
     topics = list(topics)
     start = start_ns or 0
@@ -281,7 +288,7 @@ def metadata(name: str, file_name: str, topics: Iterable[Topic], start_ns: int |
             "compression_mode": "",
             "relative_file_paths": [file_name],
             "files": [{"path": file_name, "starting_time": {"nanoseconds_since_epoch": start}, "duration": {"nanoseconds": duration}, "message_count": count}],
-            "custom_data": {"recorder": "hexrotor recorder_node", "chunk_compression": compression},
+            "custom_data": {"recorder": "hexrotor recorder_node", "chunk_compression": compression, **(custom or {})},
             "ros_distro": "jazzy",
         }
     }
@@ -328,6 +335,9 @@ def recover(bag: str | Path) -> Path:
         raise BagError(f"no .mcap file in {bag}")
     schemas, channels, messages = readable_messages(files[0])
     out = BagWriter(bag.parent, f"{bag.name}_recovered", min_free_bytes=0)
+    meta_file = bag / "metadata.yaml"
+    if meta_file.exists():  # a killed recorder leaves none; a recovered copy of a closed bag keeps it
+        out.custom_data.update(yaml.safe_load(meta_file.read_text())["rosbag2_bagfile_information"].get("custom_data") or {})
     by_channel: dict[int, Topic] = {}
     for cid, ch in sorted(channels.items()):
         sc = schemas[ch.schema_id]
@@ -346,6 +356,7 @@ class BagSummary:
     counts: dict[str, int] = field(default_factory=dict)
     start_ns: int = 0
     duration_ns: int = 0
+    custom: dict[str, str] = field(default_factory=dict)
 
 
 def read_metadata(bag: str | Path) -> BagSummary:
@@ -353,4 +364,33 @@ def read_metadata(bag: str | Path) -> BagSummary:
     bag = Path(bag)
     info = yaml.safe_load((bag / "metadata.yaml").read_text(encoding="utf-8"))["rosbag2_bagfile_information"]
     counts = {t["topic_metadata"]["name"]: t["message_count"] for t in info["topics_with_message_count"]}
-    return BagSummary(bag, counts, info["starting_time"]["nanoseconds_since_epoch"], info["duration"]["nanoseconds"])
+    return BagSummary(bag, counts, info["starting_time"]["nanoseconds_since_epoch"], info["duration"]["nanoseconds"], info.get("custom_data") or {})
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point ``hexrotor-bag``: ``info BAG`` (as ros2 bag info) or ``recover BAG``."""
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="hexrotor-bag", description="Inspect or recover a rosbag2 MCAP bag without ROS.")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    sub.add_parser("info", help="counts per topic from metadata.yaml").add_argument("bag")
+    sub.add_parser("recover", help="rebuild a complete bag from what a killed recorder left").add_argument("bag")
+    a = ap.parse_args(argv)
+    try:
+        if a.cmd == "info":
+            s = read_metadata(a.bag)
+            print(f"bag:      {s.path}\nduration: {s.duration_ns / 1e9:.3f} s\nstart:    {s.start_ns} ns since epoch\nmessages: {sum(s.counts.values())}")
+            for topic, n in sorted(s.counts.items()):
+                print(f"  {topic:45s} {n}")
+            for k, v in s.custom.items():
+                print(f"  custom_data {k}: {v}")
+        else:
+            print(f"recovered bag: {recover(a.bag)}")
+    except (BagError, OSError, KeyError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

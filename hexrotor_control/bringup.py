@@ -90,7 +90,12 @@ class GraphSpec:
             from .nodes.monitor import expected_topics
 
             sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name)
-            sets["expect_topics"] = ",".join(expected_topics(load(self.scenario).is_attitude_only))
+            sc = load(self.scenario)
+            sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
+            cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)
+            pc = "-" if sc.is_attitude_only else cfg.position["controller"]
+            info = {"scenario": self.scenario, "position_controller": pc, "attitude_controller": cfg.attitude["controller"], "params": self.params}
+            sets["run_info"] = ",".join(f"{k}={v}" for k, v in info.items())
             return {**sets, **self.parameters.get(node, {})}
         sets["lockstep"] = self.lockstep
         if node in ("sim_node", "trajectory_node"):

@@ -12,7 +12,6 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import Any
 
-import numpy as np
 import rclpy
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
@@ -25,8 +24,9 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint
 
 from hexrotor_control.params import ParameterError, ParamSpec
+from hexrotor_control.series import from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array  # noqa: F401 (re-exported)
 from hexrotor_control.types import AttitudeSetpoint, PositionReference
-from hexrotor_sim.rotation import euler_to_quat, quat_to_euler, rotate
+from hexrotor_sim.rotation import euler_to_quat, rotate
 
 WORLD_FRAME = "world"
 BODY_FRAME = "base_link"
@@ -113,11 +113,6 @@ def to_msg_time(ns: int) -> Time:
     return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
 
 
-def from_msg_time(t: Time) -> int:
-    """builtin_interfaces/Time -> integer nanoseconds."""
-    return t.sec * NS_PER_S + t.nanosec
-
-
 # -------------------------------------------------------------------- messages
 def odometry_msg(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float]) -> Odometry:
     """nav_msgs/Odometry: pose in ``world``, twist in ``base_link`` (REP 103/105 convention)."""
@@ -134,15 +129,6 @@ def odometry_msg(ns: int, p: Sequence[float], v_world: Sequence[float], q: Seque
     lin.x, lin.y, lin.z = vb
     ang.x, ang.y, ang.z = (float(c) for c in w_body)
     return m
-
-
-def odometry_arrays(m: Odometry) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Position, velocity (world), ZYX Euler angles and body rates from an Odometry message."""
-    pp, oo = m.pose.pose.position, m.pose.pose.orientation
-    q = (oo.x, oo.y, oo.z, oo.w)
-    lin, ang = m.twist.twist.linear, m.twist.twist.angular
-    v = rotate(q, (lin.x, lin.y, lin.z))
-    return np.array([pp.x, pp.y, pp.z]), np.array(v), np.array(quat_to_euler(*q)), np.array([ang.x, ang.y, ang.z])
 
 
 def trajectory_msg(ns: int, ref: PositionReference) -> MultiDOFJointTrajectory:
@@ -166,19 +152,6 @@ def trajectory_msg(ns: int, ref: PositionReference) -> MultiDOFJointTrajectory:
     return m
 
 
-def trajectory_reference(m: MultiDOFJointTrajectory) -> PositionReference:
-    """PositionReference from the first point of a MultiDOFJointTrajectory."""
-    pt = m.points[0]
-    tf = pt.transforms[0]
-    tr, ro = tf.translation, tf.rotation
-    yaw = quat_to_euler(ro.x, ro.y, ro.z, ro.w)[2]
-    vel = pt.velocities[0] if pt.velocities else None
-    acc = pt.accelerations[0] if pt.accelerations else None
-    v = np.array([vel.linear.x, vel.linear.y, vel.linear.z]) if vel else np.zeros(3)
-    a = np.array([acc.linear.x, acc.linear.y, acc.linear.z]) if acc else np.zeros(3)
-    return PositionReference(np.array([tr.x, tr.y, tr.z]), v, a, yaw, vel.angular.z if vel else 0.0)
-
-
 def setpoint_msgs(ns: int, sp: AttitudeSetpoint) -> tuple[QuaternionStamped, Vector3Stamped]:
     """Attitude setpoint as QuaternionStamped (world) and collective thrust as Vector3Stamped (base_link z, N)."""
     q = QuaternionStamped()
@@ -190,13 +163,6 @@ def setpoint_msgs(ns: int, sp: AttitudeSetpoint) -> tuple[QuaternionStamped, Vec
     t.header.frame_id = BODY_FRAME
     t.vector.z = float(sp.thrust)
     return q, t
-
-
-def setpoint_from_msgs(q: QuaternionStamped, t: Vector3Stamped) -> AttitudeSetpoint:
-    """AttitudeSetpoint from the two setpoint messages."""
-    qq = q.quaternion
-    r, p, y = quat_to_euler(qq.x, qq.y, qq.z, qq.w)
-    return AttitudeSetpoint(r, p, y, t.vector.z)
 
 
 def motor_msg(ns: int, speeds: Sequence[float]) -> JointState:
@@ -216,11 +182,6 @@ def vector_msg(ns: int, frame: str, v: Sequence[float]) -> Vector3Stamped:
     m.header.frame_id = frame
     m.vector.x, m.vector.y, m.vector.z = (float(c) for c in v)
     return m
-
-
-def vector_array(m: Vector3Stamped) -> np.ndarray:
-    """Vector3Stamped -> array."""
-    return np.array([m.vector.x, m.vector.y, m.vector.z])
 
 
 # ------------------------------------------------------------------ counting

@@ -21,9 +21,9 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
-from hexrotor_sim.rotation import quat_to_euler
+from hexrotor_control.series import build_series, from_msg_time
 
-from .common import LATCHED_QOS, NS_PER_S, READY_TOPIC, from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array
+from .common import LATCHED_QOS, READY_TOPIC
 
 RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
 
@@ -90,71 +90,5 @@ class Monitor(Node):
         return len(self.by_stamp["command/motor_speed"])
 
     def series(self) -> dict[str, np.ndarray]:
-        """Time series in the runner's layout (see module docstring)."""
-        motor = self.by_stamp["command/motor_speed"]
-        odo = self.by_stamp["odometry"]
-        stamps = sorted(s for s in motor if s in odo)
-        n = len(stamps)
-        z = lambda *shape: np.full((n, *shape), np.nan)  # noqa: E731
-        d = {
-            k: z(3)
-            for k in (
-                "position",
-                "velocity",
-                "euler",
-                "angular_velocity",
-                "ref_position",
-                "ref_velocity",
-                "pos_error",
-                "force",
-                "setpoint",
-                "att_error",
-                "torque",
-                "att_surface",
-                "pos_surface",
-                "disturbance_estimate",
-            )
-        }
-        d["t"], d["quaternion"], d["thrust"], d["rotor_cmd"] = z(), z(4), z(), z(6)
-        have_k = bool(self.by_stamp["debug/attitude/k1"])
-        if have_k:
-            d["k1"], d["k2"] = z(3), z(3)
-        held = {"ref": None, "att": None, "thrust": None, "force": None, "S": None, "dhat": None}
-        traj, att, thr = self.by_stamp["command/trajectory"], self.by_stamp["command/attitude"], self.by_stamp["command/thrust"]
-        dbg = self.by_stamp
-        for i, s in enumerate(stamps):
-            if s in traj:
-                held["ref"] = trajectory_reference(traj[s])
-            if s in att and s in thr:
-                held["att"] = setpoint_from_msgs(att[s], thr[s])
-            if s in dbg["debug/position/force"]:
-                held["force"] = vector_array(dbg["debug/position/force"][s])
-                held["S"] = vector_array(dbg["debug/position/sliding_surface"][s])
-                held["dhat"] = vector_array(dbg["debug/position/disturbance_estimate"][s])
-            m = odo[s]
-            p, v, _, w = odometry_arrays(m)
-            o = m.pose.pose.orientation
-            q = np.array([o.x, o.y, o.z, o.w])
-            eta = np.array(quat_to_euler(*q))
-            d["t"][i] = s / NS_PER_S
-            d["position"][i], d["velocity"][i], d["quaternion"][i], d["euler"][i], d["angular_velocity"][i] = p, v, q, eta, w
-            sp = held["att"]
-            if sp is not None:
-                d["setpoint"][i] = (sp.roll, sp.pitch, sp.yaw)
-                d["thrust"][i] = sp.thrust
-                d["att_error"][i] = (eta - d["setpoint"][i] + np.pi) % (2 * np.pi) - np.pi
-            ref = held["ref"]
-            if ref is not None:
-                d["ref_position"][i], d["ref_velocity"][i] = ref.position, ref.velocity
-                d["pos_error"][i] = p - ref.position
-            d["force"][i] = held["force"] if held["force"] is not None else 0.0
-            if held["S"] is not None:
-                d["pos_surface"][i], d["disturbance_estimate"][i] = held["S"], held["dhat"]
-            d["rotor_cmd"][i] = motor[s].velocity
-            if s in dbg["debug/attitude/torque"]:
-                d["torque"][i] = vector_array(dbg["debug/attitude/torque"][s])
-            if s in dbg["debug/attitude/sliding_surface"]:
-                d["att_surface"][i] = vector_array(dbg["debug/attitude/sliding_surface"][s])
-            if have_k and s in dbg["debug/attitude/k1"]:
-                d["k1"][i], d["k2"][i] = vector_array(dbg["debug/attitude/k1"][s]), vector_array(dbg["debug/attitude/k2"][s])
-        return d
+        """Time series in the runner's layout (see :func:`hexrotor_control.series.build_series`)."""
+        return build_series(self.by_stamp)

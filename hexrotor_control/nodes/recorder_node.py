@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import importlib
 import re
+import signal
 import sys
 import time
 
@@ -48,6 +49,7 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("compression", "zstd", description="chunk compression", choices=("zstd", "lz4", "none")),
     ParamSpec("min_free_mb", 50.0, 0.0, 1e9, "MiB", "refuse to start with less free disk space than this"),
     ParamSpec("discovery_period", 0.1, 0.01, 60.0, "s", "how often to look for new topics (wall time)"),
+    ParamSpec("run_info", "", description="key=value pairs, comma-separated, stored in the bag (scenario, laws, preset)"),
 )
 
 TF_TYPE = "tf2_msgs/msg/TFMessage"
@@ -79,6 +81,11 @@ class RecorderNode(GraphNode):
             self.bag = BagWriter(p["output_dir"], name, p["chunk_size"], int(p["min_free_mb"] * 2**20), p["compression"])
         except BagError as exc:
             raise StartupError(f"parameter 'output_dir': {exc}") from None
+        try:
+            info = dict(kv.split("=", 1) for kv in p["run_info"].split(",") if kv.strip())
+        except ValueError:
+            raise StartupError(f"parameter 'run_info' must be key=value pairs, got {p['run_info']!r}") from None
+        self.bag.custom_data.update(info)
         self.get_logger().info(f"recording to {self.bag.path}")
         self.record_tf = p["record_tf"]
         self.expect = [self.resolve_topic_name(t.strip()) for t in p["expect_topics"].split(",") if t.strip()]
@@ -179,8 +186,18 @@ class RecorderNode(GraphNode):
         return {**super().stats(), "recorded": dict(self.recorded), "bag": str(self.bag.path)}
 
     def destroy_node(self) -> None:
-        """Finish the bag before the node goes."""
-        path = self.bag.close()
+        """Finish the bag before the node goes.
+
+        SIGINT and SIGTERM are blocked while the bag is finished: a second signal (a user's
+        second Ctrl-C, the bringup stopping the graph, the parent dying) would otherwise
+        hit the default handler, which rclpy restores at shutdown, and cut the summary off.
+        They stay pending and take effect once the bag is complete.
+        """
+        blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+        try:
+            path = self.bag.close()
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
         print(f"[recorder_node] bag complete: {path} ({sum(self.recorded.values())} messages)", file=sys.stderr)  # rosout may be gone
         super().destroy_node()
 

@@ -1,0 +1,134 @@
+"""Messages -> arrays, and a run's time series from its messages. No ROS import.
+
+These functions only read fields, so they work on rclpy message objects and on messages
+decoded from an MCAP bag by ``mcap-ros2-support`` alike.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from hexrotor_sim.rotation import quat_to_euler, rotate
+
+from .types import AttitudeSetpoint, PositionReference
+
+NS_PER_S = 1_000_000_000
+
+
+def from_msg_time(t: Any) -> int:
+    """builtin_interfaces/Time -> integer nanoseconds."""
+    return t.sec * NS_PER_S + t.nanosec
+
+
+def odometry_arrays(m: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Position, velocity (world), ZYX Euler angles and body rates from an Odometry message."""
+    pp, oo = m.pose.pose.position, m.pose.pose.orientation
+    q = (oo.x, oo.y, oo.z, oo.w)
+    lin, ang = m.twist.twist.linear, m.twist.twist.angular
+    v = rotate(q, (lin.x, lin.y, lin.z))
+    return np.array([pp.x, pp.y, pp.z]), np.array(v), np.array(quat_to_euler(*q)), np.array([ang.x, ang.y, ang.z])
+
+
+def trajectory_reference(m: Any) -> PositionReference:
+    """PositionReference from the first point of a MultiDOFJointTrajectory."""
+    pt = m.points[0]
+    tf = pt.transforms[0]
+    tr, ro = tf.translation, tf.rotation
+    yaw = quat_to_euler(ro.x, ro.y, ro.z, ro.w)[2]
+    vel = pt.velocities[0] if pt.velocities else None
+    acc = pt.accelerations[0] if pt.accelerations else None
+    v = np.array([vel.linear.x, vel.linear.y, vel.linear.z]) if vel else np.zeros(3)
+    a = np.array([acc.linear.x, acc.linear.y, acc.linear.z]) if acc else np.zeros(3)
+    return PositionReference(np.array([tr.x, tr.y, tr.z]), v, a, yaw, vel.angular.z if vel else 0.0)
+
+
+def setpoint_from_msgs(q: Any, t: Any) -> AttitudeSetpoint:
+    """AttitudeSetpoint from the two setpoint messages."""
+    qq = q.quaternion
+    r, p, y = quat_to_euler(qq.x, qq.y, qq.z, qq.w)
+    return AttitudeSetpoint(r, p, y, t.vector.z)
+
+
+def vector_array(m: Any) -> np.ndarray:
+    """Vector3Stamped -> array."""
+    return np.array([m.vector.x, m.vector.y, m.vector.z])
+
+
+def build_series(by_stamp: dict[str, dict[int, object]]) -> dict[str, np.ndarray]:
+    """Time series in the runner's layout from messages keyed by topic and stamp.
+
+    One row per attitude tick (motor command with odometry of the same stamp); reference,
+    setpoint and position-law output are held from the latest position tick, as in the
+    runner, so :func:`hexrotor_sim.metrics.score` scores a graph run and a runner run alike.
+    Works on rclpy messages and on messages decoded from a bag (same field names).
+    """
+    motor = by_stamp["command/motor_speed"]
+    odo = by_stamp["odometry"]
+    stamps = sorted(s for s in motor if s in odo)
+    n = len(stamps)
+    z = lambda *shape: np.full((n, *shape), np.nan)  # noqa: E731
+    d = {
+        k: z(3)
+        for k in (
+            "position",
+            "velocity",
+            "euler",
+            "angular_velocity",
+            "ref_position",
+            "ref_velocity",
+            "pos_error",
+            "force",
+            "setpoint",
+            "att_error",
+            "torque",
+            "att_surface",
+            "pos_surface",
+            "disturbance_estimate",
+        )
+    }
+    d["t"], d["quaternion"], d["thrust"], d["rotor_cmd"] = z(), z(4), z(), z(6)
+    have_k = bool(by_stamp["debug/attitude/k1"])
+    if have_k:
+        d["k1"], d["k2"] = z(3), z(3)
+    held = {"ref": None, "att": None, "thrust": None, "force": None, "S": None, "dhat": None}
+    traj, att, thr = by_stamp["command/trajectory"], by_stamp["command/attitude"], by_stamp["command/thrust"]
+    dbg = by_stamp
+    for i, s in enumerate(stamps):
+        if s in traj:
+            held["ref"] = trajectory_reference(traj[s])
+        if s in att and s in thr:
+            held["att"] = setpoint_from_msgs(att[s], thr[s])
+        if s in dbg["debug/position/force"]:
+            held["force"] = vector_array(dbg["debug/position/force"][s])
+        if s in dbg["debug/position/sliding_surface"] and s in dbg["debug/position/disturbance_estimate"]:
+            held["S"] = vector_array(dbg["debug/position/sliding_surface"][s])
+            held["dhat"] = vector_array(dbg["debug/position/disturbance_estimate"][s])
+        m = odo[s]
+        p, v, _, w = odometry_arrays(m)
+        o = m.pose.pose.orientation
+        q = np.array([o.x, o.y, o.z, o.w])
+        eta = np.array(quat_to_euler(*q))
+        d["t"][i] = s / NS_PER_S
+        d["position"][i], d["velocity"][i], d["quaternion"][i], d["euler"][i], d["angular_velocity"][i] = p, v, q, eta, w
+        sp = held["att"]
+        if sp is not None:
+            d["setpoint"][i] = (sp.roll, sp.pitch, sp.yaw)
+            d["thrust"][i] = sp.thrust
+            d["att_error"][i] = (eta - d["setpoint"][i] + np.pi) % (2 * np.pi) - np.pi
+        ref = held["ref"]
+        if ref is not None:
+            d["ref_position"][i], d["ref_velocity"][i] = ref.position, ref.velocity
+            d["pos_error"][i] = p - ref.position
+        d["force"][i] = held["force"] if held["force"] is not None else 0.0
+        if held["S"] is not None:
+            d["pos_surface"][i], d["disturbance_estimate"][i] = held["S"], held["dhat"]
+        d["rotor_cmd"][i] = motor[s].velocity
+        if s in dbg["debug/attitude/torque"]:
+            d["torque"][i] = vector_array(dbg["debug/attitude/torque"][s])
+        if s in dbg["debug/attitude/sliding_surface"]:
+            d["att_surface"][i] = vector_array(dbg["debug/attitude/sliding_surface"][s])
+        if have_k and s in dbg["debug/attitude/k1"] and s in dbg["debug/attitude/k2"]:
+            d["k1"][i], d["k2"][i] = vector_array(dbg["debug/attitude/k1"][s]), vector_array(dbg["debug/attitude/k2"][s])
+    return d

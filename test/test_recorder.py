@@ -1,0 +1,181 @@
+"""The recorder: nothing lost, two independent readers, killed mid-run, bad output."""
+
+import collections
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+pytest.importorskip("rclpy")
+
+from hexrotor_control import analysis  # noqa: E402
+from hexrotor_control.bag import read_metadata, readable_messages, recover  # noqa: E402
+from hexrotor_control.bringup import GraphSpec, InProcessGraph, traffic  # noqa: E402
+
+from .test_bringup import alive, bringup, wait_for_pids  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def helix_bag(tmp_path_factory):
+    """One whole helix run through the real nodes, recorded (module scope: several tests read it)."""
+    import rclpy
+    from rclpy.context import Context
+
+    out = tmp_path_factory.mktemp("bags")
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=90 + os.getpid() % 10)
+    spec = GraphSpec("helix", record=str(out), bag_name="helix_run")
+    graph = InProcessGraph([spec], ctx)
+    try:
+        assert graph.spin_until_done(timeout=300)
+        stats = graph.stats()
+    finally:
+        graph.close()
+        rclpy.shutdown(context=ctx)
+    return out / "helix_run", stats
+
+
+def test_nothing_lost_whole_helix_run(helix_bag):
+    bag, stats = helix_bag
+    text, same, path = traffic(stats)
+    assert Path(path) == bag
+    assert same, text
+    counts = read_metadata(bag).counts
+    published = collections.Counter()
+    for st in stats:
+        published.update(st.get("published", {}))
+    for topic, n in published.items():
+        assert counts[topic] == n, topic
+    assert counts["/odometry"] == 2500 and counts["/command/motor_speed"] == 2500 and counts["/tf"] == 2500
+
+
+def test_two_independent_readers_decode_everything(helix_bag):
+    from mcap_ros2.reader import read_ros2_messages
+    from rosbags.highlevel import AnyReader
+    from rosbags.typesys import Stores, get_typestore
+
+    bag, _ = helix_bag
+    meta = read_metadata(bag)
+    seen = collections.Counter()
+    with AnyReader([bag], default_typestore=get_typestore(Stores.ROS2_JAZZY)) as reader:
+        for conn, _t, raw in reader.messages():
+            reader.deserialize(raw, conn.msgtype)  # rosbags' own CDR parser and msg parser
+            seen[conn.topic] += 1
+        assert reader.message_count == sum(meta.counts.values())
+        assert reader.start_time == meta.start_ns
+        assert reader.duration == meta.duration_ns + 1  # rosbags reports end - start + 1
+    assert dict(seen) == meta.counts
+    decoded = collections.Counter(m.channel.topic for m in read_ros2_messages(str(next(bag.glob("*.mcap")))))
+    assert dict(decoded) == meta.counts
+
+
+def test_mcap_layout_is_rosbag2s(helix_bag):
+    from mcap.reader import make_reader
+
+    bag, _ = helix_bag
+    info = yaml.safe_load((bag / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert info["version"] == 9 and info["storage_identifier"] == "mcap" and info["ros_distro"] == "jazzy"
+    for key in ("duration", "starting_time", "message_count", "topics_with_message_count", "compression_format", "compression_mode",
+                "relative_file_paths", "files", "custom_data"):  # fmt: skip
+        assert key in info
+    odo = next(t for t in info["topics_with_message_count"] if t["topic_metadata"]["name"] == "/odometry")["topic_metadata"]
+    assert odo["type"] == "nav_msgs/msg/Odometry" and odo["serialization_format"] == "cdr"
+    assert odo["type_description_hash"].startswith("RIHS01_")
+    q = odo["offered_qos_profiles"][0]
+    assert set(q) == {"history", "depth", "reliability", "durability", "deadline", "lifespan", "liveliness", "liveliness_lease_duration",
+                      "avoid_ros_namespace_conventions"}  # fmt: skip
+    assert q["reliability"] == "reliable" and q["durability"] == "volatile"
+    assert q["history"] in ("unknown", "keep_last", "keep_all")  # history is not carried by DDS discovery: rosbag2 records it the same way
+    with open(next(bag.glob("*.mcap")), "rb") as f:
+        reader = make_reader(f)
+        header, summary = reader.get_header(), reader.get_summary()
+        assert header.profile == "ros2"
+        assert summary.statistics.message_count == info["message_count"]
+        assert summary.statistics.message_start_time == info["starting_time"]["nanoseconds_since_epoch"]
+        assert summary.statistics.message_end_time - summary.statistics.message_start_time == info["duration"]["nanoseconds"]
+        assert summary.chunk_indexes and all(c.compression == "zstd" for c in summary.chunk_indexes)
+        assert all(c.message_index_offsets for c in summary.chunk_indexes)
+        schema = next(s for s in summary.schemas.values() if s.name == "nav_msgs/msg/Odometry")
+        text = schema.data.decode()
+        assert schema.encoding == "ros2msg" and f"{'=' * 80}\nMSG: std_msgs/Header\n" in text and "MSG: geometry_msgs/PoseWithCovariance" in text
+        assert text.count("MSG: geometry_msgs/Vector3\n") == 1  # each dependency once
+        ch = next(c for c in summary.channels.values() if c.topic == "/odometry")
+        assert ch.message_encoding == "cdr" and "offered_qos_profiles" in ch.metadata and ch.metadata["topic_type_hash"].startswith("RIHS01_")
+
+
+def test_analyze_makes_tables_and_figures(helix_bag, tmp_path):
+    bag, _ = helix_bag
+    assert analysis.main([str(bag), "--out", str(tmp_path)]) == 0
+    for name in ("metrics.md", "metrics.csv", "metrics.json", "tracking.png", "error_box.png", "attitude.png", "gains.png", "trajectory_3d.png"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    run = analysis.read_bag(bag)
+    assert run.metrics["pos_max_x"] < 0.05 and run.position_controller == "ta_smrc"
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
+def test_recorder_stopped_mid_run(sig, domain_id, tmp_path):
+    out = tmp_path / "bags"
+    p = bringup(["--scenario", "helix", "--record", str(out), "--bag-name", "cut"], domain_id)
+    pids = wait_for_pids(p, 5)
+    recorder = pids[-1]
+    bag = out / "cut"
+    end = time.monotonic() + 120
+    while time.monotonic() < end:  # mid-run: some chunks are on disk and the run goes on
+        files = list(bag.glob("*.mcap"))
+        if files and files[0].stat().st_size > 600_000:
+            break
+        time.sleep(0.05)
+    os.kill(recorder, sig)
+    p.communicate(timeout=120)
+    end = time.monotonic() + 10
+    while alive(recorder) and time.monotonic() < end:
+        time.sleep(0.1)
+    _, channels, messages = readable_messages(next(bag.glob("*.mcap")))
+    assert len(messages) > 1000, "the run had been going for seconds"
+    if sig == signal.SIGKILL:
+        assert not (bag / "metadata.yaml").exists()  # no chance to finish; the chunks are there
+        fixed = recover(bag)
+        meta = read_metadata(fixed)
+        assert sum(meta.counts.values()) == len(messages)
+        assert analysis.read_bag(fixed).series["t"].size > 0
+    else:
+        meta = read_metadata(bag)  # finished properly: complete and readable
+        assert sum(meta.counts.values()) == len(messages)
+        from mcap.reader import make_reader
+
+        with open(next(bag.glob("*.mcap")), "rb") as f:
+            assert make_reader(f).get_summary().statistics.message_count == len(messages)
+
+
+@pytest.mark.parametrize(
+    "setup, message",
+    [
+        ("unwritable", "not writable"),
+        ("file", "not a directory"),
+        ("full", "not enough free space"),
+    ],
+)
+def test_bad_output_is_a_clear_error_at_start(setup, message, tmp_path, domain_id):
+    target = tmp_path / "out"
+    args = []
+    if setup == "unwritable":
+        target.mkdir()
+        target.chmod(0o500)
+        if os.access(target, os.W_OK):  # root ignores permissions: use a path under a file instead
+            target = tmp_path / "afile" / "out"
+            (tmp_path / "afile").write_text("")
+            message = "cannot create output directory"
+    elif setup == "file":
+        target.write_text("")
+    else:
+        args = ["-p", "min_free_mb:=1e9"]
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    r = subprocess.run([sys.executable, "-m", "hexrotor_control.nodes.recorder_node", "--ros-args", "-p", f"output_dir:={target}", *args],
+                       env=env, capture_output=True, text=True, timeout=60)  # fmt: skip
+    assert r.returncode == 2
+    assert message in r.stderr and "Traceback" not in r.stderr, r.stderr
