@@ -179,3 +179,28 @@ def test_bad_output_is_a_clear_error_at_start(setup, message, tmp_path, domain_i
                        env=env, capture_output=True, text=True, timeout=60)  # fmt: skip
     assert r.returncode == 2
     assert message in r.stderr and "Traceback" not in r.stderr, r.stderr
+
+
+def test_foxglove_layout_paths_resolve_on_a_bag(helix_bag):
+    import re
+
+    from mcap_ros2.reader import read_ros2_messages
+
+    from hexrotor_control.foxglove import layout, plotted_paths
+
+    bag, _ = helix_bag
+    first = {}
+    for m in read_ros2_messages(str(next(bag.glob("*.mcap")))):
+        first.setdefault(m.channel.topic, m.ros_msg)
+    doc = layout()
+    assert "/tf" in first and "/reference_path" in first  # what the 3D panel shows
+    for path in plotted_paths(doc):
+        topic, _, fields = path.partition(".")
+        assert topic in first, path
+        value = first[topic]
+        for part in fields.split("."):
+            name, idx = re.fullmatch(r"(\w+)(?:\[(\d+)\])?", part).groups()
+            value = getattr(value, name)
+            if idx is not None:
+                value = value[int(idx)]
+        assert isinstance(value, float), path

@@ -2,7 +2,9 @@
 
 Subscribes ``odometry``, ``command/attitude`` and ``command/thrust``; publishes
 ``command/motor_speed`` (sensor_msgs/JointState, ``velocity`` = six rotor speeds in rad/s)
-stamped with the tick it answers, and ``debug/attitude/{sliding_surface,k1,k2,torque}``.
+stamped with the tick it answers, and ``debug/attitude/{sliding_surface,k1,k2,torque}`` plus
+``debug/attitude/{euler,setpoint}`` (roll, pitch, yaw of the measurement and the setpoint, rad)
+for plotting.
 
 Lockstep: answers every odometry tick; on ticks of the position grid it first waits for
 the setpoint stamped with the same tick. Wall clock: a ROS timer at ``attitude_rate``,
@@ -26,6 +28,7 @@ from hexrotor_sim.vehicle import nominal_airframe
 from .common import (
     BODY_FRAME,
     NS_PER_S,
+    WORLD_FRAME,
     GraphNode,
     StartupError,
     declare,
@@ -65,7 +68,9 @@ class AttitudeNode(GraphNode):
         self.thrust: tuple[int, Vector3Stamped] | None = None
         self.setpoint_ns: int | None = None
         self.motor_pub = self.counted_publisher(JointState, "command/motor_speed", q)
-        self.debug_pubs = {k: self.counted_publisher(Vector3Stamped, f"debug/attitude/{k}", q) for k in ("sliding_surface", "k1", "k2", "torque")}
+        self.debug_pubs = {
+            k: self.counted_publisher(Vector3Stamped, f"debug/attitude/{k}", q) for k in ("sliding_surface", "k1", "k2", "torque", "euler", "setpoint")
+        }
         self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
         self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)
@@ -120,7 +125,12 @@ class AttitudeNode(GraphNode):
         _, _, eta, w = odometry_arrays(self.odom[1])
         cmd = self.loop.step(eta, w)
         dbg = self.loop.law.debug()
-        out = [(self.debug_pubs["torque"], vector_msg(ns, BODY_FRAME, self.loop.torque))]
+        sp = self.loop.setpoint
+        out = [
+            (self.debug_pubs["torque"], vector_msg(ns, BODY_FRAME, self.loop.torque)),
+            (self.debug_pubs["euler"], vector_msg(ns, WORLD_FRAME, eta)),
+            (self.debug_pubs["setpoint"], vector_msg(ns, WORLD_FRAME, (sp.roll, sp.pitch, sp.yaw))),
+        ]
         for k in ("sliding_surface", "k1", "k2"):
             if k in dbg:
                 out.append((self.debug_pubs[k], vector_msg(ns, BODY_FRAME, dbg[k])))

@@ -40,6 +40,8 @@ TOPICS: dict[str, type] = {
     "debug/attitude/k1": Vector3Stamped,
     "debug/attitude/k2": Vector3Stamped,
     "debug/attitude/torque": Vector3Stamped,
+    "debug/attitude/euler": Vector3Stamped,
+    "debug/attitude/setpoint": Vector3Stamped,
 }
 
 
