@@ -15,12 +15,13 @@ setup(
     name=package_name,
     version="0.1.0",
     packages=find_packages(exclude=["test", "test.*"]),
-    package_data={"hexrotor_control": ["config/*.yaml"], "hexrotor_sim": ["scenarios/*.yaml"]},
+    package_data={"hexrotor_control": ["config/*.yaml"], "hexrotor_sim": ["scenarios/*.yaml", "scenarios/robustness/*.yaml"]},
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/config", glob("hexrotor_control/config/*.yaml")),
         ("share/" + package_name + "/scenarios", glob("hexrotor_sim/scenarios/*.yaml")),
+        ("share/" + package_name + "/scenarios/robustness", glob("hexrotor_sim/scenarios/robustness/*.yaml")),
     ],
     install_requires=["setuptools", "numpy", "scipy", "PyYAML", "sympy", "pydantic"],
     zip_safe=True,
@@ -43,6 +44,7 @@ setup(
             "hexrotor-compare = hexrotor_sim.compare:main",
             "hexrotor-analyze = hexrotor_control.analysis:main",
             "hexrotor-bag = hexrotor_control.bag:main",
+            "hexrotor-reproduce = hexrotor_control.reproduce:main",
         ],
     },
 )

@@ -98,7 +98,7 @@ class GraphSpec:
             sets["run_info"] = ",".join(f"{k}={v}" for k, v in info.items())
             return {**sets, **self.parameters.get(node, {})}
         sets["lockstep"] = self.lockstep
-        if node in ("sim_node", "trajectory_node"):
+        if node in ("sim_node", "trajectory_node", "attitude_node"):
             sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
         if node == "sim_node":
             sets["publish_clock"] = self.publish_clock
@@ -132,8 +132,25 @@ class GraphSpec:
 
     def _overrides_file(self, node: str) -> Path:
         path = self._dir() / f"{node}.yaml"
-        path.write_text(yaml.safe_dump({f"/**/{node}": {"ros__parameters": self.overrides(node)}}), encoding="utf-8")
+        path.write_text(yaml.safe_dump({f"/**/{node}": {"ros__parameters": nest(self.overrides(node))}}), encoding="utf-8")
         return path
+
+
+def nest(flat: dict[str, object]) -> dict[str, object]:
+    """``{"a.b": 1}`` -> ``{"a": {"b": 1}}``.
+
+    rcl's YAML parser does not treat a dotted key like the nested form: a flat
+    ``ta_smrc.singularity_eps`` in a later file lost against a nested ``ta_smrc:
+    singularity_eps`` of an earlier one (found by the ablation, whose override had no effect).
+    """
+    out: dict[str, object] = {}
+    for key, value in flat.items():
+        *groups, leaf = key.split(".")
+        d = out
+        for g in groups:
+            d = d.setdefault(g, {})  # type: ignore[assignment]
+        d[leaf] = value  # type: ignore[index]
+    return out
 
 
 def _pdeathsig() -> None:  # runs in the child before exec
@@ -287,7 +304,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[i
                 break
             if sim is not None:
                 if sim != 0:
-                    print(f"error: sim_node exited with code {sim}", file=sys.stderr)
+                    print(f"error: sim_node exited with code {sim}" + (" (the vehicle diverged)" if sim == 3 else ""), file=sys.stderr)
                     code = 1
                 break
             if time.monotonic() > end:
@@ -340,7 +357,10 @@ def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: 
     try:
         ok = graph.spin_until_done(timeout)
         result = score(graph.monitors[0], spec.scenario, spec)
-        code = 0 if ok else 1
+        failure = graph.sims[0].failure
+        if failure:
+            result.status = failure
+        code = 0 if ok and not failure else 1
     except KeyboardInterrupt:
         code, result = 130, None
     finally:

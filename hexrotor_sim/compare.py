@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import sys
 from concurrent.futures import ProcessPoolExecutor
+from multiprocessing import get_context
 from pathlib import Path
 
 from hexrotor_control.loops import LoopConfig
@@ -68,7 +69,7 @@ def _one(job: tuple[str, str, str, str]) -> RunResult:
 def run_all(workers: int = 2) -> dict[str, list[RunResult]]:
     """Every (preset, scenario, pair) run; results grouped by preset, in a fixed order."""
     jobs = [(p, s, pc, ac) for p in PRESETS for s in SCENARIOS for pc, ac in PAIRS]
-    with ProcessPoolExecutor(max_workers=workers) as ex:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as ex:  # spawn: safe beside live threads
         results = list(ex.map(_one, jobs))
     out: dict[str, list[RunResult]] = {p: [] for p in PRESETS}
     for (p, *_), r in zip(jobs, results):

@@ -15,38 +15,37 @@ from .expressions import VectorFunction
 
 
 class SampledDisturbance:
-    """Callable ``t -> (d_v, d_w)`` backed by block-wise vectorised evaluation.
+    """Callable ``t -> (f1(t), f2(t), ...)`` backed by block-wise vectorised evaluation.
 
     Parameters
     ----------
-    acceleration, angular_acceleration : VectorFunction
-        d_v in m/s^2 (world) and d_w in rad/s^2 (body).
+    *functions : VectorFunction
+        For the plant: d_v in m/s^2 (world), d_w in rad/s^2 (body), wind velocity in m/s (world).
     dt : float
         Plant step; samples are cached on the grid ``dt / 2``.
     block : int
         Number of grid points evaluated at once.
     """
 
-    def __init__(self, acceleration: VectorFunction, angular_acceleration: VectorFunction, dt: float, block: int = 256) -> None:
-        self.acc, self.ang = acceleration, angular_acceleration
+    def __init__(self, *functions: VectorFunction, dt: float, block: int = 256) -> None:
+        self.functions = functions
         self.half = dt / 2.0
         self.block = block
         self._start = None
-        self._rows: list[tuple[tuple[float, ...], tuple[float, ...]]] = []
+        self._rows: list[tuple[tuple[float, ...], ...]] = []
 
     def _fill(self, start: int) -> None:
         t = (start + np.arange(self.block)) * self.half
-        dv = self.acc.sample(t).tolist()
-        dw = self.ang.sample(t).tolist()
-        self._rows = [(tuple(a), tuple(b)) for a, b in zip(dv, dw)]
+        cols = [f.sample(t).tolist() for f in self.functions]
+        self._rows = [tuple(tuple(c[i]) for c in cols) for i in range(self.block)]
         self._start = start
 
-    def __call__(self, t: float) -> tuple[tuple[float, ...], tuple[float, ...]]:
-        """Disturbance at time ``t``."""
+    def __call__(self, t: float) -> tuple[tuple[float, ...], ...]:
+        """Every function's value at time ``t``."""
         x = t / self.half
         j = int(round(x))
         if abs(x - j) > 1e-6:
-            return tuple(self.acc(t)), tuple(self.ang(t))
+            return tuple(tuple(f(t)) for f in self.functions)
         if self._start is None or not (self._start <= j < self._start + self.block):
             self._fill(j)
         return self._rows[j - self._start]

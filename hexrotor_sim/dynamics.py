@@ -10,6 +10,7 @@ State (13 floats, world frame ``world`` ENU, body frame ``base_link`` FLU)::
 Equations (no small-angle shortcut, no R ~ I)::
 
     m dv/dt = R(q) [0, 0, T] - m g e3 + m d_v(t)        (d_v is an acceleration, m/s^2)
+              + c_d (v_wind(t) - v)                     (linear drag against the wind, if set)
     dq/dt   = 1/2 q (x) [w, 0]
     I dw/dt = tau - w x I w + I d_w(t)                  (d_w is an angular acceleration, rad/s^2)
 
@@ -31,15 +32,15 @@ import numpy as np
 
 from .airframe import Airframe
 
-#: A disturbance source: time -> (d_v xyz in m/s^2 world, d_w xyz in rad/s^2 body).
-DisturbanceFn = Callable[[float], tuple[tuple[float, float, float], tuple[float, float, float]]]
+#: A disturbance source: time -> (d_v m/s^2 world, d_w rad/s^2 body, wind velocity m/s world).
+DisturbanceFn = Callable[[float], tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]]
 
 _ZERO3 = (0.0, 0.0, 0.0)
 
 
-def no_disturbance(t: float) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
-    """Disturbance source that is zero at all times."""
-    return _ZERO3, _ZERO3
+def no_disturbance(t: float) -> tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]:
+    """Disturbance source that is zero at all times (no wind)."""
+    return _ZERO3, _ZERO3, _ZERO3
 
 
 @dataclass
@@ -64,6 +65,8 @@ class Plant:
         ``t -> (d_v, d_w)``; see :data:`DisturbanceFn`.
     motor_time_constant : float
         First-order rotor lag, s; 0 means the rotor speed equals the command.
+    drag_coefficient : float
+        Linear drag against the wind, N s/m: adds ``c / m (v_wind - v)`` to the acceleration.
     faults : sequence of RotorFault
         Rotor failures or efficiency losses.
     """
@@ -75,6 +78,7 @@ class Plant:
         disturbance: DisturbanceFn | None = None,
         motor_time_constant: float = 0.0,
         faults: Sequence[RotorFault] = (),
+        drag_coefficient: float = 0.0,
     ) -> None:
         if not (0.0 < dt <= 4e-3):
             raise ValueError(f"dt must be in (0, 4 ms], got {dt}")
@@ -86,6 +90,7 @@ class Plant:
         self.motor_time_constant = float(motor_time_constant)
         self.faults = sorted(faults, key=lambda f: f.time)
         self._m = airframe.mass
+        self._drag = float(drag_coefficient) / airframe.mass
         self._g = airframe.gravity
         self._ixx, self._iyy, self._izz = airframe.inertia
         self._alloc_rows = [tuple(float(x) for x in row) for row in airframe.allocation_matrix]
@@ -147,7 +152,10 @@ class Plant:
         """Time derivative of the 13-state for a given thrust/torque and time."""
         _, _, _, vx, vy, vz, qx, qy, qz, qw, wx, wy, wz = s
         thrust, tx, ty, tz = wrench
-        dv, dw = self.disturbance(t)
+        dv, dw, wind = self.disturbance(t)
+        if self._drag:
+            k = self._drag
+            dv = (dv[0] + k * (wind[0] - vx), dv[1] + k * (wind[1] - vy), dv[2] + k * (wind[2] - vz))
         a = thrust / self._m
         # third column of R(q) times T/m
         ax = a * 2.0 * (qx * qz + qw * qy)

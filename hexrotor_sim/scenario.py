@@ -55,6 +55,17 @@ class DisturbanceSpec(_Strict):
     angular_acceleration: Expr3 = [0.0, 0.0, 0.0]
 
 
+class WindSpec(_Strict):
+    """Wind velocity field (m/s, world) and the linear drag that couples it to the vehicle.
+
+    The plant adds ``drag_coefficient / m * (v_wind(t) - v)`` to the acceleration: gusts
+    are written as expressions of ``t`` (e.g. ``2 + 1.5*exp(-(t-4)**2)``).
+    """
+
+    velocity: Expr3 = [0.0, 0.0, 0.0]
+    drag_coefficient: float = Field(0.0, ge=0.0, le=100.0)  # N s/m
+
+
 class InitialState(_Strict):
     """Initial state; rotors start at the hover speed of the true vehicle."""
 
@@ -113,6 +124,7 @@ class Scenario(_Strict):
     constants: dict[str, float] = {}
     reference: PositionReferenceSpec | AttitudeReferenceSpec = Field(discriminator="kind")
     disturbance: DisturbanceSpec = DisturbanceSpec()
+    wind: WindSpec = WindSpec()
     initial_state: InitialState = InitialState()
     vehicle: VehicleSpec = VehicleSpec()
     faults: list[FaultSpec] = []
@@ -167,6 +179,8 @@ class CompiledScenario:
             self.position = self.yaw = None
         self.acceleration = vector(sc.disturbance.acceleration, c, "disturbance.acceleration")
         self.angular_acceleration = vector(sc.disturbance.angular_acceleration, c, "disturbance.angular_acceleration")
+        self.wind = vector(sc.wind.velocity, c, "wind.velocity")
+        self.drag_coefficient = sc.wind.drag_coefficient
 
 
 def _format(err: ValidationError, source: str) -> str:
@@ -184,8 +198,9 @@ def scenario_dir() -> Path:
 
 
 def available() -> list[str]:
-    """Names of the shipped scenarios."""
-    return sorted(p.stem for p in scenario_dir().glob("*.yaml"))
+    """Names of the shipped scenarios (``robustness/<name>`` for the robustness cases)."""
+    root = scenario_dir()
+    return sorted(str(p.relative_to(root).with_suffix("")) for p in root.rglob("*.yaml"))
 
 
 def load(name_or_path: str | Path) -> Scenario:
@@ -193,6 +208,8 @@ def load(name_or_path: str | Path) -> Scenario:
     p = Path(name_or_path)
     if not p.suffix and not p.exists():
         p = scenario_dir() / f"{name_or_path}.yaml"
+        if not p.exists() and "/" not in str(name_or_path):
+            p = scenario_dir() / "robustness" / f"{name_or_path}.yaml"
         if not p.exists():
             raise ScenarioError(f"no scenario named {name_or_path!r}; shipped: {', '.join(available())}")
     try:

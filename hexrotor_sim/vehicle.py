@@ -32,6 +32,22 @@ def true_airframe(sc: Scenario) -> Airframe:
     return af
 
 
+def known_efficiency(sc: Scenario, t: float) -> list[float] | None:
+    """Rotor efficiencies the mixer is told of at ``t``, or None when it is not told.
+
+    Fault detection is an oracle: when the scenario's ``allocation.reallocate`` is set, the
+    mixer learns each fault ``allocation.detection_delay`` seconds after it happens. The
+    runner and the attitude node both call this, so they re-allocate on the same tick.
+    """
+    if not sc.allocation.reallocate or not sc.faults:
+        return None
+    eff = [1.0] * 6
+    for f in sc.faults:
+        if f.time + sc.allocation.detection_delay <= t + 1e-12:
+            eff[f.rotor - 1] = f.efficiency
+    return eff
+
+
 class SimulatedVehicle:
     """Plant + odometry sampling of one scenario, stepped one attitude period at a time.
 
@@ -53,9 +69,10 @@ class SimulatedVehicle:
         self.plant = Plant(
             true_airframe(sc),
             dt=dt,
-            disturbance=SampledDisturbance(c.acceleration, c.angular_acceleration, dt),
+            disturbance=SampledDisturbance(c.acceleration, c.angular_acceleration, c.wind, dt=dt),
             motor_time_constant=sc.vehicle.motor_time_constant,
             faults=[RotorFault(f.rotor, f.time, f.efficiency) for f in sc.faults],
+            drag_coefficient=c.drag_coefficient,
         )
         ini = sc.initial_state
         self.plant.reset(ini.position, ini.velocity, euler_to_quat(*ini.attitude), ini.angular_velocity)
@@ -122,15 +139,8 @@ class SimulatedVehicle:
         self._sample = None
 
     def known_efficiency(self, t: float) -> list[float] | None:
-        """Rotor efficiencies the mixer is told of at ``t`` (None when it is not told)."""
-        sc = self.scenario
-        if not sc.allocation.reallocate or not sc.faults:
-            return None
-        eff = [1.0] * 6
-        for f in sc.faults:
-            if f.time + sc.allocation.detection_delay <= t + 1e-12:
-                eff[f.rotor - 1] = f.efficiency
-        return eff
+        """Rotor efficiencies the mixer is told of at ``t`` (see :func:`known_efficiency`)."""
+        return known_efficiency(self.scenario, t)
 
     def health(self, reference_position: np.ndarray | None) -> str | None:
         """None while the flight is sane, else the reason it is not."""

@@ -78,3 +78,18 @@ def test_stopping_the_bringup_leaves_no_orphans(domain_id, how):
     while any(alive(pid) for pid in pids) and time.monotonic() < end:
         time.sleep(0.1)
     assert not any(alive(pid) for pid in pids)
+
+
+def test_parameter_overrides_reach_the_node(ros_context):
+    from hexrotor_control.bringup import GraphSpec
+    from hexrotor_control.nodes.position_node import PositionNode
+
+    # a dotted override must beat the preset's nested value (rcl treats flat dotted keys differently)
+    spec = GraphSpec("helix", "smc", params="bounded", parameters={"position_node": {"ta_smrc.singularity_eps": 0.01, "ta_smrc.k": 0.5}})
+    node = PositionNode(context=ros_context, cli_args=spec.ros_args("position_node"))
+    try:
+        assert node.get_parameter("ta_smrc.singularity_eps").value == 0.01
+        assert node.get_parameter("ta_smrc.k").value == 0.5
+        assert node.get_parameter("controller").value == "smc"
+    finally:
+        node.destroy_node()

@@ -81,7 +81,7 @@ def test_rotation_helpers_agree_with_scipy():
 def test_sampled_disturbance_equals_direct_evaluation():
     acc = vector(["sin(t)", "2*cos(3*t)", "ln(1+t)"], {}, "a")
     ang = vector(["t", "0", "exp(-t)"], {}, "w")
-    d = SampledDisturbance(acc, ang, 1e-3, block=100)
+    d = SampledDisturbance(acc, ang, dt=1e-3, block=100)
     for t in (0.0, 0.0005, 0.0731, 1.2345, 7.0):
         dv, dw = d(t)
         np.testing.assert_allclose(dv, acc(t), rtol=1e-12, atol=1e-15)
@@ -109,3 +109,16 @@ def test_bad_commands_are_refused():
         Plant(AF, dt=0.01)
     plant.set_command([1e6] * 6)
     assert max(plant.command) == AF.rotor_speed_max
+
+
+def test_wind_drag_pushes_toward_wind_velocity():
+    zero = vector([0, 0, 0], {}, "z")
+    wind = vector(["3.0", "0", "0"], {}, "w")
+    plant = Plant(AF, dt=1e-3, disturbance=SampledDisturbance(zero, zero, wind, dt=1e-3), drag_coefficient=0.5)
+    plant.reset()
+    plant.set_command([AF.hover_speed] * 6)
+    for _ in range(2000):
+        plant.step()
+    # first-order approach to the wind speed with rate c/m
+    expected = 3.0 * (1 - math.exp(-0.5 / AF.mass * 2.0))
+    assert plant.velocity[0] == pytest.approx(expected, rel=1e-6)

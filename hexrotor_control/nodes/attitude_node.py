@@ -23,7 +23,8 @@ from sensor_msgs.msg import JointState
 
 from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups
 from hexrotor_control.params import ParameterError, ParamSpec
-from hexrotor_sim.vehicle import nominal_airframe
+from hexrotor_sim.scenario import ScenarioError, load
+from hexrotor_sim.vehicle import known_efficiency, nominal_airframe
 
 from .common import (
     BODY_FRAME,
@@ -43,7 +44,11 @@ from .common import (
 )
 from .lockstep import TickCache
 
-PARAMS: tuple[ParamSpec, ...] = (*ATTITUDE_NODE_PARAMS, ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer"))
+PARAMS: tuple[ParamSpec, ...] = (
+    *ATTITUDE_NODE_PARAMS,
+    ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer"),
+    ParamSpec("scenario", "", description="scenario whose fault list the mixer is told of (oracle detection; empty = none)"),
+)
 
 
 class AttitudeNode(GraphNode):
@@ -54,6 +59,12 @@ class AttitudeNode(GraphNode):
         own = declare(self, PARAMS)
         groups = declare_groups(self, attitude_groups())
         lockstep = own.pop("lockstep")
+        scenario = own.pop("scenario")
+        try:
+            self.scenario = load(scenario) if scenario else None
+        except ScenarioError as exc:
+            raise StartupError(f"parameter 'scenario': {exc}") from None
+        self.efficiency: list[float] | None = None
         q = qos(lockstep)
         try:
             cfg = LoopConfig.from_trees(None, {**own, **groups})
@@ -123,6 +134,12 @@ class AttitudeNode(GraphNode):
 
     def _compute(self, ns: int) -> None:
         _, _, eta, w = odometry_arrays(self.odom[1])
+        if self.scenario is not None:
+            eff = known_efficiency(self.scenario, ns / NS_PER_S)
+            if eff is not None and eff != self.efficiency:
+                self.loop.mixer.set_efficiency(eff)
+                self.efficiency = eff
+                self.get_logger().warning(f"rotor efficiencies now {eff}: re-allocating")
         cmd = self.loop.step(eta, w)
         dbg = self.loop.law.debug()
         sp = self.loop.setpoint

@@ -4,7 +4,8 @@ Lockstep (default): the node owns time. At tick ``k`` it publishes ``/clock`` an
 odometry stamped ``t_k``, then waits for the motor command stamped ``t_k``; when it
 arrives, it integrates the plant over the tick and moves on. While waiting it re-sends the
 current tick every ``resend_period`` seconds of wall time, so nodes that start late catch
-up and no start-up order is needed. At the end of the scenario the node exits with code 0.
+up and no start-up order is needed. At the end of the scenario the node exits with code 0;
+if the vehicle diverges (non-finite state, upside down) it stops there and exits with code 3.
 
 Wall clock (``lockstep:=false``): a steady wall timer advances the plant at
 ``real_time_factor`` times real time, publishing ``/clock`` and odometry every tick with the
@@ -63,6 +64,7 @@ class SimNode(GraphNode):
         q = qos(self.lockstep)
         self.exit_at_end = p["exit_at_end"]
         self.finished = False
+        self.failure: str | None = None
         self.odom_pub = self.counted_publisher(Odometry, "odometry", q)
         self.clock_pub = self.counted_publisher(ClockMsg, "/clock", q) if p["publish_clock"] else None
         self.create_subscription(JointState, "command/motor_speed", self._on_command, q)
@@ -115,6 +117,12 @@ class SimNode(GraphNode):
     def _advance(self, command: np.ndarray) -> None:
         v = self.vehicle
         v.apply(command)
+        reason = v.health(None)
+        if reason:  # a run that diverges ends with a clear status, never with NaN on the wire
+            self.failure = f"diverged at t={v.t:.3f} s: {reason}"
+            self.get_logger().error(self.failure)
+            self._finish()
+            return
         if v.done:
             self._finish()
             return
@@ -150,7 +158,7 @@ class SimNode(GraphNode):
         v = self.vehicle
         self.get_logger().info(f"scenario '{v.scenario.name}' complete: {v.t:.3f} s simulated in {wall:.3f} s of wall time ({v.t / wall:.2f}x real time)")
         if self.exit_at_end:
-            raise SystemExit(0)
+            raise SystemExit(3 if self.failure else 0)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,32 @@
+# Robustness case beyond the paper: Helix with the true inertia 30 % below the model.
+# Everything else as in helix.yaml (reference, disturbances).
+name: helix_inertia_minus30
+description: Helix with the true inertia 30 % below the model.
+duration: 10.0
+constants:
+  r: 1.0
+  w: 0.5
+  h: 0.2
+reference:
+  kind: position
+  position:
+  - r*sin(w*t)
+  - r*(1 - cos(w*t))
+  - h*t
+  yaw: 0
+disturbance:
+  acceleration:
+  - 0.5*sin(0.5*t)
+  - 0.5*cos(0.3*t + pi/4)
+  - 0.2
+  angular_acceleration:
+  - 0.2 + 0.2*sin(t)
+  - 0.15 + 0.1*sin(t)
+  - 0.1*sin(t)
+metrics:
+  transient: 2.0
+vehicle:
+  inertia_scale:
+  - 0.7
+  - 0.7
+  - 0.7
