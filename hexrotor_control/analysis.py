@@ -35,17 +35,10 @@ from pathlib import Path
 import numpy as np
 
 from hexrotor_control.bag import BagError, read_metadata
-from hexrotor_control.series import build_series, from_msg_time
+from hexrotor_control.series import SERIES_TOPICS, build_series, from_msg_time
 from hexrotor_sim import metrics as mt
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import nominal_airframe
-
-#: Topics (relative names) the series needs.
-TOPICS = (
-    "odometry", "command/trajectory", "command/attitude", "command/thrust", "command/motor_speed",
-    "debug/position/sliding_surface", "debug/position/disturbance_estimate", "debug/position/force",
-    "debug/attitude/sliding_surface", "debug/attitude/k1", "debug/attitude/k2", "debug/attitude/torque",
-)  # fmt: skip
 
 
 @dataclass
@@ -71,7 +64,7 @@ def read_bag(bag: str | Path, namespace: str = "") -> BagRun:
         raise BagError(f"{bag} is not a bag directory (no metadata.yaml); a killed recording can be rebuilt with hexrotor-bag recover")
     info = read_metadata(bag)
     prefix = f"/{namespace.strip('/')}/" if namespace.strip("/") else "/"
-    wanted = {prefix + t: t for t in TOPICS}
+    wanted = {prefix + t: t for t in SERIES_TOPICS}
     by_stamp: dict[str, dict[int, object]] = defaultdict(dict)
     counts: dict[str, int] = defaultdict(int)
     for mcap_file in sorted(bag.glob("*.mcap")):

@@ -16,6 +16,18 @@ from .types import AttitudeSetpoint, PositionReference
 
 NS_PER_S = 1_000_000_000
 
+#: Relative topic names a run's series is built from (the monitor subscribes to these, the
+#: analysis reads them from bags), with their message types as ``pkg/msg/Type``.
+SERIES_TOPICS: dict[str, str] = {
+    "odometry": "nav_msgs/msg/Odometry",
+    "command/trajectory": "trajectory_msgs/msg/MultiDOFJointTrajectory",
+    "command/attitude": "geometry_msgs/msg/QuaternionStamped",
+    "command/thrust": "geometry_msgs/msg/Vector3Stamped",
+    "command/motor_speed": "sensor_msgs/msg/JointState",
+    **{f"debug/position/{k}": "geometry_msgs/msg/Vector3Stamped" for k in ("sliding_surface", "disturbance_estimate", "force")},
+    **{f"debug/attitude/{k}": "geometry_msgs/msg/Vector3Stamped" for k in ("sliding_surface", "k1", "k2", "torque", "euler", "setpoint")},
+}
+
 
 def from_msg_time(t: Any) -> int:
     """builtin_interfaces/Time -> integer nanoseconds."""

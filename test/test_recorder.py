@@ -8,6 +8,7 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -51,7 +52,11 @@ def test_nothing_lost_whole_helix_run(helix_bag):
         published.update(st.get("published", {}))
     for topic, n in published.items():
         assert counts[topic] == n, topic
-    assert counts["/odometry"] == 2500 and counts["/command/motor_speed"] == 2500 and counts["/tf"] == 2500
+    # a tick that waited past the re-send threshold is sent again (and answered again): those
+    # copies are published messages too, so the counts above include them; distinct ticks are 2500
+    assert counts["/odometry"] >= 2500 and counts["/tf"] == counts["/odometry"]
+    run = analysis.read_bag(bag)
+    assert len(run.series["t"]) == 2500 and len(np.unique(run.series["t"])) == 2500
 
 
 def test_two_independent_readers_decode_everything(helix_bag):

@@ -5,6 +5,7 @@ Nothing here computes control; it turns messages into arrays and back.
 
 from __future__ import annotations
 
+import importlib
 import json
 import math
 import os
@@ -54,6 +55,12 @@ NS_PER_S = 1_000_000_000
 
 class StartupError(RuntimeError):
     """A node cannot start (bad parameter, missing scenario); the message says why."""
+
+
+def message_class(type_name: str) -> type:
+    """Python class of a message type ``pkg/msg/Type``."""
+    pkg, _, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
 # ------------------------------------------------------------------- parameters

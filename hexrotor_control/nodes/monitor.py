@@ -12,37 +12,19 @@ from __future__ import annotations
 from collections import defaultdict
 
 import numpy as np
-from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
-from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
-from trajectory_msgs.msg import MultiDOFJointTrajectory
 
-from hexrotor_control.series import build_series, from_msg_time
+from hexrotor_control.series import SERIES_TOPICS, build_series, from_msg_time
 
-from .common import LATCHED_QOS, READY_TOPIC
+from .common import LATCHED_QOS, READY_TOPIC, message_class
 
 RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
 
-TOPICS: dict[str, type] = {
-    "odometry": Odometry,
-    "command/trajectory": MultiDOFJointTrajectory,
-    "command/attitude": QuaternionStamped,
-    "command/thrust": Vector3Stamped,
-    "command/motor_speed": JointState,
-    "debug/position/sliding_surface": Vector3Stamped,
-    "debug/position/disturbance_estimate": Vector3Stamped,
-    "debug/position/force": Vector3Stamped,
-    "debug/attitude/sliding_surface": Vector3Stamped,
-    "debug/attitude/k1": Vector3Stamped,
-    "debug/attitude/k2": Vector3Stamped,
-    "debug/attitude/torque": Vector3Stamped,
-    "debug/attitude/euler": Vector3Stamped,
-    "debug/attitude/setpoint": Vector3Stamped,
-}
+
+TOPICS: dict[str, type] = {topic: message_class(kind) for topic, kind in SERIES_TOPICS.items()}
 
 
 def expected_topics(attitude_only: bool) -> list[str]:

@@ -20,7 +20,6 @@ the node at start with a message naming the problem.
 
 from __future__ import annotations
 
-import importlib
 import re
 import signal
 import sys
@@ -36,7 +35,7 @@ from std_msgs.msg import Header
 from hexrotor_control.bag import BagError, BagWriter, qos_dict, schema_text
 from hexrotor_control.params import ParamSpec
 
-from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, run_node
+from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, message_class, run_node
 
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("output_dir", "bags", description="folder that receives the bag directory"),
@@ -53,12 +52,6 @@ PARAMS: tuple[ParamSpec, ...] = (
 )
 
 TF_TYPE = "tf2_msgs/msg/TFMessage"
-
-
-def message_class(type_name: str):  # noqa: ANN201
-    """Python class of ``pkg/msg/Type``."""
-    pkg, _, name = type_name.split("/")
-    return getattr(importlib.import_module(f"{pkg}.msg"), name)
 
 
 def _policy(p) -> str:  # noqa: ANN001
