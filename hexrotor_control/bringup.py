@@ -173,6 +173,27 @@ def node_class(name: str):  # noqa: ANN201
     }[name]
 
 
+def drain(executor, monitors: list, expected: list[int | None], idle: float = 3.0, cap: float = 120.0) -> None:  # noqa: ANN001
+    """Spin until every monitor holds its expected ticks, or nothing new arrived for ``idle`` s.
+
+    Lockstep topics are KEEP_ALL: a monitor that falls behind slows the graph instead of
+    losing messages, so after the sim stops there can be a backlog. Its size depends on the
+    machine's load, so the wait is on progress, not on a fixed time (``cap`` bounds it).
+    """
+    end = time.monotonic() + cap
+    last = [-1] * len(monitors)
+    last_change = time.monotonic()
+    while time.monotonic() < end:
+        counts = [m.ticks() for m in monitors]
+        if all(e is not None and c >= e for c, e in zip(counts, expected)):
+            break
+        if counts != last:
+            last, last_change = counts, time.monotonic()
+        elif time.monotonic() - last_change > idle:
+            break
+        executor.spin_once(timeout_sec=0.05)
+
+
 def make_executor(kind: str, context: Context):  # noqa: ANN201
     """``events`` (rclpy.experimental.EventsExecutor) or ``single`` (SingleThreadedExecutor)."""
     if kind == "events":
@@ -216,8 +237,7 @@ class InProcessGraph:
             if time.monotonic() > end:
                 return False
             self.executor.spin_once(timeout_sec=0.1)
-        for _ in range(20):  # let the last messages reach the monitors
-            self.executor.spin_once(timeout_sec=0.0)
+        drain(self.executor, self.monitors, [s.vehicle.tick for s in self.sims], idle=1.0)
         return True
 
     def stats(self) -> list[dict]:
@@ -284,7 +304,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[i
     rclpy.init(context=ctx, domain_id=domain_id)
     ns = ["--ros-args", "-r", f"__ns:=/{spec.namespace.strip('/')}"] if spec.namespace else []
     mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=ctx, cli_args=ns)
-    ex = SingleThreadedExecutor(context=ctx)
+    ex = make_executor("events", ctx)  # the monitor hears every topic: the faster executor
     ex.add_node(mon)
     procs: dict[str, subprocess.Popen] = {}
     code = 0
@@ -312,9 +332,8 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[i
                 code = 1
                 break
         expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params).attitude_rate
-        drain_end = time.monotonic() + 10.0
-        while code == 0 and mon.ticks() < round(expected) and time.monotonic() < drain_end:
-            ex.spin_once(timeout_sec=0.05)
+        if code == 0:
+            drain(ex, [mon], [round(expected)])
     except KeyboardInterrupt:
         print("interrupted: stopping the graph", file=sys.stderr)
         code = 130

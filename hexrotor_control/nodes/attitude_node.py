@@ -152,13 +152,7 @@ class AttitudeNode(GraphNode):
             if k in dbg:
                 out.append((self.debug_pubs[k], vector_msg(ns, BODY_FRAME, dbg[k])))
         out.append((self.motor_pub, motor_msg(ns, cmd)))
-
-        def publish() -> None:
-            for pub, m in out:
-                pub.publish(m)
-
-        publish()
-        self.tick.done(ns, publish)
+        self.tick.answer(ns, out)
 
 
 def main(argv: list[str] | None = None) -> int:

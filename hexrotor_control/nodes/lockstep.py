@@ -8,7 +8,7 @@ controllers' internal state advances exactly once per tick.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 
 class TickCache:
@@ -31,7 +31,14 @@ class TickCache:
             return True
         return False
 
-    def done(self, ns: int, replay: Callable[[], None]) -> None:
-        """Record that ``ns`` is answered; ``replay`` publishes the answer again."""
+    def answer(self, ns: int, messages: Sequence[tuple[object, object]]) -> None:
+        """Publish the answer to tick ``ns`` (``(publisher, message)`` pairs) and keep it for replay."""
+        batch = list(messages)
+
+        def publish() -> None:
+            for pub, msg in batch:
+                pub.publish(msg)
+
+        publish()
         self.last_ns = ns
-        self._replay = replay
+        self._replay = publish

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import sys
 
-import numpy as np
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
 from trajectory_msgs.msg import MultiDOFJointTrajectory
@@ -107,20 +106,11 @@ class PositionNode(GraphNode):
         sp = self.loop.step(p, v, ref)
         q, th = setpoint_msgs(ns, sp)
         dbg = self.loop.law.debug()
-        out = [
-            (self.debug_pubs["force"], vector_msg(ns, WORLD_FRAME, self.loop.force)),
-            (self.debug_pubs["sliding_surface"], vector_msg(ns, WORLD_FRAME, dbg.get("sliding_surface", np.zeros(3)))),
-            (self.debug_pubs["disturbance_estimate"], vector_msg(ns, WORLD_FRAME, dbg.get("disturbance_estimate", np.zeros(3)))),
-            (self.att_pub, q),
-            (self.thrust_pub, th),
-        ]
-
-        def publish() -> None:
-            for pub, m in out:
-                pub.publish(m)
-
-        publish()
-        self.tick.done(ns, publish)
+        out = [(self.debug_pubs["force"], vector_msg(ns, WORLD_FRAME, self.loop.force))]
+        # internals a law does not have (PID has no sliding surface) are not published as zeros
+        out += [(self.debug_pubs[k], vector_msg(ns, WORLD_FRAME, dbg[k])) for k in ("sliding_surface", "disturbance_estimate") if k in dbg]
+        out += [(self.att_pub, q), (self.thrust_pub, th)]
+        self.tick.answer(ns, out)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -98,14 +98,9 @@ class TrajectoryNode(GraphNode):
         if self.attitude_only:
             af = self.airframe
             q, th = setpoint_msgs(ns, attitude_setpoint(self.scenario, t, af.mass, af.gravity))
-            self.att_pub.publish(q)
-            self.thrust_pub.publish(th)
-            replay = lambda: (self.att_pub.publish(q), self.thrust_pub.publish(th))  # noqa: E731
+            self.tick.answer(ns, [(self.att_pub, q), (self.thrust_pub, th)])
         else:
-            msg = trajectory_msg(ns, self.reference_at(t))
-            self.traj_pub.publish(msg)
-            replay = lambda: self.traj_pub.publish(msg)  # noqa: E731
-        self.tick.done(ns, replay)
+            self.tick.answer(ns, [(self.traj_pub, trajectory_msg(ns, self.reference_at(t)))])
 
     def _on_odometry(self, msg: Odometry) -> None:
         ns = from_msg_time(msg.header.stamp)
