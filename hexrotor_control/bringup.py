@@ -85,11 +85,11 @@ class GraphSpec:
 
     def overrides(self, node: str) -> dict[str, object]:
         """Parameters the bringup sets for one node on top of the preset's files."""
-        sets: dict[str, object] = {"stats_file": str(self.stats_file(node))}
+        sets: dict[str, object] = {"stats_file": str(self.stats_file(node)), "observers": self.observers if self.lockstep else 0}
         if node == RECORDER:
             from .nodes.monitor import expected_topics
 
-            sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name)
+            sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0)
             sc = load(self.scenario)
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
             cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)
@@ -105,7 +105,6 @@ class GraphSpec:
             # every other node subscribes to odometry; observers (monitor, recorder) announce
             # themselves on recorder/ready once their own subscriptions have matched
             sets["min_subscribers"] = len(self.control_nodes()) - 1
-            sets["observers"] = self.observers
         else:
             sets["use_sim_time"] = True
         if node == "position_node" and self.position_controller:

@@ -442,6 +442,8 @@ def report(outcomes: list[Outcome], out: Path, wall: float, figure_groups: dict[
     lines += ["## Figures (from the bags)", ""]
     for group, figs in figure_groups.items():
         lines += [f"### {group}", ""]
+        if (out / group / "metrics.md").exists():
+            lines += [f"Table: [`{rel}/{group}/metrics.md`]({rel}/{group}/metrics.md) (also `.csv`, `.json`).", ""]
         lines += [f"![{f}]({rel}/{group}/{f})" for f in figs]
         lines += [""]
     lines += ["## Ablations (preset `bounded`, TA-SMRC + GA-STSMC)", ""]
@@ -511,7 +513,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--domain-base", type=int, default=120, help="ROS domain ids used: base .. base+49")
     ap.add_argument("--only", help="run only jobs whose name contains this (no report; for checks)")
     a = ap.parse_args(argv)
-    from .analysis import figures, read_bag
+    from .analysis import figures, read_bag, write_tables
 
     out = Path(a.out)
     bags = out / "bags"
@@ -548,6 +550,7 @@ def main(argv: list[str] | None = None) -> int:
         d = out / group
         d.mkdir(exist_ok=True)
         runs = [read_bag(bags / f"{preset}__{scs}__{pc}_{ac}") for pc, ac in PAIRS]
+        write_tables(runs, d)  # what hexrotor-analyze writes for these bags: metrics.md/csv/json
         groups[group] = [p.name for p in figures(runs, d)]
     fail = [read_bag(bags / f"robust__{c}__ta_smrc_ga_stsmc") for c in ("helix_rotor1_fail_realloc", "helix_rotor1_fail_no_realloc")]
     for r, name in zip(fail, ("re-allocation", "no re-allocation")):

@@ -46,8 +46,8 @@ def wait_for_pids(proc, n, timeout=60):
     return pids
 
 
-def test_readme_main_command_runs_helix_multiprocess(domain_id):
-    p = bringup(["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc"], domain_id)
+def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
+    p = bringup(["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--record", str(tmp_path)], domain_id)
     out, err = p.communicate(timeout=240)
     assert p.returncode == 0, err
     row = next(line for line in out.splitlines() if line.startswith("| helix |"))
@@ -55,6 +55,9 @@ def test_readme_main_command_runs_helix_multiprocess(domain_id):
     assert cells[:4] == ["helix", "ta_smrc", "ga_stsmc", "ok"]
     assert max(float(c) for c in cells[4:7]) < 0.05  # max position error per axis after 2 s
     assert "multi-process, lockstep" in out
+    bag = Path(next(line for line in out.splitlines() if line.startswith("bag: ")).split(" ", 1)[1])
+    assert bag.parent == tmp_path and (bag / "metadata.yaml").exists()
+    assert "MISMATCH" not in out and "| /odometry |" in out
 
 
 def test_node_dying_stops_the_graph_nonzero(domain_id):

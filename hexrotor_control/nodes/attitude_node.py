@@ -89,6 +89,8 @@ class AttitudeNode(GraphNode):
             self.create_timer(1.0 / cfg.attitude_rate, self._on_timer)
 
     def _on_odometry(self, msg: Odometry) -> None:
+        if not self.observers_matched():
+            return  # lockstep start: the sim re-sends this tick until it is answered
         ns = from_msg_time(msg.header.stamp)
         self.odom = (ns, msg)
         if self.lockstep and self.tick.on_grid(ns) and not self.tick.answered(ns):

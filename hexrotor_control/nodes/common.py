@@ -216,10 +216,33 @@ class GraphNode(Node):
         self.published: dict[str, int] = {}
         desc = ParameterDescriptor(description="write per-topic publication counts here (JSON) at shutdown; empty = off", type=ParameterType.PARAMETER_STRING)
         self._stats_file = self.declare_parameter("stats_file", "", desc).value
+        desc = ParameterDescriptor(
+            description="lockstep: observers (recorder, monitor) every publisher must have matched before the node answers a tick",
+            type=ParameterType.PARAMETER_INTEGER,
+            integer_range=[IntegerRange(from_value=0, to_value=1000, step=1)],
+        )
+        self.observers = self.declare_parameter("observers", 0, desc).value
+        self._matched = self.observers == 0
+        self._counted: list[_CountedPublisher] = []
 
     def counted_publisher(self, msg_type, topic: str, qos: QoSProfile) -> _CountedPublisher:  # noqa: ANN001
         """``create_publisher`` that counts every publish."""
-        return _CountedPublisher(self.create_publisher(msg_type, topic, qos), self.published)
+        pub = _CountedPublisher(self.create_publisher(msg_type, topic, qos), self.published)
+        self._counted.append(pub)
+        return pub
+
+    def observers_matched(self, extra: dict[str, int] | None = None) -> bool:
+        """True once every publisher has matched ``observers`` readers (plus ``extra[topic]``).
+
+        The observers check that their readers have matched each writer; this is the other
+        direction: a writer that has not yet matched a reader sends its first samples to
+        nobody, and VOLATILE samples are not sent again. Both directions confirmed, nothing
+        an observer should record is published before it can be delivered.
+        """
+        if not self._matched:
+            extra = extra or {}
+            self._matched = all(p.get_subscription_count() >= self.observers + extra.get(p.topic_name, 0) for p in self._counted)
+        return self._matched
 
     def stats(self) -> dict:
         """What this node did, for the bringup's report."""

@@ -48,6 +48,13 @@ class Monitor(Node):
         self.by_stamp: dict[str, dict[int, object]] = defaultdict(dict)
         self.counts: dict[str, int] = defaultdict(int)
         self.subs = {topic: self.create_subscription(kind, topic, self._make(topic), RECORD_QOS) for topic, kind in TOPICS.items()}
+        # an observer hears every topic of the graph (the lockstep start relies on it), so the
+        # monitor also takes /clock and the latched reference path, counting them only
+        for topic, kind, q in (
+            ("/clock", message_class("rosgraph_msgs/msg/Clock"), RECORD_QOS),
+            ("reference_path", message_class("nav_msgs/msg/Path"), LATCHED_QOS),
+        ):
+            self.create_subscription(kind, topic, self._counter(topic), q)
         self.ready = False
         self._expect = list(expect or [])
         self._ready_pub = self.create_publisher(Header, READY_TOPIC, LATCHED_QOS)
@@ -66,6 +73,12 @@ class Monitor(Node):
         def cb(msg) -> None:  # noqa: ANN001
             self.counts[topic] += 1
             self.by_stamp[topic].setdefault(from_msg_time(msg.header.stamp), msg)  # re-sends keep the first
+
+        return cb
+
+    def _counter(self, topic: str):  # noqa: ANN202
+        def cb(msg) -> None:  # noqa: ANN001
+            self.counts[topic] += 1
 
         return cb
 

@@ -41,7 +41,6 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("real_time_factor", 1.0, 0.01, 100.0, "", "wall-clock mode: simulated seconds per wall second"),
     ParamSpec("exit_at_end", True, description="exit (code 0) when the scenario's duration is reached"),
     ParamSpec("min_subscribers", 0, 0, 1000, "", "lockstep: wait for this many odometry subscribers before tick 0"),
-    ParamSpec("observers", 0, 0, 1000, "", "lockstep: wait for this many observers (recorder, monitor) to announce ready on recorder/ready"),
 )
 
 
@@ -58,7 +57,6 @@ class SimNode(GraphNode):
         self.vehicle = SimulatedVehicle(sc, p["attitude_rate"], p["plant_dt"])
         self.lockstep = p["lockstep"]
         self.min_subscribers = p["min_subscribers"]
-        self.observers = p["observers"]
         self.ready_observers: set[str] = set()
         self.create_subscription(Header, READY_TOPIC, lambda m: self.ready_observers.add(m.frame_id), LATCHED_QOS)
         q = qos(self.lockstep)
@@ -101,7 +99,9 @@ class SimNode(GraphNode):
 
     def _start(self) -> None:
         """Lockstep: publish tick 0 once the expected subscribers have matched and observers are ready."""
-        if self.started or self.odom_pub.get_subscription_count() < self.min_subscribers or len(self.ready_observers) < self.observers:
+        if self.started or len(self.ready_observers) < self.observers:
+            return
+        if not self.observers_matched({self.odom_pub.topic_name: self.min_subscribers}):
             return
         self.started = True
         self.wall_start = time.monotonic()

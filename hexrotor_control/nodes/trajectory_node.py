@@ -103,6 +103,8 @@ class TrajectoryNode(GraphNode):
             self.tick.answer(ns, [(self.traj_pub, trajectory_msg(ns, self.reference_at(t)))])
 
     def _on_odometry(self, msg: Odometry) -> None:
+        if not self.observers_matched():
+            return  # lockstep start: the sim re-sends this tick until it is answered
         ns = from_msg_time(msg.header.stamp)
         if not self.tick.on_grid(ns) or self.tick.answered(ns):
             return
