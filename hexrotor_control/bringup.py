@@ -332,7 +332,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[i
                 break
         expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params).attitude_rate
         if code == 0:
-            drain(ex, [mon], [round(expected)])
+            drain(ex, [mon], [round(expected) if spec.lockstep else None])
     except KeyboardInterrupt:
         print("interrupted: stopping the graph", file=sys.stderr)
         code = 130
@@ -340,7 +340,10 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[i
         stop(procs)
     result = score(mon, spec.scenario, spec) if code == 0 else None
     if result is not None:
-        result.status = "ok" if mon.ticks() == round(expected) else f"incomplete: {mon.ticks()} of {round(expected)} ticks"
+        if spec.lockstep:  # every tick is answered in lockstep; anything less is a fault
+            result.status = "ok" if mon.ticks() == round(expected) else f"incomplete: {mon.ticks()} of {round(expected)} ticks"
+        else:  # wall clock: time does not wait, a timer can skip a tick when /clock jumps
+            print(f"wall clock: the attitude loop answered {mon.ticks()} of {round(expected)} ticks", file=sys.stderr)
     ex.shutdown()
     mon.destroy_node()
     rclpy.shutdown(context=ctx)
