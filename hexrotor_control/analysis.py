@@ -37,6 +37,7 @@ import numpy as np
 from hexrotor_control.bag import BagError, read_metadata
 from hexrotor_control.series import SERIES_TOPICS, build_series, from_msg_time
 from hexrotor_sim import metrics as mt
+from hexrotor_sim.run import score_series
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import nominal_airframe
 
@@ -81,11 +82,9 @@ def read_bag(bag: str | Path, namespace: str = "") -> BagRun:
     except ScenarioError as exc:
         raise BagError(f"{bag}: scenario {scenario!r} of the bag cannot be loaded: {exc}") from None
     series = build_series(by_stamp)
-    af = nominal_airframe()
     pc, ac = custom.get("position_controller", "?"), custom.get("attitude_controller", "?")
     run = BagRun(bag, f"{pc}+{ac}" if pc != "-" else ac, sc.name, pc, ac, series, counts=dict(counts))
-    if len(series["t"]) > 1:
-        run.metrics = mt.score(series, sc.metrics.transient, sc.is_attitude_only, af.gravity, af.inertia)
+    run.metrics = score_series(series, sc)
     return run
 
 

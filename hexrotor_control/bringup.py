@@ -36,8 +36,7 @@ from rclpy.executors import SingleThreadedExecutor
 from hexrotor_control.bag import BagError, check_output
 from hexrotor_control.loops import LoopConfig
 from hexrotor_control.params import preset_paths
-from hexrotor_sim import metrics as mt
-from hexrotor_sim.run import RunResult, format_table
+from hexrotor_sim.run import RunResult, format_table, score_series
 from hexrotor_sim.scenario import ScenarioError, load
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
@@ -121,9 +120,7 @@ class GraphSpec:
         rclpy a node-specific entry of a file beats a global ``-p name:=value``, so ``-p``
         would silently lose against the preset (e.g. ``controller``).
         """
-        args = ["--ros-args"]
-        if self.namespace:
-            args += ["-r", f"__ns:=/{self.namespace.strip('/')}"]
+        args = namespace_args(self.namespace) or ["--ros-args"]
         for f in preset_paths(self.params):
             args += ["--params-file", str(f)]
         args += ["--params-file", str(self._overrides_file(node))]
@@ -150,6 +147,11 @@ def nest(flat: dict[str, object]) -> dict[str, object]:
             d = d.setdefault(g, {})  # type: ignore[assignment]
         d[leaf] = value  # type: ignore[index]
     return out
+
+
+def namespace_args(namespace: str) -> list[str]:
+    """``--ros-args -r __ns:=/<namespace>`` (nothing for the root namespace)."""
+    return ["--ros-args", "-r", f"__ns:=/{namespace.strip('/')}"] if namespace.strip("/") else []
 
 
 def _pdeathsig() -> None:  # runs in the child before exec
@@ -222,7 +224,7 @@ class InProcessGraph:
                 if name == "sim_node":
                     self.sims.append(node)
             if monitor:
-                ns = ["--ros-args", "-r", f"__ns:=/{spec.namespace.strip('/')}"] if spec.namespace else []
+                ns = namespace_args(spec.namespace)
                 mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=context, cli_args=ns)
                 self.monitors.append(mon)
                 self.nodes.append(mon)
@@ -284,12 +286,8 @@ def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: A
     sc = load(scenario_name)
     cfg = LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller)
     series = monitor.series()
-    from hexrotor_sim.vehicle import nominal_airframe
-
-    af = nominal_airframe()
     res = RunResult(sc.name, cfg.position["controller"] if not sc.is_attitude_only else "-", cfg.attitude["controller"], "ok", series)
-    if len(series["t"]) > 1:
-        res.metrics = mt.score(series, sc.metrics.transient, sc.is_attitude_only, af.gravity, af.inertia)
+    res.metrics = score_series(series, sc)
     return res
 
 
@@ -301,7 +299,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[i
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
-    ns = ["--ros-args", "-r", f"__ns:=/{spec.namespace.strip('/')}"] if spec.namespace else []
+    ns = namespace_args(spec.namespace)
     mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=ctx, cli_args=ns)
     ex = make_executor("events", ctx)  # the monitor hears every topic: the faster executor
     ex.add_node(mon)

@@ -71,6 +71,14 @@ def attitude_setpoint(sc: Scenario, t: float, mass: float, gravity: float) -> At
     return AttitudeSetpoint(r, p, y, thrust)
 
 
+def score_series(series: dict[str, np.ndarray], sc: Scenario) -> dict[str, float]:
+    """Metrics of a run's series under its scenario's settings, with the nominal airframe (empty if too short)."""
+    if len(series["t"]) < 2:
+        return {}
+    af = nominal_airframe()
+    return mt.score(series, sc.metrics.transient, sc.is_attitude_only, af.gravity, af.inertia)
+
+
 def simulate(
     sc: Scenario,
     config: LoopConfig,
@@ -136,8 +144,7 @@ def simulate(
             break
     series = rec.finish()
     res = RunResult(sc.name, config.position["controller"], config.attitude["controller"], status, series)
-    if len(series["t"]) > 1:
-        res.metrics = mt.score(series, sc.metrics.transient, sc.is_attitude_only, af.gravity, af.inertia)
+    res.metrics = score_series(series, sc)
     return res
 
 

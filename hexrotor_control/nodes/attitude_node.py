@@ -93,7 +93,7 @@ class AttitudeNode(GraphNode):
             return  # lockstep start: the sim re-sends this tick until it is answered
         ns = from_msg_time(msg.header.stamp)
         self.odom = (ns, msg)
-        if self.lockstep and self.tick.on_grid(ns) and not self.tick.answered(ns):
+        if self.lockstep and self.tick.due(ns):
             self._try()
 
     def _on_attitude(self, msg: QuaternionStamped) -> None:
@@ -123,7 +123,7 @@ class AttitudeNode(GraphNode):
         if self.odom is None:
             return
         ns = self.odom[0]
-        if not self.tick.on_grid(ns) or self.tick.answered(ns):
+        if not self.tick.due(ns):
             return
         if ns % self.setpoint_period_ns == 0 and self.setpoint_ns != ns:
             return  # a position tick: wait for its setpoint

@@ -31,6 +31,10 @@ class TickCache:
             return True
         return False
 
+    def due(self, ns: int) -> bool:
+        """True when ``ns`` is a tick of this loop not answered yet (a re-sent one is replayed)."""
+        return self.on_grid(ns) and not self.answered(ns)
+
     def answer(self, ns: int, messages: Sequence[tuple[object, object]]) -> None:
         """Publish the answer to tick ``ns`` (``(publisher, message)`` pairs) and keep it for replay."""
         batch = list(messages)

@@ -74,7 +74,7 @@ class PositionNode(GraphNode):
             return  # lockstep start: the sim re-sends this tick until it is answered
         ns = from_msg_time(msg.header.stamp)
         self.odom = (ns, msg)
-        if self.lockstep and self.tick.on_grid(ns) and not self.tick.answered(ns):
+        if self.lockstep and self.tick.due(ns):
             self._try()
 
     def _on_reference(self, msg: MultiDOFJointTrajectory) -> None:
@@ -89,7 +89,7 @@ class PositionNode(GraphNode):
         if self.odom is None or self.ref is None or self.odom[0] != self.ref[0]:
             return
         ns = self.odom[0]
-        if not self.tick.on_grid(ns) or self.tick.answered(ns):
+        if not self.tick.due(ns):
             return
         self._compute(ns)
 

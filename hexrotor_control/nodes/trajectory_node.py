@@ -106,7 +106,7 @@ class TrajectoryNode(GraphNode):
         if not self.observers_matched():
             return  # lockstep start: the sim re-sends this tick until it is answered
         ns = from_msg_time(msg.header.stamp)
-        if not self.tick.on_grid(ns) or self.tick.answered(ns):
+        if not self.tick.due(ns):
             return
         self._publish(ns)
 
