@@ -97,7 +97,7 @@ class GraphSpec:
             sets["run_info"] = ",".join(f"{k}={v}" for k, v in info.items())
             return {**sets, **self.parameters.get(node, {})}
         sets["lockstep"] = self.lockstep
-        if node in ("sim_node", "trajectory_node", "attitude_node"):
+        if node in ("sim_node", "trajectory_node", "position_node", "attitude_node"):
             sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
         if node == "sim_node":
             sets["publish_clock"] = self.publish_clock
@@ -291,8 +291,23 @@ def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: A
     return res
 
 
-def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[int, RunResult | None, list[dict]]:
-    """Start each node as a process, monitor from here, stop everything at the end."""
+def describe_exit(code: int) -> str:
+    """``exited with code 1`` / ``was killed by SIGKILL``."""
+    if code < 0:
+        try:
+            return f"was killed by {signal.Signals(-code).name}"
+        except ValueError:
+            return f"was killed by signal {-code}"
+    return f"exited with code {code}"
+
+
+def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_grace: float = 3.0) -> tuple[int, RunResult | None, list[dict]]:
+    """Start each node as a process, monitor from here, stop everything at the end.
+
+    When a node dies mid-flight the others keep running for ``failsafe_grace`` seconds of
+    wall time, so their failsafes engage and are recorded; then the graph is stopped (the
+    recorder closes its bag) and the exit code is 1.
+    """
     from .nodes.monitor import Monitor, expected_topics
 
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
@@ -316,7 +331,17 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float) -> tuple[i
             sim = procs["sim_node"].poll()
             dead = {n: p.returncode for n, p in procs.items() if n != "sim_node" and p.poll() is not None}
             if dead:
-                print(f"error: node(s) exited early: {dead}; stopping the graph", file=sys.stderr)
+                for n, rc in dead.items():
+                    print(f"error: {n} (pid {procs[n].pid}) {describe_exit(rc)} mid-flight", file=sys.stderr)
+                print(f"keeping the rest of the graph up for {failsafe_grace:g} s so its failsafes engage and are recorded", file=sys.stderr, flush=True)
+                grace_end = time.monotonic() + failsafe_grace
+                while time.monotonic() < grace_end and procs["sim_node"].poll() is None:
+                    ex.spin_once(timeout_sec=0.05)
+                for node, (ns, mode) in sorted(mon.failsafes().items()):
+                    print(f"failsafe: {node} entered {mode} at t={ns / 1e9:.3f} s", file=sys.stderr)
+                if not mon.failsafes():
+                    print("failsafe: no node reported a failsafe", file=sys.stderr)
+                print("stopping the graph", file=sys.stderr)
                 code = 1
                 break
             if sim is not None:
@@ -402,6 +427,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--real-time", action="store_true", help="1x wall clock instead of lockstep")
     ap.add_argument("--domain-id", type=int, default=int(os.environ.get("ROS_DOMAIN_ID", "0")), help="ROS domain id")
     ap.add_argument("--timeout", type=float, default=600.0, help="give up after this many seconds of wall time")
+    ap.add_argument("--failsafe-grace", type=float, default=3.0, help="when a node dies, keep the rest up this long (s) before stopping")
     ap.add_argument("--record", metavar="DIR", help="record a rosbag2 MCAP bag of every topic into DIR")
     ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
     a = ap.parse_args(argv)
@@ -422,7 +448,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.single_process:
         code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout)
     else:
-        code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout)
+        code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace)
     wall = time.monotonic() - t0
     if result is not None:
         print(format_table([result]))
@@ -433,7 +459,9 @@ def main(argv: list[str] | None = None) -> int:
             print(f"error: {result.status}", file=sys.stderr)
             code = code or 1
     table, same, bag = traffic(stats)
-    if bag:
+    if bag and code != 0 and not result:
+        print(f"\nbag (what was published until the graph stopped): {bag}")
+    elif bag:
         print("\nmessages per topic, published and recorded:\n" + table)
         print(f"\nbag: {bag}")
         if not same:

@@ -26,6 +26,7 @@ from .command_filter import CommandFilter
 from .ga_stsmc import GaStsmc
 from .mixer import Mixer
 from .params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
+from .safety import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
 from .ta_smrc import TaSmrc
 from .types import AttitudeSetpoint, PositionReference
 
@@ -68,12 +69,22 @@ def _split(tree: Mapping[str, Any], own: tuple[ParamSpec, ...], groups: Mapping[
 
 def position_groups() -> dict[str, tuple[ParamSpec, ...]]:
     """Parameter groups of the position node (law gains and limits)."""
-    return {**{k: c.PARAMS for k, c in POSITION_CONTROLLERS.items()}, "limits": AttitudeCalculation.PARAMS}
+    return {
+        **{k: c.PARAMS for k, c in POSITION_CONTROLLERS.items()},
+        "limits": AttitudeCalculation.PARAMS,
+        "failsafe": POSITION_FAILSAFE_PARAMS,
+        "inputs": INPUT_PARAMS,
+    }
 
 
 def attitude_groups() -> dict[str, tuple[ParamSpec, ...]]:
     """Parameter groups of the attitude node (law gains and command filter)."""
-    return {**{k: c.PARAMS for k, c in ATTITUDE_CONTROLLERS.items()}, "command_filter": CommandFilter.PARAMS}
+    return {
+        **{k: c.PARAMS for k, c in ATTITUDE_CONTROLLERS.items()},
+        "command_filter": CommandFilter.PARAMS,
+        "failsafe": ATTITUDE_FAILSAFE_PARAMS,
+        "inputs": INPUT_PARAMS,
+    }
 
 
 @dataclass

@@ -9,6 +9,8 @@ plain ``math`` (scalar) and ``numpy`` (vectorised) functions.
 
 from __future__ import annotations
 
+import ast
+import math
 from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
@@ -28,6 +30,111 @@ class ExpressionError(ValueError):
     """An expression in a scenario cannot be parsed or uses an unknown name."""
 
 
+#: Longest expression text accepted (a scenario is data, not a program).
+MAX_LENGTH = 1000
+#: Largest constant exponent: ``9**9**9`` would otherwise be expanded exactly by sympy.
+MAX_EXPONENT = 1e4
+_OPS = {ast.Add: float.__add__, ast.Sub: float.__sub__, ast.Mult: float.__mul__, ast.Div: float.__truediv__, ast.Pow: float.__pow__}
+_UNARY = {ast.USub: float.__neg__, ast.UAdd: float.__pos__}
+_MATH = {
+    **{n: getattr(math, n) for n in ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "sqrt")},
+    "ln": math.log,
+    "abs": abs,
+    "sign": lambda x: math.copysign(1.0, x) if x else 0.0,
+    "Heaviside": lambda x, h=0.5: 1.0 if x > 0 else (0.0 if x < 0 else h),
+    "Min": min,
+    "Max": max,
+}
+
+
+def _check_syntax(text: str, names: set[str], where: str, constants: Mapping[str, float]) -> None:
+    """Refuse anything but numbers, known names, + - * / ** and calls of the known functions.
+
+    The text is checked on Python's own syntax tree before sympy sees it, so a scenario file
+    cannot reach attributes, strings, lambdas or other Python (sympy's parser evaluates).
+    """
+    if len(text) > MAX_LENGTH:
+        raise ExpressionError(f"{where}: expression longer than {MAX_LENGTH} characters")
+    try:
+        tree = ast.parse(text.strip(), mode="eval")
+    except (SyntaxError, ValueError, RecursionError, MemoryError) as exc:
+        raise ExpressionError(f"{where}: cannot parse {text!r}: {getattr(exc, 'msg', exc)}") from None
+
+    values = {"pi": math.pi, "e": math.e, **{k: float(v) for k, v in constants.items()}}
+
+    def const(node: ast.AST) -> float | None:
+        """Value of a constant-only subtree (float arithmetic), None when it depends on ``t``.
+
+        A constant part that overflows or leaves the reals is refused here: sympy would try
+        to evaluate it exactly (``exp(exp(exp(100)))`` does not finish).
+        """
+        if isinstance(node, ast.Constant):
+            return float(node.value)
+        if isinstance(node, ast.Name):
+            return values.get(node.id)
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in _MATH:
+            args = [const(a) for a in node.args]
+            if any(a is None for a in args):
+                return None
+            try:
+                v = float(_MATH[node.func.id](*args))
+            except (OverflowError, ValueError, TypeError, ZeroDivisionError):
+                v = math.nan
+            if not math.isfinite(v):
+                raise ExpressionError(f"{where}: {ast.unparse(node)} is not a finite real number in {text!r}")
+            return v
+        if isinstance(node, ast.UnaryOp):
+            v = const(node.operand)
+            return None if v is None else _UNARY[type(node.op)](v)
+        if isinstance(node, ast.BinOp):
+            a, b = const(node.left), const(node.right)
+            if a is None or b is None:
+                return None
+            try:
+                v = _OPS[type(node.op)](a, b)
+            except (OverflowError, ZeroDivisionError):
+                v = math.nan
+            if isinstance(v, complex) or not math.isfinite(v):
+                raise ExpressionError(f"{where}: {ast.unparse(node)} is not a finite real number in {text!r}")
+            return v
+        return None
+
+    def visit(node: ast.AST) -> None:
+        if isinstance(node, ast.Expression):
+            visit(node.body)
+        elif isinstance(node, ast.Constant):
+            if isinstance(node.value, bool) or not isinstance(node.value, (int, float)):
+                raise ExpressionError(f"{where}: {node.value!r} is not a number in {text!r}")
+        elif isinstance(node, ast.Name):
+            if node.id not in names:
+                raise ExpressionError(f"{where}: unknown name(s) [{node.id!r}] in {text!r} (define them under 'constants')")
+        elif isinstance(node, ast.UnaryOp) and type(node.op) in _UNARY:
+            visit(node.operand)
+        elif isinstance(node, ast.BinOp) and type(node.op) in _OPS:
+            if isinstance(node.op, ast.Pow):
+                e = const(node.right)
+                if e is not None and not abs(e) <= MAX_EXPONENT:
+                    raise ExpressionError(f"{where}: exponent {e:g} larger than {MAX_EXPONENT:g} in {text!r}")
+            visit(node.left)
+            visit(node.right)
+        elif isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and not node.keywords:
+            if node.func.id not in _MATH:
+                raise ExpressionError(f"{where}: unknown function {node.func.id!r} in {text!r}")
+            for a in node.args:
+                if isinstance(a, ast.Starred):
+                    raise ExpressionError(f"{where}: '*' arguments are not allowed in {text!r}")
+                visit(a)
+            const(node)
+        else:
+            what = type(getattr(node, "op", node)).__name__
+            raise ExpressionError(f"{where}: {what} is not allowed in {text!r} (numbers, names, + - * / ** and functions only)")
+
+    try:
+        visit(tree)
+    except RecursionError:
+        raise ExpressionError(f"{where}: expression nested too deeply") from None
+
+
 def parse(text: str | float | int, constants: Mapping[str, float], where: str) -> sp.Expr:
     """Parse one expression of ``t``; raise :class:`ExpressionError` naming ``where``."""
     if isinstance(text, bool):
@@ -35,6 +142,7 @@ def parse(text: str | float | int, constants: Mapping[str, float], where: str) -
     if isinstance(text, (int, float)):
         return sp.Float(text)
     local = {**_FUNCS, **{k: sp.Float(v) for k, v in constants.items()}, "t": T}
+    _check_syntax(str(text), set(local), where, constants)
     try:
         expr = parse_expr(
             str(text), local_dict=local, global_dict={"__builtins__": {}, **_sympy_core()}, transformations=standard_transformations, evaluate=True
@@ -43,6 +151,8 @@ def parse(text: str | float | int, constants: Mapping[str, float], where: str) -
         raise ExpressionError(f"{where}: cannot parse {text!r}: {exc}") from None
     if not isinstance(expr, sp.Expr):
         raise ExpressionError(f"{where}: {text!r} is not a scalar expression")
+    if expr.has(sp.zoo, sp.oo, -sp.oo, sp.nan, sp.I):
+        raise ExpressionError(f"{where}: {text!r} is not a finite real expression")
     unknown = {str(s) for s in expr.free_symbols} - {"t"}
     if unknown:
         raise ExpressionError(f"{where}: unknown name(s) {sorted(unknown)} in {text!r} (define them under 'constants')")
@@ -86,4 +196,8 @@ class VectorFunction:
 
 def vector(texts: Sequence[str | float], constants: Mapping[str, float], where: str, derivatives: int = 0) -> VectorFunction:
     """Parse a list of expression strings into a :class:`VectorFunction`."""
-    return VectorFunction([parse(x, constants, f"{where}[{i}]") for i, x in enumerate(texts)], derivatives)
+    exprs = [parse(x, constants, f"{where}[{i}]") for i, x in enumerate(texts)]
+    try:
+        return VectorFunction(exprs, derivatives)
+    except (RecursionError, KeyError, TypeError, ValueError, ArithmeticError) as exc:  # sympy on pathological input
+        raise ExpressionError(f"{where}: cannot compile {list(texts)!r}: {type(exc).__name__}: {exc}") from None

@@ -105,6 +105,11 @@ def simulate(
     -------
     RunResult
     """
+    if sc.message_faults:
+        raise ScenarioError(
+            f"scenario {sc.name!r} has message_faults: they act on the node graph's topics, which this runner does not have;"
+            f" fly it with hexrotor-bringup --scenario {sc.name}"
+        )
     af = nominal_airframe()
     veh = SimulatedVehicle(sc, config.attitude_rate, dt, divergence_error)
     if duration is not None:
@@ -265,10 +270,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         sc = load(a.scenario)
         cfg = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller)
+        res = simulate(sc, cfg, dt=a.dt)
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    res = simulate(sc, cfg, dt=a.dt)
     print(format_table([res]))
     if a.all_metrics:
         for k, v in res.metrics.items():

@@ -10,10 +10,12 @@ every field.
 
 from __future__ import annotations
 
+import warnings
 from importlib import resources
 from pathlib import Path
 from typing import Annotated, Literal
 
+import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
@@ -29,7 +31,7 @@ class ScenarioError(ValueError):
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", strict=False, frozen=True)
+    model_config = ConfigDict(extra="forbid", strict=False, frozen=True, allow_inf_nan=False)
 
 
 class PositionReferenceSpec(_Strict):
@@ -109,6 +111,38 @@ class NoiseSpec(_Strict):
     seed: int = Field(0, ge=0)
 
 
+#: Topics a ``message_faults`` entry may name, with the node that receives them.
+FAULT_TOPICS: dict[str, str] = {
+    "odometry": "position_node and attitude_node",
+    "command/trajectory": "position_node",
+    "command/attitude": "attitude_node (with command/thrust: one setpoint)",
+    "command/thrust": "attitude_node (with command/attitude: one setpoint)",
+    "command/motor_speed": "sim_node (a lost command leaves the previous one applied)",
+}
+
+
+class MessageFaultSpec(_Strict):
+    """Lost and late samples on one topic, as its receiver sees them, from ``start`` to ``end`` (s).
+
+    ``drop`` is the probability that a sample is lost (drawn from the seed and the sample's
+    stamp, so every receiver loses the same samples and a run is reproducible); ``delay`` (s)
+    is how long after its stamp a sample becomes visible to the receiver.
+    """
+
+    topic: Literal["odometry", "command/trajectory", "command/attitude", "command/thrust", "command/motor_speed"]
+    drop: float = Field(0.0, ge=0.0, le=1.0)
+    delay: float = Field(0.0, ge=0.0, le=10.0)
+    start: float = Field(0.0, ge=0.0)
+    end: float | None = Field(None, gt=0.0)
+    seed: int = Field(0, ge=0, le=2**63 - 1)
+
+    @model_validator(mode="after")
+    def _window(self) -> MessageFaultSpec:
+        if self.end is not None and self.end <= self.start:
+            raise ValueError(f"end ({self.end}) must be after start ({self.start})")
+        return self
+
+
 class MetricsSpec(_Strict):
     """How metrics are computed for this scenario."""
 
@@ -130,6 +164,7 @@ class Scenario(_Strict):
     faults: list[FaultSpec] = []
     allocation: AllocationSpec = AllocationSpec()
     odometry_noise: NoiseSpec = NoiseSpec()
+    message_faults: list[MessageFaultSpec] = []
     metrics: MetricsSpec = MetricsSpec()
 
     @field_validator("constants")
@@ -144,7 +179,7 @@ class Scenario(_Strict):
     def _expressions(self) -> Scenario:
         # compile once to report bad expressions at load time, naming the field
         try:
-            self.compile()
+            self.compile().check_finite(self.duration)
         except ExpressionError as exc:
             raise ValueError(str(exc)) from None
         return self
@@ -182,6 +217,29 @@ class CompiledScenario:
         self.wind = vector(sc.wind.velocity, c, "wind.velocity")
         self.drag_coefficient = sc.wind.drag_coefficient
 
+    def check_finite(self, duration: float, samples: int = 201) -> None:
+        """Refuse an expression (or a derivative the reference needs) that is not finite over the run."""
+        t = np.linspace(0.0, duration, samples)
+        fns = {"reference.position": self.position, "reference.yaw": self.yaw, "reference.attitude": self.attitude}
+        fns.update({"disturbance.acceleration": self.acceleration, "disturbance.angular_acceleration": self.angular_acceleration, "wind.velocity": self.wind})
+        for where, fn in fns.items():
+            if fn is None:
+                continue
+            for order in range(len(fn.levels)):
+                what = where if order == 0 else f"{where} (derivative {order})"
+                try:
+                    with np.errstate(all="ignore"), warnings.catch_warnings():
+                        warnings.simplefilter("error", np.exceptions.ComplexWarning)
+                        values = fn.sample(t, order)
+                except Exception as exc:  # overflow, complex values, ...: the expression is unusable
+                    if "DiracDelta" in str(exc):
+                        raise ExpressionError(f"{what}: has a step (sign/Heaviside) where a derivative is needed; use a smooth expression") from None
+                    raise ExpressionError(f"{what}: cannot be evaluated over [0, {duration:g}] s: {type(exc).__name__}: {exc}") from None
+                bad = ~np.isfinite(values)
+                if bad.any():
+                    i, j = np.argwhere(bad)[0]
+                    raise ExpressionError(f"{what}[{j}]: not finite at t = {t[i]:g} s")
+
 
 def _format(err: ValidationError, source: str) -> str:
     lines = [f"invalid scenario {source}:"]
@@ -217,8 +275,12 @@ def load(name_or_path: str | Path) -> Scenario:
             data = yaml.safe_load(f)
     except OSError as exc:
         raise ScenarioError(f"cannot read scenario {p}: {exc}") from None
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(f"scenario {p} is not UTF-8 text: {exc}") from None
     except yaml.YAMLError as exc:
         raise ScenarioError(f"scenario {p} is not valid YAML: {exc}") from None
+    except (ValueError, TypeError, RecursionError) as exc:  # e.g. a date YAML accepts but Python does not (2001-02-30)
+        raise ScenarioError(f"scenario {p} is not valid YAML: {type(exc).__name__}: {exc}") from None
     return from_dict(data, str(p))
 
 
@@ -230,3 +292,5 @@ def from_dict(data: object, source: str = "<dict>") -> Scenario:
         return Scenario.model_validate(data)
     except ValidationError as exc:
         raise ScenarioError(_format(exc, source)) from None
+    except (RecursionError, MemoryError, OverflowError, TypeError, ArithmeticError) as exc:  # sympy/numpy on pathological input
+        raise ScenarioError(f"invalid scenario {source}: {type(exc).__name__}: {exc}") from None

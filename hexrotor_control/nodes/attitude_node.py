@@ -1,15 +1,23 @@
-"""attitude_node: command filter + attitude law + mixer.
+"""attitude_node: command filter + attitude law + mixer, with input checks and a failsafe.
 
 Subscribes ``odometry``, ``command/attitude`` and ``command/thrust``; publishes
 ``command/motor_speed`` (sensor_msgs/JointState, ``velocity`` = six rotor speeds in rad/s)
-stamped with the tick it answers, and ``debug/attitude/{sliding_surface,k1,k2,torque}`` plus
+stamped with the tick it answers, ``debug/attitude/{sliding_surface,k1,k2,torque}`` plus
 ``debug/attitude/{euler,setpoint}`` (roll, pitch, yaw of the measurement and the setpoint, rad)
-for plotting.
+for plotting, and ``diagnostics`` (input counters and failsafe mode).
+
+Every input is checked (``hexrotor_control.safety``); a bad message is dropped and counted.
+The failsafe (:class:`~hexrotor_control.safety.AttitudeFailsafe`) takes over when the
+odometry or the setpoints are older than their timeouts. The rotor command is always six
+finite speeds within the rotor range.
 
 Lockstep: answers every odometry tick; on ticks of the position grid it first waits for
-the setpoint stamped with the same tick. Wall clock: a ROS timer at ``attitude_rate``,
-which starts computing once the first setpoint is in (as in lockstep, the law and its
-command filter start from the first real setpoint; the sim holds hover until then).
+the setpoint stamped with the same tick, for at most ``failsafe.input_wait`` seconds of wall
+time once setpoints have been flowing (a position node that died does not stall the graph;
+the setpoint timeout then engages the failsafe). Wall clock: a ROS timer at
+``attitude_rate``, which starts computing once the first setpoint is in (as in lockstep,
+the law and its command filter start from the first real setpoint; the sim holds hover
+until then).
 """
 
 from __future__ import annotations
@@ -17,12 +25,15 @@ from __future__ import annotations
 import sys
 
 import numpy as np
+from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
+from rclpy.clock import Clock, ClockType
 from sensor_msgs.msg import JointState
 
 from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups
 from hexrotor_control.params import ParameterError, ParamSpec
+from hexrotor_control.safety import NOMINAL, AttitudeFailsafe, Link, attitude_setpoint_problem, odometry_problem, safe_rotor_command, thrust_problem
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import known_efficiency, nominal_airframe
 
@@ -42,13 +53,16 @@ from .common import (
     setpoint_from_msgs,
     vector_msg,
 )
-from .lockstep import TickCache
+from .lockstep import InputWait, TickCache
 
 PARAMS: tuple[ParamSpec, ...] = (
     *ATTITUDE_NODE_PARAMS,
     ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer"),
-    ParamSpec("scenario", "", description="scenario whose fault list the mixer is told of (oracle detection; empty = none)"),
+    ParamSpec(
+        "scenario", "", description="scenario whose rotor faults the mixer is told of (oracle) and whose message faults act on the inputs (empty = none)"
+    ),
 )
+_LEVELS = {NOMINAL: DiagnosticStatus.OK, "setpoint_lost": DiagnosticStatus.WARN, "odometry_lost": DiagnosticStatus.ERROR}
 
 
 class AttitudeNode(GraphNode):
@@ -70,79 +84,151 @@ class AttitudeNode(GraphNode):
             cfg = LoopConfig.from_trees(None, {**own, **groups})
         except (ParameterError, ValueError) as exc:
             raise StartupError(str(exc)) from None
-        self.loop = AttitudeLoop(cfg, nominal_airframe())
+        af = nominal_airframe()
+        self.airframe = af
+        self.loop = AttitudeLoop(cfg, af)
+        self.failsafe = AttitudeFailsafe(groups["failsafe"], af.mass, af.gravity, af.thrust_coefficient, af.rotor_speed_max)
+        self.tilt_max = np.radians(groups["failsafe"]["setpoint_tilt_max_deg"])
+        faults = self.scenario.message_faults if self.scenario else []
+        self.odom_link = Link("odometry", faults)
+        self.sp_link = Link("command/attitude", faults, also=("command/thrust",))
         self.tick = TickCache(round(NS_PER_S / cfg.attitude_rate))
         self.setpoint_period_ns = round(NS_PER_S / cfg.attitude["position_rate"])
         self.lockstep = lockstep
-        self.odom: tuple[int, Odometry] | None = None
+        self.tick_ns: int | None = None  # lockstep: the odometry tick to answer next
         self.att: tuple[int, QuaternionStamped] | None = None
         self.thrust: tuple[int, Vector3Stamped] | None = None
-        self.setpoint_ns: int | None = None
+        self.setpoint_ns: int | None = None  # stamp of the last setpoint pair that arrived (good or not)
+        self.applied_ns: int | None = None  # stamp of the setpoint the loop holds
+        self.setpoint_wait = InputWait(groups["failsafe"]["input_wait"])
+        self.last_command = np.full(6, af.hover_speed)
         self.motor_pub = self.counted_publisher(JointState, "command/motor_speed", q)
         self.debug_pubs = {
             k: self.counted_publisher(Vector3Stamped, f"debug/attitude/{k}", q) for k in ("sliding_surface", "k1", "k2", "torque", "euler", "setpoint")
         }
+        self.declare_inputs(q, groups["inputs"])
         self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
         self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)
-        if not lockstep:
+        if lockstep:
+            self.create_timer(0.05, self._check_wait, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        else:
             self.create_timer(1.0 / cfg.attitude_rate, self._on_timer)
 
+    # --------------------------------------------------------------- inputs
     def _on_odometry(self, msg: Odometry) -> None:
         if not self.observers_matched():
             return  # lockstep start: the sim re-sends this tick until it is answered
         ns = from_msg_time(msg.header.stamp)
-        self.odom = (ns, msg)
-        if self.lockstep and self.tick.due(ns):
+        if not self.stamp_ok("odometry", ns):
+            return
+        if self.accept("odometry", odometry_problem(msg, self.limits, WORLD_FRAME, BODY_FRAME)):
+            p, v, eta, w = odometry_arrays(msg)
+            self.odom_link.offer(ns, (eta, w, float(v[2])))
+        if self.lockstep and self.tick.due(ns):  # a bad sample still marks the tick (the sim owns time)
+            self.tick_ns = ns
             self._try()
 
     def _on_attitude(self, msg: QuaternionStamped) -> None:
-        self.att = (from_msg_time(msg.header.stamp), msg)
-        self._take_setpoint()
+        ns = from_msg_time(msg.header.stamp)
+        if self.stamp_ok("command/attitude", ns):
+            self.att = (ns, msg)
+            self._take_setpoint()
 
     def _on_thrust(self, msg: Vector3Stamped) -> None:
-        self.thrust = (from_msg_time(msg.header.stamp), msg)
-        self._take_setpoint()
+        ns = from_msg_time(msg.header.stamp)
+        if self.stamp_ok("command/thrust", ns):
+            self.thrust = (ns, msg)
+            self._take_setpoint()
 
     def _take_setpoint(self) -> None:
-        """Adopt a setpoint once both halves with the same stamp are in."""
+        """A setpoint pair is in once both halves with the same stamp have arrived."""
         if self.att is None or self.thrust is None or self.att[0] != self.thrust[0]:
             return
-        if self.setpoint_ns is not None and self.att[0] <= self.setpoint_ns:
+        ns = self.att[0]
+        if self.setpoint_ns is not None and ns <= self.setpoint_ns:
             return
-        sp = setpoint_from_msgs(self.att[1], self.thrust[1])
-        if not all(np.isfinite([sp.roll, sp.pitch, sp.yaw, sp.thrust])):
-            self.get_logger().error("ignoring non-finite setpoint")
-            return
-        self.loop.set_setpoint(sp)
-        self.setpoint_ns = self.att[0]
+        self.setpoint_ns = ns
+        if self.setpoint_wait.arrived():
+            self.get_logger().info("setpoints are back")
+        good = self.accept("command/attitude", attitude_setpoint_problem(self.att[1], self.limits, WORLD_FRAME, self.tilt_max))
+        good = self.accept("command/thrust", thrust_problem(self.thrust[1], BODY_FRAME, self.airframe.max_thrust)) and good
+        if good:
+            self.sp_link.offer(ns, setpoint_from_msgs(self.att[1], self.thrust[1]))
         if self.lockstep:
             self._try()
 
+    # ----------------------------------------------------------------- ticks
     def _try(self) -> None:
-        if self.odom is None:
+        ns = self.tick_ns
+        if ns is None or not self.tick.due(ns):
             return
-        ns = self.odom[0]
-        if not self.tick.due(ns):
-            return
-        if ns % self.setpoint_period_ns == 0 and self.setpoint_ns != ns:
+        if self.setpoint_wait.blocks(ns % self.setpoint_period_ns != 0 or self.setpoint_ns == ns):
             return  # a position tick: wait for its setpoint
         self._compute(ns)
 
+    def _check_wait(self) -> None:
+        """Lockstep: a setpoint that has not come for ``input_wait`` s of wall time is given up on."""
+        if self.setpoint_wait.expired():
+            self.get_logger().error(
+                f"no setpoint for tick {self.tick_ns / NS_PER_S:.3f} s after {self.setpoint_wait.limit} s of wall time: going on without it"
+            )
+            self._try()
+
     def _on_timer(self) -> None:
         # as in lockstep: no law update before the first setpoint (the sim holds hover)
-        if self.odom is not None and self.setpoint_ns is not None:
-            self._compute(self.get_clock().now().nanoseconds)
+        now = self.get_clock().now().nanoseconds
+        if self.setpoint_ns is not None and self.odom_link.latest(now) is not None:
+            self._compute(now)
 
+    # --------------------------------------------------------------- compute
     def _compute(self, ns: int) -> None:
-        _, _, eta, w = odometry_arrays(self.odom[1])
-        if self.scenario is not None:
-            eff = known_efficiency(self.scenario, ns / NS_PER_S)
-            if eff is not None and eff != self.efficiency:
-                self.loop.mixer.set_efficiency(eff)
-                self.efficiency = eff
-                self.get_logger().warning(f"rotor efficiencies now {eff}: re-allocating")
-        cmd = self.loop.step(eta, w)
+        odo = self.odom_link.latest(ns)
+        sp = self.sp_link.latest(ns)
+        if sp is not None:
+            self.failsafe.last_good = sp[1]
+        age = lambda x: np.inf if x is None else (ns - x[0]) / NS_PER_S  # noqa: E731
+        before = self.failsafe.mode
+        mode = self.failsafe.update(ns, age(odo), age(sp))
+        if mode != before:
+            text = f"failsafe: {before} -> {mode} at t={ns / NS_PER_S:.3f} s (odometry age {age(odo):.3f} s, setpoint age {age(sp):.3f} s)"
+            if mode == NOMINAL:
+                self.get_logger().info(text)
+            else:
+                self.get_logger().error(text)
+            self.applied_ns = None
+        eta = np.zeros(3) if odo is None else odo[1][0]
+        if mode == "odometry_lost":
+            cmd = self.failsafe.open_loop(ns)
+            self.loop.torque = np.zeros(3)
+        else:
+            eta, w, vz = odo[1]
+            if mode == "setpoint_lost":
+                self.loop.set_setpoint(self.failsafe.setpoint(ns, eta, vz))
+            elif sp is not None and sp[0] != self.applied_ns:
+                self.loop.set_setpoint(sp[1])
+                self.applied_ns = sp[0]
+            self._update_efficiency(ns)
+            try:
+                cmd = self.loop.step(eta, w)
+            except FloatingPointError as exc:
+                self.accept("odometry", f"control law failed ({exc})")
+                cmd = self.last_command
+        safe = safe_rotor_command(cmd, self.airframe.rotor_speed_max)
+        cmd = self.last_command if safe is None else safe
+        self.last_command = cmd
+        self._publish(ns, eta, cmd, mode, age(odo), age(sp))
+
+    def _update_efficiency(self, ns: int) -> None:
+        if self.scenario is None:
+            return
+        eff = known_efficiency(self.scenario, ns / NS_PER_S)
+        if eff is not None and eff != self.efficiency:
+            self.loop.mixer.set_efficiency(eff)
+            self.efficiency = eff
+            self.get_logger().warning(f"rotor efficiencies now {eff}: re-allocating")
+
+    def _publish(self, ns: int, eta: np.ndarray, cmd: np.ndarray, mode: str, odom_age: float, sp_age: float) -> None:
         dbg = self.loop.law.debug()
         sp = self.loop.setpoint
         out = [
@@ -154,7 +240,9 @@ class AttitudeNode(GraphNode):
             if k in dbg:
                 out.append((self.debug_pubs[k], vector_msg(ns, BODY_FRAME, dbg[k])))
         out.append((self.motor_pub, motor_msg(ns, cmd)))
-        self.tick.answer(ns, out)
+        ages = {"odometry age [s]": f"{odom_age:.3f}", "setpoint age [s]": f"{sp_age:.3f}"}
+        lost = self.odom_link.dropped + self.sp_link.dropped
+        self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode][0], {**ages, "lost by message faults": lost}))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -15,6 +15,7 @@ from typing import Any
 
 import rclpy
 from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
@@ -25,6 +26,7 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint
 
 from hexrotor_control.params import ParameterError, ParamSpec
+from hexrotor_control.safety import INPUT_PARAMS, stamp_problem
 from hexrotor_control.series import from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array  # noqa: F401 (re-exported)
 from hexrotor_control.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.rotation import euler_to_quat, rotate
@@ -43,6 +45,9 @@ LOCKSTEP_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, histo
 #: Latched topics (``recorder/ready``, ``reference_path``): a late subscriber still gets the last message.
 LATCHED_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 READY_TOPIC = "recorder/ready"
+#: Each node's input counters and failsafe mode (diagnostic_msgs/DiagnosticArray, as ``/diagnostics``).
+DIAGNOSTICS_TOPIC = "diagnostics"
+DIAGNOSTICS_PERIOD_NS = 1_000_000_000  # every second of graph time, and on every mode change
 
 
 def qos(lockstep: bool) -> QoSProfile:
@@ -224,6 +229,61 @@ class GraphNode(Node):
         self.observers = self.declare_parameter("observers", 0, desc).value
         self._matched = self.observers == 0
         self._counted: list[_CountedPublisher] = []
+        self.limits: dict[str, Any] = {}
+        self.received: dict[str, int] = {}
+        self.dropped: dict[str, dict[str, int]] = {}
+        self.diag_pub: _CountedPublisher | None = None
+        self._diag_last: tuple[int, str] | None = None
+
+    # ------------------------------------------------------------- inputs
+    def declare_inputs(self, q: QoSProfile, limits: dict[str, Any] | None = None) -> None:
+        """The ``inputs.*`` limits (declared here unless given) and the diagnostics publisher."""
+        self.limits = limits if limits is not None else declare(self, INPUT_PARAMS, "inputs.")
+        self.diag_pub = self.counted_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, q)
+
+    def now_ns(self) -> int | None:
+        """The graph's time (``/clock`` with ``use_sim_time``), None before there is one.
+
+        Stamps are graph time; a node on the system clock has nothing to compare them with,
+        so its stamp checks are off (the bringup sets ``use_sim_time`` on every node).
+        """
+        clock = self.get_clock()
+        if not getattr(clock, "ros_time_is_active", False):
+            return None
+        n = clock.now().nanoseconds
+        return n if n > 0 else None
+
+    def stamp_ok(self, topic: str, ns: int) -> bool:
+        """Count a message on ``topic`` and check its stamp against the node's clock."""
+        self.received[topic] = self.received.get(topic, 0) + 1
+        return self.accept(topic, stamp_problem(ns, self.now_ns(), self.limits))
+
+    def accept(self, topic: str, problem: str | None) -> bool:
+        """True for a good message; a bad one is counted by reason and logged (throttled)."""
+        if problem is None:
+            return True
+        kind = problem.split(" (")[0]
+        per = self.dropped.setdefault(topic, {})
+        per[kind] = per.get(kind, 0) + 1
+        self.get_logger().warning(f"dropped a message on {topic}: {problem} ({sum(per.values())} dropped on this topic)", throttle_duration_sec=2.0)
+        return False
+
+    def diagnostics(self, ns: int, mode: str, level: int, values: dict[str, object] | None = None) -> DiagnosticArray | None:
+        """A DiagnosticArray when one is due (mode change, or a second since the last), else None."""
+        if self.diag_pub is None:
+            return None
+        last = self._diag_last
+        if last is not None and last[1] == mode and ns - last[0] < DIAGNOSTICS_PERIOD_NS:
+            return None
+        self._diag_last = (ns, mode)
+        st = DiagnosticStatus(level=bytes([level]), name=self.get_fully_qualified_name(), message=mode, hardware_id="hexrotor")
+        kv = {"mode": mode, **(values or {})}
+        kv.update({f"received {t}": n for t, n in sorted(self.received.items())})
+        kv.update({f"dropped {t}: {k}": n for t, per in sorted(self.dropped.items()) for k, n in sorted(per.items())})
+        st.values = [KeyValue(key=k, value=str(v)) for k, v in kv.items()]
+        arr = DiagnosticArray(status=[st])
+        arr.header.stamp = to_msg_time(ns)
+        return arr
 
     def counted_publisher(self, msg_type, topic: str, qos: QoSProfile) -> _CountedPublisher:  # noqa: ANN001
         """``create_publisher`` that counts every publish."""
@@ -244,9 +304,17 @@ class GraphNode(Node):
             self._matched = all(p.get_subscription_count() >= self.observers + extra.get(p.topic_name, 0) for p in self._counted)
         return self._matched
 
+    def with_diagnostics(self, out: list, ns: int, mode: str, level: int, values: dict[str, object] | None = None) -> list:
+        """``out`` (``(publisher, message)`` pairs of a tick's answer) plus diagnostics when they are due."""
+        diag = self.diagnostics(ns, mode, level, values)
+        return out if diag is None else [*out, (self.diag_pub, diag)]
+
     def stats(self) -> dict:
         """What this node did, for the bringup's report."""
-        return {"node": self.get_fully_qualified_name(), "published": dict(self.published)}
+        out = {"node": self.get_fully_qualified_name(), "published": dict(self.published)}
+        if self.dropped:
+            out["dropped"] = {t: dict(per) for t, per in self.dropped.items()}
+        return out
 
     def write_stats(self) -> None:
         """Write :meth:`stats` to ``stats_file`` if one was given."""
@@ -261,14 +329,20 @@ class GraphNode(Node):
 def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
     """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
     args = sys.argv if argv is None else argv
-    rclpy.init(args=args)
+    try:
+        rclpy.init(args=args)
+    except Exception as exc:  # RCLError: an unreadable or malformed --params-file, a bad --ros-args
+        print(f"[ERROR] cannot start: {str(exc).removeprefix('failed to initialize rcl: ')}", file=sys.stderr)
+        return 2
+    files = [args[i + 1] for i, a in enumerate(args[:-1]) if a == "--params-file"]
     node = None
     code = 0
     try:
         node = factory()
         rclpy.spin(node)
     except StartupError as exc:
-        print(f"[ERROR] {exc}", file=sys.stderr)
+        where = f" (parameter files: {', '.join(files)})" if files and "parameter '" in str(exc) else ""
+        print(f"[ERROR] {exc}{where}", file=sys.stderr)
         code = 2
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0

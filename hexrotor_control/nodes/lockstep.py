@@ -8,6 +8,7 @@ controllers' internal state advances exactly once per tick.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable, Sequence
 
 
@@ -46,3 +47,40 @@ class TickCache:
         publish()
         self.last_ns = ns
         self._replay = publish
+
+
+class InputWait:
+    """Lockstep: a tick waits for an input, at most ``limit`` s of wall time once it has been flowing.
+
+    Before the input's first message waiting is start-up (nodes start in any order), not
+    loss. After ``limit`` the input is *absent*: ticks stop waiting for it until it is back,
+    and graph time moves on, so the input's age crosses its failsafe timeout.
+    """
+
+    def __init__(self, limit: float) -> None:
+        self.limit = limit
+        self.flowing = False
+        self.absent = False
+        self._since: float | None = None
+
+    def arrived(self) -> bool:
+        """A message of the input came; True when it had been given up on (it is back)."""
+        self.flowing = True
+        back, self.absent = self.absent, False
+        return back
+
+    def blocks(self, present: bool) -> bool:
+        """True while the tick must wait (the input for this tick is not ``present`` and not given up on)."""
+        if present or self.absent:
+            self._since = None
+            return False
+        if self._since is None:
+            self._since = time.monotonic()
+        return True
+
+    def expired(self) -> bool:
+        """True (once) when the current wait has lasted ``limit``: the input is now absent."""
+        if self._since is None or not self.flowing or time.monotonic() - self._since < self.limit:
+            return False
+        self.absent = True
+        return True

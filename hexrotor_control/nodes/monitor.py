@@ -19,7 +19,7 @@ from std_msgs.msg import Header
 
 from hexrotor_control.series import SERIES_TOPICS, build_series, from_msg_time
 
-from .common import LATCHED_QOS, READY_TOPIC, message_class
+from .common import DIAGNOSTICS_TOPIC, LATCHED_QOS, READY_TOPIC, message_class
 
 RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
 
@@ -29,7 +29,8 @@ TOPICS: dict[str, type] = {topic: message_class(kind) for topic, kind in SERIES_
 
 def expected_topics(attitude_only: bool) -> list[str]:
     """Topics that have a publisher in a graph (no position node in an attitude-only scenario)."""
-    return [t for t in TOPICS if not (attitude_only and (t.startswith("debug/position/") or t == "command/trajectory"))]
+    series = [t for t in TOPICS if not (attitude_only and (t.startswith("debug/position/") or t == "command/trajectory"))]
+    return [*series, DIAGNOSTICS_TOPIC]
 
 
 class Monitor(Node):
@@ -55,6 +56,11 @@ class Monitor(Node):
             ("reference_path", message_class("nav_msgs/msg/Path"), LATCHED_QOS),
         ):
             self.create_subscription(kind, topic, self._counter(topic), q)
+        #: (node, stamp ns, mode) of every diagnostics status heard, in arrival order
+        self.modes: list[tuple[str, int, str]] = []
+        self.subs[DIAGNOSTICS_TOPIC] = self.create_subscription(
+            message_class("diagnostic_msgs/msg/DiagnosticArray"), DIAGNOSTICS_TOPIC, self._on_diagnostics, RECORD_QOS
+        )
         self.ready = False
         self._expect = list(expect or [])
         self._ready_pub = self.create_publisher(Header, READY_TOPIC, LATCHED_QOS)
@@ -68,6 +74,19 @@ class Monitor(Node):
         msg.stamp = self.get_clock().now().to_msg()
         self._ready_pub.publish(msg)
         self._ready_timer.cancel()
+
+    def _on_diagnostics(self, msg) -> None:  # noqa: ANN001
+        self.counts[DIAGNOSTICS_TOPIC] += 1
+        for st in msg.status:
+            self.modes.append((st.name, from_msg_time(msg.header.stamp), st.message))
+
+    def failsafes(self) -> dict[str, tuple[int, str]]:
+        """First non-nominal mode each node reported: node -> (stamp ns, mode)."""
+        out: dict[str, tuple[int, str]] = {}
+        for name, ns, mode in self.modes:
+            if mode not in ("nominal", "running", "scenario", "goal") and name not in out:
+                out[name] = (ns, mode)
+        return out
 
     def _make(self, topic: str):  # noqa: ANN202
         def cb(msg) -> None:  # noqa: ANN001

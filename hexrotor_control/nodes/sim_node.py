@@ -26,6 +26,7 @@ from std_msgs.msg import Header
 
 from hexrotor_control.loops import RATE_PARAMS
 from hexrotor_control.params import ParamSpec
+from hexrotor_control.safety import Link, motor_problem
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import SimulatedVehicle
 
@@ -65,6 +66,8 @@ class SimNode(GraphNode):
         self.failure: str | None = None
         self.odom_pub = self.counted_publisher(Odometry, "odometry", q)
         self.clock_pub = self.counted_publisher(ClockMsg, "/clock", q) if p["publish_clock"] else None
+        self.declare_inputs(q)
+        self.command_link = Link("command/motor_speed", sc.message_faults)
         self.create_subscription(JointState, "command/motor_speed", self._on_command, q)
         self.commands_received = 0
         self.odometry_published = 0
@@ -85,6 +88,10 @@ class SimNode(GraphNode):
             self._publish_tick()
             self.create_timer(self.vehicle.period / self._rtf, self._wall_tick, clock=self._steady)
 
+    def now_ns(self) -> int | None:
+        """The sim owns time: its clock is the vehicle's."""
+        return self.vehicle.stamp_ns
+
     # ---------------------------------------------------------------- publish
     def _publish_tick(self, count: bool = True) -> None:
         v = self.vehicle
@@ -93,6 +100,10 @@ class SimNode(GraphNode):
             self.clock_pub.publish(ClockMsg(clock=to_msg_time(ns)))
         p, vel, q, w = v.measure()
         self.odom_pub.publish(odometry_msg(ns, p, vel, q, w))
+        if count:
+            diag = self.diagnostics(ns, "running", 0, {"lost by message faults": self.command_link.dropped})
+            if diag is not None:
+                self.diag_pub.publish(diag)
         self.odometry_published += 1
         self.ticks_published += count
         self._last_send = time.monotonic()
@@ -106,6 +117,7 @@ class SimNode(GraphNode):
         self.started = True
         self.wall_start = time.monotonic()
         self._publish_tick()
+        self.get_logger().info(f"every subscriber and observer matched: tick 0 published, flying '{self.vehicle.scenario.name}'")
 
     def _resend(self) -> None:
         """Lockstep: the tick has waited a while; send it again (same sample, same stamp)."""
@@ -129,17 +141,25 @@ class SimNode(GraphNode):
         self._publish_tick()
 
     def _on_command(self, msg: JointState) -> None:
+        """A rotor command: checked, passed through the scenario's message faults, clamped by the plant.
+
+        A bad or lost command leaves the previous one applied (what an ESC does); in lockstep
+        it still completes its tick, so a controller's garbage cannot stall the simulation.
+        """
         if self.finished:
             return
-        speeds = np.asarray(msg.velocity, dtype=float)
-        if speeds.shape != (6,) or not np.all(np.isfinite(speeds)):
-            self.get_logger().error(f"ignoring malformed motor command: {list(msg.velocity)}")
+        ns = from_msg_time(msg.header.stamp)
+        if not self.stamp_ok("command/motor_speed", ns):
             return
         self.commands_received += 1
+        if self.accept("command/motor_speed", motor_problem(msg)):
+            self.command_link.offer(ns, np.asarray(msg.velocity, dtype=float))
+        latest = self.command_link.latest(self.vehicle.stamp_ns if self.lockstep else ns)
+        speeds = np.array(self.vehicle.plant.command) if latest is None else latest[1]
         if not self.lockstep:
             self._command = speeds
             return
-        if from_msg_time(msg.header.stamp) != self.vehicle.stamp_ns:
+        if ns != self.vehicle.stamp_ns:
             return  # an answer to an earlier (re-sent) tick
         self._advance(speeds)
 

@@ -20,13 +20,27 @@ from trajectory_msgs.msg import MultiDOFJointTrajectory
 
 from hexrotor_control.loops import RATE_PARAMS
 from hexrotor_control.params import ParamSpec
+from hexrotor_control.safety import pose_problem
 from hexrotor_control.trajectory import MinimumJerk, ScenarioReference
 from hexrotor_sim.rotation import quat_to_euler
 from hexrotor_sim.run import attitude_setpoint
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import nominal_airframe
 
-from .common import LATCHED_QOS, NS_PER_S, GraphNode, StartupError, declare, from_msg_time, qos, run_node, setpoint_msgs, to_msg_time, trajectory_msg
+from .common import (
+    LATCHED_QOS,
+    NS_PER_S,
+    WORLD_FRAME,
+    GraphNode,
+    StartupError,
+    declare,
+    from_msg_time,
+    qos,
+    run_node,
+    setpoint_msgs,
+    to_msg_time,
+    trajectory_msg,
+)
 from .lockstep import TickCache
 
 PARAMS: tuple[ParamSpec, ...] = (
@@ -64,6 +78,7 @@ class TrajectoryNode(GraphNode):
             # the whole reference once, latched, for Foxglove's 3D panel and the analysis
             self.path_pub = self.counted_publisher(Path, "reference_path", LATCHED_QOS)
             self.path_pub.publish(self._path())
+        self.declare_inputs(q)
         self.create_subscription(PoseStamped, "command/pose", self._on_goal, q)
         if p["lockstep"]:
             self.create_subscription(Odometry, "odometry", self._on_odometry, q)
@@ -98,15 +113,16 @@ class TrajectoryNode(GraphNode):
         if self.attitude_only:
             af = self.airframe
             q, th = setpoint_msgs(ns, attitude_setpoint(self.scenario, t, af.mass, af.gravity))
-            self.tick.answer(ns, [(self.att_pub, q), (self.thrust_pub, th)])
+            out = [(self.att_pub, q), (self.thrust_pub, th)]
         else:
-            self.tick.answer(ns, [(self.traj_pub, trajectory_msg(ns, self.reference_at(t)))])
+            out = [(self.traj_pub, trajectory_msg(ns, self.reference_at(t)))]
+        self.tick.answer(ns, self.with_diagnostics(out, ns, "goal" if self.goal is not None else "scenario", 0))
 
     def _on_odometry(self, msg: Odometry) -> None:
         if not self.observers_matched():
             return  # lockstep start: the sim re-sends this tick until it is answered
         ns = from_msg_time(msg.header.stamp)
-        if not self.tick.due(ns):
+        if not self.stamp_ok("odometry", ns) or not self.tick.due(ns):
             return
         self._publish(ns)
 
@@ -117,11 +133,11 @@ class TrajectoryNode(GraphNode):
         if self.attitude_only:
             self.get_logger().warning("attitude-only scenario: command/pose ignored")
             return
+        self.received["command/pose"] = self.received.get("command/pose", 0) + 1
+        if not self.accept("command/pose", pose_problem(msg, self.limits, WORLD_FRAME)):
+            return
         p, o = msg.pose.position, msg.pose.orientation
         goal = np.array([p.x, p.y, p.z])
-        if not np.all(np.isfinite(goal)):
-            self.get_logger().error("ignoring non-finite goal")
-            return
         yaw = quat_to_euler(o.x, o.y, o.z, o.w)[2] if (o.x, o.y, o.z, o.w) != (0.0, 0.0, 0.0, 0.0) else 0.0
         t = self.last_ns / NS_PER_S
         self.goal = MinimumJerk(self.reference_at(t), goal, yaw, t, self.goal_max_speed)

@@ -1,0 +1,383 @@
+"""Input checks, emulated link faults and failsafes. No ROS import.
+
+Three pieces the nodes wrap around the control loops (``docs/reliability.md``):
+
+* **checks**: each incoming message is read field by field (works on rclpy messages and on
+  messages decoded from a bag alike); a check returns ``None`` for a good message or the
+  reason it is bad (non-finite, non-unit quaternion, wrong frame, out of range, stamp from
+  the future or far past). A bad message never reaches a control law.
+* :class:`Link`: the scenario's ``message_faults`` (drop with a probability, fixed delay) as
+  seen by a receiver. Drops are a deterministic function of the topic, seed and stamp, so
+  lockstep runs stay reproducible and every receiver of a topic loses the same samples.
+* :class:`AttitudeFailsafe` / :class:`PositionFailsafe`: what each loop does when an input
+  has not been fresh for its timeout (ages in the graph's time, i.e. sim time).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Iterable, Sequence
+from typing import Any
+
+import numpy as np
+
+from .params import ParamSpec, resolve
+from .types import AttitudeSetpoint, PositionReference
+
+NS_PER_S = 1_000_000_000
+
+#: Input limits shared by every node (``inputs.*`` parameters of each node).
+INPUT_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("max_position", 1e4, 1.0, 1e7, "m", "largest |position| accepted in odometry, references and goals"),
+    ParamSpec("max_speed", 100.0, 0.1, 1e4, "m/s", "largest |velocity| accepted"),
+    ParamSpec("max_acceleration", 100.0, 0.1, 1e4, "m/s^2", "largest |acceleration| accepted in references"),
+    ParamSpec("max_body_rate", 100.0, 0.1, 1e4, "rad/s", "largest |angular velocity| accepted in odometry"),
+    ParamSpec("quaternion_tolerance", 1e-3, 1e-9, 0.5, "", "largest | |q| - 1 | accepted"),
+    ParamSpec("future_tolerance", 0.5, 0.0, 60.0, "s", "a stamp later than the node's clock by more than this is refused"),
+    ParamSpec("max_age", 1.0, 0.0, 3600.0, "s", "a stamp older than the node's clock by more than this is refused (0 = no limit)"),
+)
+
+#: Failsafe settings of the attitude node (``failsafe.*``).
+ATTITUDE_FAILSAFE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("odometry_timeout", 0.1, 0.0, 60.0, "s", "odometry older than this: open-loop descent, then motors cut"),
+    ParamSpec("setpoint_timeout", 0.5, 0.0, 60.0, "s", "setpoints older than this: level attitude, thrust held, then descent"),
+    ParamSpec("hold_time", 1.0, 0.0, 600.0, "s", "setpoint lost: time level with the last thrust before descending"),
+    ParamSpec("descent_rate", 0.5, 0.05, 10.0, "m/s", "setpoint lost: vertical speed of the descent"),
+    ParamSpec("descent_gain", 2.0, 0.1, 50.0, "1/s", "setpoint lost: vertical-speed gain of the descent"),
+    ParamSpec("open_loop_thrust_ratio", 0.9, 0.0, 1.5, "", "odometry lost: collective thrust on equal rotor speeds, fraction of the weight"),
+    ParamSpec("cut_after", 2.0, 0.0, 600.0, "s", "odometry lost: time of open-loop descent before the motors are cut"),
+    ParamSpec("setpoint_tilt_max_deg", 60.0, 1.0, 89.0, "deg", "setpoints tilted more than this are refused as out of range"),
+    ParamSpec("input_wait", 1.0, 0.05, 600.0, "s", "lockstep: wall time a tick waits for a missing input before going on without it"),
+)
+
+#: Failsafe settings of the position node (``failsafe.*``).
+POSITION_FAILSAFE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("odometry_timeout", 0.1, 0.0, 60.0, "s", "odometry older than this: level setpoint at hover thrust"),
+    ParamSpec("reference_timeout", 0.5, 0.0, 60.0, "s", "reference older than this: hold the position where it was lost"),
+    ParamSpec("input_wait", 1.0, 0.05, 600.0, "s", "lockstep: wall time a tick waits for a missing input before going on without it"),
+)
+
+
+# ------------------------------------------------------------------------ checks
+def _finite(values: Iterable[float]) -> bool:
+    try:
+        return all(math.isfinite(v) for v in values)
+    except TypeError:
+        return False
+
+
+def _norm(values: Sequence[float]) -> float:
+    return math.sqrt(sum(v * v for v in values))
+
+
+def _vec(v: Any) -> tuple[float, float, float]:
+    return (v.x, v.y, v.z)
+
+
+def _quat(q: Any) -> tuple[float, float, float, float]:
+    return (q.x, q.y, q.z, q.w)
+
+
+def _vector_problem(name: str, v: Sequence[float], limit: float) -> str | None:
+    if not _finite(v):
+        return f"non-finite {name}"
+    if _norm(v) > limit:
+        return f"{name} out of range (|{name}| > {limit:g})"
+    return None
+
+
+def _quaternion_problem(q: Sequence[float], tol: float) -> str | None:
+    if not _finite(q):
+        return "non-finite quaternion"
+    if abs(_norm(q) - 1.0) > tol:
+        return f"non-unit quaternion (|q| = {_norm(q):.6g})"
+    return None
+
+
+def _frame_problem(header: Any, frame: str) -> str | None:
+    if header.frame_id != frame:
+        return f"frame_id {header.frame_id!r} (expected {frame!r})"
+    return None
+
+
+def stamp_problem(stamp_ns: int, now_ns: int | None, limits: dict[str, Any]) -> str | None:
+    """Reason a stamp is refused against the receiver's clock (``None`` = no clock yet)."""
+    if now_ns is None or now_ns <= 0:
+        return None
+    if stamp_ns > now_ns + limits["future_tolerance"] * NS_PER_S:
+        return f"stamp from the future ({(stamp_ns - now_ns) / NS_PER_S:.3f} s ahead)"
+    if limits["max_age"] > 0 and stamp_ns < now_ns - limits["max_age"] * NS_PER_S:
+        return f"stamp from the far past ({(now_ns - stamp_ns) / NS_PER_S:.3f} s old)"
+    return None
+
+
+def odometry_problem(m: Any, limits: dict[str, Any], world: str, body: str) -> str | None:
+    """Reason an Odometry message is refused, or None."""
+    pose, twist = m.pose.pose, m.twist.twist
+    return (
+        _frame_problem(m.header, world)
+        or (None if m.child_frame_id == body else f"child_frame_id {m.child_frame_id!r} (expected {body!r})")
+        or _vector_problem("position", _vec(pose.position), limits["max_position"])
+        or _quaternion_problem(_quat(pose.orientation), limits["quaternion_tolerance"])
+        or _vector_problem("velocity", _vec(twist.linear), limits["max_speed"])
+        or _vector_problem("angular velocity", _vec(twist.angular), limits["max_body_rate"])
+    )
+
+
+def trajectory_problem(m: Any, limits: dict[str, Any], world: str) -> str | None:
+    """Reason a MultiDOFJointTrajectory reference is refused, or None (its first point is used)."""
+    bad = _frame_problem(m.header, world)
+    if bad:
+        return bad
+    if not m.points or not m.points[0].transforms:
+        return "empty trajectory (no point or no transform)"
+    pt = m.points[0]
+    tf = pt.transforms[0]
+    bad = _vector_problem("position", _vec(tf.translation), limits["max_position"]) or _quaternion_problem(_quat(tf.rotation), limits["quaternion_tolerance"])
+    if bad:
+        return bad
+    if pt.velocities:
+        v = pt.velocities[0]
+        bad = _vector_problem("velocity", _vec(v.linear), limits["max_speed"]) or _vector_problem("yaw rate", _vec(v.angular), limits["max_body_rate"])
+    if not bad and pt.accelerations:
+        bad = _vector_problem("acceleration", _vec(pt.accelerations[0].linear), limits["max_acceleration"])
+    return bad
+
+
+def attitude_setpoint_problem(m: Any, limits: dict[str, Any], world: str, tilt_max: float) -> str | None:
+    """Reason a QuaternionStamped attitude setpoint is refused, or None."""
+    q = _quat(m.quaternion)
+    bad = _frame_problem(m.header, world) or _quaternion_problem(q, limits["quaternion_tolerance"])
+    if bad:
+        return bad
+    x, y, z, w = (c / _norm(q) for c in q)
+    cos_tilt = 1.0 - 2.0 * (x * x + y * y)  # body z . world z
+    if cos_tilt < math.cos(tilt_max):
+        return f"setpoint tilt {math.degrees(math.acos(max(-1.0, min(1.0, cos_tilt)))):.1f} deg above {math.degrees(tilt_max):.1f} deg"
+    return None
+
+
+def thrust_problem(m: Any, body: str, max_thrust: float) -> str | None:
+    """Reason a Vector3Stamped collective thrust setpoint (z, N) is refused, or None."""
+    bad = _frame_problem(m.header, body)
+    if bad:
+        return bad
+    v = _vec(m.vector)
+    if not _finite(v):
+        return "non-finite thrust"
+    if not 0.0 <= v[2] <= max_thrust:
+        return f"thrust {v[2]:.6g} N outside [0, {max_thrust:.6g}] N"
+    return None
+
+
+def motor_problem(m: Any, n: int = 6) -> str | None:
+    """Reason a JointState rotor command is refused, or None (the range is the plant's to clamp)."""
+    v = m.velocity
+    if len(v) != n:
+        return f"{len(v)} rotor speeds (expected {n})"
+    if not _finite(v):
+        return "non-finite rotor speed"
+    return None
+
+
+def pose_problem(m: Any, limits: dict[str, Any], world: str) -> str | None:
+    """Reason a PoseStamped goal is refused, or None (an all-zero quaternion means 'keep yaw')."""
+    q = _quat(m.pose.orientation)
+    bad = _frame_problem(m.header, world) if m.header.frame_id else None
+    bad = bad or _vector_problem("position", _vec(m.pose.position), limits["max_position"])
+    if bad or q == (0.0, 0.0, 0.0, 0.0):
+        return bad
+    return _quaternion_problem(q, limits["quaternion_tolerance"])
+
+
+def input_limits(values: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Checked input limits (defaults overlaid with ``values``)."""
+    return resolve(INPUT_PARAMS, values, "inputs")
+
+
+def safe_rotor_command(w: np.ndarray, w_max: float) -> np.ndarray | None:
+    """``w`` clipped to ``[0, w_max]``, or None when it is not six finite numbers."""
+    w = np.asarray(w, dtype=float)
+    if w.shape != (6,) or not np.all(np.isfinite(w)):
+        return None
+    return np.clip(w, 0.0, w_max)
+
+
+# ------------------------------------------------------------------ link faults
+def _unit_hash(*keys: int) -> float:
+    """Deterministic uniform number in [0, 1) from integers (splitmix64)."""
+    x = 0x9E3779B97F4A7C15
+    for k in keys:
+        x = (x ^ (k & 0xFFFFFFFFFFFFFFFF)) & 0xFFFFFFFFFFFFFFFF
+        x = (x + 0x9E3779B97F4A7C15) & 0xFFFFFFFFFFFFFFFF
+        z = x
+        z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & 0xFFFFFFFFFFFFFFFF
+        z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & 0xFFFFFFFFFFFFFFFF
+        x = z ^ (z >> 31)
+    return (x >> 11) / float(1 << 53)
+
+
+def _topic_key(topic: str) -> int:
+    return int.from_bytes(topic.encode()[:8].ljust(8, b"\0"), "little") ^ len(topic)
+
+
+class Link:
+    """One topic as its receiver sees it under the scenario's message faults.
+
+    Parameters
+    ----------
+    topic : str
+        Relative topic name (``odometry``, ``command/trajectory``, ...).
+    faults : sequence
+        Entries of the scenario's ``message_faults`` (objects with ``topic``, ``drop``,
+        ``delay``, ``start``, ``end``, ``seed``); those of other topics are ignored.
+    also : sequence of str
+        More topics whose faults act on this one (the two halves of a setpoint).
+
+    Notes
+    -----
+    A sample stamped ``s`` is lost when ``hash(seed, topic, s) < drop`` and is otherwise
+    visible from receiver time ``s + delay``; ``start <= s < end`` selects the faults that
+    act on it. :meth:`offer` takes every sample; :meth:`latest` gives the newest visible one.
+    """
+
+    def __init__(self, topic: str, faults: Sequence[Any] = (), also: Sequence[str] = ()) -> None:
+        self.topic = topic
+        self.faults = [f for f in faults if f.topic == topic or f.topic in also]
+        self._key = _topic_key(topic)
+        self._queue: deque[tuple[int, int, Any]] = deque()  # (visible_ns, stamp_ns, payload)
+        self._last_offered: int | None = None
+        self.current: tuple[int, Any] | None = None
+        self.dropped = 0
+
+    def _fate(self, stamp_ns: int) -> int | None:
+        """Delay (ns) of a sample, or None when it is lost."""
+        delay = 0
+        t = stamp_ns / NS_PER_S
+        for f in self.faults:
+            if f.start <= t and (f.end is None or t < f.end):
+                if f.drop > 0.0 and _unit_hash(f.seed, self._key, stamp_ns) < f.drop:
+                    return None
+                delay = max(delay, round(f.delay * NS_PER_S))
+        return delay
+
+    def offer(self, stamp_ns: int, payload: Any) -> None:
+        """A sample arrived (a re-sent stamp is ignored)."""
+        if self._last_offered is not None and stamp_ns <= self._last_offered:
+            return
+        self._last_offered = stamp_ns
+        delay = self._fate(stamp_ns) if self.faults else 0
+        if delay is None:
+            self.dropped += 1
+            return
+        self._queue.append((stamp_ns + delay if delay else -1, stamp_ns, payload))  # undelayed: visible at once
+
+    def latest(self, now_ns: int) -> tuple[int, Any] | None:
+        """Newest sample visible at ``now_ns`` as ``(stamp_ns, payload)``, None before the first."""
+        q = self._queue
+        while q and q[0][0] <= now_ns:
+            _, stamp, payload = q.popleft()
+            if self.current is None or stamp > self.current[0]:
+                self.current = (stamp, payload)
+        return self.current
+
+    def age(self, now_ns: int) -> float:
+        """Seconds since the newest visible sample was stamped (inf before the first)."""
+        cur = self.latest(now_ns)
+        return math.inf if cur is None else (now_ns - cur[0]) / NS_PER_S
+
+
+# -------------------------------------------------------------------- failsafes
+NOMINAL = "nominal"
+
+
+class AttitudeFailsafe:
+    """The attitude node's failsafe modes (``docs/reliability.md``).
+
+    * ``setpoint_lost`` (setpoints older than ``setpoint_timeout``): level attitude with the
+      yaw and thrust of the last good setpoint for ``hold_time``, then a descent at
+      ``descent_rate`` closed on the odometry's vertical speed.
+    * ``odometry_lost`` (odometry older than ``odometry_timeout``): no feedback is left, so
+      every rotor turns at the speed giving ``open_loop_thrust_ratio`` of the weight for
+      ``cut_after`` seconds, then the motors are cut.
+    Fresh inputs end a failsafe.
+    """
+
+    def __init__(self, params: dict[str, Any] | None, mass: float, gravity: float, thrust_coefficient: float, rotor_speed_max: float) -> None:
+        self.p = resolve(ATTITUDE_FAILSAFE_PARAMS, params, "failsafe")
+        self.mass, self.gravity = mass, gravity
+        w2 = self.p["open_loop_thrust_ratio"] * mass * gravity / (6.0 * thrust_coefficient)
+        self.open_loop_speed = min(math.sqrt(w2), rotor_speed_max)
+        self.mode = NOMINAL
+        self.since_ns = 0
+        self.last_good: AttitudeSetpoint | None = None
+
+    def update(self, now_ns: int, odometry_age: float, setpoint_age: float) -> str:
+        """The mode at ``now_ns`` from the inputs' ages (s); remembers when it changed."""
+        if odometry_age > self.p["odometry_timeout"]:
+            mode = "odometry_lost"
+        elif setpoint_age > self.p["setpoint_timeout"] and self.last_good is not None:
+            mode = "setpoint_lost"
+        else:
+            mode = NOMINAL
+        if mode != self.mode:
+            self.mode, self.since_ns = mode, now_ns
+        return mode
+
+    def elapsed(self, now_ns: int) -> float:
+        """Seconds in the current mode."""
+        return (now_ns - self.since_ns) / NS_PER_S
+
+    def setpoint(self, now_ns: int, eta: np.ndarray, vz: float) -> AttitudeSetpoint:
+        """``setpoint_lost``: level, yaw held; last thrust, then a descent at ``descent_rate``."""
+        last = self.last_good
+        if self.elapsed(now_ns) < self.p["hold_time"]:
+            thrust = last.thrust
+        else:
+            c = max(0.5, math.cos(eta[0]) * math.cos(eta[1]))
+            acc = self.p["descent_gain"] * (-self.p["descent_rate"] - vz)
+            thrust = max(0.0, self.mass * (self.gravity + acc) / c)
+        return AttitudeSetpoint(0.0, 0.0, last.yaw, thrust)
+
+    def open_loop(self, now_ns: int) -> np.ndarray:
+        """``odometry_lost``: equal rotor speeds, then zero after ``cut_after``."""
+        speed = 0.0 if self.elapsed(now_ns) >= self.p["cut_after"] else self.open_loop_speed
+        return np.full(6, speed)
+
+
+class PositionFailsafe:
+    """The position node's failsafe modes (``docs/reliability.md``).
+
+    * ``reference_lost`` (reference older than ``reference_timeout``): hold the position
+      measured when it was lost, at rest, with the last yaw.
+    * ``odometry_lost`` (odometry older than ``odometry_timeout``): a level setpoint at the
+      nominal hover thrust (the attitude loop, which has its own odometry timeout, decides
+      what happens next).
+    """
+
+    def __init__(self, params: dict[str, Any] | None, mass: float, gravity: float) -> None:
+        self.p = resolve(POSITION_FAILSAFE_PARAMS, params, "failsafe")
+        self.hover = mass * gravity
+        self.mode = NOMINAL
+        self.since_ns = 0
+        self.hold: PositionReference | None = None
+        self.last_yaw = 0.0
+
+    def update(self, now_ns: int, odometry_age: float, reference_age: float, position: np.ndarray | None) -> str:
+        """The mode at ``now_ns`` from the inputs' ages (s)."""
+        if odometry_age > self.p["odometry_timeout"]:
+            mode = "odometry_lost"
+        elif reference_age > self.p["reference_timeout"] and position is not None:
+            mode = "reference_lost"
+        else:
+            mode = NOMINAL
+        if mode != self.mode:
+            self.mode, self.since_ns = mode, now_ns
+            if mode == "reference_lost":
+                self.hold = PositionReference(np.array(position, dtype=float), yaw=self.last_yaw)
+        return mode
+
+    def level(self) -> AttitudeSetpoint:
+        """``odometry_lost``: level, last yaw, hover thrust."""
+        return AttitudeSetpoint(0.0, 0.0, self.last_yaw, self.hover)
