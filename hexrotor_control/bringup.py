@@ -427,6 +427,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--real-time", action="store_true", help="1x wall clock instead of lockstep")
     ap.add_argument("--domain-id", type=int, default=int(os.environ.get("ROS_DOMAIN_ID", "0")), help="ROS domain id")
     ap.add_argument("--timeout", type=float, default=600.0, help="give up after this many seconds of wall time")
+    ap.add_argument("--no-figures", action="store_true", help="with --record: no figures from the bag")
     ap.add_argument("--failsafe-grace", type=float, default=3.0, help="when a node dies, keep the rest up this long (s) before stopping")
     ap.add_argument("--record", metavar="DIR", help="record a rosbag2 MCAP bag of every topic into DIR")
     ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
@@ -467,6 +468,15 @@ def main(argv: list[str] | None = None) -> int:
         if not same:
             print("error: the bag does not hold every published message", file=sys.stderr)
             code = code or 1
+        if not a.no_figures and code == 0:
+            from .analysis import figures, read_bag, write_tables
+
+            out = Path(a.record) / "figures" / Path(bag).name
+            out.mkdir(parents=True, exist_ok=True)
+            runs = [read_bag(bag, a.namespace)]  # the plots come from the bag, as a user's own analysis would
+            write_tables(runs, out)
+            for f in figures(runs, out):
+                print(f"figure: {f}")
     return code
 
 

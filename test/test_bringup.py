@@ -58,6 +58,7 @@ def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
     bag = Path(next(line for line in out.splitlines() if line.startswith("bag: ")).split(" ", 1)[1])
     assert bag.parent == tmp_path and (bag / "metadata.yaml").exists()
     assert "MISMATCH" not in out and "| /odometry |" in out
+    assert (tmp_path / "figures" / bag.name / "tracking.png").exists() and "figure: " in out  # the plots, from the bag
 
 
 def test_node_dying_stops_the_graph_nonzero(domain_id):
