@@ -38,6 +38,9 @@ INPUT_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("max_age", 1.0, 0.0, 3600.0, "s", "a stamp older than the node's clock by more than this is refused (0 = no limit)"),
 )
 
+#: Lockstep wait for a missing input, shared by both controller nodes (``failsafe.input_wait``).
+INPUT_WAIT = ParamSpec("input_wait", 1.0, 0.05, 600.0, "s", "lockstep: wall time a tick waits for a missing input before going on without it")
+
 #: Failsafe settings of the attitude node (``failsafe.*``).
 ATTITUDE_FAILSAFE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("odometry_timeout", 0.1, 0.0, 60.0, "s", "odometry older than this: open-loop descent, then motors cut"),
@@ -48,27 +51,27 @@ ATTITUDE_FAILSAFE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("open_loop_thrust_ratio", 0.9, 0.0, 1.5, "", "odometry lost: collective thrust on equal rotor speeds, fraction of the weight"),
     ParamSpec("cut_after", 2.0, 0.0, 600.0, "s", "odometry lost: time of open-loop descent before the motors are cut"),
     ParamSpec("setpoint_tilt_max_deg", 60.0, 1.0, 89.0, "deg", "setpoints tilted more than this are refused as out of range"),
-    ParamSpec("input_wait", 1.0, 0.05, 600.0, "s", "lockstep: wall time a tick waits for a missing input before going on without it"),
+    INPUT_WAIT,
 )
 
 #: Failsafe settings of the position node (``failsafe.*``).
 POSITION_FAILSAFE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("odometry_timeout", 0.1, 0.0, 60.0, "s", "odometry older than this: level setpoint at hover thrust"),
     ParamSpec("reference_timeout", 0.5, 0.0, 60.0, "s", "reference older than this: hold the position where it was lost"),
-    ParamSpec("input_wait", 1.0, 0.05, 600.0, "s", "lockstep: wall time a tick waits for a missing input before going on without it"),
+    INPUT_WAIT,
 )
 
 
 # ------------------------------------------------------------------------ checks
 def _finite(values: Iterable[float]) -> bool:
     try:
-        return all(math.isfinite(v) for v in values)
+        return all(map(math.isfinite, values))
     except TypeError:
         return False
 
 
 def _norm(values: Sequence[float]) -> float:
-    return math.sqrt(sum(v * v for v in values))
+    return math.hypot(*values)
 
 
 def _vec(v: Any) -> tuple[float, float, float]:

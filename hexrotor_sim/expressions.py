@@ -45,9 +45,10 @@ _MATH = {
     "Min": min,
     "Max": max,
 }
+assert set(_MATH) == set(_FUNCS) - {"pi", "e"}, "the checker's functions and sympy's must be the same list"
 
 
-def _check_syntax(text: str, names: set[str], where: str, constants: Mapping[str, float]) -> None:
+def _check_syntax(text: str, constants: Mapping[str, float], where: str) -> None:
     """Refuse anything but numbers, known names, + - * / ** and calls of the known functions.
 
     The text is checked on Python's own syntax tree before sympy sees it, so a scenario file
@@ -61,6 +62,7 @@ def _check_syntax(text: str, names: set[str], where: str, constants: Mapping[str
         raise ExpressionError(f"{where}: cannot parse {text!r}: {getattr(exc, 'msg', exc)}") from None
 
     values = {"pi": math.pi, "e": math.e, **{k: float(v) for k, v in constants.items()}}
+    names = {*_FUNCS, *values, "t"}
 
     def const(node: ast.AST) -> float | None:
         """Value of a constant-only subtree (float arithmetic), None when it depends on ``t``.
@@ -142,7 +144,7 @@ def parse(text: str | float | int, constants: Mapping[str, float], where: str) -
     if isinstance(text, (int, float)):
         return sp.Float(text)
     local = {**_FUNCS, **{k: sp.Float(v) for k, v in constants.items()}, "t": T}
-    _check_syntax(str(text), set(local), where, constants)
+    _check_syntax(str(text), constants, where)
     try:
         expr = parse_expr(
             str(text), local_dict=local, global_dict={"__builtins__": {}, **_sympy_core()}, transformations=standard_transformations, evaluate=True

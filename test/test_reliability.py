@@ -29,7 +29,6 @@ pytest.importorskip("rclpy")
 from builtin_interfaces.msg import Time  # noqa: E402
 from geometry_msgs.msg import PoseStamped, QuaternionStamped, Transform, Twist, Vector3Stamped  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
-from rclpy.time import Time as RclTime  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint  # noqa: E402
 
@@ -58,11 +57,18 @@ def _time(ns):
     return Time(sec=sec, nanosec=ns % 1_000_000_000)
 
 
+def _stamped(draw, m, frame=True):
+    """``m`` with an arbitrary stamp and (optionally) an arbitrary frame_id."""
+    m.header.stamp = _time(draw(stamps))
+    if frame:
+        m.header.frame_id = draw(frames)
+    return m
+
+
 @st.composite
 def odometries(draw):
-    m = Odometry()
-    m.header.stamp = _time(draw(stamps))
-    m.header.frame_id, m.child_frame_id = draw(frames), draw(frames)
+    m = _stamped(draw, Odometry())
+    m.child_frame_id = draw(frames)
     p, o = m.pose.pose.position, m.pose.pose.orientation
     p.x, p.y, p.z, o.x, o.y, o.z, o.w = (draw(wild) for _ in range(7))
     lin, ang = m.twist.twist.linear, m.twist.twist.angular
@@ -72,9 +78,7 @@ def odometries(draw):
 
 @st.composite
 def trajectories(draw):
-    m = MultiDOFJointTrajectory()
-    m.header.stamp = _time(draw(stamps))
-    m.header.frame_id = draw(frames)
+    m = _stamped(draw, MultiDOFJointTrajectory())
     for _ in range(draw(st.integers(0, 2))):
         pt = MultiDOFJointTrajectoryPoint()
         tfs = []
@@ -94,9 +98,7 @@ def trajectories(draw):
 
 @st.composite
 def attitude_setpoints(draw):
-    m = QuaternionStamped()
-    m.header.stamp = _time(draw(stamps))
-    m.header.frame_id = draw(frames)
+    m = _stamped(draw, QuaternionStamped())
     q = m.quaternion
     q.x, q.y, q.z, q.w = (draw(wild) for _ in range(4))
     return m
@@ -104,26 +106,21 @@ def attitude_setpoints(draw):
 
 @st.composite
 def thrusts(draw):
-    m = Vector3Stamped()
-    m.header.stamp = _time(draw(stamps))
-    m.header.frame_id = draw(frames)
+    m = _stamped(draw, Vector3Stamped())
     m.vector.x, m.vector.y, m.vector.z = (draw(wild) for _ in range(3))
     return m
 
 
 @st.composite
 def joint_states(draw):
-    m = JointState()
-    m.header.stamp = _time(draw(stamps))
+    m = _stamped(draw, JointState(), frame=False)
     m.velocity = draw(st.lists(wild, max_size=8))
     return m
 
 
 @st.composite
 def poses(draw):
-    m = PoseStamped()
-    m.header.stamp = _time(draw(stamps))
-    m.header.frame_id = draw(frames)
+    m = _stamped(draw, PoseStamped())
     p, o = m.pose.position, m.pose.orientation
     p.x, p.y, p.z, o.x, o.y, o.z, o.w = (draw(wild) for _ in range(7))
     return m
@@ -155,11 +152,6 @@ class Bus:
     def route(self, topic, callback):
         self.routes.setdefault(topic, []).append(callback)
 
-    def set_time(self, ns):
-        for n in self.nodes.values():
-            if n.get_clock().ros_time_is_active:
-                n.get_clock().set_ros_time_override(RclTime(nanoseconds=ns))
-
     def close(self):
         for n in self.nodes.values():
             n.destroy_node()
@@ -176,7 +168,8 @@ def hover_odometry(ns):
     return odometry_msg(ns, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0))
 
 
-PROPERTY = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+# derandomize: the suite is reproducible (the same cases on every run and in CI); fuzz longer by hand with more max_examples
+PROPERTY = settings(max_examples=150, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 
 
 def test_controller_subscribers_never_put_garbage_on_the_motors(ros_context):
@@ -190,7 +183,6 @@ def test_controller_subscribers_never_put_garbage_on_the_motors(ros_context):
 
     def good_tick():
         ns = state["k"] * TICK
-        bus.set_time(ns)
         if ns % (5 * TICK) == 0:
             pos._on_reference(trajectory_msg(ns, ref(ns / 1e9)))
         odo = hover_odometry(ns)
@@ -276,7 +268,6 @@ def test_trajectory_subscribers_keep_the_reference_finite(ros_context):
         for kind, msg in events:
             (traj._on_goal if kind == "goal" else traj._on_odometry)(msg)
             ns = state["k"] * 5 * TICK
-            bus.set_time(ns)
             traj._on_odometry(hover_odometry(ns))
             state["k"] += 1
         for m in bus.sent.get("command/trajectory", []):
@@ -468,14 +459,21 @@ def mutated_scenarios(draw):
         if key in data and isinstance(data[key], dict) and data[key] and draw(st.booleans()):
             sub = draw(st.sampled_from(sorted(data[key])))
             data[key][sub] = draw(_values)
-        elif key in ("reference",) and draw(st.booleans()):
-            data["reference"]["position"][draw(st.integers(0, 2))] = draw(st.one_of(_expr_text, wild))
+        elif (
+            key == "reference"
+            and isinstance(data.get("reference"), dict)
+            and isinstance(data["reference"].get("position"), list)
+            and data["reference"]["position"]
+            and draw(st.booleans())
+        ):
+            position = data["reference"]["position"]
+            position[draw(st.integers(0, len(position) - 1))] = draw(st.one_of(_expr_text, wild))
         else:
             data[key] = draw(_values)
     return data
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=300, deadline=None, derandomize=True)
 @given(st.one_of(mutated_scenarios(), _values))
 def test_fuzzed_scenario_data_raises_only_scenario_error(data):
     try:
@@ -484,7 +482,7 @@ def test_fuzzed_scenario_data_raises_only_scenario_error(data):
         assert str(exc).strip()
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=150, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(st.one_of(st.text(max_size=200), st.binary(max_size=200), mutated_scenarios().map(yaml.safe_dump)))
 def test_fuzzed_scenario_files_raise_only_scenario_error(tmp_path, content):
     path = tmp_path / "fuzz.yaml"

@@ -62,8 +62,14 @@ def test_trajectory_node_flies_to_a_command_pose_goal(ros_context):
             ex.spin_once(timeout_sec=0.02)
         assert traj.goal is not None
         t_end = traj.goal.duration
-        mid = tick(round(0.5 * t_end / 0.02) * 20_000_000)
-        end = tick(round((t_end + 0.2) / 0.02) * 20_000_000)
+
+        def tick_to(k):  # lockstep ticks in order: steps of 0.4 s (a jump beyond inputs.future_tolerance is refused)
+            for j in range(20, k, 20):
+                tick(j * 20_000_000)
+            return tick(k * 20_000_000)
+
+        mid = tick_to(round(0.5 * t_end / 0.02))
+        end = tick_to(round((t_end + 0.2) / 0.02))
         np.testing.assert_allclose(end.position, [0.5, -0.5, 1.0], atol=1e-9)
         assert 0.2 < np.linalg.norm(mid.position - np.array([0.5, -0.5, 1.0])) < 1.0  # on its way
         assert np.abs(end.velocity).max() < 1e-9

@@ -28,12 +28,11 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
-from rclpy.clock import Clock, ClockType
 from sensor_msgs.msg import JointState
 
 from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups
 from hexrotor_control.params import ParameterError, ParamSpec
-from hexrotor_control.safety import NOMINAL, AttitudeFailsafe, Link, attitude_setpoint_problem, odometry_problem, safe_rotor_command, thrust_problem
+from hexrotor_control.safety import NOMINAL, AttitudeFailsafe, Link, attitude_setpoint_problem, safe_rotor_command, thrust_problem
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import known_efficiency, nominal_airframe
 
@@ -41,7 +40,7 @@ from .common import (
     BODY_FRAME,
     NS_PER_S,
     WORLD_FRAME,
-    GraphNode,
+    ControllerNode,
     StartupError,
     declare,
     declare_groups,
@@ -65,7 +64,7 @@ PARAMS: tuple[ParamSpec, ...] = (
 _LEVELS = {NOMINAL: DiagnosticStatus.OK, "setpoint_lost": DiagnosticStatus.WARN, "odometry_lost": DiagnosticStatus.ERROR}
 
 
-class AttitudeNode(GraphNode):
+class AttitudeNode(ControllerNode):
     """Attitude controller node (see module docstring)."""
 
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
@@ -95,12 +94,12 @@ class AttitudeNode(GraphNode):
         self.tick = TickCache(round(NS_PER_S / cfg.attitude_rate))
         self.setpoint_period_ns = round(NS_PER_S / cfg.attitude["position_rate"])
         self.lockstep = lockstep
-        self.tick_ns: int | None = None  # lockstep: the odometry tick to answer next
         self.att: tuple[int, QuaternionStamped] | None = None
         self.thrust: tuple[int, Vector3Stamped] | None = None
         self.setpoint_ns: int | None = None  # stamp of the last setpoint pair that arrived (good or not)
         self.applied_ns: int | None = None  # stamp of the setpoint the loop holds
-        self.setpoint_wait = InputWait(groups["failsafe"]["input_wait"])
+        self.wait = InputWait(groups["failsafe"]["input_wait"])
+        self.waits_for = "setpoint"
         self.last_command = np.full(6, af.hover_speed)
         self.motor_pub = self.counted_publisher(JointState, "command/motor_speed", q)
         self.debug_pubs = {
@@ -110,24 +109,16 @@ class AttitudeNode(GraphNode):
         self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
         self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)
-        if lockstep:
-            self.create_timer(0.05, self._check_wait, clock=Clock(clock_type=ClockType.STEADY_TIME))
-        else:
-            self.create_timer(1.0 / cfg.attitude_rate, self._on_timer)
+        self.start_ticks(cfg.attitude_rate)
 
     # --------------------------------------------------------------- inputs
-    def _on_odometry(self, msg: Odometry) -> None:
-        if not self.observers_matched():
-            return  # lockstep start: the sim re-sends this tick until it is answered
-        ns = from_msg_time(msg.header.stamp)
-        if not self.stamp_ok("odometry", ns):
-            return
-        if self.accept("odometry", odometry_problem(msg, self.limits, WORLD_FRAME, BODY_FRAME)):
-            p, v, eta, w = odometry_arrays(msg)
-            self.odom_link.offer(ns, (eta, w, float(v[2])))
-        if self.lockstep and self.tick.due(ns):  # a bad sample still marks the tick (the sim owns time)
-            self.tick_ns = ns
-            self._try()
+    def tick_ready(self, ns: int) -> bool:
+        """Off the position grid any tick is ready; on it, the setpoint stamped ``ns`` must be in."""
+        return ns % self.setpoint_period_ns != 0 or self.setpoint_ns == ns
+
+    def input_seen(self) -> bool:
+        """True once a setpoint pair has arrived."""
+        return self.setpoint_ns is not None
 
     def _on_attitude(self, msg: QuaternionStamped) -> None:
         ns = from_msg_time(msg.header.stamp)
@@ -149,7 +140,7 @@ class AttitudeNode(GraphNode):
         if self.setpoint_ns is not None and ns <= self.setpoint_ns:
             return
         self.setpoint_ns = ns
-        if self.setpoint_wait.arrived():
+        if self.wait.arrived():
             self.get_logger().info("setpoints are back")
         good = self.accept("command/attitude", attitude_setpoint_problem(self.att[1], self.limits, WORLD_FRAME, self.tilt_max))
         good = self.accept("command/thrust", thrust_problem(self.thrust[1], BODY_FRAME, self.airframe.max_thrust)) and good
@@ -158,53 +149,25 @@ class AttitudeNode(GraphNode):
         if self.lockstep:
             self._try()
 
-    # ----------------------------------------------------------------- ticks
-    def _try(self) -> None:
-        ns = self.tick_ns
-        if ns is None or not self.tick.due(ns):
-            return
-        if self.setpoint_wait.blocks(ns % self.setpoint_period_ns != 0 or self.setpoint_ns == ns):
-            return  # a position tick: wait for its setpoint
-        self._compute(ns)
-
-    def _check_wait(self) -> None:
-        """Lockstep: a setpoint that has not come for ``input_wait`` s of wall time is given up on."""
-        if self.setpoint_wait.expired():
-            self.get_logger().error(
-                f"no setpoint for tick {self.tick_ns / NS_PER_S:.3f} s after {self.setpoint_wait.limit} s of wall time: going on without it"
-            )
-            self._try()
-
-    def _on_timer(self) -> None:
-        # as in lockstep: no law update before the first setpoint (the sim holds hover)
-        now = self.get_clock().now().nanoseconds
-        if self.setpoint_ns is not None and self.odom_link.latest(now) is not None:
-            self._compute(now)
-
     # --------------------------------------------------------------- compute
     def _compute(self, ns: int) -> None:
         odo = self.odom_link.latest(ns)
         sp = self.sp_link.latest(ns)
         if sp is not None:
             self.failsafe.last_good = sp[1]
-        age = lambda x: np.inf if x is None else (ns - x[0]) / NS_PER_S  # noqa: E731
         before = self.failsafe.mode
-        mode = self.failsafe.update(ns, age(odo), age(sp))
+        mode = self.failsafe.update(ns, self.odom_link.age(ns), self.sp_link.age(ns))
         if mode != before:
-            text = f"failsafe: {before} -> {mode} at t={ns / NS_PER_S:.3f} s (odometry age {age(odo):.3f} s, setpoint age {age(sp):.3f} s)"
-            if mode == NOMINAL:
-                self.get_logger().info(text)
-            else:
-                self.get_logger().error(text)
+            self.log_mode(before, mode, ns, {"odometry": self.odom_link.age(ns), "setpoint": self.sp_link.age(ns)})
             self.applied_ns = None
-        eta = np.zeros(3) if odo is None else odo[1][0]
         if mode == "odometry_lost":
+            eta = np.zeros(3) if odo is None else odometry_arrays(odo[1])[2]
             cmd = self.failsafe.open_loop(ns)
             self.loop.torque = np.zeros(3)
         else:
-            eta, w, vz = odo[1]
+            _, v, eta, w = odometry_arrays(odo[1])
             if mode == "setpoint_lost":
-                self.loop.set_setpoint(self.failsafe.setpoint(ns, eta, vz))
+                self.loop.set_setpoint(self.failsafe.setpoint(ns, eta, float(v[2])))
             elif sp is not None and sp[0] != self.applied_ns:
                 self.loop.set_setpoint(sp[1])
                 self.applied_ns = sp[0]
@@ -217,7 +180,7 @@ class AttitudeNode(GraphNode):
         safe = safe_rotor_command(cmd, self.airframe.rotor_speed_max)
         cmd = self.last_command if safe is None else safe
         self.last_command = cmd
-        self._publish(ns, eta, cmd, mode, age(odo), age(sp))
+        self._publish(ns, eta, cmd, mode)
 
     def _update_efficiency(self, ns: int) -> None:
         if self.scenario is None:
@@ -228,7 +191,12 @@ class AttitudeNode(GraphNode):
             self.efficiency = eff
             self.get_logger().warning(f"rotor efficiencies now {eff}: re-allocating")
 
-    def _publish(self, ns: int, eta: np.ndarray, cmd: np.ndarray, mode: str, odom_age: float, sp_age: float) -> None:
+    def diagnostic_values(self, ns: int) -> dict[str, object]:
+        """Input ages and samples lost to message faults."""
+        lost = self.odom_link.dropped + self.sp_link.dropped
+        return {"odometry age [s]": f"{self.odom_link.age(ns):.3f}", "setpoint age [s]": f"{self.sp_link.age(ns):.3f}", "lost by message faults": lost}
+
+    def _publish(self, ns: int, eta: np.ndarray, cmd: np.ndarray, mode: str) -> None:
         dbg = self.loop.law.debug()
         sp = self.loop.setpoint
         out = [
@@ -240,9 +208,7 @@ class AttitudeNode(GraphNode):
             if k in dbg:
                 out.append((self.debug_pubs[k], vector_msg(ns, BODY_FRAME, dbg[k])))
         out.append((self.motor_pub, motor_msg(ns, cmd)))
-        ages = {"odometry age [s]": f"{odom_age:.3f}", "setpoint age [s]": f"{sp_age:.3f}"}
-        lost = self.odom_link.dropped + self.sp_link.dropped
-        self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode][0], {**ages, "lost by message faults": lost}))
+        self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode]))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -19,6 +19,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
+from rclpy.clock import Clock, ClockType
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -26,10 +27,12 @@ from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint
 
 from hexrotor_control.params import ParameterError, ParamSpec
-from hexrotor_control.safety import INPUT_PARAMS, stamp_problem
+from hexrotor_control.safety import INPUT_PARAMS, NOMINAL, odometry_problem, stamp_problem
 from hexrotor_control.series import from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array  # noqa: F401 (re-exported)
 from hexrotor_control.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.rotation import euler_to_quat, rotate
+
+from .lockstep import TickCache
 
 WORLD_FRAME = "world"
 BODY_FRAME = "base_link"
@@ -216,6 +219,9 @@ class _CountedPublisher:
 class GraphNode(Node):
     """A node of the graph: counts its publications per topic and can write them to ``stats_file``."""
 
+    lockstep = False  # set by a node that answers lockstep ticks ...
+    tick: TickCache | None = None  # ... with this cache of the last tick answered
+
     def __init__(self, name: str, **kwargs) -> None:  # noqa: ANN003
         super().__init__(name, **kwargs)
         self.published: dict[str, int] = {}
@@ -242,20 +248,30 @@ class GraphNode(Node):
         self.diag_pub = self.counted_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, q)
 
     def now_ns(self) -> int | None:
-        """The graph's time (``/clock`` with ``use_sim_time``), None before there is one.
+        """The time incoming stamps are checked against, None when there is none yet.
 
-        Stamps are graph time; a node on the system clock has nothing to compare them with,
-        so its stamp checks are off (the bringup sets ``use_sim_time`` on every node).
+        Lockstep: the next tick this node expects (the last one it answered plus its period),
+        i.e. its own vehicle's sim time (several vehicles may share one ``/clock`` while each
+        sim runs at its own pace; before the first tick, nothing is checked). Wall clock:
+        ``/clock`` with ``use_sim_time``; a node on the system clock has nothing to compare
+        graph stamps with, so its stamp checks are off (the bringup sets ``use_sim_time``).
         """
+        if self.lockstep:
+            last = None if self.tick is None else self.tick.last_ns
+            return None if last is None else last + self.tick.period_ns
         clock = self.get_clock()
         if not getattr(clock, "ros_time_is_active", False):
             return None
         n = clock.now().nanoseconds
         return n if n > 0 else None
 
+    def count_in(self, topic: str) -> None:
+        """Count a message received on ``topic`` (reported on ``diagnostics``)."""
+        self.received[topic] = self.received.get(topic, 0) + 1
+
     def stamp_ok(self, topic: str, ns: int) -> bool:
         """Count a message on ``topic`` and check its stamp against the node's clock."""
-        self.received[topic] = self.received.get(topic, 0) + 1
+        self.count_in(topic)
         return self.accept(topic, stamp_problem(ns, self.now_ns(), self.limits))
 
     def accept(self, topic: str, problem: str | None) -> bool:
@@ -268,7 +284,11 @@ class GraphNode(Node):
         self.get_logger().warning(f"dropped a message on {topic}: {problem} ({sum(per.values())} dropped on this topic)", throttle_duration_sec=2.0)
         return False
 
-    def diagnostics(self, ns: int, mode: str, level: int, values: dict[str, object] | None = None) -> DiagnosticArray | None:
+    def diagnostic_values(self, ns: int) -> dict[str, object]:
+        """Node-specific values of the diagnostics status (asked only when one is published)."""
+        return {}
+
+    def diagnostics(self, ns: int, mode: str, level: bytes = DiagnosticStatus.OK) -> DiagnosticArray | None:
         """A DiagnosticArray when one is due (mode change, or a second since the last), else None."""
         if self.diag_pub is None:
             return None
@@ -276,8 +296,8 @@ class GraphNode(Node):
         if last is not None and last[1] == mode and ns - last[0] < DIAGNOSTICS_PERIOD_NS:
             return None
         self._diag_last = (ns, mode)
-        st = DiagnosticStatus(level=bytes([level]), name=self.get_fully_qualified_name(), message=mode, hardware_id="hexrotor")
-        kv = {"mode": mode, **(values or {})}
+        st = DiagnosticStatus(level=level, name=self.get_fully_qualified_name(), message=mode, hardware_id="hexrotor")
+        kv = {"mode": mode, **self.diagnostic_values(ns)}
         kv.update({f"received {t}": n for t, n in sorted(self.received.items())})
         kv.update({f"dropped {t}: {k}": n for t, per in sorted(self.dropped.items()) for k, n in sorted(per.items())})
         st.values = [KeyValue(key=k, value=str(v)) for k, v in kv.items()]
@@ -304,9 +324,9 @@ class GraphNode(Node):
             self._matched = all(p.get_subscription_count() >= self.observers + extra.get(p.topic_name, 0) for p in self._counted)
         return self._matched
 
-    def with_diagnostics(self, out: list, ns: int, mode: str, level: int, values: dict[str, object] | None = None) -> list:
+    def with_diagnostics(self, out: list, ns: int, mode: str, level: bytes = DiagnosticStatus.OK) -> list:
         """``out`` (``(publisher, message)`` pairs of a tick's answer) plus diagnostics when they are due."""
-        diag = self.diagnostics(ns, mode, level, values)
+        diag = self.diagnostics(ns, mode, level)
         return out if diag is None else [*out, (self.diag_pub, diag)]
 
     def stats(self) -> dict:
@@ -323,6 +343,78 @@ class GraphNode(Node):
             with open(tmp, "w", encoding="utf-8") as f:
                 json.dump(self.stats(), f)
             os.replace(tmp, self._stats_file)
+
+
+class ControllerNode(GraphNode):
+    """What position_node and attitude_node share: odometry intake, the lockstep tick, the wait for a second input.
+
+    A subclass sets ``odom_link`` (:class:`~hexrotor_control.safety.Link` of good Odometry
+    messages; they are converted when a tick uses them), ``tick`` (:class:`TickCache`),
+    ``wait`` (:class:`InputWait` of the input a tick may wait for, named ``waits_for``) and
+    ``lockstep``, calls :meth:`start_ticks`, and provides :meth:`tick_ready`,
+    :meth:`input_seen` and ``_compute(ns)``.
+    """
+
+    waits_for = "input"
+    tick_ns: int | None = None  # lockstep: the odometry tick to answer next
+
+    def start_ticks(self, rate: float) -> None:
+        """Lockstep: a steady timer that gives up on a missing input; wall clock: a ROS timer at ``rate``."""
+        if self.lockstep:
+            self.create_timer(0.05, self._check_wait, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        else:
+            self.create_timer(1.0 / rate, self._on_timer)
+
+    def tick_ready(self, ns: int) -> bool:
+        """Lockstep: True when everything tick ``ns`` needs besides its odometry is in."""
+        raise NotImplementedError
+
+    def input_seen(self) -> bool:
+        """True once the waited-for input has arrived at least once (before that, nothing is computed)."""
+        raise NotImplementedError
+
+    def _compute(self, ns: int) -> None:
+        raise NotImplementedError
+
+    def _on_odometry(self, msg: Odometry) -> None:
+        if not self.observers_matched():
+            return  # lockstep start: the sim re-sends this tick until it is answered
+        ns = from_msg_time(msg.header.stamp)
+        if not self.stamp_ok("odometry", ns):
+            return
+        if self.accept("odometry", odometry_problem(msg, self.limits, WORLD_FRAME, BODY_FRAME)):
+            self.odom_link.offer(ns, msg)
+        if self.lockstep and self.tick.due(ns):  # a bad sample still marks the tick (the sim owns time)
+            self.tick_ns = ns
+            self._try()
+
+    def _try(self) -> None:
+        ns = self.tick_ns
+        if ns is None or not self.tick.due(ns):
+            return
+        if self.wait.blocks(self.tick_ready(ns)):
+            return  # wait for this tick's input
+        self._compute(ns)
+
+    def _check_wait(self) -> None:
+        """Lockstep: an input that has not come for ``failsafe.input_wait`` s of wall time is given up on."""
+        if self.wait.expired():
+            self.get_logger().error(f"no {self.waits_for} for tick {self.tick_ns / NS_PER_S:.3f} s after {self.wait.limit} s of wall time: going on without it")
+            self._try()
+
+    def _on_timer(self) -> None:
+        # as in lockstep: nothing is computed before the first input (the sim holds hover)
+        now = self.get_clock().now().nanoseconds
+        if self.input_seen() and self.odom_link.latest(now) is not None:
+            self._compute(now)
+
+    def log_mode(self, before: str, mode: str, ns: int, ages: dict[str, float]) -> None:
+        """Log a failsafe mode change (error into a failsafe, info out of it)."""
+        text = f"failsafe: {before} -> {mode} at t={ns / NS_PER_S:.3f} s ({', '.join(f'{k} age {v:.3f} s' for k, v in ages.items())})"
+        if mode == NOMINAL:
+            self.get_logger().info(text)
+        else:
+            self.get_logger().error(text)
 
 
 # ------------------------------------------------------------------------ main

@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections import defaultdict
 
 import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -56,11 +57,9 @@ class Monitor(Node):
             ("reference_path", message_class("nav_msgs/msg/Path"), LATCHED_QOS),
         ):
             self.create_subscription(kind, topic, self._counter(topic), q)
-        #: (node, stamp ns, mode) of every diagnostics status heard, in arrival order
-        self.modes: list[tuple[str, int, str]] = []
-        self.subs[DIAGNOSTICS_TOPIC] = self.create_subscription(
-            message_class("diagnostic_msgs/msg/DiagnosticArray"), DIAGNOSTICS_TOPIC, self._on_diagnostics, RECORD_QOS
-        )
+        #: (node, stamp ns, mode, level) of every diagnostics status heard, in arrival order
+        self.modes: list[tuple[str, int, str, bytes]] = []
+        self.subs[DIAGNOSTICS_TOPIC] = self.create_subscription(DiagnosticArray, DIAGNOSTICS_TOPIC, self._on_diagnostics, RECORD_QOS)
         self.ready = False
         self._expect = list(expect or [])
         self._ready_pub = self.create_publisher(Header, READY_TOPIC, LATCHED_QOS)
@@ -78,13 +77,13 @@ class Monitor(Node):
     def _on_diagnostics(self, msg) -> None:  # noqa: ANN001
         self.counts[DIAGNOSTICS_TOPIC] += 1
         for st in msg.status:
-            self.modes.append((st.name, from_msg_time(msg.header.stamp), st.message))
+            self.modes.append((st.name, from_msg_time(msg.header.stamp), st.message, st.level))
 
     def failsafes(self) -> dict[str, tuple[int, str]]:
-        """First non-nominal mode each node reported: node -> (stamp ns, mode)."""
+        """First failsafe each node reported (a status above OK): node -> (stamp ns, mode)."""
         out: dict[str, tuple[int, str]] = {}
-        for name, ns, mode in self.modes:
-            if mode not in ("nominal", "running", "scenario", "goal") and name not in out:
+        for name, ns, mode, level in self.modes:
+            if level != DiagnosticStatus.OK and name not in out:
                 out[name] = (ns, mode)
         return out
 

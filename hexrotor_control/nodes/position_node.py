@@ -26,21 +26,19 @@ import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
-from rclpy.clock import Clock, ClockType
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
 from hexrotor_control.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups
 from hexrotor_control.params import ParameterError, ParamSpec
-from hexrotor_control.safety import NOMINAL, Link, PositionFailsafe, odometry_problem, trajectory_problem
+from hexrotor_control.safety import NOMINAL, Link, PositionFailsafe, trajectory_problem
 from hexrotor_control.types import PositionReference
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import nominal_airframe
 
 from .common import (
-    BODY_FRAME,
     NS_PER_S,
     WORLD_FRAME,
-    GraphNode,
+    ControllerNode,
     StartupError,
     declare,
     declare_groups,
@@ -75,7 +73,7 @@ def shifted(ref: PositionReference, dt: float) -> PositionReference:
     )
 
 
-class PositionNode(GraphNode):
+class PositionNode(ControllerNode):
     """Position controller node (see module docstring)."""
 
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
@@ -100,9 +98,9 @@ class PositionNode(GraphNode):
         self.odom_link = Link("odometry", faults)
         self.ref_link = Link("command/trajectory", faults)
         self.tick = TickCache(round(NS_PER_S / cfg.position_rate))
-        self.tick_ns: int | None = None
         self.ref_ns: int | None = None  # stamp of the last reference that arrived (good or not)
-        self.ref_wait = InputWait(groups["failsafe"]["input_wait"])
+        self.wait = InputWait(groups["failsafe"]["input_wait"])
+        self.waits_for = "reference"
         self.att_pub = self.counted_publisher(QuaternionStamped, "command/attitude", q)
         self.thrust_pub = self.counted_publisher(Vector3Stamped, "command/thrust", q)
         self.debug_pubs = {k: self.counted_publisher(Vector3Stamped, f"debug/position/{k}", q) for k in ("sliding_surface", "disturbance_estimate", "force")}
@@ -110,24 +108,16 @@ class PositionNode(GraphNode):
         self.lockstep = lockstep
         self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         self.create_subscription(MultiDOFJointTrajectory, "command/trajectory", self._on_reference, q)
-        if lockstep:
-            self.create_timer(0.05, self._check_wait, clock=Clock(clock_type=ClockType.STEADY_TIME))
-        else:
-            self.create_timer(1.0 / cfg.position_rate, self._on_timer)
+        self.start_ticks(cfg.position_rate)
 
     # --------------------------------------------------------------- inputs
-    def _on_odometry(self, msg: Odometry) -> None:
-        if not self.observers_matched():
-            return  # lockstep start: the sim re-sends this tick until it is answered
-        ns = from_msg_time(msg.header.stamp)
-        if not self.stamp_ok("odometry", ns):
-            return
-        if self.accept("odometry", odometry_problem(msg, self.limits, WORLD_FRAME, BODY_FRAME)):
-            p, v, _, _ = odometry_arrays(msg)
-            self.odom_link.offer(ns, (p, v))
-        if self.lockstep and self.tick.due(ns):  # a bad sample still marks the tick (the sim owns time)
-            self.tick_ns = ns
-            self._try()
+    def tick_ready(self, ns: int) -> bool:
+        """The reference stamped ``ns`` is in."""
+        return self.ref_ns == ns
+
+    def input_seen(self) -> bool:
+        """True once a reference has arrived."""
+        return self.ref_ns is not None
 
     def _on_reference(self, msg: MultiDOFJointTrajectory) -> None:
         ns = from_msg_time(msg.header.stamp)
@@ -135,51 +125,28 @@ class PositionNode(GraphNode):
             return
         if self.ref_ns is None or ns > self.ref_ns:
             self.ref_ns = ns
-            if self.ref_wait.arrived():
+            if self.wait.arrived():
                 self.get_logger().info("references are back")
             if self.accept("command/trajectory", trajectory_problem(msg, self.limits, WORLD_FRAME)):
                 self.ref_link.offer(ns, trajectory_reference(msg))
         if self.lockstep:
             self._try()
 
-    # ----------------------------------------------------------------- ticks
-    def _try(self) -> None:
-        ns = self.tick_ns
-        if ns is None or not self.tick.due(ns):
-            return
-        if self.ref_wait.blocks(self.ref_ns == ns):
-            return  # wait for this tick's reference
-        self._compute(ns)
-
-    def _check_wait(self) -> None:
-        """Lockstep: a reference that has not come for ``input_wait`` s of wall time is given up on."""
-        if self.ref_wait.expired():
-            self.get_logger().error(f"no reference for tick {self.tick_ns / NS_PER_S:.3f} s after {self.ref_wait.limit} s of wall time: going on without it")
-            self._try()
-
-    def _on_timer(self) -> None:
-        now = self.get_clock().now().nanoseconds
-        if self.ref_ns is not None and self.odom_link.latest(now) is not None:
-            self._compute(now)
-
     # --------------------------------------------------------------- compute
     def _compute(self, ns: int) -> None:
         odo = self.odom_link.latest(ns)
         ref = self.ref_link.latest(ns)
-        age = lambda x: np.inf if x is None else (ns - x[0]) / NS_PER_S  # noqa: E731
+        p = v = None
+        if odo is not None:  # converted here, at the position rate, not for every odometry sample
+            p, v, _, _ = odometry_arrays(odo[1])
         before = self.failsafe.mode
-        mode = self.failsafe.update(ns, age(odo), age(ref), None if odo is None else odo[1][0])
+        mode = self.failsafe.update(ns, self.odom_link.age(ns), self.ref_link.age(ns), p)
         if mode != before:
-            text = f"failsafe: {before} -> {mode} at t={ns / NS_PER_S:.3f} s (odometry age {age(odo):.3f} s, reference age {age(ref):.3f} s)"
-            if mode == NOMINAL:
-                self.get_logger().info(text)
-            else:
-                self.get_logger().error(text)
+            self.log_mode(before, mode, ns, {"odometry": self.odom_link.age(ns), "reference": self.ref_link.age(ns)})
         if mode == "odometry_lost":
             sp = self.failsafe.level()
             self.loop.force = np.zeros(3)
         else:
-            p, v = odo[1]
             r = self.failsafe.hold if mode == "reference_lost" else shifted(ref[1], (odo[0] - ref[0]) / NS_PER_S)
             self.failsafe.last_yaw = r.yaw
             try:
@@ -193,9 +160,12 @@ class PositionNode(GraphNode):
         # internals a law does not have (PID has no sliding surface) are not published as zeros
         out += [(self.debug_pubs[k], vector_msg(ns, WORLD_FRAME, dbg[k])) for k in ("sliding_surface", "disturbance_estimate") if k in dbg]
         out += [(self.att_pub, q), (self.thrust_pub, th)]
-        ages = {"odometry age [s]": f"{age(odo):.3f}", "reference age [s]": f"{age(ref):.3f}"}
+        self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode]))
+
+    def diagnostic_values(self, ns: int) -> dict[str, object]:
+        """Input ages and samples lost to message faults."""
         lost = self.odom_link.dropped + self.ref_link.dropped
-        self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode][0], {**ages, "lost by message faults": lost}))
+        return {"odometry age [s]": f"{self.odom_link.age(ns):.3f}", "reference age [s]": f"{self.ref_link.age(ns):.3f}", "lost by message faults": lost}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -69,11 +69,7 @@ class SimNode(GraphNode):
         self.declare_inputs(q)
         self.command_link = Link("command/motor_speed", sc.message_faults)
         self.create_subscription(JointState, "command/motor_speed", self._on_command, q)
-        self.commands_received = 0
-        self.odometry_published = 0
-        self.ticks_published = 0
         self.resends = 0
-        self._command = None
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._resend_period = p["resend_period"]
         self.started = False
@@ -92,6 +88,10 @@ class SimNode(GraphNode):
         """The sim owns time: its clock is the vehicle's."""
         return self.vehicle.stamp_ns
 
+    def diagnostic_values(self, ns: int) -> dict[str, object]:
+        """Rotor commands lost to message faults."""
+        return {"lost by message faults": self.command_link.dropped}
+
     # ---------------------------------------------------------------- publish
     def _publish_tick(self, count: bool = True) -> None:
         v = self.vehicle
@@ -101,11 +101,9 @@ class SimNode(GraphNode):
         p, vel, q, w = v.measure()
         self.odom_pub.publish(odometry_msg(ns, p, vel, q, w))
         if count:
-            diag = self.diagnostics(ns, "running", 0, {"lost by message faults": self.command_link.dropped})
+            diag = self.diagnostics(ns, "running")
             if diag is not None:
                 self.diag_pub.publish(diag)
-        self.odometry_published += 1
-        self.ticks_published += count
         self._last_send = time.monotonic()
 
     def _start(self) -> None:
@@ -151,17 +149,15 @@ class SimNode(GraphNode):
         ns = from_msg_time(msg.header.stamp)
         if not self.stamp_ok("command/motor_speed", ns):
             return
-        self.commands_received += 1
         if self.accept("command/motor_speed", motor_problem(msg)):
             self.command_link.offer(ns, np.asarray(msg.velocity, dtype=float))
-        latest = self.command_link.latest(self.vehicle.stamp_ns if self.lockstep else ns)
-        speeds = np.array(self.vehicle.plant.command) if latest is None else latest[1]
-        if not self.lockstep:
-            self._command = speeds
-            return
-        if ns != self.vehicle.stamp_ns:
-            return  # an answer to an earlier (re-sent) tick
-        self._advance(speeds)
+        if self.lockstep and ns == self.vehicle.stamp_ns:  # (an earlier stamp answers a re-sent tick)
+            self._advance(self._command())
+
+    def _command(self) -> np.ndarray:
+        """The command the plant holds now: the newest one the link lets through, else the last applied."""
+        latest = self.command_link.latest(self.vehicle.stamp_ns)
+        return np.array(self.vehicle.plant.command) if latest is None else latest[1]
 
     def _wall_tick(self) -> None:
         if self.finished:
@@ -169,8 +165,7 @@ class SimNode(GraphNode):
         v = self.vehicle
         due = int((time.monotonic() - self._t0) * self._rtf / v.period)
         while v.tick < due and not self.finished:
-            cmd = self._command if self._command is not None else np.array(v.plant.command)
-            self._advance(cmd)
+            self._advance(self._command())
 
     def _finish(self) -> None:
         self.finished = True

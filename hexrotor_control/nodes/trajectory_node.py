@@ -68,6 +68,7 @@ class TrajectoryNode(GraphNode):
         self.airframe = nominal_airframe()
         self.period_ns = round(NS_PER_S / p["position_rate"])
         self.tick = TickCache(self.period_ns)
+        self.lockstep = p["lockstep"]
         self.last_ns = 0
         q = qos(p["lockstep"])
         if self.attitude_only:
@@ -116,7 +117,7 @@ class TrajectoryNode(GraphNode):
             out = [(self.att_pub, q), (self.thrust_pub, th)]
         else:
             out = [(self.traj_pub, trajectory_msg(ns, self.reference_at(t)))]
-        self.tick.answer(ns, self.with_diagnostics(out, ns, "goal" if self.goal is not None else "scenario", 0))
+        self.tick.answer(ns, self.with_diagnostics(out, ns, "goal" if self.goal is not None else "scenario"))
 
     def _on_odometry(self, msg: Odometry) -> None:
         if not self.observers_matched():
@@ -133,7 +134,7 @@ class TrajectoryNode(GraphNode):
         if self.attitude_only:
             self.get_logger().warning("attitude-only scenario: command/pose ignored")
             return
-        self.received["command/pose"] = self.received.get("command/pose", 0) + 1
+        self.count_in("command/pose")  # no stamp check: a goal typed by hand is often stamped 0
         if not self.accept("command/pose", pose_problem(msg, self.limits, WORLD_FRAME)):
             return
         p, o = msg.pose.position, msg.pose.orientation
