@@ -29,6 +29,7 @@ pytest.importorskip("rclpy")
 from builtin_interfaces.msg import Time  # noqa: E402
 from geometry_msgs.msg import PoseStamped, QuaternionStamped, Transform, Twist, Vector3Stamped  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
+from rclpy.time import Time as RclTime  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint  # noqa: E402
 
@@ -130,8 +131,8 @@ def poses(draw):
 class Bus:
     """Real nodes in one Context; every publish goes straight to the subscribed callbacks."""
 
-    def __init__(self, context, names, scenario="helix"):
-        spec = GraphSpec(scenario, parameters={n: {"observers": 0, **({"exit_at_end": False} if n == "sim_node" else {})} for n in names})
+    def __init__(self, context, names, scenario="helix", lockstep=True):
+        spec = GraphSpec(scenario, lockstep=lockstep, parameters={n: {"observers": 0, **({"exit_at_end": False} if n == "sim_node" else {})} for n in names})
         self.spec = spec  # owns the generated parameter files
         self.nodes = {n: node_class(n)(context=context, cli_args=spec.ros_args(n)) for n in names}
         self.sent: dict[str, list] = {}
@@ -558,3 +559,42 @@ def test_attitude_setpoint_and_thrust_checks():
     assert "tilt" in attitude_setpoint_problem(q, lim, "world", math.radians(60))
     th.vector.z = 1e9
     assert "outside" in thrust_problem(th, "base_link", 100.0)
+
+
+# ------------------------------------------------------------ wall clock
+def test_wall_clock_starts_with_the_controllers_and_tracks(ros_context, tmp_path):
+    """Wall clock: time starts once the controllers listen, and every tick gets a control update."""
+    sc = _scenario_file(tmp_path, "helix_short", 4.0, [])
+    spec = GraphSpec(sc, "ta_smrc", "ga_stsmc", "bounded", lockstep=False)
+    graph = InProcessGraph([spec], ros_context)
+    try:
+        assert graph.spin_until_done(60)
+        mon = graph.monitors[0]
+        res = score(mon, sc, spec)
+        assert mon.ticks() >= 0.95 * 1000 and not mon.failsafes()
+        assert res.ok and max(res.metrics[f"pos_max_{a}"] for a in "xyz") < 0.15 and res.metrics["att_max_deg"] < 10.0, res.metrics
+    finally:
+        graph.close()
+
+
+def test_wall_clock_watchdog_engages_the_odometry_failsafe_when_samples_stop(ros_context):
+    bus = Bus(ros_context, ["attitude_node"], lockstep=False)
+    att = bus.nodes["attitude_node"]
+    clock = att.get_clock()
+    q, th = setpoint_msgs(0, AttitudeSetpoint(0.0, 0.0, 0.0, 12.7))
+    att._on_attitude(q)
+    att._on_thrust(th)
+    try:
+        for k in range(10):  # odometry drives the loop
+            att._on_odometry(hover_odometry(k * TICK))
+        assert len(bus.sent["command/motor_speed"]) == 10
+        for k in range(10, 60):  # the clock goes on, no odometry: the watchdog computes
+            clock.set_ros_time_override(RclTime(nanoseconds=k * TICK))
+            att._watchdog()
+        assert att.failsafe.mode == "odometry_lost"
+        last = np.asarray(bus.sent["command/motor_speed"][-1].velocity)
+        assert np.ptp(last) == 0.0 and last[0] == att.failsafe.open_loop_speed
+        # one watchdog update, at the first clock tick with the odometry older than failsafe.odometry_timeout (0.1 s)
+        assert len(bus.sent["command/motor_speed"]) == 11 and att.failsafe.since_ns == 35 * TICK  # 140 ms - 36 ms > 0.1 s
+    finally:
+        bus.close()

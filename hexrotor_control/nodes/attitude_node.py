@@ -14,10 +14,10 @@ finite speeds within the rotor range.
 Lockstep: answers every odometry tick; on ticks of the position grid it first waits for
 the setpoint stamped with the same tick, for at most ``failsafe.input_wait`` seconds of wall
 time once setpoints have been flowing (a position node that died does not stall the graph;
-the setpoint timeout then engages the failsafe). Wall clock: a ROS timer at
-``attitude_rate``, which starts computing once the first setpoint is in (as in lockstep,
-the law and its command filter start from the first real setpoint; the sim holds hover
-until then).
+the setpoint timeout then engages the failsafe). Wall clock: answers every odometry tick
+with the latest setpoint, once the first setpoint is in (as in lockstep, the law and its
+command filter start from the first real setpoint; the sim holds hover until then); a ROS
+timer at ``attitude_rate`` computes on the clock only when odometry stops.
 """
 
 from __future__ import annotations
@@ -109,6 +109,7 @@ class AttitudeNode(ControllerNode):
         self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
         self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)
+        self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
         self.start_ticks(cfg.attitude_rate)
 
     # --------------------------------------------------------------- inputs

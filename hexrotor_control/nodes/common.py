@@ -346,7 +346,13 @@ class GraphNode(Node):
 
 
 class ControllerNode(GraphNode):
-    """What position_node and attitude_node share: odometry intake, the lockstep tick, the wait for a second input.
+    """What position_node and attitude_node share: odometry intake, the tick, the wait for a second input.
+
+    In both time modes the odometry sample stamped on this loop's grid triggers the loop
+    (a control update per sim tick, as on a vehicle whose controller runs on each state
+    estimate). Lockstep also waits for the tick's second input; the wall clock goes on with
+    the latest, and a ROS timer only notices when odometry stops coming, so the failsafe
+    engages.
 
     A subclass sets ``odom_link`` (:class:`~hexrotor_control.safety.Link` of good Odometry
     messages; they are converted when a tick uses them), ``tick`` (:class:`TickCache`),
@@ -356,14 +362,15 @@ class ControllerNode(GraphNode):
     """
 
     waits_for = "input"
-    tick_ns: int | None = None  # lockstep: the odometry tick to answer next
+    tick_ns: int | None = None  # the odometry tick to answer next
+    odometry_timeout = 0.1  # s, set from the node's failsafe parameters
 
     def start_ticks(self, rate: float) -> None:
-        """Lockstep: a steady timer that gives up on a missing input; wall clock: a ROS timer at ``rate``."""
+        """Lockstep: a steady timer that gives up on a missing input; wall clock: the odometry watchdog at ``rate``."""
         if self.lockstep:
             self.create_timer(0.05, self._check_wait, clock=Clock(clock_type=ClockType.STEADY_TIME))
         else:
-            self.create_timer(1.0 / rate, self._on_timer)
+            self.create_timer(1.0 / rate, self._watchdog)
 
     def tick_ready(self, ns: int) -> bool:
         """Lockstep: True when everything tick ``ns`` needs besides its odometry is in."""
@@ -384,7 +391,7 @@ class ControllerNode(GraphNode):
             return
         if self.accept("odometry", odometry_problem(msg, self.limits, WORLD_FRAME, BODY_FRAME)):
             self.odom_link.offer(ns, msg)
-        if self.lockstep and self.tick.due(ns):  # a bad sample still marks the tick (the sim owns time)
+        if self.tick.due(ns):  # a bad sample still marks the tick (the sim owns time)
             self.tick_ns = ns
             self._try()
 
@@ -392,8 +399,11 @@ class ControllerNode(GraphNode):
         ns = self.tick_ns
         if ns is None or not self.tick.due(ns):
             return
-        if self.wait.blocks(self.tick_ready(ns)):
-            return  # wait for this tick's input
+        if self.lockstep:
+            if self.wait.blocks(self.tick_ready(ns)):
+                return  # wait for this tick's input
+        elif not self.input_seen():
+            return  # as in lockstep: nothing is computed before the first input (the sim holds hover)
         self._compute(ns)
 
     def _check_wait(self) -> None:
@@ -402,11 +412,12 @@ class ControllerNode(GraphNode):
             self.get_logger().error(f"no {self.waits_for} for tick {self.tick_ns / NS_PER_S:.3f} s after {self.wait.limit} s of wall time: going on without it")
             self._try()
 
-    def _on_timer(self) -> None:
-        # as in lockstep: nothing is computed before the first input (the sim holds hover)
+    def _watchdog(self) -> None:
+        """Wall clock: odometry drives the loop; when none has come for ``failsafe.odometry_timeout``, compute on the clock."""
         now = self.get_clock().now().nanoseconds
-        if self.input_seen() and self.odom_link.latest(now) is not None:
-            self._compute(now)
+        last = self.tick.last_ns
+        if last is not None and now - last > self.odometry_timeout * NS_PER_S and self.input_seen():
+            self._compute(now)  # the odometry is older than its timeout: the failsafe engages
 
     def log_mode(self, before: str, mode: str, ns: int, ages: dict[str, float]) -> None:
         """Log a failsafe mode change (error into a failsafe, info out of it)."""

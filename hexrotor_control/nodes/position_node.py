@@ -12,8 +12,9 @@ the reference was lost, or sends a level hover setpoint when the odometry is sta
 
 Lockstep: computes when the odometry and the reference stamped with the same position
 tick are both in (once references have been flowing, a missing one is waited for at most
-``failsafe.input_wait`` seconds of wall time). Wall clock: a ROS timer at ``position_rate``
-with the latest of each. The reference is shifted to the odometry sample's stamp with its
+``failsafe.input_wait`` seconds of wall time). Wall clock: computes on each odometry
+sample of the position grid with the latest reference, once one has arrived (a ROS timer
+at ``position_rate`` computes on the clock only when odometry stops). The reference is shifted to the odometry sample's stamp with its
 own velocity and acceleration (second order), so a reference up to a period older does not
 show up as a tracking error.
 """
@@ -108,6 +109,7 @@ class PositionNode(ControllerNode):
         self.lockstep = lockstep
         self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         self.create_subscription(MultiDOFJointTrajectory, "command/trajectory", self._on_reference, q)
+        self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
         self.start_ticks(cfg.position_rate)
 
     # --------------------------------------------------------------- inputs

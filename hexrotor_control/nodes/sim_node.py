@@ -7,7 +7,8 @@ current tick every ``resend_period`` seconds of wall time, so nodes that start l
 up and no start-up order is needed. At the end of the scenario the node exits with code 0;
 if the vehicle diverges (non-finite state, upside down) it stops there and exits with code 3.
 
-Wall clock (``lockstep:=false``): a steady wall timer advances the plant at
+Wall clock (``lockstep:=false``): the same start as lockstep (tick 0, re-sent until its
+command arrives); from then on a steady wall timer advances the plant at
 ``real_time_factor`` times real time, publishing ``/clock`` and odometry every tick with the
 latest motor command held.
 """
@@ -73,15 +74,15 @@ class SimNode(GraphNode):
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._resend_period = p["resend_period"]
         self.started = False
+        self.running = False  # wall clock: time runs from the first command (for tick 0) on
+        self._rtf = p["real_time_factor"]
+        self._last_send = time.monotonic()
+        self.create_timer(0.01, self._start, clock=self._steady)
         if self.lockstep:
-            self._last_send = time.monotonic()
             self.create_timer(self._resend_period, self._resend, clock=self._steady)
-            self.create_timer(0.01, self._start, clock=self._steady)
         else:
-            self._rtf = p["real_time_factor"]
-            self._t0 = self.wall_start = time.monotonic()
-            self.started = True
-            self._publish_tick()
+            self._resend_period = 0.05  # tick 0 only, until the first command
+            self.create_timer(self._resend_period, self._resend, clock=self._steady)
             self.create_timer(self.vehicle.period / self._rtf, self._wall_tick, clock=self._steady)
 
     def now_ns(self) -> int | None:
@@ -107,7 +108,12 @@ class SimNode(GraphNode):
         self._last_send = time.monotonic()
 
     def _start(self) -> None:
-        """Lockstep: publish tick 0 once the expected subscribers have matched and observers are ready."""
+        """Publish tick 0 once the expected subscribers have matched and observers are ready.
+
+        In both time modes. On the wall clock, tick 0 is then re-sent (as in lockstep) until
+        its command arrives, and real time runs from there: time starting before the whole
+        chain answers would fly the vehicle open-loop for however long the nodes take.
+        """
         if self.started or len(self.ready_observers) < self.observers:
             return
         if not self.observers_matched({self.odom_pub.topic_name: self.min_subscribers}):
@@ -118,7 +124,9 @@ class SimNode(GraphNode):
         self.get_logger().info(f"every subscriber and observer matched: tick 0 published, flying '{self.vehicle.scenario.name}'")
 
     def _resend(self) -> None:
-        """Lockstep: the tick has waited a while; send it again (same sample, same stamp)."""
+        """The tick has waited a while (lockstep; on the wall clock only tick 0); send it again (same sample, same stamp)."""
+        if self.running:
+            return
         if self.started and not self.finished and time.monotonic() - self._last_send >= 0.5 * self._resend_period:
             self.resends += 1
             self._publish_tick(count=False)
@@ -153,6 +161,9 @@ class SimNode(GraphNode):
             self.command_link.offer(ns, np.asarray(msg.velocity, dtype=float))
         if self.lockstep and ns == self.vehicle.stamp_ns:  # (an earlier stamp answers a re-sent tick)
             self._advance(self._command())
+        elif not self.lockstep and not self.running and ns == self.vehicle.stamp_ns:
+            self.running = True  # tick 0 answered: real time starts now
+            self.wall_start = time.monotonic()
 
     def _command(self) -> np.ndarray:
         """The command the plant holds now: the newest one the link lets through, else the last applied."""
@@ -160,10 +171,10 @@ class SimNode(GraphNode):
         return np.array(self.vehicle.plant.command) if latest is None else latest[1]
 
     def _wall_tick(self) -> None:
-        if self.finished:
+        if self.finished or not self.running:
             return
         v = self.vehicle
-        due = int((time.monotonic() - self._t0) * self._rtf / v.period)
+        due = int((time.monotonic() - self.wall_start) * self._rtf / v.period)
         while v.tick < due and not self.finished:
             self._advance(self._command())
 

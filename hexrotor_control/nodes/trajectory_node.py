@@ -6,7 +6,7 @@ publishes the attitude setpoint and held thrust directly (``command/attitude``,
 ``command/thrust``). A geometry_msgs/PoseStamped on ``command/pose`` starts a
 minimum-jerk move from the current reference to that pose, which is then held.
 
-Lockstep: answers the odometry ticks on the position grid. Wall clock: a ROS timer.
+Answers the odometry ticks on the position grid, in lockstep and on the wall clock alike.
 """
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ from .lockstep import TickCache
 PARAMS: tuple[ParamSpec, ...] = (
     *RATE_PARAMS,
     ParamSpec("scenario", "helix", description="shipped scenario name or path to a scenario YAML"),
-    ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer (deterministic)"),
+    ParamSpec("lockstep", True, description="lockstep graph (KEEP_ALL QoS, stamps checked against its own ticks) or wall clock"),
     ParamSpec("goal_max_speed", 1.0, 0.05, 20.0, "m/s", "peak speed of a minimum-jerk move to a command/pose goal"),
 )
 
@@ -81,10 +81,9 @@ class TrajectoryNode(GraphNode):
             self.path_pub.publish(self._path())
         self.declare_inputs(q)
         self.create_subscription(PoseStamped, "command/pose", self._on_goal, q)
-        if p["lockstep"]:
-            self.create_subscription(Odometry, "odometry", self._on_odometry, q)
-        else:
-            self.create_timer(1.0 / p["position_rate"], self._on_timer)
+        # both time modes: the odometry ticks of the position grid (on the wall clock too, so
+        # that tick 0 has a reference and the graph starts closed-loop)
+        self.create_subscription(Odometry, "odometry", self._on_odometry, q)
 
     def _path(self) -> Path:
         """The scenario's reference sampled at 10 Hz, as nav_msgs/Path in ``world``."""
@@ -126,9 +125,6 @@ class TrajectoryNode(GraphNode):
         if not self.stamp_ok("odometry", ns) or not self.tick.due(ns):
             return
         self._publish(ns)
-
-    def _on_timer(self) -> None:
-        self._publish(self.get_clock().now().nanoseconds)
 
     def _on_goal(self, msg: PoseStamped) -> None:
         if self.attitude_only:
