@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from .ga_stsmc import attitude_error
+from .ga_stsmc import attitude_error, gyroscopic, hold
 from .params import ParamSpec, resolve
 from .types import PositionReference
 
@@ -29,7 +29,7 @@ V3 = (1.0, 1.0, 1.0)
 
 
 def _sat(x: np.ndarray) -> np.ndarray:
-    return np.clip(x, -1.0, 1.0)
+    return np.minimum(np.maximum(x, -1.0), 1.0)
 
 
 class _Integrating:
@@ -42,13 +42,14 @@ class _Integrating:
         self.integral = np.zeros(3)
         self._frozen = False
 
-    def freeze_adaptation(self, frozen: bool) -> None:
-        """Hold the integral while the actuators or limits are saturated."""
+    def freeze_adaptation(self, frozen: bool | np.ndarray) -> None:
+        """Hold the integral while the actuators or limits are saturated (a mask per vehicle for a batch)."""
         self._frozen = frozen
 
     def _integrate(self, dt: float, e: np.ndarray) -> None:
-        if not self._frozen:
-            self.integral = np.clip(self.integral + dt * e, -self.integral_max, self.integral_max)
+        if self._frozen is not True:
+            new = np.minimum(np.maximum(self.integral + dt * e, -self.integral_max), self.integral_max)
+            self.integral = hold(self._frozen, self.integral, new)
 
 
 class SmcPosition:
@@ -82,7 +83,7 @@ class SmcPosition:
         s = de + self.lam * e
         self.sliding_surface = s
         u = ref.acceleration - self.lam * de - self.ks * s - self.K * _sat(s / self.phi)
-        u[2] += self.g
+        u[..., 2] += self.g
         return u
 
     def debug(self) -> dict[str, np.ndarray]:
@@ -112,7 +113,7 @@ class PidPosition(_Integrating):
         """Desired specific force (m/s^2, world)."""
         e, de = position - ref.position, velocity - ref.velocity
         u = ref.acceleration - self.kp * e - self.ki * self.integral - self.kd * de
-        u[2] += self.g
+        u[..., 2] += self.g
         self._integrate(dt, e)
         return u
 
@@ -152,8 +153,7 @@ class SmcAttitude:
         de = omega - eta_d_dot
         s = self.c * e + de
         self.sliding_surface = s
-        gyro = np.cross(omega, self.inertia * omega)
-        return self.inertia * (-self.c * de + eta_d_ddot - self.ks * s - self.K * _sat(s / self.phi)) + gyro
+        return self.inertia * (-self.c * de + eta_d_ddot - self.ks * s - self.K * _sat(s / self.phi)) + gyroscopic(omega, self.inertia)
 
     def debug(self) -> dict[str, np.ndarray]:
         """Internals: sliding surface."""

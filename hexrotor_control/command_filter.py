@@ -10,10 +10,38 @@ The yaw input is unwrapped against the filter state so a +-pi crossing does not 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from scipy.linalg import expm
 
+from hexrotor_sim._jit import njit
+
 from .params import ParamSpec, resolve
+
+_TWO_PI = 2.0 * np.pi
+
+
+@njit
+def _filter_step(r, x, v, coef, out, rate, acc):  # noqa: ANN001, ANN201
+    """One exact-ZOH step for a batch: ``x``, ``v`` (B, 3) updated in place; outputs written to out/rate/acc.
+
+    ``coef`` = (a00, a01, b0, a10, a11, b1, wn^2, 2 zeta wn). Yaw (column 2) is unwrapped against
+    the state on input and wrapped to [-pi, pi) on output.
+    """
+    a00, a01, b0, a10, a11, b1, wn2, damp = coef[0], coef[1], coef[2], coef[3], coef[4], coef[5], coef[6], coef[7]
+    for b in range(r.shape[0]):
+        for i in range(3):
+            x0, v0, ri = x[b, i], v[b, i], r[b, i]
+            if i == 2:
+                ri = x0 + (ri - x0 + math.pi) % _TWO_PI - math.pi
+            xn = a00 * x0 + a01 * v0 + b0 * ri
+            vn = a10 * x0 + a11 * v0 + b1 * ri
+            x[b, i], v[b, i] = xn, vn
+            acc[b, i] = wn2 * (ri - xn) - damp * vn
+            rate[b, i] = vn
+            out[b, i] = (xn + math.pi) % _TWO_PI - math.pi if i == 2 else xn
+
 
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("natural_frequency", 30.0, 0.0, 1e4, "rad/s", "command filter bandwidth wn (0 = off)"),
@@ -44,27 +72,21 @@ class CommandFilter:
             m = np.zeros((3, 3))
             m[:2, :2], m[:2, 2:] = a * dt, b * dt
             e = expm(m)
-            self._ad, self._bd = e[:2, :2], e[:2, 2]
+            self._coef = np.array([*e[0], *e[1], self.wn**2, 2 * self.zeta * self.wn])
         self.reset(None)
 
     def reset(self, value: np.ndarray | None) -> None:
         """Start at rest at ``value`` (or uninitialised: the first input is taken as is)."""
         self._x = None if value is None else np.array(value, dtype=float)
-        self._v = np.zeros(3)
+        self._v = None if value is None else np.zeros_like(self._x)
 
     def update(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Advance one period with input ``r``; return value, rate and acceleration."""
-        r = np.asarray(r, dtype=float)
+        """Advance one period with input ``r`` (``(3,)`` or ``(B, 3)``); return value, rate and acceleration."""
+        r = np.array(r, dtype=float)
         if not self.enabled:
-            return r.copy(), np.zeros(3), np.zeros(3)
+            return r, np.zeros_like(r), np.zeros_like(r)
         if self._x is None:
             self.reset(r)
-        r = r.copy()
-        r[2] = self._x[2] + (r[2] - self._x[2] + np.pi) % (2 * np.pi) - np.pi
-        x = self._ad[0, 0] * self._x + self._ad[0, 1] * self._v + self._bd[0] * r
-        v = self._ad[1, 0] * self._x + self._ad[1, 1] * self._v + self._bd[1] * r
-        self._x, self._v = x, v
-        acc = self.wn**2 * (r - x) - 2 * self.zeta * self.wn * v
-        out = x.copy()
-        out[2] = (out[2] + np.pi) % (2 * np.pi) - np.pi
-        return out, v.copy(), acc
+        out, rate, acc = np.empty_like(r), np.empty_like(r), np.empty_like(r)
+        _filter_step(r.reshape(-1, 3), self._x.reshape(-1, 3), self._v.reshape(-1, 3), self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
+        return out, rate, acc

@@ -18,13 +18,15 @@ the integral, while the mixer reports saturated rotors (anti-windup).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
+from hexrotor_sim._jit import njit
+
 from .params import ParamSpec, resolve
-from .ta_smrc import sig
 
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("c3", (5.0, 5.0, 7.0), 0.0, 1e4, "1/s", "sliding surface gain c3 (eq. 33, Table 3)"),
@@ -40,9 +42,63 @@ PARAMS: tuple[ParamSpec, ...] = (
 )
 
 
+_TWO_PI = 2.0 * np.pi
+
+
 def attitude_error(eta: np.ndarray, eta_d: np.ndarray) -> np.ndarray:
     """``eta - eta_d`` with every component wrapped to [-pi, pi)."""
-    return (eta - eta_d + np.pi) % (2.0 * np.pi) - np.pi
+    return (eta - eta_d + np.pi) % _TWO_PI - np.pi
+
+
+def gyroscopic(omega: np.ndarray, inertia: np.ndarray) -> np.ndarray:
+    """``omega x (I omega)`` for a diagonal inertia, over the last axis (any leading batch axes)."""
+    ix, iy, iz = inertia
+    coef = np.array([iz - iy, ix - iz, iy - ix])
+    return coef * omega[..., _NEXT] * omega[..., _AFTER]
+
+
+_NEXT, _AFTER = [1, 2, 0], [2, 0, 1]
+
+
+def hold(frozen: bool | np.ndarray, old: np.ndarray, new: np.ndarray) -> np.ndarray:
+    """``new``, except where ``frozen``: a bool for one vehicle or a mask over a batch's leading axis."""
+    if frozen is True or frozen is False:
+        return old if frozen else new
+    return np.where(np.asarray(frozen)[..., None], old, new)
+
+
+@njit
+def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1, k2, integral, frozen, gains):  # noqa: ANN001, ANN201
+    """Eq. 35 and the adaptation of eq. 36 for a batch: arrays (B, 3), ``frozen`` (B,); gains updated in place.
+
+    ``gains`` = (gamma1, gamma2, delta, k1_max, k2_max, k2_margin, standard_integral).
+    Returns the torque and the sliding surface, (B, 3) each.
+    """
+    gamma1, gamma2, delta, k1_max, k2_max, margin, standard = gains
+    nb = eta.shape[0]
+    tau = np.empty((nb, 3))
+    surface = np.empty((nb, 3))
+    gyro = np.empty(3)
+    ix, iy, iz = inertia[0], inertia[1], inertia[2]
+    for b in range(nb):
+        wx, wy, wz = omega[b, 0], omega[b, 1], omega[b, 2]
+        gyro[0], gyro[1], gyro[2] = (iz - iy) * wy * wz, (ix - iz) * wz * wx, (iy - ix) * wx * wy
+        for i in range(3):
+            e = (eta[b, i] - eta_d[b, i] + math.pi) % _TWO_PI - math.pi
+            de = omega[b, i] - eta_d_dot[b, i]
+            s = c3[i] * e + de
+            surface[b, i] = s
+            sg = 1.0 if s > 0.0 else (-1.0 if s < 0.0 else 0.0)
+            abs_s = abs(s)
+            z = integral[b, i] if standard else k2[b, i] * integral[b, i]
+            tau[b, i] = inertia[i] * (eta_d_ddot[b, i] - c3[i] * de - k1[b, i] * (sg * math.sqrt(abs_s)) - z) + gyro[i]
+            if not frozen[b]:
+                integral[b, i] += dt * (k2[b, i] * sg if standard else sg)
+                k1n = k1[b, i] + gamma1 * dt if abs_s > delta else k1[b, i]
+                k1n = min(k1n, k1_max)
+                k1[b, i] = k1n
+                k2[b, i] = min(max(k2[b, i] + gamma2 * dt * abs_s, margin * k1n * k1n / 4.0), k2_max)
+    return tau, surface
 
 
 class GaStsmc:
@@ -59,9 +115,10 @@ class GaStsmc:
     name = "ga_stsmc"
     PARAMS = PARAMS
 
-    def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06)) -> None:
+    def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06), batch: int | None = None) -> None:
         p = resolve(PARAMS, params, self.name)
-        self.c3 = np.array(p["c3"])
+        self.batch = batch
+        self.c3 = np.array(p["c3"], dtype=float)
         self.gamma1, self.gamma2, self.delta = p["gamma1"], p["gamma2"], p["delta"]
         self.k1_max, self.k2_max, self.k2_margin = p["k1_max"], p["k2_max"], p["k2_margin"]
         self.standard_integral = p["integral_form"] == "standard"
@@ -69,19 +126,21 @@ class GaStsmc:
         if p["k2_init"] <= p["k1_init"] ** 2 / 4:
             raise ValueError("parameters 'ga_stsmc.k2_init' must exceed k1_init^2/4")
         self.inertia = np.asarray(inertia, dtype=float)
+        self._gains = (self.gamma1, self.gamma2, self.delta, self.k1_max, self.k2_max, self.k2_margin, self.standard_integral)
         self.reset()
 
     def reset(self) -> None:
         """Gains back to their initial values, integral to zero."""
-        self.k1 = np.full(3, self._k_init[0])
-        self.k2 = np.full(3, self._k_init[1])
-        self.integral = np.zeros(3)
-        self.sliding_surface = np.zeros(3)
-        self._frozen = False
+        shape = (3,) if self.batch is None else (self.batch, 3)
+        self.k1 = np.full(shape, float(self._k_init[0]))
+        self.k2 = np.full(shape, float(self._k_init[1]))
+        self.integral = np.zeros(shape)
+        self.sliding_surface = np.zeros(shape)
+        self._frozen = np.zeros(1 if self.batch is None else self.batch, dtype=bool)
 
-    def freeze_adaptation(self, frozen: bool) -> None:
-        """Pause gain adaptation and the integral (rotors saturated)."""
-        self._frozen = frozen
+    def freeze_adaptation(self, frozen: bool | np.ndarray) -> None:
+        """Pause gain adaptation and the integral (rotors saturated); a mask per vehicle for a batch."""
+        self._frozen[:] = frozen
 
     def update(
         self,
@@ -92,23 +151,13 @@ class GaStsmc:
         eta_d_dot: np.ndarray,
         eta_d_ddot: np.ndarray,
     ) -> np.ndarray:
-        """Body torque (N m), eq. 35."""
-        e = attitude_error(eta, eta_d)
-        de = omega - eta_d_dot
-        s = self.c3 * e + de
+        """Body torque (N m), eq. 35. Arrays are ``(3,)``, or ``(B, 3)`` for a batch of vehicles."""
+        k1, k2, z = self.k1.reshape(-1, 3), self.k2.reshape(-1, 3), self.integral.reshape(-1, 3)  # views: updated in place
+        args = (np.asarray(a, dtype=float).reshape(-1, 3) for a in (eta, omega, eta_d, eta_d_dot, eta_d_ddot))
+        tau, s = _ga_stsmc_step(dt, *args, self.c3, self.inertia, k1, k2, z, self._frozen, self._gains)
+        if self.batch is None:
+            tau, s = tau[0], s[0]
         self.sliding_surface = s
-        sg = np.sign(s)
-        integral_term = self.integral if self.standard_integral else self.k2 * self.integral
-        iw = self.inertia * omega
-        gyro = np.cross(omega, iw)
-        tau = self.inertia * (-self.c3 * de + eta_d_ddot - self.k1 * sig(s, 0.5) - integral_term) + gyro
-        if not self._frozen:
-            self.integral = self.integral + dt * (self.k2 * sg if self.standard_integral else sg)
-            abs_s = np.abs(s)
-            k1 = np.where(abs_s > self.delta, self.k1 + self.gamma1 * dt, self.k1)
-            self.k1 = np.minimum(k1, self.k1_max)
-            k2 = np.maximum(self.k2 + self.gamma2 * abs_s * dt, self.k2_margin * self.k1**2 / 4.0)
-            self.k2 = np.minimum(k2, self.k2_max)
         return tau
 
     def debug(self) -> dict[str, np.ndarray]:

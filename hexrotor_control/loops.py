@@ -142,7 +142,7 @@ class PositionLoop:
     def step(self, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> AttitudeSetpoint:
         """One position period: setpoint for the attitude loop."""
         u = self.law.update(self.dt, position, velocity, ref)
-        if not np.all(np.isfinite(u)):
+        if not np.isfinite(u).all():
             raise FloatingPointError(f"position law produced non-finite output {u}")
         self.force = u
         sp = self.calc(u, ref.yaw)
@@ -160,21 +160,22 @@ class AttitudeLoop:
         self.dt = 1.0 / config.attitude["attitude_rate"]
         self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"])
         self.mixer = Mixer(airframe, reallocate=config.attitude["reallocate"])
-        self.setpoint = AttitudeSetpoint(0.0, 0.0, 0.0, airframe.mass * airframe.gravity)
+        self.set_setpoint(AttitudeSetpoint(0.0, 0.0, 0.0, airframe.mass * airframe.gravity))
         self.torque = np.zeros(3)
         self.filtered = (np.zeros(3), np.zeros(3), np.zeros(3))
 
     def set_setpoint(self, sp: AttitudeSetpoint) -> None:
         """Latest setpoint from the position loop (held until the next)."""
         self.setpoint = sp
+        self._angles = np.array([sp.roll, sp.pitch, sp.yaw])
 
     def step(self, eta: np.ndarray, omega: np.ndarray) -> np.ndarray:
         """One attitude period: six rotor speeds (rad/s)."""
         sp = self.setpoint
-        eta_d, deta_d, ddeta_d = self.filter.update(np.array([sp.roll, sp.pitch, sp.yaw]))
+        eta_d, deta_d, ddeta_d = self.filter.update(self._angles)
         self.filtered = (eta_d, deta_d, ddeta_d)
         tau = self.law.update(self.dt, eta, omega, eta_d, deta_d, ddeta_d)
-        if not np.all(np.isfinite(tau)):
+        if not np.isfinite(tau).all():
             raise FloatingPointError(f"attitude law produced non-finite torque {tau}")
         self.torque = tau
         w = self.mixer.mix(sp.thrust, tau)

@@ -18,10 +18,26 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.optimize import lsq_linear
 
+from hexrotor_sim._jit import njit
 from hexrotor_sim.airframe import Airframe
 
 _WEIGHTS = np.array([1e4, 1e2, 1e2, 1.0])
 _TIKHONOV = 1e-1  # weight of the pull towards the pseudo-inverse solution (unknowns scaled to ~1)
+
+
+@njit
+def _allocate(pinv, thrust, torque, lo, hi, w2):  # noqa: ANN001, ANN201
+    """Write ``w2 = pinv [T, tau]`` for a batch (thrust (B,), torque (B, 3), w2 (B, 6)); True per vehicle out of [lo, hi]."""
+    nb = thrust.shape[0]
+    out = np.zeros(nb, dtype=np.bool_)
+    for b in range(nb):
+        t, tx, ty, tz = thrust[b], torque[b, 0], torque[b, 1], torque[b, 2]
+        for i in range(6):
+            x = pinv[i, 0] * t + pinv[i, 1] * tx + pinv[i, 2] * ty + pinv[i, 3] * tz
+            w2[b, i] = x
+            if x < lo or x > hi:
+                out[b] = True
+    return out
 
 
 class Mixer:
@@ -42,7 +58,7 @@ class Mixer:
         self.w2_min = airframe.rotor_speed_min**2
         self.w2_max = airframe.rotor_speed_max**2
         self.efficiency = np.ones(6)
-        self._pinv = np.linalg.pinv(self.m)
+        self._pinv = np.ascontiguousarray(np.linalg.pinv(self.m))
         self.saturated = False
 
     def set_efficiency(self, efficiency: Sequence[float]) -> None:
@@ -54,20 +70,17 @@ class Mixer:
             mm = self.m * eff
             pinv = np.zeros((6, 4))
             pinv[working] = np.linalg.pinv(mm[:, working])
-            self._pinv = pinv
+            self._pinv = np.ascontiguousarray(pinv)
 
     def mix(self, thrust: float, torque: np.ndarray) -> np.ndarray:
         """Rotor speeds (rad/s) for collective thrust (N) and body torque (N m)."""
         torque = np.asarray(torque, dtype=float)
-        base = self._pinv[:, 0] * thrust
-        rp = self._pinv[:, 1:3] @ torque[:2]
-        yaw = self._pinv[:, 3] * torque[2]
-        lo, hi = self.w2_min, self.w2_max
-        w2 = base + rp + yaw
-        self.saturated = False
-        if w2.min() < lo or w2.max() > hi:
+        w2 = np.empty(6)
+        if _allocate(self._pinv, np.array([float(thrust)]), torque.reshape(1, 3), self.w2_min, self.w2_max, w2.reshape(1, 6))[0]:
             w2, met = self._bounded_lsq(thrust, torque)
             self.saturated = not met.all()
+        else:
+            self.saturated = False
         return np.sqrt(w2)
 
     def _bounded_lsq(self, thrust: float, torque: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -19,10 +19,13 @@ applied to the reaching term ``sig(S)^(p/q)`` (``reaching_eps``, off in the pape
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
+
+from hexrotor_sim._jit import njit
 
 from .params import ParamSpec, resolve
 from .types import PositionReference
@@ -41,28 +44,56 @@ PARAMS: tuple[ParamSpec, ...] = (
 )
 
 
-def sig(x: np.ndarray, a: float) -> np.ndarray:
-    """``|x|^a sgn(x)`` element-wise (0 at 0 for any a > 0)."""
-    return np.sign(x) * np.abs(x) ** a
-
-
-def sig_blend(x: np.ndarray, r: float, eps: float) -> tuple[np.ndarray, np.ndarray]:
+@njit
+def sig_blend_scalar(x: float, r: float, eps: float) -> tuple[float, float]:
     """``sig(x)^r`` and its slope, with the C1 blend ``l1 x + l2 x|x|`` for ``|x| < eps``.
 
     ``l1 = (2 - r) eps^(r-1)`` and ``l2 = (r - 1) eps^(r-2)`` match value and slope at
     ``|x| = eps``, so the slope is bounded by ``(2 - r) eps^(r-1)`` and finite at 0.
     ``eps = 0`` gives the plain power (slope infinite at 0, returned as inf there).
     """
-    ax = np.abs(x)
+    ax = abs(x)
+    sg = 1.0 if x > 0.0 else (-1.0 if x < 0.0 else 0.0)
     if eps <= 0.0:
-        with np.errstate(divide="ignore"):
-            return np.sign(x) * ax**r, r * ax ** (r - 1.0)
-    l1, l2 = (2.0 - r) * eps ** (r - 1.0), (r - 1.0) * eps ** (r - 2.0)
-    inner = ax < eps
-    safe = np.where(inner, eps, ax)  # outer branch on a safe argument: no inf even transiently
-    val = np.where(inner, l1 * x + l2 * x * ax, np.sign(x) * safe**r)
-    slope = np.where(inner, l1 + 2.0 * l2 * ax, r * safe ** (r - 1.0))
+        return sg * ax**r, (r * ax ** (r - 1.0) if ax > 0.0 else math.inf)
+    if ax < eps:
+        l1, l2 = (2.0 - r) * eps ** (r - 1.0), (r - 1.0) * eps ** (r - 2.0)
+        return l1 * x + l2 * x * ax, l1 + 2.0 * l2 * ax
+    return sg * ax**r, r * ax ** (r - 1.0)
+
+
+def sig_blend(x: np.ndarray, r: float, eps: float) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`sig_blend_scalar` element-wise over an array."""
+    x = np.asarray(x, dtype=float)
+    pairs = [sig_blend_scalar(float(v), r, eps) for v in x.ravel()]
+    val, slope = (np.array([p[i] for p in pairs]).reshape(x.shape) for i in (0, 1))
     return val, slope
+
+
+@njit
+def _ta_smrc_step(dt, position, velocity, ref_p, ref_v, ref_a, c1, c2, a, d_hat, frozen, gains):  # noqa: ANN001, ANN201
+    """Eqs. 16, 19, 20 for a batch: arrays (B, 3), ``frozen`` (B,); ``d_hat`` updated in place.
+
+    ``gains`` = (r, eps, reaching_eps, k, leakage, d_hat_max, g). Returns ``u`` and ``S``, (B, 3) each.
+    """
+    r, eps, reaching_eps, k, leakage, d_max, g = gains
+    nb = position.shape[0]
+    u = np.empty((nb, 3))
+    surface = np.empty((nb, 3))
+    for b in range(nb):
+        for i in range(3):
+            e = position[b, i] - ref_p[b, i]
+            de = velocity[b, i] - ref_v[b, i]
+            phi, dphi = sig_blend_scalar(e, r, eps)
+            s = de + c1[i] * e + c2[i] * phi
+            surface[b, i] = s
+            reach = sig_blend_scalar(s, r, reaching_eps)[0]
+            dh = d_hat[b, i]
+            u[b, i] = -a[i] * reach - dh + ref_a[b, i] - c1[i] * de - c2[i] * dphi * de + (g if i == 2 else 0.0)
+            if not frozen[b]:
+                d = dh + dt * (k * s - leakage * dh)
+                d_hat[b, i] = min(max(d, -d_max), d_max)
+    return u, surface
 
 
 class TaSmrc:
@@ -79,49 +110,49 @@ class TaSmrc:
     name = "ta_smrc"
     PARAMS = PARAMS
 
-    def __init__(self, params: Mapping[str, Any] | None = None, gravity: float = 9.8) -> None:
+    def __init__(self, params: Mapping[str, Any] | None = None, gravity: float = 9.8, batch: int | None = None) -> None:
         p = resolve(PARAMS, params, self.name)
+        self.batch = batch
         if p["p"] >= p["q"]:
             raise ValueError("parameter 'ta_smrc.p' must be smaller than 'ta_smrc.q' (0 < p/q < 1)")
-        self.c1 = np.array(p["c1"])
-        self.c2 = np.array(p["c2"])
+        self.c1 = np.array(p["c1"], dtype=float)
+        self.c2 = np.array(p["c2"], dtype=float)
         self.r = p["p"] / p["q"]
-        self.a = np.array(p["a"])
+        self.a = np.array(p["a"], dtype=float)
         self.k = p["k"]
         self.leakage = p["leakage"]
         self.d_hat_max = p["d_hat_max"]
         self.eps = p["singularity_eps"]
         self.reaching_eps = p["reaching_eps"]
         self.g = gravity
+        self._gains = (self.r, self.eps, self.reaching_eps, float(self.k), float(self.leakage), float(self.d_hat_max), float(gravity))
         self.reset()
 
     def reset(self) -> None:
         """Zero the disturbance estimate."""
-        self.disturbance_estimate = np.zeros(3)
-        self.sliding_surface = np.zeros(3)
-        self._frozen = False
+        shape = (3,) if self.batch is None else (self.batch, 3)
+        self.disturbance_estimate = np.zeros(shape)
+        self.sliding_surface = np.zeros(shape)
+        self._frozen = np.zeros(1 if self.batch is None else self.batch, dtype=bool)
 
     def terminal(self, e: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``phi(e)`` and ``phi'(e)`` with the non-singular blend below ``eps``."""
         return sig_blend(e, self.r, self.eps)
 
-    def freeze_adaptation(self, frozen: bool) -> None:
-        """Pause d_hat adaptation (anti-windup while the commanded force is being limited)."""
-        self._frozen = frozen
+    def freeze_adaptation(self, frozen: bool | np.ndarray) -> None:
+        """Pause d_hat adaptation (anti-windup while the commanded force is being limited); a mask for a batch."""
+        self._frozen[:] = frozen
 
     def update(self, dt: float, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> np.ndarray:
-        """Desired specific force ``u`` (m/s^2, world, gravity compensated), eq. 19."""
-        e = position - ref.position
-        de = velocity - ref.velocity
-        phi, dphi = self.terminal(e)
-        s = de + self.c1 * e + self.c2 * phi
+        """Desired specific force ``u`` (m/s^2, world, gravity compensated), eq. 19.
+
+        Arrays (and the reference's) are ``(3,)``, or ``(B, 3)`` for a batch of vehicles.
+        """
+        args = (np.asarray(x, dtype=float).reshape(-1, 3) for x in (position, velocity, ref.position, ref.velocity, ref.acceleration))
+        u, s = _ta_smrc_step(dt, *args, self.c1, self.c2, self.a, self.disturbance_estimate.reshape(-1, 3), self._frozen, self._gains)
+        if self.batch is None:
+            u, s = u[0], s[0]
         self.sliding_surface = s
-        reach = sig_blend(s, self.r, self.reaching_eps)[0] if self.reaching_eps > 0 else sig(s, self.r)
-        u = -self.a * reach - self.disturbance_estimate + ref.acceleration - self.c1 * de - self.c2 * dphi * de
-        u[2] += self.g
-        if not self._frozen:
-            d = self.disturbance_estimate + dt * (self.k * s - self.leakage * self.disturbance_estimate)
-            self.disturbance_estimate = np.clip(d, -self.d_hat_max, self.d_hat_max)
         return u
 
     def debug(self) -> dict[str, np.ndarray]:

@@ -27,18 +27,23 @@ class SampledDisturbance:
         Number of grid points evaluated at once.
     """
 
-    def __init__(self, *functions: VectorFunction, dt: float, block: int = 256) -> None:
+    def __init__(self, *functions: VectorFunction, dt: float, block: int = 4096) -> None:
         self.functions = functions
         self.half = dt / 2.0
         self.block = block
-        self._start = None
-        self._rows: list[tuple[tuple[float, ...], ...]] = []
+        self._start = 0
+        self._rows = np.empty((0, 0))
 
-    def _fill(self, start: int) -> None:
-        t = (start + np.arange(self.block)) * self.half
-        cols = [f.sample(t).tolist() for f in self.functions]
-        self._rows = [tuple(tuple(c[i]) for c in cols) for i in range(self.block)]
+    def _fill(self, start: int, n: int) -> None:
+        t = (start + np.arange(max(n, self.block))) * self.half
+        self._rows = np.ascontiguousarray(np.hstack([f.sample(t) for f in self.functions]))
         self._start = start
+
+    def grid(self, start: int, n: int) -> np.ndarray:
+        """Every function's components (concatenated) at the grid points ``start .. start+n-1``, shape (n, total)."""
+        if not (self._start <= start and start + n <= self._start + len(self._rows)):
+            self._fill(start, n)
+        return self._rows[start - self._start : start - self._start + n]
 
     def __call__(self, t: float) -> tuple[tuple[float, ...], ...]:
         """Every function's value at time ``t``."""
@@ -46,6 +51,9 @@ class SampledDisturbance:
         j = int(round(x))
         if abs(x - j) > 1e-6:
             return tuple(tuple(f(t)) for f in self.functions)
-        if self._start is None or not (self._start <= j < self._start + self.block):
-            self._fill(j)
-        return self._rows[j - self._start]
+        row = self.grid(j, 1)[0].tolist()
+        out, i = [], 0
+        for f in self.functions:
+            out.append(tuple(row[i : i + len(f.exprs)]))
+            i += len(f.exprs)
+        return tuple(out)

@@ -20,6 +20,12 @@ Integration: classic RK4 with a fixed step (default 1 ms), rotor commands held c
 the step (zero-order hold). With a motor time constant the rotor speed follows the exact
 first-order response to the held command inside the step, evaluated at each RK4 stage.
 The quaternion is renormalised after every step.
+
+The integration is one kernel, :func:`rk4_advance`: scalar code over a leading batch axis,
+compiled with numba, so one vehicle (the runner, the sim node) and a batch of vehicles (a
+campaign) run the same arithmetic. :class:`Plant` is the one-vehicle wrapper: it owns the
+state, the held command, the faults and the disturbance samples, and calls the kernel once
+per stretch of steps.
 """
 
 from __future__ import annotations
@@ -30,17 +36,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._jit import njit
 from .airframe import Airframe
+from .disturbances import SampledDisturbance
 
 #: A disturbance source: time -> (d_v m/s^2 world, d_w rad/s^2 body, wind velocity m/s world).
 DisturbanceFn = Callable[[float], tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]]
-
-_ZERO3 = (0.0, 0.0, 0.0)
-
-
-def no_disturbance(t: float) -> tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]:
-    """Disturbance source that is zero at all times (no wind)."""
-    return _ZERO3, _ZERO3, _ZERO3
 
 
 @dataclass
@@ -50,6 +51,119 @@ class RotorFault:
     rotor: int
     time: float
     efficiency: float = 0.0
+
+
+#: Columns of the per-vehicle physical parameters handed to :func:`rk4_advance`.
+PHYS_COLUMNS = ("mass", "gravity", "ixx", "iyy", "izz", "drag_per_mass", "motor_time_constant")
+
+
+@njit
+def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # noqa: ANN001, ANN201
+    """Advance every vehicle of a batch ``n`` RK4 steps of ``h`` with its command held.
+
+    Parameters
+    ----------
+    state : ndarray, (B, 13)
+        ``p, v, q [x y z w], w`` per vehicle, updated in place.
+    rotor : ndarray, (B, 6)
+        Rotor speeds, rad/s, updated in place (they follow ``command`` with the motor lag).
+    command : ndarray, (B, 6)
+        Held rotor speed commands, rad/s.
+    efficiency : ndarray, (B, 6)
+        Per-rotor thrust/drag efficiency.
+    alloc : ndarray, (B, 4, 6)
+        Allocation matrix M of each vehicle.
+    phys : ndarray, (B, 7)
+        :data:`PHYS_COLUMNS` per vehicle.
+    dist : ndarray, (B, 2 n + 1, 9)
+        ``d_v, d_w, wind`` on the half-step grid from the first step's start.
+    h : float
+        Step, s.
+    n : int
+        Number of steps.
+    """
+    nb = state.shape[0]
+    k = np.empty((4, 13))
+    st = np.empty(13)
+    sq = np.empty((3, 6))
+    u = np.empty((3, 4))
+    for b in range(nb):
+        mass, g, ixx, iyy, izz, drag, tau_m = phys[b, 0], phys[b, 1], phys[b, 2], phys[b, 3], phys[b, 4], phys[b, 5], phys[b, 6]
+        e_half = math.exp(-0.5 * h / tau_m) if tau_m > 0.0 else 0.0
+        e_full = math.exp(-h / tau_m) if tau_m > 0.0 else 0.0
+        for step in range(n):
+            # squared speeds at the step's start, middle and end (exact first-order lag inside the step)
+            for i in range(6):
+                c = command[b, i]
+                if tau_m > 0.0:
+                    w0 = rotor[b, i]
+                    wh = c + (w0 - c) * e_half
+                    wf = c + (w0 - c) * e_full
+                else:
+                    w0 = wh = wf = c
+                ei = efficiency[b, i]
+                sq[0, i] = ei * w0 * w0
+                sq[1, i] = ei * wh * wh
+                sq[2, i] = ei * wf * wf
+                rotor[b, i] = wf
+            for j in range(3):
+                for r in range(4):
+                    acc = 0.0
+                    for i in range(6):
+                        acc += alloc[b, r, i] * sq[j, i]
+                    u[j, r] = acc
+            for stage in range(4):
+                # stage input: k1 at s, k2 at s + h/2 k1, k3 at s + h/2 k2, k4 at s + h k3
+                if stage == 0:
+                    for i in range(13):
+                        st[i] = state[b, i]
+                else:
+                    f = h if stage == 3 else 0.5 * h
+                    for i in range(13):
+                        st[i] = state[b, i] + f * k[stage - 1, i]
+                ju = 0 if stage == 0 else (2 if stage == 3 else 1)
+                jd = 2 * step + ju
+                vx, vy, vz = st[3], st[4], st[5]
+                qx, qy, qz, qw = st[6], st[7], st[8], st[9]
+                wx, wy, wz = st[10], st[11], st[12]
+                dvx, dvy, dvz = dist[b, jd, 0], dist[b, jd, 1], dist[b, jd, 2]
+                if drag != 0.0:
+                    dvx = dvx + drag * (dist[b, jd, 6] - vx)
+                    dvy = dvy + drag * (dist[b, jd, 7] - vy)
+                    dvz = dvz + drag * (dist[b, jd, 8] - vz)
+                a = u[ju, 0] / mass
+                kk = k[stage]
+                kk[0] = vx
+                kk[1] = vy
+                kk[2] = vz
+                # third column of R(q) times T/m
+                kk[3] = a * 2.0 * (qx * qz + qw * qy) + dvx
+                kk[4] = a * 2.0 * (qy * qz - qw * qx) + dvy
+                kk[5] = a * (1.0 - 2.0 * (qx * qx + qy * qy)) - g + dvz
+                kk[6] = 0.5 * (qw * wx + qy * wz - qz * wy)
+                kk[7] = 0.5 * (qw * wy + qz * wx - qx * wz)
+                kk[8] = 0.5 * (qw * wz + qx * wy - qy * wx)
+                kk[9] = -0.5 * (qx * wx + qy * wy + qz * wz)
+                kk[10] = (u[ju, 1] + (iyy - izz) * wy * wz) / ixx + dist[b, jd, 3]
+                kk[11] = (u[ju, 2] + (izz - ixx) * wz * wx) / iyy + dist[b, jd, 4]
+                kk[12] = (u[ju, 3] + (ixx - iyy) * wx * wy) / izz + dist[b, jd, 5]
+            h6 = h / 6.0
+            for i in range(13):
+                state[b, i] = state[b, i] + h6 * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
+            qn = 1.0 / math.sqrt(state[b, 6] ** 2 + state[b, 7] ** 2 + state[b, 8] ** 2 + state[b, 9] ** 2)
+            for i in range(6, 10):
+                state[b, i] *= qn
+
+
+@njit
+def _clamp_into(x, lo, hi, out):  # noqa: ANN001, ANN201
+    """``out = clip(x, lo, hi)`` when every element is finite (True); leaves ``out`` alone otherwise (False)."""
+    for i in range(x.shape[0]):
+        if not math.isfinite(x[i]):
+            return False
+    for i in range(x.shape[0]):
+        out[i] = min(max(x[i], lo), hi)
+    return True
 
 
 class Plant:
@@ -62,7 +176,8 @@ class Plant:
     dt : float
         Integration step, s (default 1 ms).
     disturbance : callable, optional
-        ``t -> (d_v, d_w)``; see :data:`DisturbanceFn`.
+        ``t -> (d_v, d_w, wind)``; see :data:`DisturbanceFn`. A :class:`SampledDisturbance`
+        is read block-wise from its grid (fast); any other callable is called per stage.
     motor_time_constant : float
         First-order rotor lag, s; 0 means the rotor speed equals the command.
     drag_coefficient : float
@@ -86,21 +201,18 @@ class Plant:
             raise ValueError("motor_time_constant must be >= 0")
         self.airframe = airframe
         self.dt = float(dt)
-        self.disturbance = disturbance or no_disturbance
+        self.disturbance = disturbance
         self.motor_time_constant = float(motor_time_constant)
         self.faults = sorted(faults, key=lambda f: f.time)
-        self._m = airframe.mass
-        self._drag = float(drag_coefficient) / airframe.mass
-        self._g = airframe.gravity
-        self._ixx, self._iyy, self._izz = airframe.inertia
-        self._alloc_rows = [tuple(float(x) for x in row) for row in airframe.allocation_matrix]
-        self.t = self._t0 = 0.0
-        self.steps = 0
-        self.state = [0.0] * 13
-        self.state[9] = 1.0
-        self.rotor_speed = [airframe.hover_speed] * 6
-        self.command = list(self.rotor_speed)
-        self.efficiency = [1.0] * 6
+        ixx, iyy, izz = airframe.inertia
+        self._phys = np.array([[airframe.mass, airframe.gravity, ixx, iyy, izz, float(drag_coefficient) / airframe.mass, self.motor_time_constant]])
+        self._alloc = np.ascontiguousarray(airframe.allocation_matrix, dtype=float)[None]
+        self._s = np.zeros((1, 13))
+        self._rotor = np.zeros((1, 6))
+        self._cmd = np.zeros((1, 6))
+        self._eff = np.ones((1, 6))
+        self._zero_dist: np.ndarray | None = None
+        self.reset()
 
     # ------------------------------------------------------------------ set-up
     def reset(
@@ -113,130 +225,113 @@ class Plant:
         t: float = 0.0,
     ) -> None:
         """Set the state; rotors start at hover speed unless given."""
-        qn = math.sqrt(sum(c * c for c in quaternion))
-        self.state = [*map(float, position), *map(float, velocity), *(c / qn for c in quaternion), *map(float, angular_velocity)]
-        speeds = self.airframe.hover_speed if rotor_speed is None else None
-        self.rotor_speed = [speeds] * 6 if speeds is not None else [float(w) for w in rotor_speed]
-        self.command = list(self.rotor_speed)
+        q = np.asarray(quaternion, dtype=float)
+        parts = (np.asarray(position, float), np.asarray(velocity, float), q / math.sqrt(float(q @ q)), np.asarray(angular_velocity, float))
+        self._s[0] = np.concatenate(parts)
+        self._rotor[0] = self.airframe.hover_speed if rotor_speed is None else np.asarray(rotor_speed, dtype=float)
+        self._cmd[0] = self._rotor[0]
         self.t = self._t0 = float(t)
         self.steps = 0
-        self.efficiency = [1.0] * 6
+        self._eff[0] = 1.0
+        d, j0 = self.disturbance, self._t0 / (0.5 * self.dt)
+        on_grid = isinstance(d, SampledDisturbance) and len(d.functions) == 3 and abs(d.half - 0.5 * self.dt) < 1e-15 and abs(j0 - round(j0)) < 1e-6
+        self._grid_j0 = int(round(j0)) if on_grid else None
         self._apply_faults()
 
     def set_command(self, rotor_speed: Sequence[float]) -> None:
         """Hold these rotor speed commands (rad/s) from now on; clamped to the rotor's range."""
-        lo, hi = self.airframe.rotor_speed_min, self.airframe.rotor_speed_max
-        cmd = []
-        for w in rotor_speed:
-            w = float(w)
-            if not math.isfinite(w):
-                raise ValueError(f"non-finite rotor speed command {w}")
-            cmd.append(lo if w < lo else hi if w > hi else w)
-        if len(cmd) != 6:
+        cmd = np.asarray(rotor_speed, dtype=float)
+        if cmd.shape != (6,):
             raise ValueError("need six rotor speeds")
-        self.command = cmd
+        if not _clamp_into(cmd, self.airframe.rotor_speed_min, self.airframe.rotor_speed_max, self._cmd[0]):
+            raise ValueError(f"non-finite rotor speed command {cmd}")
+
+    # ----------------------------------------------------------------- state
+    @property
+    def state(self) -> np.ndarray:
+        """The 13-state ``p, v, q, w`` (a view: it changes as the plant steps)."""
+        return self._s[0]
+
+    @property
+    def command(self) -> np.ndarray:
+        """The held rotor speed command, rad/s."""
+        return self._cmd[0]
+
+    @property
+    def rotor_speed(self) -> np.ndarray:
+        """Rotor speeds now, rad/s (behind the command by the motor lag)."""
+        return self._rotor[0]
+
+    @property
+    def efficiency(self) -> np.ndarray:
+        """Per-rotor thrust efficiency now (0 = failed)."""
+        return self._eff[0]
 
     # ---------------------------------------------------------------- dynamics
-    def _wrench(self, speeds: Sequence[float]) -> tuple[float, float, float, float]:
-        e = self.efficiency
-        sq = [e[i] * speeds[i] * speeds[i] for i in range(6)]
-        r0, r1, r2, r3 = self._alloc_rows
-        return (
-            sum(a * b for a, b in zip(r0, sq)),
-            sum(a * b for a, b in zip(r1, sq)),
-            sum(a * b for a, b in zip(r2, sq)),
-            sum(a * b for a, b in zip(r3, sq)),
-        )
-
-    def derivative(self, s: Sequence[float], wrench: Sequence[float], t: float) -> list[float]:
-        """Time derivative of the 13-state for a given thrust/torque and time."""
-        _, _, _, vx, vy, vz, qx, qy, qz, qw, wx, wy, wz = s
-        thrust, tx, ty, tz = wrench
-        dv, dw, wind = self.disturbance(t)
-        if self._drag:
-            k = self._drag
-            dv = (dv[0] + k * (wind[0] - vx), dv[1] + k * (wind[1] - vy), dv[2] + k * (wind[2] - vz))
-        a = thrust / self._m
-        # third column of R(q) times T/m
-        ax = a * 2.0 * (qx * qz + qw * qy)
-        ay = a * 2.0 * (qy * qz - qw * qx)
-        az = a * (1.0 - 2.0 * (qx * qx + qy * qy))
-        ixx, iyy, izz = self._ixx, self._iyy, self._izz
-        return [
-            vx,
-            vy,
-            vz,
-            ax + dv[0],
-            ay + dv[1],
-            az - self._g + dv[2],
-            0.5 * (qw * wx + qy * wz - qz * wy),
-            0.5 * (qw * wy + qz * wx - qx * wz),
-            0.5 * (qw * wz + qx * wy - qy * wx),
-            -0.5 * (qx * wx + qy * wy + qz * wz),
-            (tx + (iyy - izz) * wy * wz) / ixx + dw[0],
-            (ty + (izz - ixx) * wz * wx) / iyy + dw[1],
-            (tz + (ixx - iyy) * wx * wy) / izz + dw[2],
-        ]
+    def _disturbance_grid(self, n: int) -> np.ndarray:
+        """``d_v, d_w, wind`` at the 2n+1 half-step instants of the next n steps, shape (1, 2n+1, 9)."""
+        d = self.disturbance
+        if d is None:
+            if self._zero_dist is None or self._zero_dist.shape[1] < 2 * n + 1:
+                self._zero_dist = np.zeros((1, 2 * n + 1, 9))
+            return self._zero_dist
+        if self._grid_j0 is not None:  # the stage instants are grid points of the sampled disturbance
+            return d.grid(self._grid_j0 + 2 * self.steps, 2 * n + 1)[None]
+        half = 0.5 * self.dt
+        times = self.t + half * np.arange(2 * n + 1)
+        return np.array([[np.concatenate([np.asarray(c, dtype=float) for c in d(float(t))]) for t in times]])
 
     def _apply_faults(self) -> None:
         for f in self.faults:
             if f.time <= self.t + 1e-12:
-                self.efficiency[f.rotor - 1] = f.efficiency
+                self._eff[0, f.rotor - 1] = f.efficiency
+
+    def _steps_to_next_fault(self) -> int | None:
+        """Steps until a fault not yet in effect takes effect, or None."""
+        for f in self.faults:
+            if f.time > self.t + 1e-12:
+                return max(1, math.ceil((f.time - 1e-12 - self._t0) / self.dt - 1e-9) - self.steps)
+        return None
+
+    def advance(self, n: int = 1) -> None:
+        """Advance ``n`` fixed steps with RK4 and the command held (zero-order hold)."""
+        while n > 0:
+            m = n
+            if self.faults:
+                nf = self._steps_to_next_fault()
+                if nf is not None:
+                    m = min(m, nf)
+            rk4_advance(self._s, self._rotor, self._cmd, self._eff, self._alloc, self._phys, self._disturbance_grid(m), self.dt, m)
+            self.steps += m
+            self.t = self._t0 + self.steps * self.dt  # no accumulated round-off in time
+            n -= m
+            if self.faults:
+                self._apply_faults()
 
     def step(self) -> None:
-        """Advance one fixed step ``dt`` with RK4 and zero-order-held commands."""
-        h = self.dt
-        t = self.t
-        s = self.state
-        tau_m = self.motor_time_constant
-        if tau_m > 0.0:
-            w0, cmd = self.rotor_speed, self.command
-            e_half, e_full = math.exp(-0.5 * h / tau_m), math.exp(-h / tau_m)
-            sp_half = [c + (w - c) * e_half for w, c in zip(w0, cmd)]
-            sp_full = [c + (w - c) * e_full for w, c in zip(w0, cmd)]
-            u0, u1, u2 = self._wrench(w0), self._wrench(sp_half), self._wrench(sp_full)
-        else:
-            sp_full = self.command
-            u0 = u1 = u2 = self._wrench(sp_full)
-        k1 = self.derivative(s, u0, t)
-        s2 = [a + 0.5 * h * b for a, b in zip(s, k1)]
-        k2 = self.derivative(s2, u1, t + 0.5 * h)
-        s3 = [a + 0.5 * h * b for a, b in zip(s, k2)]
-        k3 = self.derivative(s3, u1, t + 0.5 * h)
-        s4 = [a + h * b for a, b in zip(s, k3)]
-        k4 = self.derivative(s4, u2, t + h)
-        h6 = h / 6.0
-        new = [a + h6 * (b + 2.0 * c + 2.0 * d + e) for a, b, c, d, e in zip(s, k1, k2, k3, k4)]
-        qn = 1.0 / math.sqrt(new[6] ** 2 + new[7] ** 2 + new[8] ** 2 + new[9] ** 2)
-        for i in range(6, 10):
-            new[i] *= qn
-        self.state = new
-        self.rotor_speed = list(sp_full)
-        self.steps += 1
-        self.t = self._t0 + self.steps * h  # no accumulated round-off in time
-        if self.faults:
-            self._apply_faults()
+        """Advance one fixed step ``dt``."""
+        self.advance(1)
 
     # ----------------------------------------------------------------- access
     @property
     def position(self) -> np.ndarray:
         """Position in ``world``, m."""
-        return np.array(self.state[0:3])
+        return self._s[0, 0:3].copy()
 
     @property
     def velocity(self) -> np.ndarray:
         """Velocity in ``world``, m/s."""
-        return np.array(self.state[3:6])
+        return self._s[0, 3:6].copy()
 
     @property
     def quaternion(self) -> np.ndarray:
         """Attitude quaternion ``[x, y, z, w]``, body -> world."""
-        return np.array(self.state[6:10])
+        return self._s[0, 6:10].copy()
 
     @property
     def angular_velocity(self) -> np.ndarray:
         """Angular velocity in ``base_link``, rad/s."""
-        return np.array(self.state[10:13])
+        return self._s[0, 10:13].copy()
 
     def angular_momentum_world(self) -> np.ndarray:
         """Angular momentum R I w in ``world`` (for conservation tests), kg m^2/s."""

@@ -154,67 +154,82 @@ def simulate(
 
 
 class _Recorder:
-    """Preallocated time series at the attitude rate."""
+    """Preallocated time series at the attitude rate: raw rows per tick, derived columns at the end."""
 
     def __init__(self, n: int, law: object) -> None:
         z = lambda *s: np.full((n, *s), np.nan)  # noqa: E731
         self.n = 0
-        self.d = {
-            "t": z(),
-            "position": z(3),
-            "velocity": z(3),
-            "quaternion": z(4),
-            "euler": z(3),
-            "angular_velocity": z(3),
-            "ref_position": z(3),
-            "ref_velocity": z(3),
-            "pos_error": z(3),
-            "force": z(3),
-            "setpoint": z(3),
-            "thrust": z(),
-            "setpoint_filtered": z(3),
-            "att_error": z(3),
-            "torque": z(3),
-            "rotor_cmd": z(6),
-            "rotor_saturated": z(),
-            "att_surface": z(3),
-            "pos_surface": z(3),
-            "disturbance_estimate": z(3),
-        }
-        if hasattr(law, "k1"):
-            self.d["k1"], self.d["k2"] = z(3), z(3)
+        self.t = z()
+        self.state = z(13)
+        self.ref = z(6)
+        self.force = z(3)
+        self.setpoint = z(4)
+        self.filtered = z(3)
+        self.torque = z(3)
+        self.rotor_cmd = z(6)
+        self.saturated = z()
+        self.att_surface = z(3)
+        self.pos_surface = z(3)
+        self.d_hat = z(3)
+        self.gains = z(6) if hasattr(law, "k1") else None
 
     def add(self, k, t, plant, ref, pos_loop, att_loop, cmd) -> None:  # noqa: ANN001
-        d = self.d
-        s = plant.state
-        d["t"][k] = t
-        d["position"][k], d["velocity"][k], d["quaternion"][k], d["angular_velocity"][k] = s[0:3], s[3:6], s[6:10], s[10:13]
-        true_eta = np.array(quat_to_euler(*s[6:10]))
-        d["euler"][k] = true_eta
+        self.t[k] = t
+        self.state[k] = plant.state
         sp = att_loop.setpoint
-        d["setpoint"][k] = (sp.roll, sp.pitch, sp.yaw)
-        d["thrust"][k] = sp.thrust
-        d["setpoint_filtered"][k] = att_loop.filtered[0]
-        d["att_error"][k] = (true_eta - d["setpoint"][k] + np.pi) % (2 * np.pi) - np.pi
-        d["torque"][k] = att_loop.torque
-        d["rotor_cmd"][k] = cmd
-        d["rotor_saturated"][k] = att_loop.mixer.saturated
-        d["att_surface"][k] = att_loop.law.sliding_surface if hasattr(att_loop.law, "sliding_surface") else np.nan
-        if "k1" in d:
-            d["k1"][k], d["k2"][k] = att_loop.law.k1, att_loop.law.k2
+        self.setpoint[k] = (sp.roll, sp.pitch, sp.yaw, sp.thrust)
+        self.filtered[k] = att_loop.filtered[0]
+        self.torque[k] = att_loop.torque
+        self.rotor_cmd[k] = cmd
+        self.saturated[k] = att_loop.mixer.saturated
+        law = att_loop.law
+        if hasattr(law, "sliding_surface"):
+            self.att_surface[k] = law.sliding_surface
+        if self.gains is not None:
+            self.gains[k, :3], self.gains[k, 3:] = law.k1, law.k2
         if ref is not None:
-            d["ref_position"][k], d["ref_velocity"][k] = ref.position, ref.velocity
-            d["pos_error"][k] = np.array(s[0:3]) - ref.position
-            d["force"][k] = pos_loop.force
-            law = pos_loop.law
-            d["pos_surface"][k] = getattr(law, "sliding_surface", np.full(3, np.nan))
-            d["disturbance_estimate"][k] = getattr(law, "disturbance_estimate", np.full(3, np.nan))
+            self.ref[k, :3], self.ref[k, 3:] = ref.position, ref.velocity
+            self.force[k] = pos_loop.force
+            plaw = pos_loop.law
+            if hasattr(plaw, "sliding_surface"):
+                self.pos_surface[k] = plaw.sliding_surface
+            if hasattr(plaw, "disturbance_estimate"):
+                self.d_hat[k] = plaw.disturbance_estimate
         else:
-            d["force"][k] = 0.0
+            self.force[k] = 0.0
         self.n = k + 1
 
     def finish(self) -> dict[str, np.ndarray]:
-        return {k: v[: self.n] for k, v in self.d.items()}
+        n = self.n
+        s = self.state[:n]
+        q = s[:, 6:10]
+        euler = np.array([quat_to_euler(*row) for row in q.tolist()]).reshape(n, 3)
+        setpoint = self.setpoint[:n, :3]
+        d = {
+            "t": self.t[:n],
+            "position": s[:, 0:3],
+            "velocity": s[:, 3:6],
+            "quaternion": q,
+            "euler": euler,
+            "angular_velocity": s[:, 10:13],
+            "ref_position": self.ref[:n, :3],
+            "ref_velocity": self.ref[:n, 3:],
+            "pos_error": s[:, 0:3] - self.ref[:n, :3],
+            "force": self.force[:n],
+            "setpoint": setpoint,
+            "thrust": self.setpoint[:n, 3],
+            "setpoint_filtered": self.filtered[:n],
+            "att_error": (euler - setpoint + np.pi) % (2 * np.pi) - np.pi,
+            "torque": self.torque[:n],
+            "rotor_cmd": self.rotor_cmd[:n],
+            "rotor_saturated": self.saturated[:n],
+            "att_surface": self.att_surface[:n],
+            "pos_surface": self.pos_surface[:n],
+            "disturbance_estimate": self.d_hat[:n],
+        }
+        if self.gains is not None:
+            d["k1"], d["k2"] = self.gains[:n, :3], self.gains[:n, 3:]
+        return {k: np.ascontiguousarray(v) for k, v in d.items()}
 
 
 # ---------------------------------------------------------------------------- CLI

@@ -107,8 +107,8 @@ class SimulatedVehicle:
 
     def truth(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """True position, velocity (world), quaternion [x y z w] and body rates."""
-        s = self.plant.state
-        return np.array(s[0:3]), np.array(s[3:6]), np.array(s[6:10]), np.array(s[10:13])
+        s = self.plant.state.copy()
+        return s[0:3], s[3:6], s[6:10], s[10:13]
 
     def measure(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Odometry sample of this tick: position, velocity (world), quaternion, body rates.
@@ -133,8 +133,7 @@ class SimulatedVehicle:
     def apply(self, rotor_speed: np.ndarray) -> None:
         """Hold this command over the current tick and advance to the next tick."""
         self.plant.set_command(rotor_speed)
-        for _ in range(self.sub):
-            self.plant.step()
+        self.plant.advance(self.sub)
         self.tick += 1
         self._sample = None
 
@@ -144,10 +143,10 @@ class SimulatedVehicle:
 
     def health(self, reference_position: np.ndarray | None) -> str | None:
         """None while the flight is sane, else the reason it is not."""
-        s = self.plant.state
-        if not all(math.isfinite(x) for x in s):
+        s = self.plant.state.tolist()
+        if not all(map(math.isfinite, s)):
             return "non-finite state"
-        if reference_position is not None and math.dist(s[0:3], reference_position) > self.divergence_error:
+        if reference_position is not None and math.dist(s[0:3], np.asarray(reference_position).tolist()) > self.divergence_error:
             return f"position error above {self.divergence_error} m"
         if 1.0 - 2.0 * (s[6] ** 2 + s[7] ** 2) < 0.0:
             return "vehicle upside down"
