@@ -23,7 +23,7 @@ setup(
         ("share/" + package_name + "/scenarios", glob("hexrotor_sim/scenarios/*.yaml")),
         ("share/" + package_name + "/scenarios/robustness", glob("hexrotor_sim/scenarios/robustness/*.yaml")),
     ],
-    install_requires=["setuptools", "numpy", "scipy", "PyYAML", "sympy", "pydantic"],
+    install_requires=["setuptools", "numpy", "scipy", "numba", "PyYAML", "sympy", "pydantic"],
     zip_safe=True,
     maintainer="hexrotor developers",
     maintainer_email="maintainers@hexrotor.dev",
@@ -45,6 +45,7 @@ setup(
             "hexrotor-analyze = hexrotor_control.analysis:main",
             "hexrotor-bag = hexrotor_control.bag:main",
             "hexrotor-reproduce = hexrotor_control.reproduce:main",
+            "hexrotor-bench = hexrotor_control.bench:main",
         ],
     },
 )

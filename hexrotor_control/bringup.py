@@ -31,16 +31,18 @@ from pathlib import Path
 import rclpy
 import yaml
 from rclpy.context import Context
-from rclpy.executors import SingleThreadedExecutor
 
 from hexrotor_control.bag import BagError, check_output
 from hexrotor_control.loops import LoopConfig
+from hexrotor_control.nodes.common import make_executor
 from hexrotor_control.params import preset_paths
 from hexrotor_sim.run import RunResult, format_table, score_series
 from hexrotor_sim.scenario import ScenarioError, load
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
+#: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
+SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10}
 
 
 @dataclass
@@ -56,6 +58,7 @@ class GraphSpec:
     publish_clock: bool = True
     record: str | None = None  # output folder of the bag, None = no recording
     bag_name: str = ""
+    monitor: bool = True  # the bringup's monitor observes the graph (off for benchmarks)
     parameters: dict[str, dict[str, object]] = field(default_factory=dict)  # more per-node settings
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
 
@@ -71,7 +74,16 @@ class GraphSpec:
     @property
     def observers(self) -> int:
         """Observers the sim waits for: the monitor, and the recorder when recording."""
-        return 1 + bool(self.record)
+        return int(self.monitor) + bool(self.record)
+
+    def niceness(self, node: str) -> int:
+        """Scheduling niceness of a node's process: rate-monotonic on the wall clock, 0 in lockstep.
+
+        On the wall clock the 250 Hz loop (sim and attitude node) has a 4 ms deadline and the
+        50 Hz nodes 20 ms; on a machine with fewer cores than nodes, the slower nodes yield to
+        it (an unprivileged process can only lower its own priority). Lockstep has no deadlines.
+        """
+        return 0 if self.lockstep else SLOW_NODE_NICENESS.get(node, 0)
 
     def stats_file(self, node: str) -> Path:
         """Where a node writes its publication counts at shutdown."""
@@ -161,6 +173,17 @@ def _pdeathsig() -> None:  # runs in the child before exec
         pass
 
 
+def start_process(cmd: list[str], env: dict[str, str], nice: int = 0, **kwargs) -> subprocess.Popen:  # noqa: ANN003
+    """Start a node process that dies with this one, at niceness ``nice``."""
+
+    def pre() -> None:
+        _pdeathsig()
+        if nice:
+            os.nice(nice)
+
+    return subprocess.Popen(cmd, env=env, preexec_fn=pre, **kwargs)
+
+
 def node_class(name: str):  # noqa: ANN201
     """The node class of a node module (for in-process graphs)."""
     from .nodes import attitude_node, position_node, recorder_node, sim_node, trajectory_node
@@ -193,15 +216,6 @@ def drain(executor, monitors: list, expected: list[int | None], idle: float = 3.
         elif time.monotonic() - last_change > idle:
             break
         executor.spin_once(timeout_sec=0.05)
-
-
-def make_executor(kind: str, context: Context):  # noqa: ANN201
-    """``events`` (rclpy.experimental.EventsExecutor) or ``single`` (SingleThreadedExecutor)."""
-    if kind == "events":
-        from rclpy.experimental import EventsExecutor
-
-        return EventsExecutor(context=context)
-    return SingleThreadedExecutor(context=context)
 
 
 class InProcessGraph:
@@ -323,7 +337,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
     try:
         for name in spec.nodes():
             cmd = [sys.executable, "-m", f"hexrotor_control.nodes.{name}", *spec.ros_args(name)]
-            procs[name] = subprocess.Popen(cmd, env=env, preexec_fn=_pdeathsig)
+            procs[name] = start_process(cmd, env, spec.niceness(name))
             print(f"started {name} (pid {procs[name].pid})", file=sys.stderr, flush=True)
         end = time.monotonic() + timeout
         while True:

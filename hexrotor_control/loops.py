@@ -181,3 +181,13 @@ class AttitudeLoop:
         w = self.mixer.mix(sp.thrust, tau)
         self.law.freeze_adaptation(self.mixer.saturated)
         return w
+
+
+def warm_up(kind: type[PositionLoop] | type[AttitudeLoop], config: LoopConfig, airframe: Airframe) -> None:
+    """Step a throwaway loop once, so its compiled law is loaded before the flight (about 0.1 s otherwise lost in the first tick)."""
+    z = np.zeros(3)
+    loop = kind(config, airframe)
+    if isinstance(loop, PositionLoop):
+        loop.step(z, z, PositionReference())
+    else:
+        loop.step(z, z)

@@ -48,6 +48,11 @@ def known_efficiency(sc: Scenario, t: float) -> list[float] | None:
     return eff
 
 
+def warm_up_plant() -> None:
+    """Load (or compile) the plant's numba kernels now (about 0.1 s, otherwise lost in a wall-clock flight's first tick)."""
+    Plant(nominal_airframe()).advance(1)
+
+
 class SimulatedVehicle:
     """Plant + odometry sampling of one scenario, stepped one attitude period at a time.
 

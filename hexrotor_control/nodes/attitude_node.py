@@ -30,7 +30,7 @@ from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
-from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups
+from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups, warm_up
 from hexrotor_control.params import ParameterError, ParamSpec
 from hexrotor_control.safety import NOMINAL, AttitudeFailsafe, Link, attitude_setpoint_problem, safe_rotor_command, thrust_problem
 from hexrotor_sim.scenario import ScenarioError, load
@@ -86,6 +86,7 @@ class AttitudeNode(ControllerNode):
         af = nominal_airframe()
         self.airframe = af
         self.loop = AttitudeLoop(cfg, af)
+        warm_up(AttitudeLoop, cfg, af)
         self.failsafe = AttitudeFailsafe(groups["failsafe"], af.mass, af.gravity, af.thrust_coefficient, af.rotor_speed_max)
         self.tilt_max = np.radians(groups["failsafe"]["setpoint_tilt_max_deg"])
         faults = self.scenario.message_faults if self.scenario else []

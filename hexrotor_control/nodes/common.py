@@ -5,11 +5,13 @@ Nothing here computes control; it turns messages into arrays and back.
 
 from __future__ import annotations
 
+import gc
 import importlib
 import json
 import math
 import os
 import sys
+import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -20,7 +22,8 @@ from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
+from rclpy.context import Context
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
@@ -29,6 +32,7 @@ from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectory
 from hexrotor_control.params import ParameterError, ParamSpec
 from hexrotor_control.safety import INPUT_PARAMS, NOMINAL, odometry_problem, stamp_problem
 from hexrotor_control.series import from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array  # noqa: F401 (re-exported)
+from hexrotor_control.timing import PeriodMonitor
 from hexrotor_control.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.rotation import euler_to_quat, rotate
 
@@ -329,9 +333,16 @@ class GraphNode(Node):
         diag = self.diagnostics(ns, mode, level)
         return out if diag is None else [*out, (self.diag_pub, diag)]
 
+    def timing(self) -> dict[str, object]:
+        """Node-specific timing statistics for :meth:`stats` (none by default)."""
+        return {}
+
     def stats(self) -> dict:
-        """What this node did, for the bringup's report."""
+        """What this node did, for the bringup's report (and the benchmark's timing)."""
         out = {"node": self.get_fully_qualified_name(), "published": dict(self.published)}
+        timing = self.timing()
+        if timing:
+            out["timing"] = timing
         if self.dropped:
             out["dropped"] = {t: dict(per) for t, per in self.dropped.items()}
         return out
@@ -363,6 +374,12 @@ class ControllerNode(GraphNode):
 
     waits_for = "input"
     tick_ns: int | None = None  # the odometry tick to answer next
+    period: PeriodMonitor | None = None  # wall-time jitter of the loop and ticks it skipped
+
+    def timing(self) -> dict[str, object]:
+        """The loop's period jitter (wall time between consecutive ticks) and skipped ticks."""
+        return {} if self.period is None else {"period": self.period.summary()}
+
     odometry_timeout = 0.1  # s, set from the node's failsafe parameters
 
     def start_ticks(self, rate: float) -> None:
@@ -404,6 +421,9 @@ class ControllerNode(GraphNode):
                 return  # wait for this tick's input
         elif not self.input_seen():
             return  # as in lockstep: nothing is computed before the first input (the sim holds hover)
+        if self.period is None:
+            self.period = PeriodMonitor(self.tick.period_ns)
+        self.period.tick(ns, time.perf_counter_ns())
         self._compute(ns)
 
     def _check_wait(self) -> None:
@@ -429,6 +449,26 @@ class ControllerNode(GraphNode):
 
 
 # ------------------------------------------------------------------------ main
+def make_executor(kind: str, context: Context | None = None):  # noqa: ANN201
+    """``events`` (rclpy.experimental.EventsExecutor) or ``single`` (SingleThreadedExecutor)."""
+    if kind == "events":
+        from rclpy.experimental import EventsExecutor
+
+        return EventsExecutor(context=context)
+    if kind == "single":
+        return SingleThreadedExecutor(context=context)
+    raise ValueError(f"unknown executor {kind!r} (events, single)")
+
+
+#: Executor of a node process: the EventsExecutor, unless ``HEXROTOR_EXECUTOR=single``.
+NODE_EXECUTOR_ENV = "HEXROTOR_EXECUTOR"
+
+
+def process_executor():  # noqa: ANN201
+    """The executor a node process spins on (see :data:`NODE_EXECUTOR_ENV`)."""
+    return make_executor(os.environ.get(NODE_EXECUTOR_ENV, "events"))
+
+
 def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
     """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
     args = sys.argv if argv is None else argv
@@ -442,7 +482,15 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
     code = 0
     try:
         node = factory()
-        rclpy.spin(node)
+        executor = process_executor()
+        executor.add_node(node)
+        # Everything built so far (sympy, pydantic, the node) lives for the whole run: out of the
+        # cyclic collector's reach, a full collection no longer walks it mid-flight (a pause of
+        # several ms on the wall clock otherwise).
+        gc.collect()
+        gc.freeze()
+        while rclpy.ok():  # (EventsExecutor.spin() busy-waits in Jazzy; spin_once sleeps)
+            executor.spin_once(timeout_sec=0.5)
     except StartupError as exc:
         where = f" (parameter files: {', '.join(files)})" if files and "parameter '" in str(exc) else ""
         print(f"[ERROR] {exc}{where}", file=sys.stderr)

@@ -29,7 +29,7 @@ from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
-from hexrotor_control.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups
+from hexrotor_control.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups, warm_up
 from hexrotor_control.params import ParameterError, ParamSpec
 from hexrotor_control.safety import NOMINAL, Link, PositionFailsafe, trajectory_problem
 from hexrotor_control.types import PositionReference
@@ -94,6 +94,7 @@ class PositionNode(ControllerNode):
             raise StartupError(str(exc)) from None
         af = nominal_airframe()
         self.loop = PositionLoop(cfg, af)
+        warm_up(PositionLoop, cfg, af)
         self.failsafe = PositionFailsafe(groups["failsafe"], af.mass, af.gravity)
         faults = sc.message_faults if sc else []
         self.odom_link = Link("odometry", faults)

@@ -28,8 +28,9 @@ from std_msgs.msg import Header
 from hexrotor_control.loops import RATE_PARAMS
 from hexrotor_control.params import ParamSpec
 from hexrotor_control.safety import Link, motor_problem
+from hexrotor_control.timing import Histogram
 from hexrotor_sim.scenario import ScenarioError, load
-from hexrotor_sim.vehicle import SimulatedVehicle
+from hexrotor_sim.vehicle import SimulatedVehicle, warm_up_plant
 
 from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, from_msg_time, odometry_msg, qos, run_node, to_msg_time
 
@@ -57,6 +58,7 @@ class SimNode(GraphNode):
         except ScenarioError as exc:
             raise StartupError(f"parameter 'scenario': {exc}") from None
         self.vehicle = SimulatedVehicle(sc, p["attitude_rate"], p["plant_dt"])
+        warm_up_plant()  # load the compiled kernels now, not in the middle of the first tick
         self.lockstep = p["lockstep"]
         self.min_subscribers = p["min_subscribers"]
         self.ready_observers: set[str] = set()
@@ -71,6 +73,12 @@ class SimNode(GraphNode):
         self.command_link = Link("command/motor_speed", sc.message_faults)
         self.create_subscription(JointState, "command/motor_speed", self._on_command, q)
         self.resends = 0
+        self.latency = Histogram()  # odometry published -> the tick's command received, wall time
+        self.late_commands = 0  # wall clock: ticks integrated before their own command had arrived
+        self._t_pub = 0
+        self._t_first: int | None = None  # the first command (tick 0's) arrived
+        self._answered: int | None = None
+        self.wall_s = self.steady_s = float("nan")
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._resend_period = p["resend_period"]
         self.started = False
@@ -83,7 +91,7 @@ class SimNode(GraphNode):
         else:
             self._resend_period = 0.05  # tick 0 only, until the first command
             self.create_timer(self._resend_period, self._resend, clock=self._steady)
-            self.create_timer(self.vehicle.period / self._rtf, self._wall_tick, clock=self._steady)
+            self._tick_timer = self.create_timer(self.vehicle.period / self._rtf, self._wall_tick, clock=self._steady)
 
     def now_ns(self) -> int | None:
         """The sim owns time: its clock is the vehicle's."""
@@ -93,6 +101,23 @@ class SimNode(GraphNode):
         """Rotor commands lost to message faults."""
         return {"lost by message faults": self.command_link.dropped}
 
+    def timing(self) -> dict[str, object]:
+        """Per-tick latency (odometry out -> command in), late commands, simulated and wall time.
+
+        ``steady_s`` is the wall time from the first command (tick 0 answered: every node is
+        up) to the end, over ``steady_ticks`` ticks: the step rate without start-up.
+        """
+        v = self.vehicle
+        return {
+            "latency": self.latency.summary(),
+            "late_commands": self.late_commands,
+            "ticks": v.tick,
+            "sim_s": v.t,
+            "wall_s": self.wall_s,
+            "steady_ticks": max(v.tick - 1, 0),
+            "steady_s": self.steady_s,
+        }
+
     # ---------------------------------------------------------------- publish
     def _publish_tick(self, count: bool = True) -> None:
         v = self.vehicle
@@ -100,6 +125,7 @@ class SimNode(GraphNode):
         if self.clock_pub is not None:
             self.clock_pub.publish(ClockMsg(clock=to_msg_time(ns)))
         p, vel, q, w = v.measure()
+        self._t_pub = time.perf_counter_ns()
         self.odom_pub.publish(odometry_msg(ns, p, vel, q, w))
         if count:
             diag = self.diagnostics(ns, "running")
@@ -155,6 +181,13 @@ class SimNode(GraphNode):
         if self.finished:
             return
         ns = from_msg_time(msg.header.stamp)
+        if ns == self.vehicle.stamp_ns and ns != self._answered:  # first answer to this tick (tick 0: start-up, not timed)
+            now = time.perf_counter_ns()
+            if self._t_first is None:
+                self._t_first = now
+            else:
+                self.latency.add(now - self._t_pub)
+            self._answered = ns
         if not self.stamp_ok("command/motor_speed", ns):
             return
         if self.accept("command/motor_speed", motor_problem(msg)):
@@ -162,8 +195,9 @@ class SimNode(GraphNode):
         if self.lockstep and ns == self.vehicle.stamp_ns:  # (an earlier stamp answers a re-sent tick)
             self._advance(self._command())
         elif not self.lockstep and not self.running and ns == self.vehicle.stamp_ns:
-            self.running = True  # tick 0 answered: real time starts now
+            self.running = True  # tick 0 answered: real time starts now, on the tick timer's phase
             self.wall_start = time.monotonic()
+            self._tick_timer.reset()
 
     def _command(self) -> np.ndarray:
         """The command the plant holds now: the newest one the link lets through, else the last applied."""
@@ -174,13 +208,18 @@ class SimNode(GraphNode):
         if self.finished or not self.running:
             return
         v = self.vehicle
-        due = int((time.monotonic() - self.wall_start) * self._rtf / v.period)
+        # the timer fires at wall_start + n periods: rounding keeps a late or early firing on its own tick
+        # (truncating would turn a firing 0.1 ms early into no tick, then two back to back)
+        due = round((time.monotonic() - self.wall_start) * self._rtf / v.period)
         while v.tick < due and not self.finished:
+            if self._answered != v.stamp_ns:
+                self.late_commands += 1
             self._advance(self._command())
 
     def _finish(self) -> None:
         self.finished = True
-        wall = time.monotonic() - self.wall_start
+        wall = self.wall_s = time.monotonic() - self.wall_start
+        self.steady_s = (time.perf_counter_ns() - self._t_first) / 1e9 if self._t_first is not None else float("nan")
         v = self.vehicle
         self.get_logger().info(f"scenario '{v.scenario.name}' complete: {v.t:.3f} s simulated in {wall:.3f} s of wall time ({v.t / wall:.2f}x real time)")
         if self.exit_at_end:

@@ -1,0 +1,530 @@
+"""hexrotor-bench: performance of the core and of the node graph, as ratios measured in one run.
+
+Writes ``docs/performance.md`` (``--out``) from what it measures; nothing in that file is
+typed in. Sections (the same letters as in the file):
+
+a. ROS-free runner: the 10 s helix with the proposed pair, and the plant alone.
+b. Node graph, lockstep: step rate, real-time factor and per-step latency (odometry out ->
+   that tick's motor command back at the sim), in one process (EventsExecutor and
+   SingleThreadedExecutor) and one process per node.
+c. The floor (:mod:`hexrotor_control.floor`): a bare rclpy ping-pong with the graph's
+   messages, same layout, same run; b / c is the graph's share of the ROS floor.
+d. Wall clock: period jitter of the attitude and position loops and steps missed, 30 s.
+e. Scaling: run time against scenario length (10, 60, 600 s) and memory after 60 s and
+   600 s of the node graph (no recorder, no monitor).
+
+The graph here is the four flight nodes (sim, trajectory, position, attitude); the bringup's
+monitor and the recorder are left out, because they are measurement and logging, not flight.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from hexrotor_control.loops import LoopConfig
+from hexrotor_sim.scenario import ScenarioError, load, scenario_dir
+
+TARGETS = {
+    "runner_rtf": 50.0,
+    "single_floor_share": 0.5,
+    "single_rtf": 3.0,
+    "multi_rtf": 2.0,
+    "jitter_p99_us": 1000.0,
+    "memory_growth": 0.10,
+}
+
+
+# --------------------------------------------------------------------- helpers
+def machine() -> dict[str, str]:
+    """What the figures were measured on."""
+    cpu = platform.processor() or "?"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+
+    def ver(name: str) -> str:
+        try:
+            return metadata.version(name)
+        except metadata.PackageNotFoundError:
+            return "-"
+
+    try:
+        from rclpy.utilities import get_rmw_implementation_identifier
+
+        rmw = get_rmw_implementation_identifier()
+    except Exception:  # noqa: BLE001 - no ROS here: reported, not fatal
+        rmw = "-"
+    return {
+        "cpu": cpu,
+        "cores": str(os.cpu_count()),
+        "os": f"{platform.system()} {platform.release()}",
+        "python": platform.python_version(),
+        "numpy": ver("numpy"),
+        "numba": ver("numba"),
+        "rclpy": ver("ros-jazzy-rclpy"),
+        "rmw": rmw,
+    }
+
+
+def scenario_file(folder: Path, duration: float, base: str = "helix") -> str:
+    """The shipped ``base`` scenario with another duration, written into ``folder``."""
+    data = yaml.safe_load((scenario_dir() / f"{base}.yaml").read_text(encoding="utf-8"))
+    data["name"] = f"{base}_{duration:g}s"
+    data["duration"] = float(duration)
+    path = folder / f"{data['name']}.yaml"
+    path.write_text(yaml.safe_dump(data), encoding="utf-8")
+    load(path)
+    return str(path)
+
+
+def rss_mb() -> float:
+    """Resident memory of this process now, MB."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024.0
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def best_of(n: int, fn) -> float:  # noqa: ANN001
+    """Smallest wall time of ``n`` calls of ``fn``, s."""
+    best = float("inf")
+    for _ in range(n):
+        t = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+# ------------------------------------------------------------------- a. core
+def bench_core(repeats: int = 3) -> dict[str, float]:
+    """The runner on the 10 s helix (proposed pair) and the plant alone, best of ``repeats``."""
+    from hexrotor_sim.run import simulate
+    from hexrotor_sim.vehicle import SimulatedVehicle
+
+    sc = load("helix")
+    cfg = LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc")
+    res = simulate(sc, cfg)  # warm-up: compiles the kernels (cached on disk after the first run)
+    if not res.ok:
+        raise RuntimeError(f"helix run failed: {res.status}")
+    runner = best_of(repeats, lambda: simulate(sc, cfg))
+
+    def plant_only() -> None:
+        veh = SimulatedVehicle(sc, cfg.attitude_rate)
+        cmd = np.full(6, veh.plant.airframe.hover_speed)
+        for _ in range(veh.ticks):
+            veh.apply(cmd)
+
+    plant_only()
+    plant = best_of(repeats, plant_only)
+    steps = sc.duration / 1e-3
+    return {
+        "duration": sc.duration,
+        "runner_s": runner,
+        "runner_rtf": sc.duration / runner,
+        "runner_steps_per_s": steps / runner,
+        "runner_ticks_per_s": sc.duration * cfg.attitude_rate / runner,
+        "plant_s": plant,
+        "plant_rtf": sc.duration / plant,
+        "plant_steps_per_s": steps / plant,
+        "pos_max_x": res.metrics["pos_max_x"],
+    }
+
+
+# --------------------------------------------------------- b, c. node graph
+def _graph_spec(scenario: str, lockstep: bool = True):  # noqa: ANN202
+    from .bringup import GraphSpec
+
+    return GraphSpec(scenario, "ta_smrc", "ga_stsmc", "bounded", lockstep=lockstep, monitor=False)
+
+
+def graph_in_process(scenario: str, executor: str, domain_id: int, lockstep: bool = True, context=None) -> list[dict]:  # noqa: ANN001
+    """The four flight nodes in this process on one executor (of ``context``, else a new one); their stats."""
+    import rclpy
+    from rclpy.context import Context
+
+    from .bringup import InProcessGraph
+
+    ctx = context
+    if ctx is None:
+        ctx = Context()
+        rclpy.init(context=ctx, domain_id=domain_id)
+    graph = InProcessGraph([_graph_spec(scenario, lockstep)], ctx, executor, monitor=False)
+    try:
+        if not graph.spin_until_done(timeout=1800.0):
+            raise RuntimeError("the graph did not finish")
+        if graph.sims[0].failure:
+            raise RuntimeError(graph.sims[0].failure)
+        return graph.stats()
+    finally:
+        graph.close()
+        if context is None:
+            rclpy.shutdown(context=ctx)
+
+
+def _processes(commands: dict[str, list[str]], domain_id: int, stats: dict[str, Path], timeout: float, nice: dict[str, int] | None = None) -> list[dict]:
+    """Start one process per command (``nice``: niceness by name); wait for ``sim`` to exit, stop the rest; their stats files."""
+    from .bringup import start_process, stop
+
+    nice = nice or {}
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    procs = {name: start_process(cmd, env, nice.get(name, 0), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE) for name, cmd in commands.items()}
+    try:
+        rc = procs["sim"].wait(timeout=timeout)
+    finally:
+        stop(procs)
+    if rc != 0:
+        err = procs["sim"].stderr.read().decode(errors="replace")[-2000:]
+        raise RuntimeError(f"sim process exited with code {rc}: {err}")
+    return [json.loads(f.read_text(encoding="utf-8")) for f in stats.values() if f.exists()]
+
+
+def graph_multiprocess(scenario: str, domain_id: int, lockstep: bool = True, timeout: float = 1800.0) -> list[dict]:
+    """The four flight nodes, one process each (as ``ros2 run`` starts them); their stats."""
+    spec = _graph_spec(scenario, lockstep)
+    key = {n: "sim" if n == "sim_node" else n for n in spec.nodes()}
+    commands = {key[n]: [sys.executable, "-m", f"hexrotor_control.nodes.{n}", *spec.ros_args(n)] for n in spec.nodes()}
+    stats = {n: spec.stats_file(n) for n in spec.nodes()}
+    return _processes(commands, domain_id, stats, timeout, {key[n]: spec.niceness(n) for n in spec.nodes()})
+
+
+def floor_multiprocess(ticks: int, domain_id: int, folder: Path, timeout: float = 600.0) -> list[dict]:
+    """The floor, one process per role."""
+    from .floor import ROLES
+
+    stats = {r: folder / f"floor_{r}.json" for r in ROLES}
+    commands = {r: [sys.executable, "-m", "hexrotor_control.floor", r, "--ticks", str(ticks), "--stats", str(stats[r])] for r in ROLES}
+    return _processes(commands, domain_id, stats, timeout)
+
+
+def floor_in_process(ticks: int, executor: str, domain_id: int) -> list[dict]:
+    """The floor's four nodes in this process on one executor."""
+    import rclpy
+    from rclpy.context import Context
+
+    from .floor import run_in_process
+
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=domain_id)
+    try:
+        return run_in_process(ctx, executor, ticks)
+    finally:
+        rclpy.shutdown(context=ctx)
+
+
+def _sim_timing(stats: list[dict]) -> dict:
+    for st in stats:
+        if "latency" in st.get("timing", {}):
+            return st["timing"]
+    raise RuntimeError("no sim timing in the stats")
+
+
+def per_step_counts(stats: list[dict], ticks: int) -> dict[str, float]:
+    """Messages published per tick, per topic (latched and one-off topics left out)."""
+    out: dict[str, float] = {}
+    for st in stats:
+        for topic, n in st.get("published", {}).items():
+            if topic.endswith("reference_path"):
+                continue
+            out[topic] = out.get(topic, 0) + n / ticks
+    return out
+
+
+def step_figures(stats: list[dict], rate: float) -> dict[str, float]:
+    """Step rate (ticks/s after start-up), real-time factor and latency percentiles of one run."""
+    tm = _sim_timing(stats)
+    steps_per_s = tm["steady_ticks"] / tm["steady_s"]
+    lat = tm["latency"]
+    return {
+        "steps_per_s": steps_per_s,
+        "rtf": steps_per_s / rate,
+        "p50_us": lat["p50_us"],
+        "p99_us": lat["p99_us"],
+        "max_us": lat["max_us"],
+        "ticks": tm["ticks"],
+    }
+
+
+def bench_lockstep(domain: int, folder: Path) -> list[dict]:
+    """Graph and floor in each layout, back to back."""
+    rate = LoopConfig.from_file("bounded").attitude_rate
+    sc = load("helix")
+    ticks = round(sc.duration * rate)
+    rows = []
+    for i, layout in enumerate(("events", "single", "multi")):
+        d = domain + 2 * i
+        if layout == "multi":
+            g = graph_multiprocess("helix", d)
+            f = floor_multiprocess(ticks, d + 1, folder)
+        else:
+            g = graph_in_process("helix", layout, d)
+            f = floor_in_process(ticks, layout, d + 1)
+        gf, ff = step_figures(g, rate), step_figures(f, rate)
+        gc, fc = per_step_counts(g, ticks), per_step_counts(f, ticks)
+        same = set(gc) == set(fc) and all(abs(gc[t] - fc[t]) * ticks <= 2 for t in gc)  # diagnostics may differ by a message
+        rows.append(
+            {
+                "layout": layout,
+                "graph": gf,
+                "floor": ff,
+                "share": gf["steps_per_s"] / ff["steps_per_s"],
+                "same_messages": same,
+                "messages_per_step": sum(gc.values()),
+            }
+        )
+        print(
+            f"  {layout:7s} graph {gf['steps_per_s']:7.0f} steps/s ({gf['rtf']:.2f}x)  floor {ff['steps_per_s']:7.0f} steps/s  share {rows[-1]['share']:.2f}",
+            flush=True,
+        )
+    return rows
+
+
+# --------------------------------------------------------------- d. wall clock
+def bench_wall_clock(domain: int, folder: Path, duration: float = 30.0) -> dict:
+    """The graph on the wall clock (one process per node, as the bringup runs it) for ``duration`` s."""
+    stats = graph_multiprocess(scenario_file(folder, duration), domain, lockstep=False)
+    out = {"duration": duration, "sim": _sim_timing(stats)}
+    for st in stats:
+        name = st["node"].strip("/")
+        if "period" in st.get("timing", {}):
+            out[name] = st["timing"]["period"]
+    return out
+
+
+# ----------------------------------------------------------------- e. scaling
+def memory_probe(duration: float, domain_id: int) -> dict:
+    """In a fresh process: the in-process graph (events) for ``duration`` s; RSS before and after, MB."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = scenario_file(Path(tmp), duration)
+        import rclpy  # noqa: F401 - import cost is not part of the flight
+
+        from .bringup import InProcessGraph  # noqa: F401
+
+        before = rss_mb()
+        t = time.perf_counter()
+        stats = graph_in_process(path, "events", domain_id)
+        wall = time.perf_counter() - t
+        return {"duration": duration, "rss_before_mb": before, "rss_after_mb": rss_mb(), "wall_s": wall, "steady": step_figures(stats, 250.0)}
+
+
+def bench_scaling(domain: int, lengths: tuple[float, ...], memory_lengths: tuple[float, ...]) -> dict:
+    """Runner wall time per length; graph memory per length (each in its own process)."""
+    from hexrotor_sim.run import simulate
+
+    cfg = LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc")
+    runner = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for d in lengths:
+            sc = load(scenario_file(Path(tmp), d))
+            simulate(sc, cfg, duration=1.0)
+            wall = best_of(1, lambda sc=sc: simulate(sc, cfg))
+            runner.append({"duration": d, "wall_s": wall, "us_per_sim_s": wall / d * 1e6})
+            print(f"  runner {d:6.0f} s: {wall:.2f} s wall", flush=True)
+    memory = []
+    for i, d in enumerate(memory_lengths):
+        out = subprocess.run(
+            [sys.executable, "-m", "hexrotor_control.bench", "--memory-probe", str(d), "--domain-id", str(domain + i)],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        if out.returncode != 0:
+            raise RuntimeError(f"memory probe ({d} s) failed: {out.stderr[-2000:]}")
+        memory.append(json.loads(out.stdout.strip().splitlines()[-1]))
+        print(f"  graph  {d:6.0f} s: {memory[-1]['rss_after_mb']:.1f} MB after, {memory[-1]['wall_s']:.1f} s wall", flush=True)
+    return {"runner": runner, "memory": memory}
+
+
+# --------------------------------------------------------------------- report
+def _verdict(ok: bool) -> str:
+    return "met" if ok else "**not met**"
+
+
+def report(m: dict) -> str:
+    """``docs/performance.md`` from the measurements."""
+    mc, core, rows, wall, sc = m["machine"], m["core"], m["lockstep"], m["wall"], m["scaling"]
+    by = {r["layout"]: r for r in rows}
+    lines = [
+        "# Performance",
+        "",
+        f"Generated by `hexrotor-bench --out docs/performance.md` ({m['date']}, {m['bench_s']:.0f} s); every figure below is its output. Targets: issue 6.",
+        "",
+        "Machine: " + ", ".join(f"{k} {v}" for k, v in mc.items()) + ".",
+        "",
+        "## Summary",
+        "",
+        "| target | measured | verdict |",
+        "|---|---|---|",
+    ]
+    mem = sc["memory"]
+    growth = mem[-1]["rss_after_mb"] / mem[0]["rss_after_mb"] - 1.0
+    jit = wall.get("attitude_node", {}).get("jitter", {})
+    missed = wall["sim"]["late_commands"] + sum(wall.get(n, {}).get("missed", 0) for n in ("attitude_node", "position_node"))
+    summary = [
+        ("ROS-free helix, proposed pair, 1 ms plant step: >= 50x real time", f"{core['runner_rtf']:.0f}x", core["runner_rtf"] >= TARGETS["runner_rtf"]),
+        (
+            "lockstep, one process: >= 50 % of the floor's step rate",
+            f"{by['events']['share']:.0%} (EventsExecutor), {by['single']['share']:.0%} (SingleThreadedExecutor)",
+            min(by["events"]["share"], by["single"]["share"]) >= TARGETS["single_floor_share"],
+        ),
+        (
+            "lockstep, one process: >= 3x real time",
+            f"{by['events']['graph']['rtf']:.2f}x (EventsExecutor)",
+            by["events"]["graph"]["rtf"] >= TARGETS["single_rtf"],
+        ),
+        ("lockstep, one process per node: >= 2x real time", f"{by['multi']['graph']['rtf']:.2f}x", by["multi"]["graph"]["rtf"] >= TARGETS["multi_rtf"]),
+        (
+            f"wall clock: attitude period jitter p99 < 1 ms, no step missed ({wall['duration']:.0f} s)",
+            f"p99 {jit.get('p99_us', float('nan')):.0f} us, {missed} missed",
+            jit.get("p99_us", float("inf")) < TARGETS["jitter_p99_us"] and missed == 0,
+        ),
+        (
+            f"memory after {mem[-1]['duration']:.0f} s within 10 % of after {mem[0]['duration']:.0f} s",
+            f"{mem[0]['rss_after_mb']:.1f} -> {mem[-1]['rss_after_mb']:.1f} MB ({growth:+.1%})",
+            abs(growth) <= TARGETS["memory_growth"],
+        ),
+    ]
+    lines += [f"| {a} | {b} | {_verdict(c)} |" for a, b, c in summary]
+    lines += [
+        "",
+        "## a. ROS-free runner",
+        "",
+        f"The {core['duration']:.0f} s helix, TA-SMRC + GA-STSMC, 1 ms plant step, 250 Hz attitude and 50 Hz position loops "
+        "(`hexrotor-run --scenario helix`), best of 3 after a warm-up run; and the plant alone (same scenario, its disturbances, "
+        "hover command, the same 4-step calls per tick).",
+        "",
+        "| what | wall (s) | plant steps/s | real-time factor |",
+        "|---|---|---|---|",
+        f"| runner, closed loop | {core['runner_s']:.3f} | {core['runner_steps_per_s']:,.0f} | {core['runner_rtf']:.0f}x |",
+        f"| plant alone | {core['plant_s']:.3f} | {core['plant_steps_per_s']:,.0f} | {core['plant_rtf']:.0f}x |",
+        "",
+        f"(max x error of that run: {core['pos_max_x']:.4f} m, as in the results.)",
+        "",
+        "## b, c. Node graph in lockstep, against the floor",
+        "",
+        "The 10 s helix through sim, trajectory, position and attitude nodes, lockstep. Step rate counts the ticks after the first "
+        "one is answered (start-up and discovery excluded); latency is per tick, from the odometry leaving the sim to the motor "
+        "command for that tick arriving back at it. The floor (`hexrotor_control/floor.py`) sends the same topics, types and "
+        f"messages per tick ({rows[0]['messages_per_step']:.2f} published per tick; checked equal to the graph's in each run: "
+        f"{'yes' if all(r['same_messages'] for r in rows) else '**no**'}) with no work in the callbacks, in the same layout, "
+        "right after the graph.",
+        "",
+        "| layout | graph steps/s | graph real time | graph latency p50 / p99 / max (us) | floor steps/s | floor latency p50 / p99 / max (us) "
+        "| graph / floor |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    names = {"events": "one process, EventsExecutor", "single": "one process, SingleThreadedExecutor", "multi": "one process per node"}
+    for r in rows:
+        g, f = r["graph"], r["floor"]
+        lines.append(
+            f"| {names[r['layout']]} | {g['steps_per_s']:.0f} | {g['rtf']:.2f}x | {g['p50_us']:.0f} / {g['p99_us']:.0f} / {g['max_us']:.0f} "
+            f"| {f['steps_per_s']:.0f} | {f['p50_us']:.0f} / {f['p99_us']:.0f} / {f['max_us']:.0f} | {r['share']:.0%} |"
+        )
+    lines += [
+        "",
+        f"## d. Wall clock ({wall['duration']:.0f} s)",
+        "",
+        f"`hexrotor-bringup --real-time` layout (one process per node), the helix made {wall['duration']:.0f} s long. The loops run "
+        "on the odometry ticks; jitter is |wall time between consecutive ticks - period|. A missed step is a tick a loop skipped, "
+        "or one the sim integrated before its own motor command had arrived (it then holds the previous one).",
+        "",
+        "| loop | ticks | jitter p50 / p99 / max (us) | missed |",
+        "|---|---|---|---|",
+    ]
+    for name, label in (("attitude_node", "attitude, 250 Hz"), ("position_node", "position, 50 Hz")):
+        if name in wall:
+            j = wall[name]["jitter"]
+            lines.append(f"| {label} | {j['n'] + 1} | {j['p50_us']:.0f} / {j['p99_us']:.0f} / {j['max_us']:.0f} | {wall[name]['missed']} |")
+    s = wall["sim"]
+    lat = s["latency"]
+    lines += [
+        "",
+        f"At the sim: {s['ticks']} ticks, {s['late_commands']} integrated before their command arrived; command latency "
+        f"p50 / p99 / max {lat['p50_us']:.0f} / {lat['p99_us']:.0f} / {lat['max_us']:.0f} us.",
+        "",
+        "## e. Scaling",
+        "",
+        "| scenario length (s) | runner wall (s) | runner wall per simulated s (ms) |",
+        "|---|---|---|",
+    ]
+    for r in sc["runner"]:
+        lines.append(f"| {r['duration']:.0f} | {r['wall_s']:.2f} | {r['us_per_sim_s'] / 1000:.2f} |")
+    per = [r["us_per_sim_s"] for r in sc["runner"]]
+    lines += [
+        "",
+        f"Wall time per simulated second varies by {max(per) / min(per) - 1:.0%} from the shortest to the longest run: linear.",
+        "",
+        "Node graph (in one process, EventsExecutor, no recorder, no monitor), each length in a fresh process:",
+        "",
+        "| scenario length (s) | RSS before (MB) | RSS after (MB) | wall (s) | real time |",
+        "|---|---|---|---|---|",
+    ]
+    for r in mem:
+        lines.append(f"| {r['duration']:.0f} | {r['rss_before_mb']:.1f} | {r['rss_after_mb']:.1f} | {r['wall_s']:.1f} | {r['steady']['rtf']:.2f}x |")
+    lines += ["", m.get("notes", "").strip(), ""]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point ``hexrotor-bench``."""
+    ap = argparse.ArgumentParser(prog="hexrotor-bench", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", help="write the report here (docs/performance.md)")
+    ap.add_argument("--json", help="write the raw measurements here")
+    ap.add_argument("--domain-id", type=int, default=150, help="first ROS domain id to use (each run takes its own)")
+    ap.add_argument("--quick", action="store_true", help="short scaling runs (10/60 s) and a 10 s wall-clock run: a smoke test, not the report")
+    ap.add_argument("--notes", help="markdown file appended to the report (what changed and why)")
+    ap.add_argument("--memory-probe", type=float, help=argparse.SUPPRESS)
+    a = ap.parse_args(argv)
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    if a.memory_probe:
+        print(json.dumps(memory_probe(a.memory_probe, a.domain_id)))
+        return 0
+    t0 = time.monotonic()
+    m: dict = {"machine": machine(), "date": time.strftime("%Y-%m-%d")}
+    try:
+        print("a. core", flush=True)
+        m["core"] = bench_core()
+        print(f"  runner {m['core']['runner_rtf']:.0f}x real time, plant alone {m['core']['plant_rtf']:.0f}x", flush=True)
+        with tempfile.TemporaryDirectory() as tmp:
+            print("b, c. lockstep graph and floor", flush=True)
+            m["lockstep"] = bench_lockstep(a.domain_id, Path(tmp))
+            print("d. wall clock", flush=True)
+            m["wall"] = bench_wall_clock(a.domain_id + 10, Path(tmp), 10.0 if a.quick else 30.0)
+        print("e. scaling", flush=True)
+        m["scaling"] = bench_scaling(a.domain_id + 20, (10.0, 60.0) if a.quick else (10.0, 60.0, 600.0), (10.0, 60.0) if a.quick else (60.0, 600.0))
+    except (RuntimeError, ScenarioError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+    m["bench_s"] = time.monotonic() - t0
+    if a.notes:
+        m["notes"] = Path(a.notes).read_text(encoding="utf-8")
+    text = report(m)
+    print(text)
+    if a.json:
+        Path(a.json).write_text(json.dumps(m, indent=1), encoding="utf-8")
+    if a.out:
+        Path(a.out).parent.mkdir(parents=True, exist_ok=True)
+        Path(a.out).write_text(text, encoding="utf-8")
+        print(f"written: {a.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

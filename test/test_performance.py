@@ -1,0 +1,63 @@
+"""The benchmark's instruments: timing statistics, the ROS floor, the graph's timing report.
+
+Speed goals are not asserted here (they live in ``hexrotor-bench``); these tests check that
+what the benchmark measures is measured right.
+"""
+
+import numpy as np
+import pytest
+
+from hexrotor_control.timing import Histogram, PeriodMonitor
+
+
+def test_histogram_percentiles_match_numpy_to_a_microsecond():
+    rng = np.random.default_rng(3)
+    ns = rng.gamma(2.0, 400_000.0, 20_000).astype(int)  # ~0.8 ms mean, long tail
+    h = Histogram()
+    for x in ns:
+        h.add(int(x))
+    s = h.summary()
+    assert s["n"] == len(ns)
+    for q, key in ((50, "p50_us"), (99, "p99_us")):
+        assert abs(s[key] - np.percentile(ns, q) / 1000.0) <= 1.0
+    assert s["max_us"] == pytest.approx(ns.max() / 1000.0)
+    assert s["mean_us"] == pytest.approx(ns.mean() / 1000.0)
+    assert Histogram().summary()["n"] == 0 and np.isnan(Histogram().percentile(50))
+
+
+def test_histogram_memory_is_fixed_and_overflow_keeps_the_max():
+    h = Histogram(limit_us=1000)
+    size = h.bins.nbytes
+    for x in (5_000_000, 10, 2_000_000_000):
+        h.add(x)
+    assert h.bins.nbytes == size and h.n == 3
+    assert h.summary()["max_us"] == 2_000_000.0 and h.percentile(99) == 2_000_000.0
+
+
+def test_period_monitor_counts_jitter_and_skipped_ticks():
+    m = PeriodMonitor(4_000_000)
+    wall = 1_000_000_000
+    ticks = [0, 4, 8, 12, 20, 24]  # ms of graph time: tick 16 skipped
+    arrivals = [0, 4.0, 8.3, 12.0, 20.1, 23.9]  # ms of wall time
+    for t, a in zip(ticks, arrivals):
+        m.tick(t * 1_000_000, wall + int(a * 1_000_000))
+    s = m.summary()
+    assert s["missed"] == 1
+    # intervals after start-up (from tick 4 on): 4.3, 3.7 (12 -> 8.3), skip, 3.8 -> jitter 300, 300, 200 us
+    assert s["jitter"]["n"] == 3 and s["jitter"]["max_us"] == pytest.approx(300.0)
+
+
+def test_floor_sends_the_graphs_messages_per_tick(ros_context, domain_id):
+    """The floor and the graph publish the same topics with the same counts per tick, in the same process."""
+    from hexrotor_control import bench
+    from hexrotor_control.floor import run_in_process
+
+    floor = run_in_process(ros_context, "events", 300)
+    graph = bench.graph_in_process("helix", "events", domain_id, context=ros_context)
+    fc, gc = bench.per_step_counts(floor, 300), bench.per_step_counts(graph, 2500)
+    assert set(fc) == set(gc)
+    for topic in gc:
+        assert fc[topic] == pytest.approx(gc[topic], abs=0.02), topic
+    ff, gf = bench.step_figures(floor, 250.0), bench.step_figures(graph, 250.0)
+    assert ff["ticks"] == 300 and gf["ticks"] == 2500
+    assert 0 < gf["p50_us"] <= gf["p99_us"] <= gf["max_us"] and ff["steps_per_s"] > 0
