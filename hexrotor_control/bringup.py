@@ -34,7 +34,7 @@ from rclpy.context import Context
 
 from hexrotor_control.bag import BagError, check_output
 from hexrotor_control.loops import LoopConfig
-from hexrotor_control.nodes.common import make_executor
+from hexrotor_control.nodes.common import freeze_heap, make_executor
 from hexrotor_control.params import preset_paths
 from hexrotor_sim.run import RunResult, format_table, score_series
 from hexrotor_sim.scenario import ScenarioError, load
@@ -411,6 +411,7 @@ def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: 
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
     graph = InProcessGraph([spec], ctx, executor)  # its monitor announces itself ready
+    freeze_heap()
     stats: list[dict] = []
     try:
         ok = graph.spin_until_done(timeout)

@@ -124,6 +124,8 @@ class FloorNode(Node):
             self._sub("command/thrust", Vector3Stamped, q)
         self._pub(DIAGNOSTICS_TOPIC, DiagnosticArray, q)
         self.odometry_ns: int | None = None
+        # the graph's 250 Hz publishers refill one message each (as the sim and attitude nodes do)
+        self._tm = {"odometry": Odometry(), "motor": JointState(), **{k: Vector3Stamped() for k in ATTITUDE_DEBUG}}
 
     # ------------------------------------------------------------ plumbing
     def _pub(self, topic: str, kind: type, q) -> None:  # noqa: ANN001
@@ -159,7 +161,7 @@ class FloorNode(Node):
         ns = self.k * self.period_ns
         self._t_pub = time.perf_counter_ns()
         self.pubs["/clock"].publish(ClockMsg(clock=to_msg_time(ns)))
-        self.pubs["odometry"].publish(odometry_msg(ns, (0.0, 0.0, 1.0), (0.1, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0)))
+        self.pubs["odometry"].publish(odometry_msg(ns, (0.0, 0.0, 1.0), (0.1, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0), self._tm["odometry"]))
         self.published["/clock"] += 1
         self.published["odometry"] += 1
         if ns % NS_PER_S == 0:
@@ -215,8 +217,8 @@ class FloorNode(Node):
             out = [(f"debug/position/{k}", vector_msg(ns, WORLD_FRAME, (0.0, 0.0, 0.0))) for k in POSITION_DEBUG]
             out += [("command/attitude", q), ("command/thrust", th)]  # in the graph's order: telemetry, then the setpoint
         else:
-            out = [(f"debug/attitude/{k}", vector_msg(ns, BODY_FRAME, (0.0, 0.0, 0.0))) for k in ATTITUDE_DEBUG]
-            out.append(("command/motor_speed", motor_msg(ns, _HOVER)))  # the command last: it completes the tick
+            out = [(f"debug/attitude/{k}", vector_msg(ns, BODY_FRAME, (0.0, 0.0, 0.0), self._tm[k])) for k in ATTITUDE_DEBUG]
+            out.append(("command/motor_speed", motor_msg(ns, _HOVER, self._tm["motor"])))  # the command last: it completes the tick
         self._send(ns, out)
 
 

@@ -18,10 +18,16 @@ except ImportError:  # pragma: no cover - numba is a declared dependency
     HAVE_NUMBA = False
 
 
+_warned = False
+
+
 def njit(fn: Callable) -> Callable:
     """Compile ``fn`` with numba (cached on disk, no fast-math: IEEE results), or return it as is."""
+    global _warned
     if HAVE_NUMBA:
         return _njit(cache=True, fastmath=False, nogil=True)(fn)
-    warnings.warn("numba is not installed: the plant runs in pure Python (pip install numba)", RuntimeWarning, stacklevel=2)
+    if not _warned:
+        warnings.warn("numba is not installed: the plant and the laws run as plain Python, about 100x slower (pip install numba)", RuntimeWarning, stacklevel=2)
+        _warned = True
     fn.py_func = fn
     return fn

@@ -106,6 +106,7 @@ class AttitudeNode(ControllerNode):
         self.debug_pubs = {
             k: self.counted_publisher(Vector3Stamped, f"debug/attitude/{k}", q) for k in ("sliding_surface", "k1", "k2", "torque", "euler", "setpoint")
         }
+        self.templates = {**{k: Vector3Stamped() for k in self.debug_pubs}, "motor": JointState()}
         self.declare_inputs(q, groups["inputs"])
         self.create_subscription(Odometry, "odometry", self._on_odometry, q)
         self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
@@ -201,15 +202,16 @@ class AttitudeNode(ControllerNode):
     def _publish(self, ns: int, eta: np.ndarray, cmd: np.ndarray, mode: str) -> None:
         dbg = self.loop.law.debug()
         sp = self.loop.setpoint
+        tm = self.templates  # one message per publisher, refilled every tick
         out = [
-            (self.debug_pubs["torque"], vector_msg(ns, BODY_FRAME, self.loop.torque)),
-            (self.debug_pubs["euler"], vector_msg(ns, WORLD_FRAME, eta)),
-            (self.debug_pubs["setpoint"], vector_msg(ns, WORLD_FRAME, (sp.roll, sp.pitch, sp.yaw))),
+            (self.debug_pubs["torque"], vector_msg(ns, BODY_FRAME, self.loop.torque, tm["torque"])),
+            (self.debug_pubs["euler"], vector_msg(ns, WORLD_FRAME, eta, tm["euler"])),
+            (self.debug_pubs["setpoint"], vector_msg(ns, WORLD_FRAME, (sp.roll, sp.pitch, sp.yaw), tm["setpoint"])),
         ]
         for k in ("sliding_surface", "k1", "k2"):
             if k in dbg:
-                out.append((self.debug_pubs[k], vector_msg(ns, BODY_FRAME, dbg[k])))
-        out.append((self.motor_pub, motor_msg(ns, cmd)))
+                out.append((self.debug_pubs[k], vector_msg(ns, BODY_FRAME, dbg[k], tm[k])))
+        out.append((self.motor_pub, motor_msg(ns, cmd, tm["motor"])))
         self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode]))
 
 

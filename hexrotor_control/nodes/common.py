@@ -133,10 +133,19 @@ def to_msg_time(ns: int) -> Time:
 
 
 # -------------------------------------------------------------------- messages
-def odometry_msg(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float]) -> Odometry:
-    """nav_msgs/Odometry: pose in ``world``, twist in ``base_link`` (REP 103/105 convention)."""
-    m = Odometry()
-    m.header.stamp = to_msg_time(ns)
+def _stamp(m, ns: int) -> None:  # noqa: ANN001
+    st = m.header.stamp
+    st.sec, st.nanosec = ns // NS_PER_S, ns % NS_PER_S
+
+
+def odometry_msg(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float], out: Odometry | None = None) -> Odometry:
+    """nav_msgs/Odometry: pose in ``world``, twist in ``base_link`` (REP 103/105 convention).
+
+    ``out``: fill this message instead of building one (a publisher's own template: rclpy
+    serialises on ``publish``, so the next tick may overwrite it; saves the nested constructors).
+    """
+    m = Odometry() if out is None else out
+    _stamp(m, ns)
     m.header.frame_id = WORLD_FRAME
     m.child_frame_id = BODY_FRAME
     pp, oo = m.pose.pose.position, m.pose.pose.orientation
@@ -184,20 +193,20 @@ def setpoint_msgs(ns: int, sp: AttitudeSetpoint) -> tuple[QuaternionStamped, Vec
     return q, t
 
 
-def motor_msg(ns: int, speeds: Sequence[float]) -> JointState:
-    """sensor_msgs/JointState with the six rotor speeds (rad/s) in ``velocity``."""
-    m = JointState()
-    m.header.stamp = to_msg_time(ns)
+def motor_msg(ns: int, speeds: Sequence[float], out: JointState | None = None) -> JointState:
+    """sensor_msgs/JointState with the six rotor speeds (rad/s) in ``velocity`` (``out``: as in :func:`odometry_msg`)."""
+    m = JointState() if out is None else out
+    _stamp(m, ns)
     m.header.frame_id = BODY_FRAME
     m.name = ROTOR_NAMES
     m.velocity = [float(w) for w in speeds]
     return m
 
 
-def vector_msg(ns: int, frame: str, v: Sequence[float]) -> Vector3Stamped:
-    """geometry_msgs/Vector3Stamped (debug quantities)."""
-    m = Vector3Stamped()
-    m.header.stamp = to_msg_time(ns)
+def vector_msg(ns: int, frame: str, v: Sequence[float], out: Vector3Stamped | None = None) -> Vector3Stamped:
+    """geometry_msgs/Vector3Stamped (debug quantities; ``out``: as in :func:`odometry_msg`)."""
+    m = Vector3Stamped() if out is None else out
+    _stamp(m, ns)
     m.header.frame_id = frame
     m.vector.x, m.vector.y, m.vector.z = (float(c) for c in v)
     return m
@@ -449,6 +458,17 @@ class ControllerNode(GraphNode):
 
 
 # ------------------------------------------------------------------------ main
+def freeze_heap() -> None:
+    """Move every object alive now out of the cyclic garbage collector's reach (``gc.freeze``).
+
+    What a node builds at start-up (sympy, pydantic, the node) lives for the whole run; frozen,
+    a full collection no longer walks it mid-flight (a pause of several ms otherwise). Called by
+    process entry points once the nodes are built.
+    """
+    gc.collect()
+    gc.freeze()
+
+
 def make_executor(kind: str, context: Context | None = None):  # noqa: ANN201
     """``events`` (rclpy.experimental.EventsExecutor) or ``single`` (SingleThreadedExecutor)."""
     if kind == "events":
@@ -484,11 +504,7 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
         node = factory()
         executor = process_executor()
         executor.add_node(node)
-        # Everything built so far (sympy, pydantic, the node) lives for the whole run: out of the
-        # cyclic collector's reach, a full collection no longer walks it mid-flight (a pause of
-        # several ms on the wall clock otherwise).
-        gc.collect()
-        gc.freeze()
+        freeze_heap()
         while rclpy.ok():  # (EventsExecutor.spin() busy-waits in Jazzy; spin_once sleeps)
             executor.spin_once(timeout_sec=0.5)
     except StartupError as exc:

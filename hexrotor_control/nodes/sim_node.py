@@ -68,6 +68,7 @@ class SimNode(GraphNode):
         self.finished = False
         self.failure: str | None = None
         self.odom_pub = self.counted_publisher(Odometry, "odometry", q)
+        self._odom_msg = Odometry()  # refilled every tick (rclpy serialises on publish)
         self.clock_pub = self.counted_publisher(ClockMsg, "/clock", q) if p["publish_clock"] else None
         self.declare_inputs(q)
         self.command_link = Link("command/motor_speed", sc.message_faults)
@@ -126,7 +127,7 @@ class SimNode(GraphNode):
             self.clock_pub.publish(ClockMsg(clock=to_msg_time(ns)))
         p, vel, q, w = v.measure()
         self._t_pub = time.perf_counter_ns()
-        self.odom_pub.publish(odometry_msg(ns, p, vel, q, w))
+        self.odom_pub.publish(odometry_msg(ns, p, vel, q, w, self._odom_msg))
         if count:
             diag = self.diagnostics(ns, "running")
             if diag is not None:
