@@ -15,7 +15,7 @@ setup(
     name=package_name,
     version="0.1.0",
     packages=find_packages(exclude=["test", "test.*"]),
-    package_data={"hexrotor_control": ["config/*.yaml"], "hexrotor_sim": ["scenarios/*.yaml", "scenarios/robustness/*.yaml"]},
+    package_data={"hexrotor_control": ["config/*.yaml"], "hexrotor_sim": ["scenarios/*.yaml", "scenarios/robustness/*.yaml", "campaigns/*.yaml"]},
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
@@ -23,7 +23,8 @@ setup(
         ("share/" + package_name + "/scenarios", glob("hexrotor_sim/scenarios/*.yaml")),
         ("share/" + package_name + "/scenarios/robustness", glob("hexrotor_sim/scenarios/robustness/*.yaml")),
     ],
-    install_requires=["setuptools", "numpy", "scipy", "numba", "PyYAML", "sympy", "pydantic"],
+    install_requires=["setuptools", "numpy", "scipy", "numba", "tqdm", "PyYAML", "sympy", "pydantic"],
+    extras_require={"dask": ["dask[distributed]"], "ray": ["ray"]},
     zip_safe=True,
     maintainer="hexrotor developers",
     maintainer_email="maintainers@hexrotor.dev",
@@ -46,6 +47,7 @@ setup(
             "hexrotor-bag = hexrotor_control.bag:main",
             "hexrotor-reproduce = hexrotor_control.reproduce:main",
             "hexrotor-bench = hexrotor_control.bench:main",
+            "hexrotor-campaign = hexrotor_sim.campaign:main",
         ],
     },
 )

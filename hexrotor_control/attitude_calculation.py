@@ -25,6 +25,8 @@ import math
 
 import numpy as np
 
+from hexrotor_sim._jit import njit
+
 from .params import ParamSpec, resolve
 from .types import AttitudeSetpoint
 
@@ -62,29 +64,58 @@ class AttitudeCalculation:
             raise ValueError("limits.thrust_max_ratio leaves no thrust margin above the weight")
 
     def __call__(self, u: np.ndarray, yaw: float) -> AttitudeSetpoint:
-        """Setpoint for desired specific force ``u`` and yaw ``yaw`` (rad)."""
+        """Setpoint for desired specific force ``u`` and yaw ``yaw`` (rad).
+
+        ``u`` of shape ``(B, 3)`` (a batch) gives a setpoint of arrays (B,); a row that is not
+        finite gives NaN there instead of raising.
+        """
+        limits = (self.mass, self.tan_tilt, self.thrust_min, self.thrust_max)
+        u = np.asarray(u, dtype=float)
+        if u.ndim == 2:
+            out = _setpoints(u, float(yaw), *limits)
+            return AttitudeSetpoint(out[:, 0], out[:, 1], out[:, 2], out[:, 3], out[:, 4] > 0.5, out[:, 5:8])
         ux, uy, uz = float(u[0]), float(u[1]), float(u[2])
-        sat = False
         if not (math.isfinite(ux) and math.isfinite(uy) and math.isfinite(uz)):
             raise ValueError(f"non-finite specific force {u}")
-        uz_min = self.thrust_min / self.mass
-        if uz < uz_min:
-            uz, sat = uz_min, True
-        h = math.hypot(ux, uy)
-        hmax = uz * self.tan_tilt
-        if h > hmax:
-            s = hmax / h
-            ux, uy, sat = ux * s, uy * s, True
-        n = math.sqrt(ux * ux + uy * uy + uz * uz)
-        t = self.mass * n
-        if t > self.thrust_max or t < self.thrust_min:
-            t2 = min(max(t, self.thrust_min), self.thrust_max)
-            k = t2 / t
-            ux, uy, uz, n, t, sat = ux * k, uy * k, uz * k, n * k, t2, True
-        sy, cy = math.sin(yaw), math.cos(yaw)
-        roll = math.asin(max(-1.0, min(1.0, (ux * sy - uy * cy) / n)))
-        pitch = math.atan2(ux * cy + uy * sy, uz)
-        return AttitudeSetpoint(roll, pitch, yaw, t, sat, np.array([ux, uy, uz]))
+        roll, pitch, yaw, t, sat, fx, fy, fz = _setpoint(ux, uy, uz, float(yaw), *limits)
+        return AttitudeSetpoint(roll, pitch, yaw, t, sat, np.array([fx, fy, fz]))
+
+
+@njit
+def _setpoint(ux: float, uy: float, uz: float, yaw: float, mass: float, tan_tilt: float, thrust_min: float, thrust_max: float):  # noqa: ANN202
+    """Eqs. 21-28 with the limits (module docstring) for one specific force: roll, pitch, yaw, thrust, saturated, force."""
+    sat = False
+    uz_min = thrust_min / mass
+    if uz < uz_min:
+        uz, sat = uz_min, True
+    h = math.hypot(ux, uy)
+    hmax = uz * tan_tilt
+    if h > hmax:
+        s = hmax / h
+        ux, uy, sat = ux * s, uy * s, True
+    n = math.sqrt(ux * ux + uy * uy + uz * uz)
+    t = mass * n
+    if t > thrust_max or t < thrust_min:
+        t2 = min(max(t, thrust_min), thrust_max)
+        k = t2 / t
+        ux, uy, uz, n, t, sat = ux * k, uy * k, uz * k, n * k, t2, True
+    sy, cy = math.sin(yaw), math.cos(yaw)
+    roll = math.asin(max(-1.0, min(1.0, (ux * sy - uy * cy) / n)))
+    pitch = math.atan2(ux * cy + uy * sy, uz)
+    return roll, pitch, yaw, t, sat, ux, uy, uz
+
+
+@njit
+def _setpoints(u: np.ndarray, yaw: float, mass: float, tan_tilt: float, thrust_min: float, thrust_max: float) -> np.ndarray:
+    """:func:`_setpoint` of every row of ``u`` (B, 3): (B, 8) of roll, pitch, yaw, thrust, saturated, force."""
+    out = np.full((u.shape[0], 8), np.nan)
+    for b in range(u.shape[0]):
+        ux, uy, uz = u[b, 0], u[b, 1], u[b, 2]
+        if math.isfinite(ux) and math.isfinite(uy) and math.isfinite(uz):
+            r = _setpoint(ux, uy, uz, yaw, mass, tan_tilt, thrust_min, thrust_max)
+            out[b, 0], out[b, 1], out[b, 2], out[b, 3] = r[0], r[1], r[2], r[3]
+            out[b, 4], out[b, 5], out[b, 6], out[b, 7] = 1.0 if r[4] else 0.0, r[5], r[6], r[7]
+    return out
 
 
 def force_from_attitude(roll: float, pitch: float, yaw: float, thrust: float, mass: float) -> np.ndarray:

@@ -1,6 +1,6 @@
 """Baseline controllers the paper compares against: conventional SMC and PID, both loops.
 
-They keep the contracts of :class:`~hexrotor_control.ta_smrc.TaSmrc` (position: state +
+They broadcast over a leading batch axis (``batch`` sizes their state) and keep the contracts of :class:`~hexrotor_control.ta_smrc.TaSmrc` (position: state +
 reference -> specific force) and :class:`~hexrotor_control.ga_stsmc.GaStsmc` (attitude:
 attitude + setpoint -> torque), so the graph swaps them by name. Gains are stated in
 ``config/*.yaml`` and justified in ``docs/controllers.md``.
@@ -39,7 +39,7 @@ class _Integrating:
 
     def reset(self) -> None:
         """Zero the integral."""
-        self.integral = np.zeros(3)
+        self.integral = np.zeros(3 if self.batch is None else (self.batch, 3))
         self._frozen = False
 
     def freeze_adaptation(self, frozen: bool | np.ndarray) -> None:
@@ -63,8 +63,9 @@ class SmcPosition:
         ParamSpec("boundary", 0.05, 1e-6, 10.0, "m/s", "boundary layer width phi of sat(S/phi)"),
     )
 
-    def __init__(self, params: Mapping[str, Any] | None = None, gravity: float = 9.8) -> None:
+    def __init__(self, params: Mapping[str, Any] | None = None, gravity: float = 9.8, batch: int | None = None) -> None:
         p = resolve(self.PARAMS, params, self.name)
+        self.batch = batch
         self.lam, self.ks, self.K = (np.array(p[k]) for k in ("lam", "ks", "K"))
         self.phi = p["boundary"]
         self.g = gravity
@@ -72,7 +73,7 @@ class SmcPosition:
 
     def reset(self) -> None:
         """No state besides the surface (kept for debug output)."""
-        self.sliding_surface = np.zeros(3)
+        self.sliding_surface = np.zeros(3 if self.batch is None else (self.batch, 3))
 
     def freeze_adaptation(self, frozen: bool) -> None:
         """Nothing adapts in conventional SMC."""
@@ -102,8 +103,9 @@ class PidPosition(_Integrating):
         ParamSpec("integral_max", 2.0, 0.0, 1e3, "m s", "clamp on each integral component"),
     )
 
-    def __init__(self, params: Mapping[str, Any] | None = None, gravity: float = 9.8) -> None:
+    def __init__(self, params: Mapping[str, Any] | None = None, gravity: float = 9.8, batch: int | None = None) -> None:
         p = resolve(self.PARAMS, params, self.name)
+        self.batch = batch
         self.kp, self.ki, self.kd = (np.array(p[k]) for k in ("kp", "ki", "kd"))
         self.integral_max = p["integral_max"]
         self.g = gravity
@@ -133,8 +135,9 @@ class SmcAttitude:
         ParamSpec("boundary", 0.05, 1e-6, 10.0, "rad/s", "boundary layer width phi"),
     )
 
-    def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06)) -> None:
+    def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06), batch: int | None = None) -> None:
         p = resolve(self.PARAMS, params, self.name)
+        self.batch = batch
         self.c, self.ks, self.K = (np.array(p[k]) for k in ("c", "ks", "K"))
         self.phi = p["boundary"]
         self.inertia = np.asarray(inertia, dtype=float)
@@ -142,7 +145,7 @@ class SmcAttitude:
 
     def reset(self) -> None:
         """No state besides the surface."""
-        self.sliding_surface = np.zeros(3)
+        self.sliding_surface = np.zeros(3 if self.batch is None else (self.batch, 3))
 
     def freeze_adaptation(self, frozen: bool) -> None:
         """Nothing adapts in conventional SMC."""
@@ -171,8 +174,9 @@ class PidAttitude(_Integrating):
         ParamSpec("integral_max", 1.0, 0.0, 1e3, "rad s", "clamp on each integral component"),
     )
 
-    def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06)) -> None:
+    def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06), batch: int | None = None) -> None:
         p = resolve(self.PARAMS, params, self.name)
+        self.batch = batch
         self.kp, self.ki, self.kd = (np.array(p[k]) for k in ("kp", "ki", "kd"))
         self.integral_max = p["integral_max"]
         self.inertia = np.asarray(inertia, dtype=float)

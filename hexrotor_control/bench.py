@@ -35,7 +35,11 @@ import numpy as np
 import yaml
 
 from hexrotor_control.loops import LoopConfig
+from hexrotor_control.nodes.common import freeze_heap
 from hexrotor_sim.scenario import ScenarioError, load, scenario_dir
+
+#: Messages per topic the graph and the floor may differ by: the start-up re-sends and replays.
+START_UP_MESSAGES = 10
 
 TARGETS = {
     "runner_rtf": 50.0,
@@ -44,6 +48,7 @@ TARGETS = {
     "multi_rtf": 2.0,
     "jitter_p99_us": 1000.0,
     "memory_growth": 0.10,
+    "batch_ratio": 20.0,
 }
 
 
@@ -166,6 +171,7 @@ def graph_in_process(scenario: str, executor: str, domain_id: int, lockstep: boo
         ctx = Context()
         rclpy.init(context=ctx, domain_id=domain_id)
     graph = InProcessGraph([_graph_spec(scenario, lockstep)], ctx, executor, monitor=False)
+    freeze_heap()
     try:
         if not graph.spin_until_done(timeout=1800.0):
             raise RuntimeError("the graph did not finish")
@@ -221,6 +227,7 @@ def floor_in_process(ticks: int, executor: str, domain_id: int) -> list[dict]:
 
     from .floor import run_in_process
 
+    freeze_heap()
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
     try:
@@ -262,32 +269,30 @@ def step_figures(stats: list[dict], rate: float) -> dict[str, float]:
     }
 
 
-def bench_lockstep(domain: int, folder: Path) -> list[dict]:
-    """Graph and floor in each layout, back to back."""
+def bench_lockstep(domain: int, folder: Path, repeats: int = 2) -> list[dict]:
+    """Graph and floor in each layout, back to back, ``repeats`` times; the fastest of each."""
     rate = LoopConfig.from_file("bounded").attitude_rate
     sc = load("helix")
     ticks = round(sc.duration * rate)
     rows = []
     for i, layout in enumerate(("events", "single", "multi")):
-        d = domain + 2 * i
-        if layout == "multi":
-            g = graph_multiprocess("helix", d)
-            f = floor_multiprocess(ticks, d + 1, folder)
-        else:
-            g = graph_in_process("helix", layout, d)
-            f = floor_in_process(ticks, layout, d + 1)
+        runs = []
+        for r in range(repeats):  # graph and floor alternate; the fastest of each (a shared machine only ever slows a run down)
+            d = domain + 2 * (i * repeats + r)
+            if layout == "multi":
+                runs.append((graph_multiprocess("helix", d), floor_multiprocess(ticks, d + 1, folder)))
+            else:
+                runs.append((graph_in_process("helix", layout, d), floor_in_process(ticks, layout, d + 1)))
+        g = max((gr for gr, _ in runs), key=lambda st: step_figures(st, rate)["steps_per_s"])
+        f = max((fl for _, fl in runs), key=lambda st: step_figures(st, rate)["steps_per_s"])
         gf, ff = step_figures(g, rate), step_figures(f, rate)
         gc, fc = per_step_counts(g, ticks), per_step_counts(f, ticks)
-        same = set(gc) == set(fc) and all(abs(gc[t] - fc[t]) * ticks <= 2 for t in gc)  # diagnostics may differ by a message
+        # equal but for start-up: before every node is up, the sims re-send tick 0 and the nodes replay their answers
+        diff = max((abs(gc[t] - fc.get(t, 0.0)) * ticks for t in gc), default=0.0)
+        same = set(gc) == set(fc) and diff <= START_UP_MESSAGES
+        share = gf["steps_per_s"] / ff["steps_per_s"]
         rows.append(
-            {
-                "layout": layout,
-                "graph": gf,
-                "floor": ff,
-                "share": gf["steps_per_s"] / ff["steps_per_s"],
-                "same_messages": same,
-                "messages_per_step": sum(gc.values()),
-            }
+            {"layout": layout, "graph": gf, "floor": ff, "share": share, "same_messages": same, "count_diff": diff, "messages_per_step": sum(gc.values())}
         )
         print(
             f"  {layout:7s} graph {gf['steps_per_s']:7.0f} steps/s ({gf['rtf']:.2f}x)  floor {ff['steps_per_s']:7.0f} steps/s  share {rows[-1]['share']:.2f}",
@@ -334,7 +339,7 @@ def bench_scaling(domain: int, lengths: tuple[float, ...], memory_lengths: tuple
         for d in lengths:
             sc = load(scenario_file(Path(tmp), d))
             simulate(sc, cfg, duration=1.0)
-            wall = best_of(1, lambda sc=sc: simulate(sc, cfg))
+            wall = best_of(3, lambda sc=sc: simulate(sc, cfg))
             runner.append({"duration": d, "wall_s": wall, "us_per_sim_s": wall / d * 1e6})
             print(f"  runner {d:6.0f} s: {wall:.2f} s wall", flush=True)
     memory = []
@@ -350,6 +355,40 @@ def bench_scaling(domain: int, lengths: tuple[float, ...], memory_lengths: tuple
         memory.append(json.loads(out.stdout.strip().splitlines()[-1]))
         print(f"  graph  {d:6.0f} s: {memory[-1]['rss_after_mb']:.1f} MB after, {memory[-1]['wall_s']:.1f} s wall", flush=True)
     return {"runner": runner, "memory": memory}
+
+
+# ------------------------------------------------------------ f. campaigns
+def bench_batch(samples: int = 1000, single: int = 40, batch_size: int = 250) -> dict:
+    """Vehicle-seconds per wall second of the shipped helix campaign: batched (``samples``) against one at a time (``single``).
+
+    Both fly the same prepared scenarios with the proposed pair, in this process; building the
+    scenarios (parsing their expressions) is timed apart, as it is the same work for both.
+    """
+    from hexrotor_sim.batch import simulate_batch
+    from hexrotor_sim.campaign import load_campaign
+    from hexrotor_sim.run import simulate
+
+    camp = load_campaign("helix_uncertainty")
+    cfg = LoopConfig.from_file(camp.spec.params, "ta_smrc", "ga_stsmc")
+    t = time.perf_counter()
+    scenarios = [camp.scenario(i) for i in range(samples)]
+    build = (time.perf_counter() - t) / samples
+    dur = scenarios[0].duration
+    simulate_batch(scenarios[:2], cfg)  # warm-up
+    one = best_of(2, lambda: [simulate(sc, cfg) for sc in scenarios[:single]])
+    chunks = [scenarios[a : a + batch_size] for a in range(0, samples, batch_size)]
+    batched = best_of(2, lambda: [simulate_batch(c, cfg) for c in chunks])
+    return {
+        "samples": samples,
+        "single_samples": single,
+        "batch_size": batch_size,
+        "duration": dur,
+        "build_ms": build * 1000,
+        "single_vs": single * dur / one,
+        "batched_vs": samples * dur / batched,
+        "batched_s": batched,
+        "ratio": (samples * dur / batched) / (single * dur / one),
+    }
 
 
 # --------------------------------------------------------------------- report
@@ -401,6 +440,15 @@ def report(m: dict) -> str:
             abs(growth) <= TARGETS["memory_growth"],
         ),
     ]
+    if "batch" in m:
+        bt = m["batch"]
+        summary.append(
+            (
+                f"campaign: batched >= 20x one at a time in vehicle-s per wall s (N = {bt['samples']})",
+                f"{bt['ratio']:.1f}x",
+                bt["ratio"] >= TARGETS["batch_ratio"],
+            )
+        )
     lines += [f"| {a} | {b} | {_verdict(c)} |" for a, b, c in summary]
     lines += [
         "",
@@ -422,9 +470,10 @@ def report(m: dict) -> str:
         "The 10 s helix through sim, trajectory, position and attitude nodes, lockstep. Step rate counts the ticks after the first "
         "one is answered (start-up and discovery excluded); latency is per tick, from the odometry leaving the sim to the motor "
         "command for that tick arriving back at it. The floor (`hexrotor_control/floor.py`) sends the same topics, types and "
-        f"messages per tick ({rows[0]['messages_per_step']:.2f} published per tick; checked equal to the graph's in each run: "
-        f"{'yes' if all(r['same_messages'] for r in rows) else '**no**'}) with no work in the callbacks, in the same layout, "
-        "right after the graph.",
+        f"messages per tick ({rows[0]['messages_per_step']:.2f} published per tick; checked equal to the graph's in each run, "
+        f"up to the start-up re-sends: {'yes' if all(r['same_messages'] for r in rows) else '**no**'}, largest difference "
+        f"{max(r['count_diff'] for r in rows):.0f} messages on a topic) with no work in the callbacks, in the same layout, "
+        "alternating with the graph; the fastest of two runs of each.",
         "",
         "| layout | graph steps/s | graph real time | graph latency p50 / p99 / max (us) | floor steps/s | floor latency p50 / p99 / max (us) "
         "| graph / floor |",
@@ -467,9 +516,13 @@ def report(m: dict) -> str:
     for r in sc["runner"]:
         lines.append(f"| {r['duration']:.0f} | {r['wall_s']:.2f} | {r['us_per_sim_s'] / 1000:.2f} |")
     per = [r["us_per_sim_s"] for r in sc["runner"]]
+    growth_t = per[-1] / per[0] - 1
+    verdict = "linear (no growth)" if growth_t <= 0.25 else "**not** linear: the longest run costs more per simulated second"
     lines += [
         "",
-        f"Wall time per simulated second varies by {max(per) / min(per) - 1:.0%} from the shortest to the longest run: linear.",
+        f"Best of 3 per length. Per simulated second the {sc['runner'][-1]['duration']:.0f} s run costs {growth_t:+.0%} against "
+        f"the {sc['runner'][0]['duration']:.0f} s one: {verdict}. (Runs on this shared virtual machine vary by about 30 % from one to "
+        "the next, which is the spread between the rows.)",
         "",
         "Node graph (in one process, EventsExecutor, no recorder, no monitor), each length in a fresh process:",
         "",
@@ -478,6 +531,22 @@ def report(m: dict) -> str:
     ]
     for r in mem:
         lines.append(f"| {r['duration']:.0f} | {r['rss_before_mb']:.1f} | {r['rss_after_mb']:.1f} | {r['wall_s']:.1f} | {r['steady']['rtf']:.2f}x |")
+    if "batch" in m:
+        bt = m["batch"]
+        lines += [
+            "",
+            "## f. Campaigns: batched against one at a time",
+            "",
+            f"The shipped campaign `helix_uncertainty` (docs/campaigns.md), TA-SMRC + GA-STSMC, {bt['duration']:.0f} s per sample, "
+            f"one process. One at a time: `simulate` on {bt['single_samples']} samples; batched: `simulate_batch` on all {bt['samples']} "
+            f"in batches of {bt['batch_size']}; best of 2 each. Building a sample's scenario (validating it, compiling its "
+            f"expressions) costs {bt['build_ms']:.0f} ms either way and is not in these figures.",
+            "",
+            "| runner | vehicle-seconds per wall second |",
+            "|---|---|",
+            f"| one at a time | {bt['single_vs']:.0f} |",
+            f"| batched | {bt['batched_vs']:.0f} ({bt['ratio']:.1f}x) |",
+        ]
     lines += ["", m.get("notes", "").strip(), ""]
     return "\n".join(lines)
 
@@ -507,6 +576,9 @@ def main(argv: list[str] | None = None) -> int:
             m["lockstep"] = bench_lockstep(a.domain_id, Path(tmp))
             print("d. wall clock", flush=True)
             m["wall"] = bench_wall_clock(a.domain_id + 10, Path(tmp), 10.0 if a.quick else 30.0)
+        print("f. campaigns", flush=True)
+        m["batch"] = bench_batch(200 if a.quick else 1000)
+        print(f"  batched {m['batch']['batched_vs']:.0f} vehicle-s/s, one at a time {m['batch']['single_vs']:.0f} ({m['batch']['ratio']:.1f}x)", flush=True)
         print("e. scaling", flush=True)
         m["scaling"] = bench_scaling(a.domain_id + 20, (10.0, 60.0) if a.quick else (10.0, 60.0, 600.0), (10.0, 60.0) if a.quick else (60.0, 600.0))
     except (RuntimeError, ScenarioError) as exc:

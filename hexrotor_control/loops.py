@@ -129,21 +129,30 @@ class LoopConfig:
 
 
 class PositionLoop:
-    """Position law + attitude calculation, with saturation fed back as anti-windup."""
+    """Position law + attitude calculation, with saturation fed back as anti-windup.
 
-    def __init__(self, config: LoopConfig, airframe: Airframe) -> None:
+    ``batch=B`` runs B vehicles at once (arrays with a leading batch axis); a vehicle whose
+    law output is not finite is flagged in :attr:`bad` instead of raising.
+    """
+
+    def __init__(self, config: LoopConfig, airframe: Airframe, batch: int | None = None) -> None:
         name = config.position["controller"]
-        self.law = POSITION_CONTROLLERS[name](config.position_groups[name], gravity=airframe.gravity)
+        self.law = POSITION_CONTROLLERS[name](config.position_groups[name], gravity=airframe.gravity, batch=batch)
         self.calc = AttitudeCalculation(airframe.mass, airframe.gravity, airframe.max_thrust, config.position_groups["limits"])
         self.dt = 1.0 / config.position["position_rate"]
+        self.batch = batch
         self.last: AttitudeSetpoint | None = None
-        self.force = np.zeros(3)
+        self.force = np.zeros(3 if batch is None else (batch, 3))
+        self.bad = np.zeros(batch or 1, dtype=bool)
 
     def step(self, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> AttitudeSetpoint:
         """One position period: setpoint for the attitude loop."""
         u = self.law.update(self.dt, position, velocity, ref)
-        if not np.isfinite(u).all():
-            raise FloatingPointError(f"position law produced non-finite output {u}")
+        if self.batch is None:
+            if not np.isfinite(u).all():
+                raise FloatingPointError(f"position law produced non-finite output {u}")
+        else:
+            self.bad = ~np.isfinite(u).all(axis=1)
         self.force = u
         sp = self.calc(u, ref.yaw)
         self.law.freeze_adaptation(sp.saturated)
@@ -152,31 +161,41 @@ class PositionLoop:
 
 
 class AttitudeLoop:
-    """Command filter + attitude law + mixer, with rotor saturation fed back as anti-windup."""
+    """Command filter + attitude law + mixer, with rotor saturation fed back as anti-windup.
 
-    def __init__(self, config: LoopConfig, airframe: Airframe) -> None:
+    ``batch=B`` runs B vehicles at once, as :class:`PositionLoop` does.
+    """
+
+    def __init__(self, config: LoopConfig, airframe: Airframe, batch: int | None = None) -> None:
         name = config.attitude["controller"]
-        self.law = ATTITUDE_CONTROLLERS[name](config.attitude_groups[name], inertia=airframe.inertia)
+        self.law = ATTITUDE_CONTROLLERS[name](config.attitude_groups[name], inertia=airframe.inertia, batch=batch)
         self.dt = 1.0 / config.attitude["attitude_rate"]
+        self.batch = batch
         self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"])
-        self.mixer = Mixer(airframe, reallocate=config.attitude["reallocate"])
-        self.set_setpoint(AttitudeSetpoint(0.0, 0.0, 0.0, airframe.mass * airframe.gravity))
-        self.torque = np.zeros(3)
-        self.filtered = (np.zeros(3), np.zeros(3), np.zeros(3))
+        self.mixer = Mixer(airframe, reallocate=config.attitude["reallocate"], batch=batch)
+        shape = 3 if batch is None else (batch, 3)
+        hover = airframe.mass * airframe.gravity
+        self.set_setpoint(AttitudeSetpoint(0.0, 0.0, 0.0, hover) if batch is None else AttitudeSetpoint(*(np.full(batch, x) for x in (0.0, 0.0, 0.0, hover))))
+        self.torque = np.zeros(shape)
+        self.filtered = (np.zeros(shape), np.zeros(shape), np.zeros(shape))
+        self.bad = np.zeros(batch or 1, dtype=bool)
 
     def set_setpoint(self, sp: AttitudeSetpoint) -> None:
         """Latest setpoint from the position loop (held until the next)."""
         self.setpoint = sp
-        self._angles = np.array([sp.roll, sp.pitch, sp.yaw])
+        self._angles = np.array([sp.roll, sp.pitch, sp.yaw]) if self.batch is None else np.stack([sp.roll, sp.pitch, sp.yaw], axis=-1)
 
     def step(self, eta: np.ndarray, omega: np.ndarray) -> np.ndarray:
-        """One attitude period: six rotor speeds (rad/s)."""
+        """One attitude period: six rotor speeds (rad/s), (6,) or (B, 6)."""
         sp = self.setpoint
         eta_d, deta_d, ddeta_d = self.filter.update(self._angles)
         self.filtered = (eta_d, deta_d, ddeta_d)
         tau = self.law.update(self.dt, eta, omega, eta_d, deta_d, ddeta_d)
-        if not np.isfinite(tau).all():
-            raise FloatingPointError(f"attitude law produced non-finite torque {tau}")
+        if self.batch is None:
+            if not np.isfinite(tau).all():
+                raise FloatingPointError(f"attitude law produced non-finite torque {tau}")
+        else:
+            self.bad = ~np.isfinite(tau).all(axis=1)
         self.torque = tau
         w = self.mixer.mix(sp.thrust, tau)
         self.law.freeze_adaptation(self.mixer.saturated)

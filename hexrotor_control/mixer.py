@@ -16,7 +16,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from scipy.optimize import lsq_linear
 
 from hexrotor_sim._jit import njit
 from hexrotor_sim.airframe import Airframe
@@ -26,14 +25,78 @@ _TIKHONOV = 1e-1  # weight of the pull towards the pseudo-inverse solution (unkn
 
 
 @njit
+def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """``argmin ||a x - b||`` subject to ``lo <= x <= hi`` (``a`` with full column rank: a strictly convex problem).
+
+    Primal active-set method on the normal equations (a few unknowns: the working rotors),
+    from the clipped unconstrained solution: free variables are solved for with the bound ones
+    fixed; a step that leaves the box stops at the first bound and fixes it; at the
+    free optimum, the bound variable whose gradient most wants it back inside is released.
+    The solution is unique, so this gives the same answer as any exact solver (scipy's BVLS
+    in ``test_controllers``), in microseconds instead of a millisecond.
+    """
+    k = a.shape[1]
+    h = a.T @ a
+    g = a.T @ b
+    x = np.linalg.solve(h, g)
+    state = np.zeros(k, dtype=np.int64)  # 0 free, -1 at lo, +1 at hi
+    for i in range(k):
+        if x[i] <= lo:
+            x[i], state[i] = lo, -1
+        elif x[i] >= hi:
+            x[i], state[i] = hi, 1
+    for _ in range(10 * k + 10):
+        free = np.flatnonzero(state == 0)
+        if free.size:
+            rhs = g[free] - h[free][:, state != 0] @ x[state != 0]
+            target = np.linalg.solve(h[free][:, free], rhs)
+            step = 1.0
+            block = -1
+            for j in range(free.size):
+                i = free[j]
+                d = target[j] - x[i]
+                if target[j] < lo and d < 0.0:
+                    t = (lo - x[i]) / d
+                    if t < step:
+                        step, block = t, j
+                elif target[j] > hi and d > 0.0:
+                    t = (hi - x[i]) / d
+                    if t < step:
+                        step, block = t, j
+            for j in range(free.size):
+                x[free[j]] += step * (target[j] - x[free[j]])
+            if block >= 0:
+                i = free[block]
+                if target[block] < lo:
+                    x[i], state[i] = lo, -1
+                else:
+                    x[i], state[i] = hi, 1
+                continue
+        grad = h @ x - g  # KKT: at lo the gradient must be >= 0, at hi <= 0
+        worst, release = 0.0, -1
+        for i in range(k):
+            v = -grad[i] if state[i] == -1 else (grad[i] if state[i] == 1 else 0.0)
+            if v > worst:
+                worst, release = v, i
+        if release < 0 or worst <= 1e-14 * (1.0 + np.abs(g).max()):
+            return x
+        state[release] = 0
+    return x
+
+
+@njit
 def _allocate(pinv, thrust, torque, lo, hi, w2):  # noqa: ANN001, ANN201
-    """Write ``w2 = pinv [T, tau]`` for a batch (thrust (B,), torque (B, 3), w2 (B, 6)); True per vehicle out of [lo, hi]."""
+    """Write ``w2 = pinv [T, tau]`` for a batch (thrust (B,), torque (B, 3), w2 (B, 6)); True per vehicle out of [lo, hi].
+
+    ``pinv`` is (1, 6, 4) (shared) or (B, 6, 4) (one per vehicle).
+    """
     nb = thrust.shape[0]
     out = np.zeros(nb, dtype=np.bool_)
     for b in range(nb):
+        m = pinv[b if pinv.shape[0] > 1 else 0]
         t, tx, ty, tz = thrust[b], torque[b, 0], torque[b, 1], torque[b, 2]
         for i in range(6):
-            x = pinv[i, 0] * t + pinv[i, 1] * tx + pinv[i, 2] * ty + pinv[i, 3] * tz
+            x = m[i, 0] * t + m[i, 1] * tx + m[i, 2] * ty + m[i, 3] * tz
             w2[b, i] = x
             if x < lo or x > hi:
                 out[b] = True
@@ -49,58 +112,107 @@ class Mixer:
         Nominal airframe (geometry, coefficients, rotor speed range).
     reallocate : bool
         Recompute the allocation over working rotors when efficiencies change.
+    batch : int, optional
+        Allocate for this many vehicles at once (each may have its own rotor efficiencies).
     """
 
-    def __init__(self, airframe: Airframe, reallocate: bool = True) -> None:
+    def __init__(self, airframe: Airframe, reallocate: bool = True, batch: int | None = None) -> None:
         self.airframe = airframe
         self.reallocate = reallocate
+        self.batch = batch
         self.m = airframe.allocation_matrix
         self.w2_min = airframe.rotor_speed_min**2
         self.w2_max = airframe.rotor_speed_max**2
-        self.efficiency = np.ones(6)
-        self._pinv = np.ascontiguousarray(np.linalg.pinv(self.m))
-        self.saturated = False
+        self.efficiency = np.ones(6) if batch is None else np.ones((batch, 6))
+        self._pinv = np.ascontiguousarray(np.linalg.pinv(self.m))[None]  # (1, 6, 4) shared, (B, 6, 4) once rows differ
+        self.saturated: bool | np.ndarray = False if batch is None else np.zeros(batch, dtype=bool)
 
-    def set_efficiency(self, efficiency: Sequence[float]) -> None:
-        """Tell the mixer each rotor's thrust efficiency (0 = failed)."""
+    def set_efficiency(self, efficiency: Sequence[float], row: int | None = None) -> None:
+        """Tell the mixer each rotor's thrust efficiency (0 = failed); ``row``: of that vehicle of a batch."""
         eff = np.clip(np.asarray(efficiency, dtype=float), 0.0, 1.0)
-        self.efficiency = eff
+        if self.batch is None:
+            self.efficiency = eff
+        else:
+            self.efficiency[row] = eff
         if self.reallocate:
             working = eff > 1e-3
             mm = self.m * eff
             pinv = np.zeros((6, 4))
             pinv[working] = np.linalg.pinv(mm[:, working])
-            self._pinv = np.ascontiguousarray(pinv)
+            if self.batch is None:
+                self._pinv = np.ascontiguousarray(pinv)[None]
+            else:
+                if self._pinv.shape[0] == 1:
+                    self._pinv = np.repeat(self._pinv, self.batch, axis=0)
+                self._pinv[row] = pinv
 
-    def mix(self, thrust: float, torque: np.ndarray) -> np.ndarray:
-        """Rotor speeds (rad/s) for collective thrust (N) and body torque (N m)."""
+    def mix(self, thrust: float | np.ndarray, torque: np.ndarray) -> np.ndarray:
+        """Rotor speeds (rad/s) for collective thrust (N) and body torque (N m); (B,) and (B, 3) for a batch."""
         torque = np.asarray(torque, dtype=float)
-        w2 = np.empty(6)
-        if _allocate(self._pinv, np.array([float(thrust)]), torque.reshape(1, 3), self.w2_min, self.w2_max, w2.reshape(1, 6))[0]:
-            w2, met = self._bounded_lsq(thrust, torque)
-            self.saturated = not met.all()
-        else:
-            self.saturated = False
+        if self.batch is None:
+            w2 = np.empty(6)
+            if _allocate(self._pinv, np.array([float(thrust)]), torque.reshape(1, 3), self.w2_min, self.w2_max, w2.reshape(1, 6))[0]:
+                w2, met = self._bounded_lsq(thrust, torque)
+                self.saturated = not met.all()
+            else:
+                self.saturated = False
+            return np.sqrt(w2)
+        thrust = np.asarray(thrust, dtype=float)
+        w2 = np.empty((self.batch, 6))
+        out = _allocate(self._pinv, thrust, torque, self.w2_min, self.w2_max, w2)
+        self.saturated = _bounded_rows(self.m, self.efficiency, self._pinv, thrust, torque, out, self.w2_min, self.w2_max, w2)
         return np.sqrt(w2)
 
-    def _bounded_lsq(self, thrust: float, torque: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Best squared speeds within range, and which of thrust/roll/pitch/yaw they meet.
+    def _bounded_lsq(self, thrust: float, torque: np.ndarray, row: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Best squared speeds within range, and which of thrust/roll/pitch/yaw they meet (see :func:`_bounded`)."""
+        eff = self.efficiency if row is None else self.efficiency[row]
+        pinv = self._pinv[0 if row is None or self._pinv.shape[0] == 1 else row]
+        return _bounded(self.m, eff, pinv, float(thrust), np.asarray(torque, dtype=float), self.w2_min, self.w2_max)
 
-        The redundant rotors make the bounded problem's solution set a segment or polygon;
-        a small Tikhonov term towards the (unbounded) pseudo-inverse solution makes it
-        strictly convex, so the answer is unique and continuous in the request (no jumps
-        between equally good allocations, which would be rotor chatter).
-        """
-        working = self.efficiency > 1e-3
-        scale = 1.0 / self.w2_max  # condition the problem: unknowns in units of w_max^2
-        want = np.array([thrust, *torque])
-        a = (self.m * self.efficiency)[:, working] * _WEIGHTS[:, None] / scale
-        prior = (self._pinv @ want)[working] * scale
-        k = int(working.sum())
-        a = np.vstack([a, _TIKHONOV * np.eye(k)])
-        b = np.concatenate([want * _WEIGHTS, _TIKHONOV * prior])
-        res = lsq_linear(a, b, bounds=(self.w2_min * scale, 1.0), method="bvls")
-        out = np.zeros(6)
-        out[working] = np.clip(res.x / scale, self.w2_min, self.w2_max)
-        met = np.abs((self.m * self.efficiency) @ out - want) <= 1e-6 * np.maximum(1.0, np.abs(want))
-        return out, met
+
+@njit
+def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max):  # noqa: ANN001, ANN202
+    """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit, and which of T/roll/pitch/yaw are met.
+
+    Weighted least squares (thrust first: weights 1e4, 1e2, 1e2, 1) over the working rotors.
+    The redundant rotors make the bounded problem's solution set a segment or polygon; a
+    small Tikhonov term towards the (unbounded) pseudo-inverse solution makes it strictly
+    convex, so the answer is unique and continuous in the request (no jumps between equally
+    good allocations, which would be rotor chatter).
+    """
+    want = np.array([thrust, torque[0], torque[1], torque[2]])
+    working = np.flatnonzero(eff > 1e-3)
+    k = working.size
+    scale = 1.0 / w2_max  # condition the problem: unknowns in units of w_max^2
+    me = m * eff  # (4, 6) effective allocation
+    a = np.zeros((4 + k, k))
+    rhs = np.zeros(4 + k)
+    prior = pinv @ want
+    for r in range(4):
+        rhs[r] = want[r] * _WEIGHTS[r]
+        for j in range(k):
+            a[r, j] = me[r, working[j]] * _WEIGHTS[r] / scale
+    for j in range(k):
+        a[4 + j, j] = _TIKHONOV
+        rhs[4 + j] = _TIKHONOV * prior[working[j]] * scale
+    x = box_lsq(a, rhs, w2_min * scale, 1.0)
+    out = np.zeros(6)
+    for j in range(k):
+        out[working[j]] = min(max(x[j] / scale, w2_min), w2_max)
+    got = me @ out
+    met = np.abs(got - want) <= 1e-6 * np.maximum(1.0, np.abs(want))
+    return out, met
+
+
+@njit
+def _bounded_rows(m, eff, pinv, thrust, torque, flagged, w2_min, w2_max, w2):  # noqa: ANN001, ANN201
+    """:func:`_bounded` for the flagged vehicles of a batch (their rows of ``w2`` replaced); saturated per vehicle."""
+    nb = thrust.shape[0]
+    saturated = np.zeros(nb, dtype=np.bool_)
+    for b in range(nb):
+        if not flagged[b] or not (np.isfinite(thrust[b]) and np.isfinite(torque[b]).all()):  # a dead vehicle's NaNs stay NaN
+            continue
+        out, met = _bounded(m, eff[b], pinv[b if pinv.shape[0] > 1 else 0], thrust[b], torque[b], w2_min, w2_max)
+        w2[b] = out
+        saturated[b] = not met.all()
+    return saturated

@@ -34,9 +34,18 @@ class SampledDisturbance:
         self._start = 0
         self._rows = np.empty((0, 0))
 
+    def fill_into(self, start: int, out: np.ndarray) -> None:
+        """Every function's components at the grid points ``start .. start+len(out)-1``, written into ``out``."""
+        t = (start + np.arange(out.shape[0])) * self.half
+        i = 0
+        for f in self.functions:
+            k = len(f.exprs)
+            f.sample_into(t, out[:, i : i + k])
+            i += k
+
     def _fill(self, start: int, n: int) -> None:
-        t = (start + np.arange(max(n, self.block))) * self.half
-        self._rows = np.ascontiguousarray(np.hstack([f.sample(t) for f in self.functions]))
+        self._rows = np.empty((max(n, self.block), sum(len(f.exprs) for f in self.functions)))
+        self.fill_into(start, self._rows)
         self._start = start
 
     def grid(self, start: int, n: int) -> np.ndarray:

@@ -192,8 +192,14 @@ class VectorFunction:
     def sample(self, t: np.ndarray, order: int = 0) -> np.ndarray:
         """Vectorised evaluation, shape ``(len(t), n)``."""
         t = np.asarray(t, dtype=float)
-        cols = self._vector[order](t)
-        return np.column_stack([np.broadcast_to(np.asarray(c, dtype=float), t.shape) for c in cols])
+        out = np.empty((t.shape[0], len(self.exprs)))
+        self.sample_into(t, out, order)
+        return out
+
+    def sample_into(self, t: np.ndarray, out: np.ndarray, order: int = 0) -> None:
+        """:meth:`sample` written into ``out`` (``(len(t), n)``, e.g. columns of a larger array)."""
+        for i, c in enumerate(self._vector[order](t)):
+            out[:, i] = c
 
 
 def vector(texts: Sequence[str | float], constants: Mapping[str, float], where: str, derivatives: int = 0) -> VectorFunction:

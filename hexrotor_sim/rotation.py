@@ -1,8 +1,9 @@
 """Scalar rotation helpers for the hot path (quaternions are ``[x, y, z, w]``, as in ROS).
 
-These are plain-float functions on purpose: the plant step and the control laws call them
-thousands of times per simulated second, where a ``scipy.spatial.transform.Rotation``
-object costs tens of microseconds per construction. Tests check them against scipy.
+These are plain-float functions on purpose (compiled with numba, so the batch kernels below
+call the same code): the runner calls them thousands of times per simulated second, where a
+``scipy.spatial.transform.Rotation`` object costs tens of microseconds per construction.
+Tests check them against scipy.
 
 Euler angles are roll-pitch-yaw (phi, theta, psi) with R = Rz(psi) Ry(theta) Rx(phi)
 (intrinsic ZYX), which is the convention of the paper's eq. 5 and of ``tf2``.
@@ -12,7 +13,12 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 
+from ._jit import njit
+
+
+@njit
 def quat_to_euler(x: float, y: float, z: float, w: float) -> tuple[float, float, float]:
     """Roll, pitch, yaw (rad) of a unit quaternion; pitch is clamped at +-90 deg."""
     roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
@@ -22,6 +28,7 @@ def quat_to_euler(x: float, y: float, z: float, w: float) -> tuple[float, float,
     return roll, pitch, yaw
 
 
+@njit
 def euler_to_quat(roll: float, pitch: float, yaw: float) -> tuple[float, float, float, float]:
     """Unit quaternion ``(x, y, z, w)`` of ZYX Euler angles (rad)."""
     cr, sr = math.cos(0.5 * roll), math.sin(0.5 * roll)
@@ -53,3 +60,21 @@ def rotate(q: tuple[float, float, float, float], v: tuple[float, float, float]) 
 def wrap_angle(a: float) -> float:
     """Wrap an angle to [-pi, pi)."""
     return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@njit
+def quat_to_euler_batch(q: np.ndarray) -> np.ndarray:
+    """:func:`quat_to_euler` of every row of ``q`` (B, 4) -> (B, 3)."""
+    out = np.empty((q.shape[0], 3))
+    for b in range(q.shape[0]):
+        out[b, 0], out[b, 1], out[b, 2] = quat_to_euler(q[b, 0], q[b, 1], q[b, 2], q[b, 3])
+    return out
+
+
+@njit
+def euler_to_quat_batch(e: np.ndarray) -> np.ndarray:
+    """:func:`euler_to_quat` of every row of ``e`` (B, 3) -> (B, 4)."""
+    out = np.empty((e.shape[0], 4))
+    for b in range(e.shape[0]):
+        out[b, 0], out[b, 1], out[b, 2], out[b, 3] = euler_to_quat(e[b, 0], e[b, 1], e[b, 2])
+    return out

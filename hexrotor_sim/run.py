@@ -30,7 +30,7 @@ from hexrotor_control.trajectory import ScenarioReference
 from hexrotor_control.types import AttitudeSetpoint
 
 from . import metrics as mt
-from .rotation import quat_to_euler
+from .rotation import quat_to_euler, quat_to_euler_batch
 from .scenario import Scenario, ScenarioError, load
 from .vehicle import SimulatedVehicle, nominal_airframe
 
@@ -203,7 +203,7 @@ class _Recorder:
         n = self.n
         s = self.state[:n]
         q = s[:, 6:10]
-        euler = np.array([quat_to_euler(*row) for row in q.tolist()]).reshape(n, 3)
+        euler = quat_to_euler_batch(np.ascontiguousarray(q))
         setpoint = self.setpoint[:n, :3]
         d = {
             "t": self.t[:n],

@@ -82,6 +82,9 @@ class VehicleSpec(_Strict):
 
     mass_scale: float = Field(1.0, gt=0.1, le=10.0)
     inertia_scale: Annotated[list[Annotated[float, Field(gt=0.1, le=10.0)]], Field(min_length=3, max_length=3)] = [1.0, 1.0, 1.0]
+    thrust_coefficient_scale: float = Field(1.0, gt=0.1, le=10.0)
+    moment_coefficient_scale: float = Field(1.0, gt=0.1, le=10.0)
+    arm_length_scale: float = Field(1.0, gt=0.1, le=10.0)
     motor_time_constant: float = Field(0.0, ge=0.0, le=1.0)
     rotor_speed_max: float | None = Field(None, gt=0.0, le=5000.0)
 

@@ -26,9 +26,17 @@ def nominal_airframe() -> Airframe:
 
 def true_airframe(sc: Scenario) -> Airframe:
     """The plant's vehicle: nominal with the scenario's parameter errors."""
-    af = nominal_airframe().scaled(sc.vehicle.mass_scale, tuple(sc.vehicle.inertia_scale))
-    if sc.vehicle.rotor_speed_max is not None:
-        af = replace(af, rotor_speed_max=sc.vehicle.rotor_speed_max)
+    v = sc.vehicle
+    af = nominal_airframe().scaled(v.mass_scale, tuple(v.inertia_scale))
+    if (v.thrust_coefficient_scale, v.moment_coefficient_scale, v.arm_length_scale) != (1.0, 1.0, 1.0):
+        af = replace(
+            af,
+            thrust_coefficient=af.thrust_coefficient * v.thrust_coefficient_scale,
+            moment_coefficient=af.moment_coefficient * v.moment_coefficient_scale,
+            arm_length=af.arm_length * v.arm_length_scale,
+        )
+    if v.rotor_speed_max is not None:
+        af = replace(af, rotor_speed_max=v.rotor_speed_max)
     return af
 
 

@@ -183,3 +183,32 @@ def test_parameters_refused_with_their_name():
         LoopConfig.from_trees({"attitude_rate": 240.0}, {})
     with pytest.raises(ParameterError, match="controller"):
         LoopConfig.from_trees({"controller": "lqr"}, {})
+
+
+def test_box_lsq_meets_the_optimality_conditions_and_matches_scipy():
+    """The mixer's bounded least squares: KKT to 1e-12 on random problems; where scipy's BVLS converged, the same x."""
+    from scipy.optimize import lsq_linear
+
+    from hexrotor_control.mixer import box_lsq
+
+    rng = np.random.default_rng(0)
+
+    def kkt(a, b, x, lo, hi):
+        g = a.T @ (a @ x - b)
+        pg = np.where(x <= lo + 1e-12, np.minimum(g, 0), np.where(x >= hi - 1e-12, np.maximum(g, 0), g))
+        return np.abs(pg).max() / max(1.0, np.abs(a.T @ b).max())
+
+    compared = 0
+    for _ in range(500):
+        k = int(rng.integers(3, 7))
+        a = np.vstack([rng.normal(size=(4, k)) * rng.uniform(0.1, 100), 0.1 * np.eye(k)])
+        b = rng.normal(size=4 + k) * rng.uniform(0.1, 100)
+        lo, hi = 0.0, float(rng.uniform(0.1, 2))
+        x = box_lsq(a, b, lo, hi)
+        assert x.min() >= lo and x.max() <= hi
+        assert kkt(a, b, x, lo, hi) < 1e-12
+        ref = lsq_linear(a, b, bounds=(lo, hi), method="bvls", tol=1e-14).x
+        if kkt(a, b, ref, lo, hi) < 1e-12:
+            np.testing.assert_allclose(x, ref, atol=1e-9 * max(1.0, np.abs(ref).max()))
+            compared += 1
+    assert compared > 400

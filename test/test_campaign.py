@@ -1,0 +1,143 @@
+"""Monte Carlo campaigns: sampling, the batched runner in a campaign, parallel and Dask runs, worst-sample replay."""
+
+import collections
+import os
+
+import numpy as np
+import pytest
+import yaml
+
+from hexrotor_sim import campaign as cp
+from hexrotor_sim.scenario import ScenarioError, load
+
+SMALL = """
+name: small
+base: helix
+samples: 6
+seed: 3
+batch_size: 3
+pairs: [[ta_smrc, ga_stsmc], [pid, pid]]
+success: {pos_max: 0.1, att_max_deg: 5.0}
+set:
+  constants: {r: 1.0, w: 0.5, h: 0.2, kv: 1.0}
+  disturbance.acceleration: [kv*0.5*sin(0.5*t), kv*0.5*cos(0.3*t + pi/4), kv*0.2]
+  wind.drag_coefficient: 0.2
+vary:
+  vehicle.mass_scale: {uniform: [0.8, 1.2]}
+  vehicle.inertia_scale: {uniform: [0.7, 1.3], size: 3}
+  constants.kv: {uniform: [0.0, 4.0]}
+  wind.velocity: {normal: [0.0, 0.5], size: 3}
+  odometry_noise.position: {uniform: [0.0, 0.002]}
+  faults: {choice: [[], [{rotor: 1, time: 5.0, efficiency: 0.0}]]}
+"""
+
+
+@pytest.fixture
+def small(tmp_path):
+    path = tmp_path / "small.yaml"
+    path.write_text(SMALL)
+    return path
+
+
+def test_samples_are_reproducible_valid_scenarios(small, tmp_path):
+    camp = cp.load_campaign(small)
+    a, b = camp.sample_dict(4), cp.load_campaign(small).sample_dict(4)
+    assert a == b and a != camp.sample_dict(5)
+    assert 0.8 <= a["vehicle"]["mass_scale"] <= 1.2 and len(a["vehicle"]["inertia_scale"]) == 3
+    assert a["odometry_noise"]["seed"] != camp.sample_dict(5)["odometry_noise"]["seed"]
+    # a sample is an ordinary scenario file
+    f = tmp_path / "s.yaml"
+    f.write_text(yaml.safe_dump(a))
+    assert load(f).vehicle.mass_scale == a["vehicle"]["mass_scale"]
+    kinds = {len(camp.sample_dict(i)["faults"]) for i in range(40)}
+    assert kinds == {0, 1}
+
+
+@pytest.mark.parametrize(
+    "key, value, message",
+    [
+        ("vary", {"vehicle.mass_scale": {"uniform": [1.2, 0.8]}}, "lo <= hi"),
+        ("vary", {"vehicle.mass_scale": {"uniform": [0.8, 1.2], "normal": [1, 0.1]}}, "exactly one"),
+        ("vary", {"vehicle.mass_scal": {"uniform": [0.8, 1.2]}}, "mass_scal"),
+        ("vary", {"vehicle.mass_scale": {"uniform": [50, 60]}}, "mass_scale"),
+        ("pairs", [["ta_smrc", "pid2"]], "pairs"),
+        ("samples", 0, "samples"),
+    ],
+)
+def test_bad_campaigns_are_refused_naming_the_field(tmp_path, key, value, message):
+    data = yaml.safe_load(SMALL)
+    data[key] = value
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ScenarioError, match=message):
+        cp.load_campaign(path)
+
+
+def test_campaign_batched_equals_one_at_a_time_and_workers_and_dask(small, tmp_path):
+    camp = cp.load_campaign(small)
+    one_by_one = cp.run_chunk(str(small), list(range(6)), batched=False)
+    serial = cp.run(small, workers=1, progress=False)
+    assert len(serial) == 12
+    key = lambda r: (r["position"], r["sample"])  # noqa: E731
+    for a, b in zip(sorted(one_by_one, key=key), sorted(serial, key=key)):
+        assert a["status"].split(":")[0] == b["status"].split(":")[0]
+        for k in cp.KEPT:
+            assert b[k] == pytest.approx(a[k], rel=1e-9, abs=1e-12, nan_ok=True), k
+    pooled = cp.run(small, workers=2, progress=False)
+    assert cp.table(camp, pooled) == cp.table(camp, serial)
+    pytest.importorskip("distributed")
+    on_dask = cp.run(small, workers=2, backend="dask", progress=False)
+    assert on_dask == serial  # the same rows, so the same table
+    table = cp.table(camp, on_dask)
+    assert "| ta_smrc | ga_stsmc | 6 |" in table and "| pid | pid | 6 |" in table
+    assert 0 < sum(r["success"] for r in serial) < len(serial)  # the draws span both outcomes: the table is not vacuous
+    written = cp.write(camp, serial, tmp_path / "out", k=1)
+    names = {p.name for p in written}
+    assert {"summary.md", "samples.csv", "error_cdf.png"} <= names
+    assert len([p for p in written if p.suffix == ".yaml"]) == 2
+
+
+def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_readers(small, tmp_path, domain_id):
+    """Must-show 5: a worst sample written by the campaign is an ordinary scenario for the bringup."""
+    import rclpy
+    from mcap_ros2.reader import read_ros2_messages
+    from rclpy.context import Context
+    from rosbags.highlevel import AnyReader
+    from rosbags.typesys import Stores, get_typestore
+
+    from hexrotor_control.bag import read_metadata
+    from hexrotor_control.bringup import GraphSpec, InProcessGraph, score
+    from hexrotor_control.loops import LoopConfig
+    from hexrotor_sim.run import simulate
+
+    camp = cp.load_campaign(small)
+    rows = cp.run_chunk(str(small), list(range(6)))
+    mine = [r for r in rows if r["position"] == "ta_smrc"]
+    worst = cp.worst(camp, mine, 1)[("ta_smrc", "ga_stsmc")][0]
+    path = next(p for p in cp.write(camp, mine, tmp_path / "out", k=1) if p.suffix == ".yaml")
+    assert path.name == f"small_{worst:05d}.yaml"
+    os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=domain_id)
+    spec = GraphSpec(str(path), "ta_smrc", "ga_stsmc", record=str(tmp_path / "bags"), bag_name="worst")
+    graph = InProcessGraph([spec], ctx)
+    try:
+        graph.spin_until_done(timeout=300)
+        result = score(graph.monitors[0], str(path), spec)
+    finally:
+        graph.close()
+        rclpy.shutdown(context=ctx)
+    runner = simulate(load(path), LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc"))
+    n = min(len(runner.series["t"]), len(result.series["t"]))
+    assert n > 100 and (n == len(runner.series["t"]) or not runner.ok)
+    assert result.ok == runner.ok
+    # Not the runner's numbers to 1e-9 here (they are for the nominal helix, test_graph): the odometry carries the velocity
+    # in the body frame, and the round trip's 1e-16 can flip GA-STSMC's sgn(s) where s starts at 0 (docs/campaigns.md).
+    np.testing.assert_allclose(result.series["rotor_cmd"][0], runner.series["rotor_cmd"][0], rtol=1e-6)
+    bag = tmp_path / "bags" / "worst"
+    meta = read_metadata(bag)
+    with AnyReader([bag], default_typestore=get_typestore(Stores.ROS2_JAZZY)) as reader:
+        seen = collections.Counter(conn.topic for conn, _t, raw in reader.messages() if reader.deserialize(raw, conn.msgtype) is not None)
+    assert dict(seen) == meta.counts
+    decoded = collections.Counter(m.channel.topic for m in read_ros2_messages(str(next(bag.glob("*.mcap")))))
+    assert dict(decoded) == meta.counts and decoded["/odometry"] >= n
