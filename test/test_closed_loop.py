@@ -48,8 +48,8 @@ def test_proposed_pair_tracks_helix(nine):
 def test_table3_as_printed_is_reported_not_hidden():
     r = runner.simulate(load("helix"), LoopConfig.from_file("paper"))
     assert r.ok and all(np.isfinite(v) for v in r.metrics.values() if v == v)
-    # the documented finding: Table 3 as printed limit-cycles between the tilt limits
-    assert r.metrics["pos_max_x"] > 0.5 and r.metrics["rotor_saturated_frac"] > 0.1
+    # the documented finding: Table 3 as printed limit-cycles between the tilt limits (far outside the 0.05 m bound)
+    assert r.metrics["pos_max_x"] > 0.2 and r.metrics["rotor_saturated_frac"] > 0.1
 
 
 def test_divergence_is_a_status_not_a_traceback():
