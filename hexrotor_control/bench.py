@@ -118,7 +118,7 @@ def best_of(n: int, fn) -> float:  # noqa: ANN001
 
 
 # ------------------------------------------------------------------- a. core
-def bench_core(repeats: int = 3) -> dict[str, float]:
+def bench_core(repeats: int = 5) -> dict[str, float]:
     """The runner on the 10 s helix (proposed pair) and the plant alone, best of ``repeats``."""
     from hexrotor_sim.run import simulate
     from hexrotor_sim.vehicle import SimulatedVehicle
@@ -455,7 +455,7 @@ def report(m: dict) -> str:
         "## a. ROS-free runner",
         "",
         f"The {core['duration']:.0f} s helix, TA-SMRC + GA-STSMC, 1 ms plant step, 250 Hz attitude and 50 Hz position loops "
-        "(`hexrotor-run --scenario helix`), best of 3 after a warm-up run; and the plant alone (same scenario, its disturbances, "
+        "(`hexrotor-run --scenario helix`), best of 5 after a warm-up run; and the plant alone (same scenario, its disturbances, "
         "hover command, the same 4-step calls per tick).",
         "",
         "| what | wall (s) | plant steps/s | real-time factor |",
