@@ -38,7 +38,7 @@ from hexrotor_control.loops import LoopConfig
 from hexrotor_control.nodes.common import freeze_heap
 from hexrotor_sim.scenario import ScenarioError, load, scenario_dir
 
-#: Messages per topic the graph and the floor may differ by: the start-up re-sends and replays.
+#: Messages per topic the graph and the floor may differ by, besides one per start-up re-send of tick 0.
 START_UP_MESSAGES = 10
 
 TARGETS = {
@@ -269,7 +269,7 @@ def step_figures(stats: list[dict], rate: float) -> dict[str, float]:
     }
 
 
-def bench_lockstep(domain: int, folder: Path, repeats: int = 2) -> list[dict]:
+def bench_lockstep(domain: int, folder: Path, repeats: int = 3) -> list[dict]:
     """Graph and floor in each layout, back to back, ``repeats`` times; the fastest of each."""
     rate = LoopConfig.from_file("bounded").attitude_rate
     sc = load("helix")
@@ -287,9 +287,11 @@ def bench_lockstep(domain: int, folder: Path, repeats: int = 2) -> list[dict]:
         f = max((fl for _, fl in runs), key=lambda st: step_figures(st, rate)["steps_per_s"])
         gf, ff = step_figures(g, rate), step_figures(f, rate)
         gc, fc = per_step_counts(g, ticks), per_step_counts(f, ticks)
-        # equal but for start-up: before every node is up, the sims re-send tick 0 and the nodes replay their answers
+        # equal but for start-up: until every node is up, the sims re-send tick 0 and the nodes replay their answers,
+        # at most one message per topic for each re-send of either sim
         diff = max((abs(gc[t] - fc.get(t, 0.0)) * ticks for t in gc), default=0.0)
-        same = set(gc) == set(fc) and diff <= START_UP_MESSAGES
+        resends = _sim_timing(g).get("resends", 0) + _sim_timing(f).get("resends", 0)
+        same = set(gc) == set(fc) and diff <= resends + START_UP_MESSAGES
         share = gf["steps_per_s"] / ff["steps_per_s"]
         rows.append(
             {"layout": layout, "graph": gf, "floor": ff, "share": share, "same_messages": same, "count_diff": diff, "messages_per_step": sum(gc.values())}
@@ -336,10 +338,13 @@ def bench_scaling(domain: int, lengths: tuple[float, ...], memory_lengths: tuple
     cfg = LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc")
     runner = []
     with tempfile.TemporaryDirectory() as tmp:
-        for d in lengths:
-            sc = load(scenario_file(Path(tmp), d))
-            simulate(sc, cfg, duration=1.0)
-            wall = best_of(3, lambda sc=sc: simulate(sc, cfg))
+        scs = [load(scenario_file(Path(tmp), d)) for d in lengths]
+        simulate(scs[0], cfg, duration=1.0)
+        best = [float("inf")] * len(lengths)
+        for _ in range(3):  # the lengths interleaved, so a slow spell of the machine does not land on one of them
+            for i, sc in enumerate(scs):
+                best[i] = min(best[i], best_of(1, lambda sc=sc: simulate(sc, cfg)))
+        for d, wall in zip(lengths, best):
             runner.append({"duration": d, "wall_s": wall, "us_per_sim_s": wall / d * 1e6})
             print(f"  runner {d:6.0f} s: {wall:.2f} s wall", flush=True)
     memory = []
@@ -471,9 +476,10 @@ def report(m: dict) -> str:
         "one is answered (start-up and discovery excluded); latency is per tick, from the odometry leaving the sim to the motor "
         "command for that tick arriving back at it. The floor (`hexrotor_control/floor.py`) sends the same topics, types and "
         f"messages per tick ({rows[0]['messages_per_step']:.2f} published per tick; checked equal to the graph's in each run, "
-        f"up to the start-up re-sends: {'yes' if all(r['same_messages'] for r in rows) else '**no**'}, largest difference "
+        f"but for the re-sends of tick 0 until every node is up and the answers replayed to them: "
+        f"{'yes' if all(r['same_messages'] for r in rows) else '**no**'}, largest difference "
         f"{max(r['count_diff'] for r in rows):.0f} messages on a topic) with no work in the callbacks, in the same layout, "
-        "alternating with the graph; the fastest of two runs of each.",
+        "alternating with the graph; the fastest of three runs of each.",
         "",
         "| layout | graph steps/s | graph real time | graph latency p50 / p99 / max (us) | floor steps/s | floor latency p50 / p99 / max (us) "
         "| graph / floor |",
@@ -520,7 +526,7 @@ def report(m: dict) -> str:
     verdict = "linear (no growth)" if growth_t <= 0.25 else "**not** linear: the longest run costs more per simulated second"
     lines += [
         "",
-        f"Best of 3 per length. Per simulated second the {sc['runner'][-1]['duration']:.0f} s run costs {growth_t:+.0%} against "
+        f"Best of 3 per length, the lengths interleaved. Per simulated second the {sc['runner'][-1]['duration']:.0f} s run costs {growth_t:+.0%} against "
         f"the {sc['runner'][0]['duration']:.0f} s one: {verdict}. (Runs on this shared virtual machine vary by about 30 % from one to "
         "the next, which is the spread between the rows.)",
         "",

@@ -103,6 +103,7 @@ class FloorNode(Node):
             self.finished = False
             self.started = False
             self._t_pub = self._t_first = 0
+            self.resends = 0
             self.wall_s = float("nan")
             self.create_timer(0.01, self._start)
             self.create_timer(0.2, self._resend)
@@ -153,7 +154,8 @@ class FloorNode(Node):
         """Publication counts per topic and, for the sim, the tick timing."""
         out: dict = {"node": self.get_fully_qualified_name(), "published": {self._names[t]: n for t, n in self.published.items()}}
         if self.role == "sim":
-            out["timing"] = {"latency": self.latency.summary(), "ticks": self.k, "steady_ticks": max(self.k - 1, 0), "steady_s": self.wall_s}
+            lat = self.latency.summary()
+            out["timing"] = {"latency": lat, "ticks": self.k, "steady_ticks": max(self.k - 1, 0), "steady_s": self.wall_s, "resends": self.resends}
         return out
 
     # ----------------------------------------------------------------- sim
@@ -180,6 +182,7 @@ class FloorNode(Node):
             self.pubs["/clock"].publish(ClockMsg(clock=to_msg_time(ns)))
             self.pubs["odometry"].publish(odometry_msg(ns, (0.0, 0.0, 1.0), (0.1, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0)))
             self._t_pub = time.perf_counter_ns()
+            self.resends += 1
 
     def _on_command(self, msg: JointState) -> None:
         if self.finished or from_msg_time(msg.header.stamp) != self.k * self.period_ns:

@@ -117,6 +117,7 @@ class SimNode(GraphNode):
             "wall_s": self.wall_s,
             "steady_ticks": max(v.tick - 1, 0),
             "steady_s": self.steady_s,
+            "resends": self.resends,
         }
 
     # ---------------------------------------------------------------- publish
