@@ -460,7 +460,8 @@ def report(m: dict) -> str:
         "## a. ROS-free runner",
         "",
         f"The {core['duration']:.0f} s helix, TA-SMRC + GA-STSMC, 1 ms plant step, 250 Hz attitude and 50 Hz position loops "
-        "(`hexrotor-run --scenario helix`), best of 5 after a warm-up run; and the plant alone (same scenario, its disturbances, "
+        "(`hexrotor-run --scenario helix`), the best of 5 runs after a warm-up at the start of the benchmark and 5 at its end; "
+        "and the plant alone (same scenario, its disturbances, "
         "hover command, the same 4-step calls per tick).",
         "",
         "| what | wall (s) | plant steps/s | real-time factor |",
@@ -590,6 +591,12 @@ def main(argv: list[str] | None = None) -> int:
     except (RuntimeError, ScenarioError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
+    # the core once more at the end: on a shared machine a slow spell at the start would otherwise decide section a
+    late = bench_core()
+    for key in ("runner", "plant"):
+        if late[f"{key}_s"] < m["core"][f"{key}_s"]:
+            for k in [k for k in late if k.startswith(key)]:
+                m["core"][k] = late[k]
     m["bench_s"] = time.monotonic() - t0
     if a.notes:
         m["notes"] = Path(a.notes).read_text(encoding="utf-8")
