@@ -43,9 +43,9 @@ from .nodes.common import (
     make_executor,
     motor_msg,
     odometry_msg,
-    process_executor,
     qos,
     setpoint_msgs,
+    spin_process,
     to_msg_time,
     trajectory_msg,
     vector_msg,
@@ -159,13 +159,18 @@ class FloorNode(Node):
         return out
 
     # ----------------------------------------------------------------- sim
-    def _publish_tick(self) -> None:
+    def _send_tick(self) -> None:
+        """``/clock`` and odometry of the current tick, counted as published (the graph's sim counts its re-sends too)."""
         ns = self.k * self.period_ns
         self._t_pub = time.perf_counter_ns()
         self.pubs["/clock"].publish(ClockMsg(clock=to_msg_time(ns)))
         self.pubs["odometry"].publish(odometry_msg(ns, (0.0, 0.0, 1.0), (0.1, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0), self._tm["odometry"]))
         self.published["/clock"] += 1
         self.published["odometry"] += 1
+
+    def _publish_tick(self) -> None:
+        self._send_tick()
+        ns = self.k * self.period_ns
         if ns % NS_PER_S == 0:
             self.pubs[DIAGNOSTICS_TOPIC].publish(_diagnostics(self, ns))
             self.published[DIAGNOSTICS_TOPIC] += 1
@@ -178,10 +183,7 @@ class FloorNode(Node):
     def _resend(self) -> None:
         """Start-up: a message sent before its reader matched is lost; send the tick again (answers are replayed)."""
         if self.started and not self.finished and time.perf_counter_ns() - self._t_pub > 0.2e9:
-            ns = self.k * self.period_ns
-            self.pubs["/clock"].publish(ClockMsg(clock=to_msg_time(ns)))
-            self.pubs["odometry"].publish(odometry_msg(ns, (0.0, 0.0, 1.0), (0.1, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0)))
-            self._t_pub = time.perf_counter_ns()
+            self._send_tick()
             self.resends += 1
 
     def _on_command(self, msg: JointState) -> None:
@@ -251,11 +253,8 @@ def main(argv: list[str] | None = None) -> int:
     a, ros_args = ap.parse_known_args(argv)
     rclpy.init(args=[sys.argv[0], *ros_args])
     node = FloorNode(a.role, a.ticks)
-    executor = process_executor()  # the same executor as a node process of the graph
-    executor.add_node(node)
     try:
-        while rclpy.ok() and not (a.role == "sim" and node.finished):
-            executor.spin_once(timeout_sec=0.1)
+        spin_process(node, lambda: a.role == "sim" and node.finished)  # as a node process of the graph spins
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

@@ -24,19 +24,11 @@ from hexrotor_control.trajectory import ScenarioReference
 from hexrotor_control.types import AttitudeSetpoint, PositionReference
 
 from ._jit import njit
-from .dynamics import rk4_advance
+from .dynamics import fault_step, rk4_advance
 from .rotation import euler_to_quat, quat_to_euler, quat_to_euler_batch
 from .run import RunResult, _Recorder, attitude_setpoint, score_series
 from .scenario import Scenario, ScenarioError
 from .vehicle import SimulatedVehicle, known_efficiency, nominal_airframe
-
-
-def _fault_step(time: float, dt: float) -> int:
-    """Steps after which a fault at ``time`` is in effect (the plant's rule: ``time <= steps * dt + 1e-12``)."""
-    m = max(0, int(np.ceil((time - 1e-12) / dt)) - 1)
-    while not time <= m * dt + 1e-12:
-        m += 1
-    return m
 
 
 @njit
@@ -84,7 +76,7 @@ class BatchVehicle:
         self.hi = np.array([[p.airframe.rotor_speed_max] for p in plants])
         self.tick = 0
         # faults: (step from which it acts, sample, rotor index, efficiency), in time order
-        self._faults = sorted((_fault_step(f.time, dt), b, f.rotor - 1, f.efficiency) for b, p in enumerate(plants) for f in p.faults if f.time > 1e-12)
+        self._faults = sorted((fault_step(f.time, dt), b, f.rotor - 1, f.efficiency) for b, p in enumerate(plants) for f in p.faults if f.time > 1e-12)
         # disturbances: one (B, block, 9) buffer of the half-step grid, refilled block by block
         self._dist = [p.disturbance for p in plants]
         self._block = max(block, 2 * self.sub + 1)

@@ -155,6 +155,14 @@ def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # 
                 state[b, i] *= qn
 
 
+def fault_step(time: float, dt: float) -> int:
+    """Steps from the start after which a fault at ``time`` (s, from the start) is in effect: ``time <= steps * dt + 1e-12``."""
+    m = max(0, math.ceil((time - 1e-12) / dt) - 1)
+    while not time <= m * dt + 1e-12:
+        m += 1
+    return m
+
+
 @njit
 def _clamp_into(x, lo, hi, out):  # noqa: ANN001, ANN201
     """``out = clip(x, lo, hi)`` when every element is finite (True); leaves ``out`` alone otherwise (False)."""
@@ -290,7 +298,7 @@ class Plant:
         """Steps until a fault not yet in effect takes effect, or None."""
         for f in self.faults:
             if f.time > self.t + 1e-12:
-                return max(1, math.ceil((f.time - 1e-12 - self._t0) / self.dt - 1e-9) - self.steps)
+                return max(1, fault_step(f.time - self._t0, self.dt) - self.steps)
         return None
 
     def advance(self, n: int = 1) -> None:

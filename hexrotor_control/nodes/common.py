@@ -489,6 +489,18 @@ def process_executor():  # noqa: ANN201
     return make_executor(os.environ.get(NODE_EXECUTOR_ENV, "events"))
 
 
+def spin_process(node: Node, done: Callable[[], bool] | None = None) -> None:
+    """Spin ``node`` alone in this process until shutdown (or ``done()``): the process executor, heap frozen first.
+
+    ``EventsExecutor.spin()`` busy-waits in Jazzy (a core per node); ``spin_once`` sleeps.
+    """
+    executor = process_executor()
+    executor.add_node(node)
+    freeze_heap()
+    while rclpy.ok() and not (done is not None and done()):
+        executor.spin_once(timeout_sec=0.5)
+
+
 def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
     """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
     args = sys.argv if argv is None else argv
@@ -502,11 +514,7 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
     code = 0
     try:
         node = factory()
-        executor = process_executor()
-        executor.add_node(node)
-        freeze_heap()
-        while rclpy.ok():  # (EventsExecutor.spin() busy-waits in Jazzy; spin_once sleeps)
-            executor.spin_once(timeout_sec=0.5)
+        spin_process(node)
     except StartupError as exc:
         where = f" (parameter files: {', '.join(files)})" if files and "parameter '" in str(exc) else ""
         print(f"[ERROR] {exc}{where}", file=sys.stderr)
