@@ -363,11 +363,14 @@ def bench_scaling(domain: int, lengths: tuple[float, ...], memory_lengths: tuple
 
 
 # ------------------------------------------------------------ f. campaigns
-def bench_batch(samples: int = 1000, single: int = 40, batch_size: int = 250) -> dict:
+def bench_batch(samples: int = 1000, single: int = 40, batch_size: int = 250, passes: int = 2) -> dict:
     """Vehicle-seconds per wall second of the shipped helix campaign: batched (``samples``) against one at a time (``single``).
 
     Both fly the same prepared scenarios with the proposed pair, in this process; building the
-    scenarios (parsing their expressions) is timed apart, as it is the same work for both.
+    scenarios (parsing their expressions) is timed apart, as it is the same work for both. The
+    two are interleaved batch by batch (``single / batches`` samples of a batch one at a time,
+    then the batch), so a slow spell of the machine falls on both; each is the best of
+    ``passes`` passes, batch by batch.
     """
     from hexrotor_sim.batch import simulate_batch
     from hexrotor_sim.campaign import load_campaign
@@ -380,19 +383,35 @@ def bench_batch(samples: int = 1000, single: int = 40, batch_size: int = 250) ->
     build = (time.perf_counter() - t) / samples
     dur = scenarios[0].duration
     simulate_batch(scenarios[:2], cfg)  # warm-up
-    one = best_of(2, lambda: [simulate(sc, cfg) for sc in scenarios[:single]])
     chunks = [scenarios[a : a + batch_size] for a in range(0, samples, batch_size)]
-    batched = best_of(2, lambda: [simulate_batch(c, cfg) for c in chunks])
+    per = max(1, single // len(chunks))
+    one = [float("inf")] * len(chunks)
+    many = [float("inf")] * len(chunks)
+    for _ in range(passes):
+        for i, c in enumerate(chunks):
+            t = time.perf_counter()
+            for sc in c[:per]:
+                simulate(sc, cfg)
+            one[i] = min(one[i], time.perf_counter() - t)
+            t = time.perf_counter()
+            simulate_batch(c, cfg)
+            many[i] = min(many[i], time.perf_counter() - t)
+    flown = sum(len(c[:per]) for c in chunks)
+    single_vs = flown * dur / sum(one)
+    batched_vs = samples * dur / sum(many)
+    pairs = [(len(c) / m) / (len(c[:per]) / o) for c, o, m in zip(chunks, one, many)]
     return {
         "samples": samples,
-        "single_samples": single,
+        "single_samples": flown,
         "batch_size": batch_size,
+        "passes": passes,
         "duration": dur,
         "build_ms": build * 1000,
-        "single_vs": single * dur / one,
-        "batched_vs": samples * dur / batched,
-        "batched_s": batched,
-        "ratio": (samples * dur / batched) / (single * dur / one),
+        "single_vs": single_vs,
+        "batched_vs": batched_vs,
+        "batched_s": sum(many),
+        "ratio": batched_vs / single_vs,
+        "ratio_per_batch": pairs,
     }
 
 
@@ -546,8 +565,10 @@ def report(m: dict) -> str:
             "",
             f"The shipped campaign `helix_uncertainty` (docs/campaigns.md), TA-SMRC + GA-STSMC, {bt['duration']:.0f} s per sample, "
             f"one process. One at a time: `simulate` on {bt['single_samples']} samples; batched: `simulate_batch` on all {bt['samples']} "
-            f"in batches of {bt['batch_size']}; best of 2 each. Building a sample's scenario (validating it, compiling its "
-            f"expressions) costs {bt['build_ms']:.0f} ms either way and is not in these figures.",
+            f"in batches of {bt['batch_size']}. The two alternate batch by batch ({bt['single_samples'] // len(bt['ratio_per_batch'])} "
+            f"samples of a batch one at a time, then the batch), best of {bt['passes']} passes each; the batches' own ratios were "
+            f"{min(bt['ratio_per_batch']):.1f}x to {max(bt['ratio_per_batch']):.1f}x. Building a sample's scenario (validating it, "
+            f"compiling its expressions) costs {bt['build_ms']:.0f} ms either way and is not in these figures.",
             "",
             "| runner | vehicle-seconds per wall second |",
             "|---|---|",

@@ -13,6 +13,7 @@ still work, so the remaining five carry thrust and torque: the hexarotor's redun
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -22,6 +23,72 @@ from hexrotor_sim.airframe import Airframe
 
 _WEIGHTS = np.array([1e4, 1e2, 1e2, 1.0])
 _TIKHONOV = 1e-1  # weight of the pull towards the pseudo-inverse solution (unknowns scaled to ~1)
+
+
+@njit
+def _mat_vec(m, v):  # noqa: ANN001, ANN202
+    """``m @ v`` for a small matrix, in loops (no BLAS call)."""
+    out = np.zeros(m.shape[0])
+    for i in range(m.shape[0]):
+        acc = 0.0
+        for j in range(m.shape[1]):
+            acc += m[i, j] * v[j]
+        out[i] = acc
+    return out
+
+
+@njit
+def _mat_t_vec(m, v):  # noqa: ANN001, ANN202
+    """``m.T @ v`` for a small matrix, in loops."""
+    out = np.zeros(m.shape[1])
+    for j in range(m.shape[1]):
+        acc = 0.0
+        for i in range(m.shape[0]):
+            acc += m[i, j] * v[i]
+        out[j] = acc
+    return out
+
+
+@njit
+def _mat_t_mat(a, b):  # noqa: ANN001, ANN202
+    """``a.T @ b`` for small matrices, in loops."""
+    out = np.zeros((a.shape[1], b.shape[1]))
+    for i in range(a.shape[1]):
+        for j in range(b.shape[1]):
+            acc = 0.0
+            for r in range(a.shape[0]):
+                acc += a[r, i] * b[r, j]
+            out[i, j] = acc
+    return out
+
+
+@njit
+def _spd_solve(h, r):  # noqa: ANN001, ANN202
+    """``h^-1 r`` for a small symmetric positive definite ``h`` (Cholesky; no LAPACK call, whose overhead is microseconds)."""
+    n = h.shape[0]
+    c = np.zeros((n, n))
+    for j in range(n):
+        d = h[j, j]
+        for p in range(j):
+            d -= c[j, p] * c[j, p]
+        c[j, j] = math.sqrt(d)
+        for i in range(j + 1, n):
+            v = h[i, j]
+            for p in range(j):
+                v -= c[i, p] * c[j, p]
+            c[i, j] = v / c[j, j]
+    y = np.empty(n)
+    for i in range(n):
+        v = r[i]
+        for p in range(i):
+            v -= c[i, p] * y[p]
+        y[i] = v / c[i, i]
+    for i in range(n - 1, -1, -1):
+        v = y[i]
+        for p in range(i + 1, n):
+            v -= c[p, i] * y[p]
+        y[i] = v / c[i, i]
+    return y
 
 
 @njit
@@ -36,9 +103,9 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
     in ``test_controllers``), in microseconds instead of a millisecond.
     """
     k = a.shape[1]
-    h = a.T @ a
-    g = a.T @ b
-    x = np.linalg.solve(h, g)
+    h = _mat_t_mat(a, a)  # small: plain loops beat a BLAS call's overhead
+    g = _mat_t_vec(a, b)
+    x = _spd_solve(h, g)
     state = np.zeros(k, dtype=np.int64)  # 0 free, -1 at lo, +1 at hi
     for i in range(k):
         if x[i] <= lo:
@@ -48,8 +115,18 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
     for _ in range(10 * k + 10):
         free = np.flatnonzero(state == 0)
         if free.size:
-            rhs = g[free] - h[free][:, state != 0] @ x[state != 0]
-            target = np.linalg.solve(h[free][:, free], rhs)
+            nf = free.size
+            hf = np.empty((nf, nf))
+            rhs = np.empty(nf)
+            for p in range(nf):
+                v = g[free[p]]
+                for j in range(k):
+                    if state[j] != 0:
+                        v -= h[free[p], j] * x[j]
+                rhs[p] = v
+                for q in range(nf):
+                    hf[p, q] = h[free[p], free[q]]
+            target = _spd_solve(hf, rhs)
             step = 1.0
             block = -1
             for j in range(free.size):
@@ -72,7 +149,7 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
                 else:
                     x[i], state[i] = hi, 1
                 continue
-        grad = h @ x - g  # KKT: at lo the gradient must be >= 0, at hi <= 0
+        grad = _mat_vec(h, x) - g  # KKT: at lo the gradient must be >= 0, at hi <= 0
         worst, release = 0.0, -1
         for i in range(k):
             v = -grad[i] if state[i] == -1 else (grad[i] if state[i] == 1 else 0.0)
@@ -187,7 +264,7 @@ def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max):  # noqa: ANN001, ANN
     me = m * eff  # (4, 6) effective allocation
     a = np.zeros((4 + k, k))
     rhs = np.zeros(4 + k)
-    prior = pinv @ want
+    prior = _mat_vec(pinv, want)
     for r in range(4):
         rhs[r] = want[r] * _WEIGHTS[r]
         for j in range(k):
@@ -199,7 +276,7 @@ def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max):  # noqa: ANN001, ANN
     out = np.zeros(6)
     for j in range(k):
         out[working[j]] = min(max(x[j] / scale, w2_min), w2_max)
-    got = me @ out
+    got = _mat_vec(me, out)
     met = np.abs(got - want) <= 1e-6 * np.maximum(1.0, np.abs(want))
     return out, met
 

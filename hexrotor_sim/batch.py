@@ -24,9 +24,10 @@ from hexrotor_control.trajectory import ScenarioReference
 from hexrotor_control.types import AttitudeSetpoint, PositionReference
 
 from ._jit import njit
+from .disturbances import fill_many
 from .dynamics import fault_step, rk4_advance
 from .rotation import euler_to_quat, quat_to_euler, quat_to_euler_batch
-from .run import RunResult, _Recorder, attitude_setpoint, score_series
+from .run import Recorder, RunResult, attitude_setpoint, score_series, score_series_batch
 from .scenario import Scenario, ScenarioError
 from .vehicle import SimulatedVehicle, known_efficiency, nominal_airframe
 
@@ -54,7 +55,7 @@ class BatchVehicle:
     then stacked along a batch axis.
     """
 
-    def __init__(self, scenarios: Sequence[Scenario], attitude_rate: float, dt: float = 1e-3, divergence_error: float = 50.0, block: int = 4096) -> None:
+    def __init__(self, scenarios: Sequence[Scenario], attitude_rate: float, dt: float = 1e-3, divergence_error: float = 50.0, block: int = 512) -> None:
         self.vehicles = [SimulatedVehicle(sc, attitude_rate, dt, divergence_error) for sc in scenarios]
         v0 = self.vehicles[0]
         if any(v.ticks != v0.ticks for v in self.vehicles):
@@ -77,10 +78,10 @@ class BatchVehicle:
         self.tick = 0
         # faults: (step from which it acts, sample, rotor index, efficiency), in time order
         self._faults = sorted((fault_step(f.time, dt), b, f.rotor - 1, f.efficiency) for b, p in enumerate(plants) for f in p.faults if f.time > 1e-12)
-        # disturbances: one (B, block, 9) buffer of the half-step grid, refilled block by block
+        # disturbances: one (B, 9, block) buffer of the half-step grid, refilled block by block
         self._dist = [p.disturbance for p in plants]
         self._block = max(block, 2 * self.sub + 1)
-        self._buf = np.zeros((self.n, self._block, 9))
+        self._buf = np.zeros((self.n, 9, self._block))
         self._buf_start = None
         # odometry noise: each noisy sample's generator, drawn ahead in blocks (same stream as tick by tick)
         self._noisy = [b for b, v in enumerate(self.vehicles) if v.noisy]
@@ -96,18 +97,23 @@ class BatchVehicle:
     def _grid(self, j: int, n: int) -> np.ndarray:
         if self._buf_start is None or not (self._buf_start <= j and j + n <= self._buf_start + self._block):
             self._buf_start = j
-            for b, d in enumerate(self._dist):
-                if d is not None:
-                    d.fill_into(j, self._buf[b])
-        return self._buf[:, j - self._buf_start : j - self._buf_start + n]
+            rows = [b for b, d in enumerate(self._dist) if d is not None]
+            if len(rows) == self.n:
+                fill_many(self._dist, j, self._buf)
+            elif rows:
+                block = np.empty((len(rows), *self._buf.shape[1:]))
+                fill_many([self._dist[b] for b in rows], j, block)
+                self._buf[rows] = block
+        return self._buf[:, :, j - self._buf_start : j - self._buf_start + n]
 
     def _noise_row(self) -> np.ndarray:
         k = self.tick - self._noise_start
         if k >= self._noise.shape[1]:
-            block = 256
-            self._noise = np.zeros((self.n, block, 12))
+            block = 1024
+            if self._noise.shape[1] != block:
+                self._noise = np.zeros((self.n, block, 12))  # a noiseless sample's rows stay 0
             for b in self._noisy:
-                self._noise[b] = self.vehicles[b]._rng.standard_normal((block, 12))
+                self.vehicles[b]._rng.standard_normal(out=self._noise[b])
             self._noise_start, k = self.tick, 0
         return self._noise[:, k]
 
@@ -137,14 +143,12 @@ class BatchVehicle:
             self.efficiency[row, rotor] = eff
         self.tick += 1
 
-    def health(self, reference_position: np.ndarray | None) -> list[str | None]:
-        """Per sample: None while sane, else the reason (the single vehicle's rule)."""
+    def health(self, reference_position: np.ndarray | None) -> dict[int, str]:
+        """The samples that are not sane, each with the reason (the single vehicle's rule); empty while all are."""
         ref = np.full(3, np.nan) if reference_position is None else np.asarray(reference_position, dtype=float)
         codes = _health(self.state, ref, reference_position is not None, self.divergence_error)
-        out: list[str | None] = [None] * self.n
-        for b in np.flatnonzero(codes):
-            out[b] = ("non-finite state", f"position error above {self.divergence_error} m", "vehicle upside down")[codes[b] - 1]
-        return out
+        reasons = ("non-finite state", f"position error above {self.divergence_error} m", "vehicle upside down")
+        return {int(b): reasons[codes[b] - 1] for b in np.flatnonzero(codes)}
 
 
 @njit
@@ -208,7 +212,7 @@ def simulate_batch(scenarios: Sequence[Scenario], config: LoopConfig, dt: float 
     att_loop = AttitudeLoop(config, af, batch=n)
     ref_fn = None if sc0.is_attitude_only else ScenarioReference(sc0.compile())
     every = check_rates(config.position_rate, config.attitude_rate)
-    recs = _BatchRecorder(veh.ticks, n, att_loop.law)
+    recs = Recorder(veh.ticks, n, att_loop.law, None if pos_loop is None else pos_loop.law)
     rows = np.full(n, veh.ticks)
     status = ["ok"] * n
     alive = np.ones(n, dtype=bool)
@@ -252,64 +256,18 @@ def simulate_batch(scenarios: Sequence[Scenario], config: LoopConfig, dt: float 
             bad |= att_loop.bad
             for b in np.flatnonzero(bad & alive):
                 finish(b, k, "control law produced non-finite output", t)
-            recs.add(k, t, veh, ref, pos_loop, att_loop, cmd)
+            recs.add(k, t, veh.state, ref, pos_loop, att_loop, cmd)
             veh.apply(np.where(np.isfinite(cmd), cmd, 0.0))
-            for b, reason in enumerate(veh.health(None if ref is None else ref.position[0])):
-                if reason and alive[b]:
+            for b, reason in veh.health(None if ref is None else ref.position[0]).items():
+                if alive[b]:
                     finish(b, k + 1, reason, t)
     results = []
+    full = [b for b in range(n) if rows[b] == veh.ticks]  # scored together; a sample that ended early, on its own rows
+    with np.errstate(all="ignore"):  # rows past a finished sample's end are not read
+        scored = dict(zip(full, score_series_batch(recs.derived(full), [scenarios[b] for b in full]))) if full else {}
     for b, sc in enumerate(scenarios):
         series = recs.series(b, rows[b])
         res = RunResult(sc.name, config.position["controller"], config.attitude["controller"], status[b], series)
-        res.metrics = score_series(series, sc)
+        res.metrics = scored[b] if b in scored else score_series(series, sc)
         results.append(res)
     return results
-
-
-class _BatchRecorder:
-    """The single runner's recorder with a batch axis: (B, ticks, ...) raw rows, one sample's series on demand."""
-
-    def __init__(self, n: int, batch: int, law: object) -> None:
-        self.one = _Recorder(0, law)
-        z = lambda *s: np.full((batch, n, *s), np.nan)  # noqa: E731  (sample-major: a sample's series is contiguous)
-        self.t = np.full(n, np.nan)
-        self.state, self.ref, self.force, self.setpoint = z(13), z(6), z(3), z(4)
-        self.filtered, self.torque, self.rotor_cmd = z(3), z(3), z(6)
-        self.saturated = np.full((batch, n), np.nan)
-        self.att_surface, self.pos_surface, self.d_hat = z(3), z(3), z(3)
-        self.gains = z(6) if hasattr(law, "k1") else None
-
-    def add(self, k, t, veh, ref, pos_loop, att_loop, cmd) -> None:  # noqa: ANN001
-        self.t[k] = t
-        self.state[:, k] = veh.state
-        sp = att_loop.setpoint
-        self.setpoint[:, k] = np.stack([sp.roll, sp.pitch, sp.yaw, sp.thrust], axis=-1)
-        self.filtered[:, k] = att_loop.filtered[0]
-        self.torque[:, k] = att_loop.torque
-        self.rotor_cmd[:, k] = cmd
-        self.saturated[:, k] = att_loop.mixer.saturated
-        law = att_loop.law
-        if hasattr(law, "sliding_surface"):
-            self.att_surface[:, k] = law.sliding_surface
-        if self.gains is not None:
-            self.gains[:, k, :3], self.gains[:, k, 3:] = law.k1, law.k2
-        if ref is not None:
-            self.ref[:, k, :3], self.ref[:, k, 3:] = ref.position, ref.velocity
-            self.force[:, k] = pos_loop.force
-            plaw = pos_loop.law
-            if hasattr(plaw, "sliding_surface"):
-                self.pos_surface[:, k] = plaw.sliding_surface
-            if hasattr(plaw, "disturbance_estimate"):
-                self.d_hat[:, k] = plaw.disturbance_estimate
-        else:
-            self.force[:, k] = 0.0
-
-    def series(self, b: int, rows: int) -> dict[str, np.ndarray]:
-        """Sample ``b``'s series over its first ``rows`` ticks, in the single runner's layout (copies)."""
-        one = self.one
-        one.n = rows
-        one.t = self.t[:rows]
-        for name in ("state", "ref", "force", "setpoint", "filtered", "torque", "rotor_cmd", "saturated", "att_surface", "pos_surface", "d_hat"):
-            setattr(one, name, getattr(self, name)[b, :rows])
-        one.gains = None if self.gains is None else self.gains[b, :rows]
-        return {k: v.copy() for k, v in one.finish().items()}

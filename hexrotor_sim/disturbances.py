@@ -9,9 +9,11 @@ grid falls back to a direct evaluation.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 
-from .expressions import VectorFunction
+from .expressions import VectorFunction, sample_many
 
 
 class SampledDisturbance:
@@ -35,24 +37,19 @@ class SampledDisturbance:
         self._rows = np.empty((0, 0))
 
     def fill_into(self, start: int, out: np.ndarray) -> None:
-        """Every function's components at the grid points ``start .. start+len(out)-1``, written into ``out``."""
-        t = (start + np.arange(out.shape[0])) * self.half
-        i = 0
-        for f in self.functions:
-            k = len(f.exprs)
-            f.sample_into(t, out[:, i : i + k])
-            i += k
+        """Every function's components (rows) at the grid points ``start .. start+n-1`` (columns), written into ``out`` (total, n)."""
+        fill_many([self], start, out[None])
 
     def _fill(self, start: int, n: int) -> None:
-        self._rows = np.empty((max(n, self.block), sum(len(f.exprs) for f in self.functions)))
+        self._rows = np.empty((sum(len(f.exprs) for f in self.functions), max(n, self.block)))
         self.fill_into(start, self._rows)
         self._start = start
 
     def grid(self, start: int, n: int) -> np.ndarray:
-        """Every function's components (concatenated) at the grid points ``start .. start+n-1``, shape (n, total)."""
-        if not (self._start <= start and start + n <= self._start + len(self._rows)):
+        """Every function's components (concatenated, rows) at the grid points ``start .. start+n-1`` (columns), shape (total, n)."""
+        if not (self._start <= start and start + n <= self._start + self._rows.shape[1]):
             self._fill(start, n)
-        return self._rows[start - self._start : start - self._start + n]
+        return self._rows[:, start - self._start : start - self._start + n]
 
     def __call__(self, t: float) -> tuple[tuple[float, ...], ...]:
         """Every function's value at time ``t``."""
@@ -60,9 +57,34 @@ class SampledDisturbance:
         j = int(round(x))
         if abs(x - j) > 1e-6:
             return tuple(tuple(f(t)) for f in self.functions)
-        row = self.grid(j, 1)[0].tolist()
+        row = self.grid(j, 1)[:, 0].tolist()
         out, i = [], 0
         for f in self.functions:
             out.append(tuple(row[i : i + len(f.exprs)]))
             i += len(f.exprs)
         return tuple(out)
+
+
+def fill_many(disturbances: Sequence[SampledDisturbance], start: int, out: np.ndarray) -> None:
+    """:meth:`SampledDisturbance.fill_into` for many disturbances of one grid and layout: ``out[b]`` (total, n) is ``disturbances[b]``'s block.
+
+    The functions of each slot (d_v, d_w, wind) are grouped by shape and each group is
+    evaluated in one call (:func:`~hexrotor_sim.expressions.sample_many`), with the same
+    bits as one by one.
+    """
+    d0 = disturbances[0]
+    t = (start + np.arange(out.shape[2])) * d0.half
+    col = 0
+    for slot, f0 in enumerate(d0.functions):
+        k = len(f0.exprs)
+        groups: dict[int, list[int]] = {}
+        for b, d in enumerate(disturbances):  # equal keys share one compiled function (a cheap identity to group by)
+            groups.setdefault(id(d.functions[slot]._vector), []).append(b)
+        for rows in groups.values():
+            if len(rows) == len(disturbances):  # one shape for all (a campaign): straight into out
+                sample_many([d.functions[slot] for d in disturbances], t, out[:, col : col + k])
+                continue
+            block = np.empty((len(rows), k, out.shape[2]))
+            sample_many([disturbances[b].functions[slot] for b in rows], t, block)
+            out[rows, col : col + k] = block
+        col += k

@@ -75,8 +75,8 @@ def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # 
         Allocation matrix M of each vehicle.
     phys : ndarray, (B, 7)
         :data:`PHYS_COLUMNS` per vehicle.
-    dist : ndarray, (B, 2 n + 1, 9)
-        ``d_v, d_w, wind`` on the half-step grid from the first step's start.
+    dist : ndarray, (B, 9, 2 n + 1)
+        ``d_v, d_w, wind`` (component-major) on the half-step grid from the first step's start.
     h : float
         Step, s.
     n : int
@@ -126,11 +126,11 @@ def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # 
                 vx, vy, vz = st[3], st[4], st[5]
                 qx, qy, qz, qw = st[6], st[7], st[8], st[9]
                 wx, wy, wz = st[10], st[11], st[12]
-                dvx, dvy, dvz = dist[b, jd, 0], dist[b, jd, 1], dist[b, jd, 2]
+                dvx, dvy, dvz = dist[b, 0, jd], dist[b, 1, jd], dist[b, 2, jd]
                 if drag != 0.0:
-                    dvx = dvx + drag * (dist[b, jd, 6] - vx)
-                    dvy = dvy + drag * (dist[b, jd, 7] - vy)
-                    dvz = dvz + drag * (dist[b, jd, 8] - vz)
+                    dvx = dvx + drag * (dist[b, 6, jd] - vx)
+                    dvy = dvy + drag * (dist[b, 7, jd] - vy)
+                    dvz = dvz + drag * (dist[b, 8, jd] - vz)
                 a = u[ju, 0] / mass
                 kk = k[stage]
                 kk[0] = vx
@@ -144,9 +144,9 @@ def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # 
                 kk[7] = 0.5 * (qw * wy + qz * wx - qx * wz)
                 kk[8] = 0.5 * (qw * wz + qx * wy - qy * wx)
                 kk[9] = -0.5 * (qx * wx + qy * wy + qz * wz)
-                kk[10] = (u[ju, 1] + (iyy - izz) * wy * wz) / ixx + dist[b, jd, 3]
-                kk[11] = (u[ju, 2] + (izz - ixx) * wz * wx) / iyy + dist[b, jd, 4]
-                kk[12] = (u[ju, 3] + (ixx - iyy) * wx * wy) / izz + dist[b, jd, 5]
+                kk[10] = (u[ju, 1] + (iyy - izz) * wy * wz) / ixx + dist[b, 3, jd]
+                kk[11] = (u[ju, 2] + (izz - ixx) * wz * wx) / iyy + dist[b, 4, jd]
+                kk[12] = (u[ju, 3] + (ixx - iyy) * wx * wy) / izz + dist[b, 5, jd]
             h6 = h / 6.0
             for i in range(13):
                 state[b, i] = state[b, i] + h6 * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
@@ -277,17 +277,17 @@ class Plant:
 
     # ---------------------------------------------------------------- dynamics
     def _disturbance_grid(self, n: int) -> np.ndarray:
-        """``d_v, d_w, wind`` at the 2n+1 half-step instants of the next n steps, shape (1, 2n+1, 9)."""
+        """``d_v, d_w, wind`` at the 2n+1 half-step instants of the next n steps, shape (1, 9, 2n+1)."""
         d = self.disturbance
         if d is None:
-            if self._zero_dist is None or self._zero_dist.shape[1] < 2 * n + 1:
-                self._zero_dist = np.zeros((1, 2 * n + 1, 9))
+            if self._zero_dist is None or self._zero_dist.shape[2] < 2 * n + 1:
+                self._zero_dist = np.zeros((1, 9, 2 * n + 1))
             return self._zero_dist
         if self._grid_j0 is not None:  # the stage instants are grid points of the sampled disturbance
             return d.grid(self._grid_j0 + 2 * self.steps, 2 * n + 1)[None]
         half = 0.5 * self.dt
         times = self.t + half * np.arange(2 * n + 1)
-        return np.array([[np.concatenate([np.asarray(c, dtype=float) for c in d(float(t))]) for t in times]])
+        return np.ascontiguousarray(np.array([[np.concatenate([np.asarray(c, dtype=float) for c in d(float(t))]) for t in times]]).transpose(0, 2, 1))
 
     def _apply_faults(self) -> None:
         for f in self.faults:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import ast
 import math
 from collections.abc import Callable, Mapping, Sequence
+from functools import lru_cache
 
 import numpy as np
 import sympy as sp
@@ -165,8 +166,38 @@ def _sympy_core() -> dict:
     return {"Integer": sp.Integer, "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol}
 
 
+def template(expr: sp.Expr, values: list[float]) -> sp.Expr:
+    """``expr`` with each of its numbers (sympy ``Float``) replaced by an argument symbol, in tree order.
+
+    A new number is appended to ``values``; a number already there gets its symbol again, so
+    ``sin(1.3*t)`` twice stays one common subexpression. Two expressions that differ only in
+    their numbers (a campaign's samples) get the same template, so one compiled function
+    serves them all.
+    """
+    if isinstance(expr, sp.Float):
+        v = float(expr)
+        if v not in values:
+            values.append(v)
+        return sp.Symbol(f"_c{values.index(v)}", real=True)
+    if not expr.args:
+        return expr
+    return expr.func(*(template(a, values) for a in expr.args), evaluate=False)
+
+
+@lru_cache(maxsize=512)
+def _compiled(levels: tuple[tuple[sp.Expr, ...], ...], k: int) -> tuple[list[Callable], list[Callable]]:
+    """Scalar (``math``) and vectorised (``numpy``) functions of ``(t, c0 .. c{k-1})``, one per level."""
+    args = (T, *(sp.Symbol(f"_c{i}", real=True) for i in range(k)))
+    return [sp.lambdify(args, list(lv), modules="math", cse=True) for lv in levels], [sp.lambdify(args, list(lv), modules="numpy", cse=True) for lv in levels]
+
+
 class VectorFunction:
     """A vector of expressions of ``t`` with optional symbolic derivatives.
+
+    Each level (the expressions, then their derivatives) is compiled as a template whose
+    numbers are arguments (:func:`template`): the exact doubles are passed in, and
+    expressions of the same shape share one compiled function, so :func:`sample_many`
+    evaluates a whole batch of them in one call.
 
     Parameters
     ----------
@@ -182,12 +213,15 @@ class VectorFunction:
         for _ in range(derivatives):
             levels.append([sp.diff(e, T) for e in levels[-1]])
         self.levels = levels
-        self._scalar: list[Callable] = [sp.lambdify(T, lv, modules="math") for lv in levels]
-        self._vector: list[Callable] = [sp.lambdify(T, lv, modules="numpy") for lv in levels]
+        values: list[float] = []
+        #: the templates of every level, hashable: equal keys share compiled functions
+        self.key = tuple(tuple(template(e, values) for e in lv) for lv in levels)
+        self.values = tuple(values)
+        self._scalar, self._vector = _compiled(self.key, len(values))
 
     def __call__(self, t: float, order: int = 0) -> list[float]:
         """Components of the ``order``-th derivative at scalar time ``t``."""
-        return [float(v) for v in self._scalar[order](t)]
+        return [float(v) for v in self._scalar[order](t, *self.values)]
 
     def sample(self, t: np.ndarray, order: int = 0) -> np.ndarray:
         """Vectorised evaluation, shape ``(len(t), n)``."""
@@ -198,8 +232,22 @@ class VectorFunction:
 
     def sample_into(self, t: np.ndarray, out: np.ndarray, order: int = 0) -> None:
         """:meth:`sample` written into ``out`` (``(len(t), n)``, e.g. columns of a larger array)."""
-        for i, c in enumerate(self._vector[order](t)):
-            out[:, i] = c
+        sample_many([self], t, out.T[None], order)
+
+
+def sample_many(fns: Sequence[VectorFunction], t: np.ndarray, out: np.ndarray, order: int = 0) -> None:
+    """Evaluate functions of one :attr:`~VectorFunction.key` at the times ``t`` in one call: ``out[g, j, i]`` is ``fns[g]``'s component ``j`` at ``t[i]``.
+
+    One function alone goes through here too (:meth:`VectorFunction.sample_into`), so a
+    batch gives each function the same bits as evaluating it on its own.
+    """
+    f0 = fns[0]
+    if any(f._vector is not f0._vector for f in fns[1:]):  # equal keys share the compiled functions
+        raise ValueError("sample_many needs functions of one template (equal keys)")
+    vals = np.array([f.values for f in fns], dtype=float).reshape(len(fns), len(f0.values))
+    comps = f0._vector[order](np.asarray(t, dtype=float)[None, :], *(vals[:, i : i + 1] for i in range(vals.shape[1])))
+    for j, c in enumerate(comps):
+        out[:, j] = c
 
 
 def vector(texts: Sequence[str | float], constants: Mapping[str, float], where: str, derivatives: int = 0) -> VectorFunction:

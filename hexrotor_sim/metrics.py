@@ -6,8 +6,6 @@ bag. Axis order is x, y, z for position and roll, pitch, yaw for attitude.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 AXES_P = ("x", "y", "z")
@@ -19,120 +17,138 @@ def after(t: np.ndarray, transient: float) -> np.ndarray:
     return t >= transient - 1e-9
 
 
-def max_abs(e: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    """Per-column max |e| over masked samples."""
-    return np.abs(e[mask]).max(axis=0) if mask.any() else np.full(e.shape[1], np.nan)
+# Every metric below takes a run's series with the time axis second to last (``(..., n, k)``)
+# or last (``(..., n)``), so the same definition scores one run or a batch of equally long runs
+# along leading axes (:func:`score_batch`); it returns an array of the leading shape.
 
 
-def rms(e: np.ndarray, mask: np.ndarray) -> np.ndarray:
-    """Per-column RMS over masked samples."""
-    return np.sqrt(np.mean(e[mask] ** 2, axis=0)) if mask.any() else np.full(e.shape[1], np.nan)
+def max_abs(e: np.ndarray, mask: np.ndarray | slice) -> np.ndarray:
+    """Per-column max |e| over the selected samples (a boolean mask or a slice of the time axis)."""
+    x = e[..., mask, :]
+    return np.abs(x).max(axis=-2) if x.shape[-2] else np.full(e.shape[:-2] + e.shape[-1:], np.nan)
 
 
-def rise_time(t: np.ndarray, e: np.ndarray) -> float:
-    """10-90 % rise time of one axis: from |e| <= 0.9 |e0| to |e| <= 0.1 |e0| (s).
+def rms(e: np.ndarray, mask: np.ndarray | slice) -> np.ndarray:
+    """Per-column RMS over the selected samples (a boolean mask or a slice of the time axis)."""
+    x = e[..., mask, :]
+    return np.sqrt(np.mean(x * x, axis=-2)) if x.shape[-2] else np.full(e.shape[:-2] + e.shape[-1:], np.nan)
+
+
+def _selection(mask: np.ndarray) -> np.ndarray | slice:
+    """``mask`` as a slice when it selects a run's tail (the usual case: a view, not a copy)."""
+    i0 = int(np.argmax(mask)) if mask.any() else len(mask)
+    return slice(i0, None) if mask[i0:].all() else mask
+
+
+def rise_time(t: np.ndarray, e: np.ndarray) -> np.ndarray:
+    """10-90 % rise time of one axis ``e`` (..., n): from |e| <= 0.9 |e0| to |e| <= 0.1 |e0| (s).
 
     NaN when the run starts on the reference (|e0| < 1e-6) or never gets there.
     """
-    e0 = abs(e[0])
-    if e0 < 1e-6:
-        return math.nan
+    e0 = np.abs(e[..., 0])
     a = np.abs(e)
-    i90 = np.argmax(a <= 0.9 * e0) if (a <= 0.9 * e0).any() else None
-    i10 = np.argmax(a <= 0.1 * e0) if (a <= 0.1 * e0).any() else None
-    if i90 is None or i10 is None:
-        return math.nan
-    return float(t[i10] - t[i90])
+    c90, c10 = a <= 0.9 * e0[..., None], a <= 0.1 * e0[..., None]
+    ok = (e0 >= 1e-6) & c90.any(axis=-1) & c10.any(axis=-1)
+    return np.where(ok, t[c10.argmax(axis=-1)] - t[c90.argmax(axis=-1)], np.nan)
 
 
-def settling_time(t: np.ndarray, e: np.ndarray, band: float) -> float:
-    """First time after which |e| stays within ``band`` until the end (s); NaN if never."""
-    outside = np.nonzero(np.abs(e) > band)[0]
-    if outside.size == 0:
-        return float(t[0])
-    last = outside[-1]
-    return float(t[last + 1]) if last + 1 < len(t) else math.nan
+def settling_time(t: np.ndarray, e: np.ndarray, band: float | np.ndarray) -> np.ndarray:
+    """First time after which |e| (..., n) stays within ``band`` until the end (s); NaN if never."""
+    n = e.shape[-1]
+    outside = np.abs(e) > np.asarray(band)[..., None]
+    last = n - 1 - outside[..., ::-1].argmax(axis=-1)  # last index outside (when there is one)
+    settled = t[np.minimum(last + 1, n - 1)]
+    return np.where(~outside.any(axis=-1), t[0], np.where(last + 1 < n, settled, np.nan))
 
 
-def overshoot(e: np.ndarray) -> float:
-    """Largest excursion past the target against the initial error, percent (0 if none)."""
-    e0 = e[0]
-    if abs(e0) < 1e-9:
-        return math.nan
-    past = -np.sign(e0) * e
-    return float(max(0.0, past.max()) / abs(e0) * 100.0)
+def overshoot(e: np.ndarray) -> np.ndarray:
+    """Largest excursion past the target against the initial error of ``e`` (..., n), percent (0 if none)."""
+    e0 = e[..., 0]
+    past = -np.sign(e0)[..., None] * e
+    with np.errstate(divide="ignore", invalid="ignore"):
+        worst = past.max(axis=-1)
+        pct = np.where(worst > 0.0, worst, 0.0) / np.abs(e0) * 100.0
+    return np.where(np.abs(e0) < 1e-9, np.nan, pct)
 
 
 def peak(t: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Per-column peak |x| and the time it occurs."""
-    i = np.abs(x).argmax(axis=0)
-    return np.abs(x)[i, np.arange(x.shape[1])], t[i]
+    """Per-column peak |x| (..., n, k) and the time it occurs."""
+    a = np.abs(x)
+    i = a.argmax(axis=-2)
+    return np.take_along_axis(a, i[..., None, :], axis=-2)[..., 0, :], t[i]
 
 
-def total_variation_rate(t: np.ndarray, w: np.ndarray) -> float:
-    """Chattering measure: sum over rotors of |d w| per sample, divided by the duration ((rad/s)/s)."""
+def total_variation_rate(t: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Chattering measure: sum over rotors of |d w| per sample, divided by the duration ((rad/s)/s); ``w`` is (..., n, rotors)."""
     if len(t) < 2:
-        return math.nan
-    return float(np.abs(np.diff(w, axis=0)).sum() / (t[-1] - t[0]))
+        return np.full(w.shape[:-2], np.nan)
+    return np.abs(np.diff(w, axis=-2)).sum(axis=(-2, -1)) / (t[-1] - t[0])
 
 
 def last_growth_time(t: np.ndarray, k: np.ndarray) -> np.ndarray:
-    """Per-column last time an adaptive gain increased (s); NaN if it never did."""
-    d = np.diff(k, axis=0) > 1e-12
-    out = np.full(k.shape[1], np.nan)
-    for j in range(k.shape[1]):
-        idx = np.nonzero(d[:, j])[0]
-        if idx.size:
-            out[j] = t[idx[-1] + 1]
-    return out
+    """Per-column last time an adaptive gain ``k`` (..., n, c) increased (s); NaN if it never did."""
+    d = np.diff(k, axis=-2) > 1e-12
+    last = d.shape[-2] - 1 - d[..., ::-1, :].argmax(axis=-2)
+    return np.where(d.any(axis=-2), t[last + 1], np.nan)
 
 
 def score(
     series: dict[str, np.ndarray], transient: float, attitude_only: bool, gravity: float = 9.8, inertia: tuple = (0.035, 0.035, 0.06)
 ) -> dict[str, float]:
     """Flat dict of every metric of a run (keys like ``pos_max_x``, ``att_rms_roll``)."""
+    return {k: float(v) for k, v in score_batch(series, transient, attitude_only, gravity, inertia).items()}
+
+
+def score_batch(
+    series: dict[str, np.ndarray], transient: float, attitude_only: bool, gravity: float = 9.8, inertia: tuple = (0.035, 0.035, 0.06)
+) -> dict[str, np.ndarray]:
+    """:func:`score` of runs of one time base: ``series["t"]`` is (n,), the others (..., n, ...); each metric an array of the leading shape."""
     t = series["t"]
-    m: dict[str, float] = {}
-    mask = after(t, transient)
+    m: dict[str, np.ndarray] = {}
+    mask = _selection(after(t, transient))
     ea = np.degrees(series["att_error"])
-    for name, v in zip(AXES_A, max_abs(ea, mask)):
-        m[f"att_max_{name}_deg"] = float(v)
-    for name, v in zip(AXES_A, rms(ea, mask)):
-        m[f"att_rms_{name}_deg"] = float(v)
-    m["att_max_deg"] = max(m["att_max_roll_deg"], m["att_max_pitch_deg"])
+    for j, v in enumerate(max_abs(ea, mask).T):
+        m[f"att_max_{AXES_A[j]}_deg"] = v
+    for j, v in enumerate(rms(ea, mask).T):
+        m[f"att_rms_{AXES_A[j]}_deg"] = v
+    r, p = m["att_max_roll_deg"], m["att_max_pitch_deg"]
+    m["att_max_deg"] = np.where(p > r, p, r)  # max(roll, pitch) as Python's max orders them
     if attitude_only:
-        step = ea
         for j, name in enumerate(AXES_A):
-            m[f"att_rise_{name}_s"] = rise_time(t, step[:, j])
-            m[f"att_settle_{name}_s"] = settling_time(t, step[:, j], 0.02 * abs(step[0, j]))
-            m[f"att_overshoot_{name}_pct"] = overshoot(step[:, j])
+            step = ea[..., j]
+            m[f"att_rise_{name}_s"] = rise_time(t, step)
+            m[f"att_settle_{name}_s"] = settling_time(t, step, 0.02 * np.abs(step[..., 0]))
+            m[f"att_overshoot_{name}_pct"] = overshoot(step)
     else:
         ep = series["pos_error"]
-        for name, v in zip(AXES_P, max_abs(ep, mask)):
-            m[f"pos_max_{name}"] = float(v)
-        for name, v in zip(AXES_P, rms(ep, mask)):
-            m[f"pos_rms_{name}"] = float(v)
-        m["pos_max_norm"] = float(np.linalg.norm(ep[mask], axis=1).max()) if mask.any() else math.nan
-        m["pos_max_all_x"], m["pos_max_all_y"], m["pos_max_all_z"] = (float(v) for v in np.abs(ep).max(axis=0))
+        for j, v in enumerate(max_abs(ep, mask).T):
+            m[f"pos_max_{AXES_P[j]}"] = v
+        for j, v in enumerate(rms(ep, mask).T):
+            m[f"pos_rms_{AXES_P[j]}"] = v
+        tail = ep[..., mask, :]
+        m["pos_max_norm"] = np.linalg.norm(tail, axis=-1).max(axis=-1) if tail.shape[-2] else np.full(ep.shape[:-2], np.nan)
+        for j, v in enumerate(np.abs(ep).max(axis=-2).T):
+            m[f"pos_max_all_{AXES_P[j]}"] = v
         for j, name in enumerate(AXES_P):
-            m[f"pos_rise_{name}_s"] = rise_time(t, ep[:, j])
-            m[f"pos_settle_{name}_s"] = settling_time(t, ep[:, j], 0.05)
+            m[f"pos_rise_{name}_s"] = rise_time(t, ep[..., j])
+            m[f"pos_settle_{name}_s"] = settling_time(t, ep[..., j], 0.05)
         acc = series["force"] - np.array([0.0, 0.0, gravity])
         pk, tp = peak(t, acc)
         for j, name in enumerate(AXES_P):
-            m[f"pos_input_peak_{name}"] = float(pk[j])
-            m[f"pos_input_peak_{name}_t"] = float(tp[j])
+            m[f"pos_input_peak_{name}"] = pk[..., j]
+            m[f"pos_input_peak_{name}_t"] = tp[..., j]
     ang = series["torque"] / np.asarray(inertia)
     pk, tp = peak(t, ang)
     for j, name in enumerate(AXES_A):
-        m[f"att_input_peak_{name}"] = float(pk[j])
-        m[f"att_input_peak_{name}_t"] = float(tp[j])
+        m[f"att_input_peak_{name}"] = pk[..., j]
+        m[f"att_input_peak_{name}_t"] = tp[..., j]
     m["rotor_tv_rate"] = total_variation_rate(t, series["rotor_cmd"])
     if "rotor_saturated" in series:  # the runner knows; a recorded graph does not publish it
-        m["rotor_saturated_frac"] = float(np.mean(series["rotor_saturated"]))
+        m["rotor_saturated_frac"] = np.mean(series["rotor_saturated"], axis=-1)
     if "k1" in series:
+        stop = last_growth_time(t, series["k1"])
         for j, name in enumerate(AXES_A):
-            m[f"k1_final_{name}"] = float(series["k1"][-1, j])
-            m[f"k2_final_{name}"] = float(series["k2"][-1, j])
-            m[f"k1_stop_{name}_s"] = float(last_growth_time(t, series["k1"])[j])
+            m[f"k1_final_{name}"] = series["k1"][..., -1, j]
+            m[f"k2_final_{name}"] = series["k2"][..., -1, j]
+            m[f"k1_stop_{name}_s"] = stop[..., j]
     return m

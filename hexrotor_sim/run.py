@@ -20,6 +20,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -79,6 +80,23 @@ def score_series(series: dict[str, np.ndarray], sc: Scenario) -> dict[str, float
     return mt.score(series, sc.metrics.transient, sc.is_attitude_only, af.gravity, af.inertia)
 
 
+def score_series_batch(series: dict[str, np.ndarray], scenarios: Sequence[Scenario]) -> list[dict[str, float]]:
+    """:func:`score_series` of a batch of equally long runs at once: ``series["t"]`` is (n,), the others (B, n, ...)."""
+    if len(series["t"]) < 2:
+        return [{} for _ in scenarios]
+    af = nominal_airframe()
+    out: list[dict[str, float]] = [{} for _ in scenarios]
+    groups: dict[tuple[float, bool], list[int]] = {}
+    for b, sc in enumerate(scenarios):
+        groups.setdefault((sc.metrics.transient, sc.is_attitude_only), []).append(b)
+    for (transient, attitude_only), rows in groups.items():
+        part = series if len(rows) == len(scenarios) else {k: (v if k == "t" else v[rows]) for k, v in series.items()}
+        m = mt.score_batch(part, transient, attitude_only, af.gravity, af.inertia)
+        for i, b in enumerate(rows):
+            out[b] = {k: float(v[i]) for k, v in m.items()}
+    return out
+
+
 def simulate(
     sc: Scenario,
     config: LoopConfig,
@@ -118,7 +136,7 @@ def simulate(
     att_loop = AttitudeLoop(config, af)
     ref_fn = None if sc.is_attitude_only else ScenarioReference(sc.compile())
     every = check_rates(config.position_rate, config.attitude_rate)
-    rec = _Recorder(veh.ticks, att_loop.law)
+    rec = Recorder(veh.ticks, None, att_loop.law, None if pos_loop is None else pos_loop.law)
     status = "ok"
     ref = None
     efficiency = None
@@ -138,7 +156,7 @@ def simulate(
                 att_loop.mixer.set_efficiency(eff)
                 efficiency = eff
             cmd = att_loop.step(eta, w)
-            rec.add(k, t, veh.plant, ref, pos_loop, att_loop, cmd)
+            rec.add(k, t, veh.plant.state, ref, pos_loop, att_loop, cmd)
             veh.apply(cmd)
         except (FloatingPointError, ValueError) as exc:
             status = f"diverged at t={t:.3f} s: {exc}"
@@ -147,89 +165,150 @@ def simulate(
         if reason:
             status = f"diverged at t={t:.3f} s: {reason}"
             break
-    series = rec.finish()
+    series = rec.series()
     res = RunResult(sc.name, config.position["controller"], config.attitude["controller"], status, series)
     res.metrics = score_series(series, sc)
     return res
 
 
-class _Recorder:
-    """Preallocated time series at the attitude rate: raw rows per tick, derived columns at the end."""
+class Recorder:
+    """A run's series at the attitude rate, for one run (``batch=None``) or a batch of ``batch``.
 
-    def __init__(self, n: int, law: object) -> None:
-        z = lambda *s: np.full((n, *s), np.nan)  # noqa: E731
-        self.n = 0
-        self.t = z()
-        self.state = z(13)
-        self.ref = z(6)
-        self.force = z(3)
-        self.setpoint = z(4)
-        self.filtered = z(3)
-        self.torque = z(3)
-        self.rotor_cmd = z(6)
-        self.saturated = z()
-        self.att_surface = z(3)
-        self.pos_surface = z(3)
-        self.d_hat = z(3)
-        self.gains = z(6) if hasattr(law, "k1") else None
+    Stored tick-major, (ticks, B, ...) (B = 1 for one run): a tick's values of all samples
+    go into a small block (one write per field, in cache), copied into the stored arrays
+    every :attr:`CHUNK` ticks. The series are (B, ticks, ...) views of those, and the
+    derived ones (Euler angles, errors) are computed once, for the whole batch, at the end.
+    """
 
-    def add(self, k, t, plant, ref, pos_loop, att_loop, cmd) -> None:  # noqa: ANN001
+    CHUNK = 32
+    #: the series written each tick: name -> columns (0: one value per tick)
+    FIELDS = {
+        **{"state": 13, "ref": 6, "force": 3, "setpoint": 4, "filtered": 3, "torque": 3, "rotor_cmd": 6, "saturated": 0},
+        **{"att_surface": 3, "pos_surface": 3, "d_hat": 3, "gains": 6},
+    }
+
+    def __init__(self, ticks: int, batch: int | None, law: object, position_law: object | None) -> None:
+        one = batch is None  # one run: the values written have no batch axis
+        batch = batch or 1
+        # What write_tick fills every tick needs no initial value (rows past a run's end are
+        # never read); what it never fills stays NaN. k1, k2 only for an adaptive-gain law.
+        never = {
+            "ref": position_law is None,
+            "att_surface": not hasattr(law, "sliding_surface"),
+            "pos_surface": not hasattr(position_law, "sliding_surface"),
+            "d_hat": not hasattr(position_law, "disturbance_estimate"),
+        }
+        fields = {k: w for k, w in self.FIELDS.items() if k != "gains" or hasattr(law, "k1")}
+        self.live = [k for k in fields if not never.get(k, False)]
+        shape = lambda w: (w,) if w else ()  # noqa: E731
+        self.big = {k: np.empty((ticks, batch, *shape(w))) if k in self.live else np.full((ticks, batch, *shape(w)), np.nan) for k, w in fields.items()}
+        self.block = {k: np.empty((self.CHUNK, batch, *shape(fields[k]))) for k in self.live}
+        # each block row's views, made once (one run: without the batch axis, except for one value per tick)
+        self.slots = [{k: v[j, 0] if one and v.ndim == 3 else v[j] for k, v in self.block.items()} for j in range(self.CHUNK)]
+        self.t = np.empty(ticks)
+        self.n = 0  # ticks recorded
+        self._k0 = 0  # first tick in the block
+        self._rows = 0  # ticks in the block
+        self._derived: dict[str, np.ndarray] | None = None
+
+    def add(self, k: int, t: float, state: np.ndarray, ref, pos_loop, att_loop, cmd: np.ndarray) -> None:  # noqa: ANN001
+        """Record tick ``k`` (the plant state before it is applied, the loops after they ran)."""
+        if self._rows == self.CHUNK:
+            self._flush()
         self.t[k] = t
-        self.state[k] = plant.state
-        sp = att_loop.setpoint
-        self.setpoint[k] = (sp.roll, sp.pitch, sp.yaw, sp.thrust)
-        self.filtered[k] = att_loop.filtered[0]
-        self.torque[k] = att_loop.torque
-        self.rotor_cmd[k] = cmd
-        self.saturated[k] = att_loop.mixer.saturated
-        law = att_loop.law
-        if hasattr(law, "sliding_surface"):
-            self.att_surface[k] = law.sliding_surface
-        if self.gains is not None:
-            self.gains[k, :3], self.gains[k, 3:] = law.k1, law.k2
-        if ref is not None:
-            self.ref[k, :3], self.ref[k, 3:] = ref.position, ref.velocity
-            self.force[k] = pos_loop.force
-            plaw = pos_loop.law
-            if hasattr(plaw, "sliding_surface"):
-                self.pos_surface[k] = plaw.sliding_surface
-            if hasattr(plaw, "disturbance_estimate"):
-                self.d_hat[k] = plaw.disturbance_estimate
-        else:
-            self.force[k] = 0.0
+        write_tick(self.slots[self._rows], state, ref, pos_loop, att_loop, cmd)
+        self._rows += 1
         self.n = k + 1
 
-    def finish(self) -> dict[str, np.ndarray]:
-        n = self.n
-        s = self.state[:n]
-        q = s[:, 6:10]
-        euler = quat_to_euler_batch(np.ascontiguousarray(q))
-        setpoint = self.setpoint[:n, :3]
-        d = {
-            "t": self.t[:n],
-            "position": s[:, 0:3],
-            "velocity": s[:, 3:6],
-            "quaternion": q,
-            "euler": euler,
-            "angular_velocity": s[:, 10:13],
-            "ref_position": self.ref[:n, :3],
-            "ref_velocity": self.ref[:n, 3:],
-            "pos_error": s[:, 0:3] - self.ref[:n, :3],
-            "force": self.force[:n],
-            "setpoint": setpoint,
-            "thrust": self.setpoint[:n, 3],
-            "setpoint_filtered": self.filtered[:n],
-            "att_error": (euler - setpoint + np.pi) % (2 * np.pi) - np.pi,
-            "torque": self.torque[:n],
-            "rotor_cmd": self.rotor_cmd[:n],
-            "rotor_saturated": self.saturated[:n],
-            "att_surface": self.att_surface[:n],
-            "pos_surface": self.pos_surface[:n],
-            "disturbance_estimate": self.d_hat[:n],
-        }
-        if self.gains is not None:
-            d["k1"], d["k2"] = self.gains[:n, :3], self.gains[:n, 3:]
-        return {k: np.ascontiguousarray(v) for k, v in d.items()}
+    def _flush(self) -> None:
+        k0, m = self._k0, self._rows
+        for k in self.live:
+            self.big[k][k0 : k0 + m] = self.block[k][:m]
+        self._k0, self._rows = k0 + m, 0
+
+    def derived(self, samples: list[int] | None = None) -> dict[str, np.ndarray]:
+        """Every sample's series over the recorded ticks: ``t`` (n,), the others (B, n, ...); ``samples``: only those (a copy unless all)."""
+        if self._rows:
+            self._flush()
+        if self._derived is None:
+            n = self.n
+            with np.errstate(all="ignore"):  # a finished sample's rows past its end are not read
+                self._derived = {"t": self.t[:n], **derive_series({k: v[:n].swapaxes(0, 1) for k, v in self.big.items()})}
+        d = self._derived
+        if samples is None or len(samples) == d["position"].shape[0]:
+            return d
+        return {k: (v if k == "t" else v[samples]) for k, v in d.items()}
+
+    def series(self, b: int = 0, rows: int | None = None) -> dict[str, np.ndarray]:
+        """Sample ``b``'s series over its first ``rows`` ticks, in :func:`simulate`'s layout: views of the batch's arrays."""
+        d = self.derived()
+        rows = self.n if rows is None else rows
+        return {"t": d["t"][:rows].copy(), **{k: v[b, :rows] for k, v in d.items() if k != "t"}}
+
+
+def write_tick(slots: dict[str, np.ndarray], state: np.ndarray, ref, pos_loop, att_loop, cmd: np.ndarray) -> None:  # noqa: ANN001
+    """One tick's values into ``slots`` (one tick's view of each recorded field; shapes (..., columns), one run or a batch)."""
+    slots["state"][...] = state
+    sp = att_loop.setpoint
+    slots["setpoint"].T[...] = (sp.roll, sp.pitch, sp.yaw, sp.thrust)
+    slots["filtered"][...] = att_loop.filtered[0]
+    slots["torque"][...] = att_loop.torque
+    slots["rotor_cmd"][...] = cmd
+    slots["saturated"][...] = att_loop.mixer.saturated
+    law = att_loop.law
+    if "att_surface" in slots:
+        slots["att_surface"][...] = law.sliding_surface
+    if "gains" in slots:
+        row = slots["gains"]
+        row[..., :3], row[..., 3:] = law.k1, law.k2
+    if ref is not None:
+        row = slots["ref"]
+        row[..., :3], row[..., 3:] = ref.position, ref.velocity
+        slots["force"][...] = pos_loop.force
+        plaw = pos_loop.law
+        if "pos_surface" in slots:
+            slots["pos_surface"][...] = plaw.sliding_surface
+        if "d_hat" in slots:
+            slots["d_hat"][...] = plaw.disturbance_estimate
+    else:
+        slots["force"][...] = 0.0
+
+
+def derive_series(rows: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """A run's series from its recorded fields (:attr:`Recorder.FIELDS`).
+
+    ``rows`` are ``(..., ticks, columns)``: one run, or a batch of runs along leading axes.
+    Columns of a field (``position`` of ``state``) are views, not copies; the computed series
+    (``euler``, ``pos_error``, ``att_error``) are new arrays.
+    """
+    state, ref, setpoint = rows["state"], rows["ref"], rows["setpoint"]
+    q = state[..., 6:10]
+    euler = quat_to_euler_batch(np.ascontiguousarray(q).reshape(-1, 4)).reshape(*q.shape[:-1], 3)
+    sp = setpoint[..., :3]
+    d = {
+        "position": state[..., 0:3],
+        "velocity": state[..., 3:6],
+        "quaternion": q,
+        "euler": euler,
+        "angular_velocity": state[..., 10:13],
+        "ref_position": ref[..., :3],
+        "ref_velocity": ref[..., 3:],
+        "pos_error": state[..., 0:3] - ref[..., :3],
+        "force": rows["force"],
+        "setpoint": sp,
+        "thrust": setpoint[..., 3],
+        "setpoint_filtered": rows["filtered"],
+        "att_error": (euler - sp + np.pi) % (2 * np.pi) - np.pi,
+        "torque": rows["torque"],
+        "rotor_cmd": rows["rotor_cmd"],
+        "rotor_saturated": rows["saturated"],
+        "att_surface": rows["att_surface"],
+        "pos_surface": rows["pos_surface"],
+        "disturbance_estimate": rows["d_hat"],
+    }
+    if "gains" in rows:
+        d["k1"], d["k2"] = rows["gains"][..., :3], rows["gains"][..., 3:]
+    return d
 
 
 # ---------------------------------------------------------------------------- CLI

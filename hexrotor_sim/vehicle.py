@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from functools import lru_cache
 
 import numpy as np
 
@@ -19,8 +20,9 @@ from .rotation import euler_to_quat, quat_to_euler
 from .scenario import Scenario
 
 
+@lru_cache(maxsize=1)
 def nominal_airframe() -> Airframe:
-    """The controllers' model of the vehicle (paper Table 2)."""
+    """The controllers' model of the vehicle (paper Table 2; one frozen instance)."""
     return Airframe()
 
 
