@@ -203,10 +203,15 @@ class AttitudeLoop:
 
 
 def warm_up(kind: type[PositionLoop] | type[AttitudeLoop], config: LoopConfig, airframe: Airframe) -> None:
-    """Step a throwaway loop once, so its compiled law is loaded before the flight (about 0.1 s otherwise lost in the first tick)."""
+    """Step a throwaway loop once, so its compiled kernels are loaded before the flight.
+
+    Loading one costs tens of ms; on the wall clock that would be a stall in the first tick,
+    or at the first saturation (the mixer's bounded solver), which comes in flight.
+    """
     z = np.zeros(3)
     loop = kind(config, airframe)
     if isinstance(loop, PositionLoop):
         loop.step(z, z, PositionReference())
     else:
         loop.step(z, z)
+        loop.mixer.mix(100.0 * airframe.mass * airframe.gravity, z)  # beyond the rotors: the saturated path

@@ -280,9 +280,11 @@ class Plant:
         """``d_v, d_w, wind`` at the 2n+1 half-step instants of the next n steps, shape (1, 9, 2n+1)."""
         d = self.disturbance
         if d is None:
-            if self._zero_dist is None or self._zero_dist.shape[2] < 2 * n + 1:
-                self._zero_dist = np.zeros((1, 9, 2 * n + 1))
-            return self._zero_dist
+            if self._zero_dist is None or self._zero_dist.shape[2] < 2 * n + 2:
+                self._zero_dist = np.zeros((1, 9, 2 * n + 2))
+            # a slice, as the sampled grid's is: the kernel sees one array layout, so the one
+            # compiled version warm_up_plant loads is the one every flight uses
+            return self._zero_dist[:, :, : 2 * n + 1]
         if self._grid_j0 is not None:  # the stage instants are grid points of the sampled disturbance
             return d.grid(self._grid_j0 + 2 * self.steps, 2 * n + 1)[None]
         half = 0.5 * self.dt

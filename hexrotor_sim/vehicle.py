@@ -60,7 +60,9 @@ def known_efficiency(sc: Scenario, t: float) -> list[float] | None:
 
 def warm_up_plant() -> None:
     """Load (or compile) the plant's numba kernels now (about 0.1 s, otherwise lost in a wall-clock flight's first tick)."""
-    Plant(nominal_airframe()).advance(1)
+    plant = Plant(nominal_airframe())
+    plant.set_command(plant.command)
+    plant.advance(1)
 
 
 class SimulatedVehicle:
