@@ -598,3 +598,24 @@ def test_wall_clock_watchdog_engages_the_odometry_failsafe_when_samples_stop(ros
         assert len(bus.sent["command/motor_speed"]) == 11 and att.failsafe.since_ns == 35 * TICK  # 140 ms - 36 ms > 0.1 s
     finally:
         bus.close()
+
+
+def test_tick_cache_replays_only_a_re_sent_tick():
+    """A second input after a tick is answered (a reference before the next odometry) must not publish the answer again."""
+    from hexrotor_control.nodes.lockstep import TickCache
+
+    sent: list[str] = []
+
+    class Pub:
+        def publish(self, msg: str) -> None:
+            sent.append(msg)
+
+    cache = TickCache(period_ns=20)
+    assert cache.pending(0) and not cache.pending(5)  # off the grid
+    cache.answer(0, [(Pub(), "answer 0")])
+    assert sent == ["answer 0"]
+    assert not cache.pending(0) and cache.pending(20)
+    assert sent == ["answer 0"]  # pending never replays
+    assert not cache.due(0)  # the sim re-sent tick 0: replayed
+    assert sent == ["answer 0", "answer 0"]
+    assert cache.due(20) and sent == ["answer 0", "answer 0"]

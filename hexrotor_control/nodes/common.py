@@ -423,7 +423,9 @@ class ControllerNode(GraphNode):
 
     def _try(self) -> None:
         ns = self.tick_ns
-        if ns is None or not self.tick.due(ns):
+        # pending, not due: _try also runs when another input arrives (a reference before its
+        # tick's odometry); that must not replay the last answer, which is for re-sent ticks
+        if ns is None or not self.tick.pending(ns):
             return
         if self.lockstep:
             if self.wait.blocks(self.tick_ready(ns)):

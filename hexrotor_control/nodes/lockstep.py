@@ -36,6 +36,10 @@ class TickCache:
         """True when ``ns`` is a tick of this loop not answered yet (a re-sent one is replayed)."""
         return self.on_grid(ns) and not self.answered(ns)
 
+    def pending(self, ns: int) -> bool:
+        """True when ``ns`` is a tick of this loop not answered yet; never replays (for a second input, not a re-sent tick)."""
+        return self.on_grid(ns) and (self.last_ns is None or ns > self.last_ns)
+
     def answer(self, ns: int, messages: Sequence[tuple[object, object]]) -> None:
         """Publish the answer to tick ``ns`` (``(publisher, message)`` pairs) and keep it for replay."""
         batch = list(messages)
