@@ -73,3 +73,51 @@ def test_batch_of_one_and_attitude_scenario():
     sc = from_dict(yaml.safe_load((scenario_dir() / "attitude.yaml").read_text()))
     cfg = LoopConfig.from_file("bounded")
     _compare(simulate(sc, cfg), simulate_batch([sc], cfg)[0])
+
+
+def test_expressions_of_one_shape_share_one_compiled_function_and_evaluate_together():
+    """Templates: numbers are arguments (exact doubles), equal shapes share code, and a group evaluates as its members alone."""
+    from hexrotor_sim.expressions import sample_many, vector
+
+    texts = ["A*sin(w*t) + 0.2", "A*cos(w*t + pi/4)", "A*sin(w*t)"]
+    fns = [vector(texts, {"A": a, "w": w}, "d") for a, w in ((0.5, 1.3), (1.7, 0.61), (0.123456789012345678, 2.0))]
+    assert len({id(f._vector) for f in fns}) == 1  # one compiled function for the three samples
+    t = np.linspace(0.0, 10.0, 2001)
+    together = np.empty((3, 3, t.size))
+    sample_many(fns, t, together)
+    for g, f in enumerate(fns):
+        np.testing.assert_array_equal(together[g], f.sample(t).T)  # the same bits as alone
+        assert f(0.7) == pytest.approx(list(f.sample(np.array([0.7]))[0]), rel=1e-15, abs=1e-15)  # scalar and vector agree
+    # the constant goes in as the double it is (sympy's printer would round it to 15 digits)
+    assert vector(["k*t"], {"k": 0.12345678901234568}, "k")(1.0) == [0.12345678901234568]
+    other = vector(["A*exp(-w*t)", "0", "0"], {"A": 1.0, "w": 2.0}, "d")
+    assert other._vector is not fns[0]._vector
+    with pytest.raises(ValueError, match="one template"):
+        sample_many([fns[0], other], t, np.empty((2, 3, t.size)))
+
+
+def test_metrics_of_a_batch_equal_each_run_scored_alone():
+    """score_batch over a (B, n, ...) batch gives each sample's score exactly (the campaign scores batches)."""
+    from hexrotor_sim import metrics as mt
+
+    rng = np.random.default_rng(3)
+    n, b = 600, 4
+    t = np.arange(n) * 0.004
+    series = {
+        "t": t,
+        "att_error": rng.normal(0, 0.02, (b, n, 3)),
+        "pos_error": rng.normal(0, 0.05, (b, n, 3)) + np.linspace(1.0, 0.0, n)[None, :, None],
+        "force": rng.normal(9.8, 1.0, (b, n, 3)),
+        "torque": rng.normal(0, 0.1, (b, n, 3)),
+        "rotor_cmd": rng.normal(400, 5, (b, n, 6)),
+        "rotor_saturated": (rng.random((b, n)) < 0.1).astype(float),
+        "k1": np.cumsum(np.abs(rng.normal(0, 1e-3, (b, n, 3))) * (rng.random((b, n, 3)) < 0.3), axis=1),
+        "k2": rng.normal(1, 0.1, (b, n, 3)),
+    }
+    for attitude_only in (False, True):
+        batch = mt.score_batch(series, 2.0, attitude_only)
+        for i in range(b):
+            alone = mt.score({k: (v if k == "t" else v[i]) for k, v in series.items()}, 2.0, attitude_only)
+            assert set(alone) == set(batch)
+            for k, v in alone.items():
+                assert float(batch[k][i]) == pytest.approx(v, rel=1e-12, abs=1e-12, nan_ok=True), k
