@@ -516,15 +516,14 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
     code = 0
     try:
         node = factory()
-        spin_process(node)
+        spin_process(node, lambda: getattr(node, "exit_code", None) is not None)  # a node ends its own run (the sim at the end)
+        code = int(getattr(node, "exit_code", None) or 0)
     except StartupError as exc:
         where = f" (parameter files: {', '.join(files)})" if files and "parameter '" in str(exc) else ""
         print(f"[ERROR] {exc}{where}", file=sys.stderr)
         code = 2
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0
-    except SystemExit as exc:  # a node ends its own run (the sim at the end of the scenario)
-        code = int(exc.code or 0)
     finally:
         if node is not None:
             if hasattr(node, "write_stats"):

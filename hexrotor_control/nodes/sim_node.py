@@ -66,6 +66,7 @@ class SimNode(GraphNode):
         q = qos(self.lockstep)
         self.exit_at_end = p["exit_at_end"]
         self.finished = False
+        self.exit_code: int | None = None  # set when the run is over and the process should end
         self.failure: str | None = None
         self.odom_pub = self.counted_publisher(Odometry, "odometry", q)
         self._odom_msg = Odometry()  # refilled every tick (rclpy serialises on publish)
@@ -225,7 +226,7 @@ class SimNode(GraphNode):
         v = self.vehicle
         self.get_logger().info(f"scenario '{v.scenario.name}' complete: {v.t:.3f} s simulated in {wall:.3f} s of wall time ({v.t / wall:.2f}x real time)")
         if self.exit_at_end:
-            raise SystemExit(3 if self.failure else 0)
+            self.exit_code = 3 if self.failure else 0  # the process's spin loop stops on it (run_node)
 
 
 def main(argv: list[str] | None = None) -> int:
