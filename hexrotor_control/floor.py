@@ -210,7 +210,7 @@ class FloorNode(Node):
 
     def _try(self) -> None:
         ns = self.odometry_ns
-        if ns is None or not self.tick.due(ns):
+        if ns is None or not self.tick.pending(ns):  # as the graph's nodes: a late input does not replay the last answer
             return
         needs_input = self.role == "position" or (self.role == "attitude" and ns % self.slow_ns == 0)
         if needs_input and any(stamp < ns for stamp in self.inputs.values()):
