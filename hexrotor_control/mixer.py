@@ -38,18 +38,6 @@ def _mat_vec(m, v):  # noqa: ANN001, ANN202
 
 
 @njit
-def _mat_t_vec(m, v):  # noqa: ANN001, ANN202
-    """``m.T @ v`` for a small matrix, in loops."""
-    out = np.zeros(m.shape[1])
-    for j in range(m.shape[1]):
-        acc = 0.0
-        for i in range(m.shape[0]):
-            acc += m[i, j] * v[i]
-        out[j] = acc
-    return out
-
-
-@njit
 def _mat_t_mat(a, b):  # noqa: ANN001, ANN202
     """``a.T @ b`` for small matrices, in loops."""
     out = np.zeros((a.shape[1], b.shape[1]))
@@ -104,7 +92,7 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
     """
     k = a.shape[1]
     h = _mat_t_mat(a, a)  # small: plain loops beat a BLAS call's overhead
-    g = _mat_t_vec(a, b)
+    g = _mat_vec(a.T, b)
     x = _spd_solve(h, g)
     state = np.zeros(k, dtype=np.int64)  # 0 free, -1 at lo, +1 at hi
     for i in range(k):
