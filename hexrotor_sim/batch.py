@@ -97,13 +97,9 @@ class BatchVehicle:
     def _grid(self, j: int, n: int) -> np.ndarray:
         if self._buf_start is None or not (self._buf_start <= j and j + n <= self._buf_start + self._block):
             self._buf_start = j
-            rows = [b for b, d in enumerate(self._dist) if d is not None]
-            if len(rows) == self.n:
-                fill_many(self._dist, j, self._buf)
-            elif rows:
-                block = np.empty((len(rows), *self._buf.shape[1:]))
-                fill_many([self._dist[b] for b in rows], j, block)
-                self._buf[rows] = block
+            rows = [b for b, d in enumerate(self._dist) if d is not None]  # a sample without disturbances keeps its zeros
+            if rows:
+                fill_many([self._dist[b] for b in rows], j, self._buf, rows)
         return self._buf[:, :, j - self._buf_start : j - self._buf_start + n]
 
     def _noise_row(self) -> np.ndarray:

@@ -65,26 +65,30 @@ class SampledDisturbance:
         return tuple(out)
 
 
-def fill_many(disturbances: Sequence[SampledDisturbance], start: int, out: np.ndarray) -> None:
-    """:meth:`SampledDisturbance.fill_into` for many disturbances of one grid and layout: ``out[b]`` (total, n) is ``disturbances[b]``'s block.
+def fill_many(disturbances: Sequence[SampledDisturbance], start: int, out: np.ndarray, rows: Sequence[int] | None = None) -> None:
+    """:meth:`SampledDisturbance.fill_into` for many disturbances of one grid and layout, into ``out`` (B, total, n).
 
-    The functions of each slot (d_v, d_w, wind) are grouped by shape and each group is
-    evaluated in one call (:func:`~hexrotor_sim.expressions.sample_many`), with the same
-    bits as one by one.
+    ``disturbances[i]``'s block goes to ``out[rows[i]]`` (``rows`` defaults to 0, 1, ...; other
+    rows of ``out`` are left alone). The functions of each slot (d_v, d_w, wind) are grouped by
+    shape and each group is evaluated in one call (:func:`~hexrotor_sim.expressions.sample_many`),
+    with the same bits as one by one.
     """
+    rows = list(range(len(disturbances))) if rows is None else list(rows)
     d0 = disturbances[0]
     t = (start + np.arange(out.shape[2])) * d0.half
     col = 0
     for slot, f0 in enumerate(d0.functions):
         k = len(f0.exprs)
         groups: dict[int, list[int]] = {}
-        for b, d in enumerate(disturbances):  # equal keys share one compiled function (a cheap identity to group by)
-            groups.setdefault(id(d.functions[slot]._vector), []).append(b)
-        for rows in groups.values():
-            if len(rows) == len(disturbances):  # one shape for all (a campaign): straight into out
-                sample_many([d.functions[slot] for d in disturbances], t, out[:, col : col + k])
+        for i, d in enumerate(disturbances):  # equal keys share one compiled function (a cheap identity to group by)
+            groups.setdefault(id(d.functions[slot]._vector), []).append(i)
+        for members in groups.values():
+            fns = [disturbances[i].functions[slot] for i in members]
+            dest = [rows[i] for i in members]
+            if dest == list(range(out.shape[0])):  # every row of out, in order (a campaign): straight into it
+                sample_many(fns, t, out[:, col : col + k])
                 continue
-            block = np.empty((len(rows), k, out.shape[2]))
-            sample_many([disturbances[b].functions[slot] for b in rows], t, block)
-            out[rows, col : col + k] = block
+            block = np.empty((len(members), k, out.shape[2]))
+            sample_many(fns, t, block)
+            out[dest, col : col + k] = block
         col += k
