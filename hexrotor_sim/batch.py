@@ -260,7 +260,7 @@ def simulate_batch(scenarios: Sequence[Scenario], config: LoopConfig, dt: float 
     results = []
     full = [b for b in range(n) if rows[b] == veh.ticks]  # scored together; a sample that ended early, on its own rows
     with np.errstate(all="ignore"):  # rows past a finished sample's end are not read
-        scored = dict(zip(full, score_series_batch(recs.derived(full), [scenarios[b] for b in full]))) if full else {}
+        scored = score_series_batch(recs.derived(), scenarios, full) if full else {}
     for b, sc in enumerate(scenarios):
         series = recs.series(b, rows[b])
         res = RunResult(sc.name, config.position["controller"], config.attitude["controller"], status[b], series)

@@ -74,23 +74,26 @@ def attitude_setpoint(sc: Scenario, t: float, mass: float, gravity: float) -> At
 
 def score_series(series: dict[str, np.ndarray], sc: Scenario) -> dict[str, float]:
     """Metrics of a run's series under its scenario's settings, with the nominal airframe (empty if too short)."""
-    if len(series["t"]) < 2:
-        return {}
-    af = nominal_airframe()
-    return mt.score(series, sc.metrics.transient, sc.is_attitude_only, af.gravity, af.inertia)
+    return score_series_batch({k: (v if k == "t" else v[None]) for k, v in series.items()}, [sc])[0]
 
 
-def score_series_batch(series: dict[str, np.ndarray], scenarios: Sequence[Scenario]) -> list[dict[str, float]]:
-    """:func:`score_series` of a batch of equally long runs at once: ``series["t"]`` is (n,), the others (B, n, ...)."""
+def score_series_batch(series: dict[str, np.ndarray], scenarios: Sequence[Scenario], samples: Sequence[int] | None = None) -> dict[int, dict[str, float]]:
+    """:func:`score_series` of runs of one time base at once: ``series["t"]`` is (n,), the others (B, n, ...).
+
+    Scores the batch rows ``samples`` (all by default), row ``b`` under ``scenarios[b]``;
+    returns their metrics by row. Rows with the same metric settings are scored together.
+    """
+    samples = list(range(len(scenarios))) if samples is None else list(samples)
     if len(series["t"]) < 2:
-        return [{} for _ in scenarios]
+        return {b: {} for b in samples}
     af = nominal_airframe()
-    out: list[dict[str, float]] = [{} for _ in scenarios]
     groups: dict[tuple[float, bool], list[int]] = {}
-    for b, sc in enumerate(scenarios):
-        groups.setdefault((sc.metrics.transient, sc.is_attitude_only), []).append(b)
+    for b in samples:
+        groups.setdefault((scenarios[b].metrics.transient, scenarios[b].is_attitude_only), []).append(b)
+    out: dict[int, dict[str, float]] = {}
     for (transient, attitude_only), rows in groups.items():
-        part = series if len(rows) == len(scenarios) else {k: (v if k == "t" else v[rows]) for k, v in series.items()}
+        everyone = rows == list(range(series["att_error"].shape[0]))  # every row, in order
+        part = series if everyone else {k: (v if k == "t" else v[rows]) for k, v in series.items()}  # a copy of those rows
         m = mt.score_batch(part, transient, attitude_only, af.gravity, af.inertia)
         for i, b in enumerate(rows):
             out[b] = {k: float(v[i]) for k, v in m.items()}
@@ -226,18 +229,15 @@ class Recorder:
             self.big[k][k0 : k0 + m] = self.block[k][:m]
         self._k0, self._rows = k0 + m, 0
 
-    def derived(self, samples: list[int] | None = None) -> dict[str, np.ndarray]:
-        """Every sample's series over the recorded ticks: ``t`` (n,), the others (B, n, ...); ``samples``: only those (a copy unless all)."""
+    def derived(self) -> dict[str, np.ndarray]:
+        """Every sample's series over the recorded ticks: ``t`` (n,), the others (B, n, ...)."""
         if self._rows:
             self._flush()
         if self._derived is None:
             n = self.n
             with np.errstate(all="ignore"):  # a finished sample's rows past its end are not read
                 self._derived = {"t": self.t[:n], **derive_series({k: v[:n].swapaxes(0, 1) for k, v in self.big.items()})}
-        d = self._derived
-        if samples is None or len(samples) == d["position"].shape[0]:
-            return d
-        return {k: (v if k == "t" else v[samples]) for k, v in d.items()}
+        return self._derived
 
     def series(self, b: int = 0, rows: int | None = None) -> dict[str, np.ndarray]:
         """Sample ``b``'s series over its first ``rows`` ticks, in :func:`simulate`'s layout: views of the batch's arrays."""
