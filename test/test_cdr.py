@@ -1,0 +1,155 @@
+"""The hand-packed CDR of the per-tick messages against rclpy's own serializer."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
+from nav_msgs.msg import Odometry
+from rclpy.serialization import deserialize_message, serialize_message
+from sensor_msgs.msg import JointState
+
+from hexrotor_control import cdr
+from hexrotor_control.nodes.common import ROTOR_NAMES, motor_msg, odometry_msg, vector_msg
+from hexrotor_control.safety import motor_problem, odometry_problem
+from hexrotor_control.series import odometry_arrays
+
+NS = 12_345_678_901
+#: lengths 0..9 put every field after a string at each alignment
+FRAMES = ["", "w", "wo", "wor", "worl", "world", "world_", "world_f", "base_lin", "base_link"]
+
+
+def _odometry_fields(m: Odometry) -> tuple:
+    lin, ang = m.twist.twist.linear, m.twist.twist.angular
+    pp, oo = m.pose.pose.position, m.pose.pose.orientation
+    return (pp.x, pp.y, pp.z), (oo.x, oo.y, oo.z, oo.w), (lin.x, lin.y, lin.z), (ang.x, ang.y, ang.z)
+
+
+@pytest.mark.parametrize("frame", FRAMES)
+@pytest.mark.parametrize("child", ["base_link", "b", "body_frame"])
+def test_odometry_writer_is_read_back_by_rclpy_as_the_message(frame: str, child: str) -> None:
+    ref = odometry_msg(NS, [1.0, -2.0, 3.5], [0.1, 0.2, -0.3], [0.1, 0.2, 0.3, math.sqrt(1 - 0.14)], [0.01, -0.02, 0.03])
+    ref.header.frame_id, ref.child_frame_id = frame, child
+    p, q, v, w = _odometry_fields(ref)
+    data = cdr.OdometryWriter(frame, child).pack(NS, p, q, v, w)
+    assert deserialize_message(data, Odometry) == ref
+
+
+@pytest.mark.parametrize("frame", FRAMES)
+def test_stamped_vector_and_quaternion_writers_match_rclpy(frame: str) -> None:
+    ref = vector_msg(NS, frame, (1.5, -2.5, 1e-300))
+    data = cdr.Vector3StampedWriter(frame).pack(NS, (1.5, -2.5, 1e-300))
+    assert deserialize_message(data, Vector3Stamped) == ref
+    q = QuaternionStamped()
+    q.header.stamp.sec, q.header.stamp.nanosec, q.header.frame_id = NS // 10**9, NS % 10**9, frame
+    q.quaternion.x, q.quaternion.w = 0.6, 0.8
+    data = cdr.QuaternionStampedWriter(frame).pack(NS, (0.6, 0.0, 0.0, 0.8))
+    assert deserialize_message(data, QuaternionStamped) == q
+
+
+@pytest.mark.parametrize("names", [ROTOR_NAMES, ["a"], ["abc", "de", "fghij"], []])
+@pytest.mark.parametrize("frame", ["base_link", "b", ""])
+def test_joint_state_writer_matches_rclpy(names: list[str], frame: str) -> None:
+    vel = [100.0 + i for i in range(len(names))]
+    ref = JointState()
+    ref.header.stamp.sec, ref.header.stamp.nanosec, ref.header.frame_id = NS // 10**9, NS % 10**9, frame
+    ref.name, ref.velocity = list(names), vel
+    data = cdr.JointStateWriter(frame, names).pack(NS, vel)
+    assert deserialize_message(data, JointState) == ref
+    with pytest.raises(ValueError, match="velocities"):
+        cdr.JointStateWriter(frame, names).pack(NS, [*vel, 1.0])
+
+
+@pytest.mark.parametrize("frame", FRAMES)
+def test_odometry_reader_reads_rclpy_bytes_as_the_checks_and_conversions_see_the_message(frame: str) -> None:
+    ref = odometry_msg(-NS, [1.0, -2.0, 3.5], [0.1, 0.2, -0.3], [0.0, 0.0, 0.6, 0.8], [0.01, -0.02, 0.03])
+    ref.header.frame_id = frame
+    ref.pose.covariance[0], ref.twist.covariance[35] = 0.25, 0.5
+    data = serialize_message(ref)
+    m = cdr.read_odometry(data)
+    assert cdr.stamp_ns(data) == -NS and m.header.stamp.sec == ref.header.stamp.sec and m.header.stamp.nanosec == ref.header.stamp.nanosec
+    assert (m.header.frame_id, m.child_frame_id) == (frame, "base_link")
+    assert _odometry_fields(m) == _odometry_fields(ref)
+    assert tuple(m.pose.covariance) == tuple(ref.pose.covariance) and tuple(m.twist.covariance) == tuple(ref.twist.covariance)
+    limits = {"max_position": 1e4, "max_speed": 100.0, "max_body_rate": 100.0, "quaternion_tolerance": 1e-3}
+    assert odometry_problem(m, limits, frame, "base_link") == odometry_problem(ref, limits, frame, "base_link")
+    assert odometry_problem(m, limits, "elsewhere", "base_link") == odometry_problem(ref, limits, "elsewhere", "base_link") is not None
+    for a, b in zip(odometry_arrays(m), odometry_arrays(ref)):
+        assert (a == b).all()
+
+
+def test_joint_state_reader_reads_every_sequence() -> None:
+    ref = JointState()
+    ref.header.stamp.sec, ref.header.stamp.nanosec, ref.header.frame_id = 7, 5, "base_link"
+    ref.name, ref.position, ref.velocity, ref.effort = ["a", "bb"], [1.0, 2.0], [], [3.0]
+    m = cdr.read_joint_state(serialize_message(ref))
+    assert (m.header.stamp.sec, m.header.stamp.nanosec, m.header.frame_id) == (7, 5, "base_link")
+    assert (m.name, m.position, m.velocity, m.effort) == (["a", "bb"], [1.0, 2.0], [], [3.0])
+    m = cdr.read_joint_state(serialize_message(motor_msg(NS, [1.0, 2.0, float("nan"), 4.0, 5.0, 6.0])))
+    assert motor_problem(m) == "non-finite rotor speed"
+
+
+def test_readers_refuse_what_is_not_a_sample_of_their_type() -> None:
+    good = serialize_message(odometry_msg(NS, [0.0] * 3, [0.0] * 3, [0.0, 0.0, 0.0, 1.0], [0.0] * 3))
+    for bad in (b"", good[:3], b"\x00\x00" + good[2:], b"\x01\x01" + good[2:], good[:100], good[:20]):
+        with pytest.raises(cdr.DecodeError):
+            cdr.read_odometry(bad)
+    with pytest.raises(cdr.DecodeError):
+        cdr.stamp_ns(good[:8])
+    huge = bytearray(serialize_message(motor_msg(NS, [1.0] * 6)))
+    huge[28:32] = (10**6).to_bytes(4, "little")  # the name count
+    with pytest.raises(cdr.DecodeError):
+        cdr.read_joint_state(bytes(huge))
+
+
+def _ours(msg) -> bytes:  # noqa: ANN001
+    """The writer's bytes for one of the test's messages (stamp, frames and values taken from it)."""
+    ns = msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec
+    if isinstance(msg, Odometry):
+        p, q, v, w = _odometry_fields(msg)
+        return cdr.OdometryWriter(msg.header.frame_id, msg.child_frame_id).pack(ns, p, q, v, w)
+    if isinstance(msg, JointState):
+        return cdr.JointStateWriter(msg.header.frame_id, msg.name).pack(ns, msg.velocity)
+    return cdr.Vector3StampedWriter(msg.header.frame_id).pack(ns, (msg.vector.x, msg.vector.y, msg.vector.z))
+
+
+def test_writers_send_what_fast_dds_sends_for_the_message(ros_context) -> None:
+    """A writer's bytes, published, arrive as the length and content Fast DDS sends for the message object (what a bag stores)."""
+    import rclpy
+    from rclpy.node import Node
+
+    from hexrotor_control.nodes.common import LOCKSTEP_QOS
+
+    js = JointState()
+    js.header.frame_id, js.name, js.velocity = "b", ["abc", "de", "fghij"], [1.0, 2.0, 3.0]
+    cases = [
+        (Odometry, odometry_msg(NS, [1.0, 2.0, 3.0], [0.1, 0.2, 0.3], [0.0, 0.0, 0.6, 0.8], [0.0, 0.1, 0.0])),
+        (JointState, motor_msg(NS, [100.0 + i for i in range(6)])),
+        (JointState, js),
+        (Vector3Stamped, vector_msg(NS, "world", (1.0, 2.0, 3.0))),
+    ]
+    node = Node("cdr_wire", context=ros_context)
+    ex = rclpy.executors.SingleThreadedExecutor(context=ros_context)
+    ex.add_node(node)
+    got: list[bytes] = []
+
+    def delivered(pub, data) -> bytes:  # noqa: ANN001
+        got.clear()
+        pub.publish(data)
+        for _ in range(100):
+            ex.spin_once(timeout_sec=0.05)
+            if got:
+                return got[0]
+        raise AssertionError(f"nothing delivered on {pub.topic_name}")
+
+    try:
+        for i, (kind, msg) in enumerate(cases):
+            node.create_subscription(kind, f"wire_{i}", got.append, LOCKSTEP_QOS, raw=True)
+            pub = node.create_publisher(kind, f"wire_{i}", LOCKSTEP_QOS)
+            wire, ours = delivered(pub, msg), delivered(pub, _ours(msg))
+            assert len(ours) == len(wire), (kind, len(ours), len(wire))
+            assert deserialize_message(ours, kind) == msg
+    finally:
+        ex.shutdown()
+        node.destroy_node()
