@@ -4,7 +4,8 @@ Four nodes stand in for sim, trajectory, position and attitude. Per tick they pu
 and take the same topics, message types and counts as the real graph (odometry and
 ``/clock`` out, six attitude debug vectors and the motor command back, and on every fifth
 tick the reference, the setpoint and the position debug vectors), with the same QoS, the
-same message helpers, the same lockstep chain (a tick of the position loop waits for its
+same message helpers (the per-tick messages sent, and odometry and the rotor command taken,
+as CDR bytes, as the graph does), the same lockstep chain (a tick of the position loop waits for its
 reference, the attitude loop for its setpoint) and ``use_sim_time`` subscriptions. There
 is no plant, no control law and no checks: what it costs is what ROS costs for this graph,
 so ``graph step rate / floor step rate`` is the share of the time the graph's own work
@@ -34,6 +35,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
+from .cdr import stamp_ns
 from .nodes.common import (
     BODY_FRAME,
     DIAGNOSTICS_TOPIC,
@@ -41,14 +43,14 @@ from .nodes.common import (
     WORLD_FRAME,
     from_msg_time,
     make_executor,
-    motor_msg,
-    odometry_msg,
+    motor_bytes,
+    odometry_bytes,
     qos,
-    setpoint_msgs,
+    setpoint_bytes,
     spin_process,
     to_msg_time,
     trajectory_msg,
-    vector_msg,
+    vector_bytes,
 )
 from .nodes.lockstep import TickCache
 from .timing import Histogram
@@ -98,7 +100,7 @@ class FloorNode(Node):
             self.ticks, self.k = ticks, 0
             self._pub("/clock", ClockMsg, q)
             self._pub("odometry", Odometry, q)
-            self.create_subscription(JointState, "command/motor_speed", self._on_command, q)
+            self.create_subscription(JointState, "command/motor_speed", self._on_command, q, raw=True)  # as the graph's sim: bytes
             self.latency = Histogram()
             self.finished = False
             self.started = False
@@ -108,7 +110,7 @@ class FloorNode(Node):
             self.create_timer(0.01, self._start)
             self.create_timer(0.2, self._resend)
         else:
-            self.create_subscription(Odometry, "odometry", self._on_odometry, q)
+            self.create_subscription(Odometry, "odometry", self._on_odometry, q, raw=True)
         if role == "trajectory":
             self._pub("command/trajectory", MultiDOFJointTrajectory, q)
         elif role == "position":
@@ -125,8 +127,6 @@ class FloorNode(Node):
             self._sub("command/thrust", Vector3Stamped, q)
         self._pub(DIAGNOSTICS_TOPIC, DiagnosticArray, q)
         self.odometry_ns: int | None = None
-        # the graph's 250 Hz publishers refill one message each (as the sim and attitude nodes do)
-        self._tm = {"odometry": Odometry(), "motor": JointState(), **{k: Vector3Stamped() for k in ATTITUDE_DEBUG}}
 
     # ------------------------------------------------------------ plumbing
     def _pub(self, topic: str, kind: type, q) -> None:  # noqa: ANN001
@@ -164,7 +164,7 @@ class FloorNode(Node):
         ns = self.k * self.period_ns
         self._t_pub = time.perf_counter_ns()
         self.pubs["/clock"].publish(ClockMsg(clock=to_msg_time(ns)))
-        self.pubs["odometry"].publish(odometry_msg(ns, (0.0, 0.0, 1.0), (0.1, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0), self._tm["odometry"]))
+        self.pubs["odometry"].publish(odometry_bytes(ns, (0.0, 0.0, 1.0), (0.1, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0)))
         self.published["/clock"] += 1
         self.published["odometry"] += 1
 
@@ -186,8 +186,8 @@ class FloorNode(Node):
             self._send_tick()
             self.resends += 1
 
-    def _on_command(self, msg: JointState) -> None:
-        if self.finished or from_msg_time(msg.header.stamp) != self.k * self.period_ns:
+    def _on_command(self, data: bytes) -> None:
+        if self.finished or stamp_ns(data) != self.k * self.period_ns:
             return
         now = time.perf_counter_ns()
         if self.k == 0:
@@ -202,8 +202,8 @@ class FloorNode(Node):
         self._publish_tick()
 
     # -------------------------------------------------------- controllers
-    def _on_odometry(self, msg: Odometry) -> None:
-        ns = from_msg_time(msg.header.stamp)
+    def _on_odometry(self, data: bytes) -> None:
+        ns = stamp_ns(data)
         if self.tick.due(ns):
             self.odometry_ns = ns
             self._try()
@@ -218,12 +218,12 @@ class FloorNode(Node):
         if self.role == "trajectory":
             out = [("command/trajectory", trajectory_msg(ns, PositionReference()))]
         elif self.role == "position":
-            q, th = setpoint_msgs(ns, AttitudeSetpoint(0.0, 0.0, 0.0, 19.6))
-            out = [(f"debug/position/{k}", vector_msg(ns, WORLD_FRAME, (0.0, 0.0, 0.0))) for k in POSITION_DEBUG]
-            out += [("command/attitude", q), ("command/thrust", th)]  # in the graph's order: telemetry, then the setpoint
+            q, th = setpoint_bytes(ns, AttitudeSetpoint(0.0, 0.0, 0.0, 19.6))
+            out = [("command/attitude", q), ("command/thrust", th)]  # in the graph's order: the setpoint, then telemetry
+            out += [(f"debug/position/{k}", vector_bytes(ns, WORLD_FRAME, (0.0, 0.0, 0.0))) for k in POSITION_DEBUG]
         else:
-            out = [(f"debug/attitude/{k}", vector_msg(ns, BODY_FRAME, (0.0, 0.0, 0.0), self._tm[k])) for k in ATTITUDE_DEBUG]
-            out.append(("command/motor_speed", motor_msg(ns, _HOVER, self._tm["motor"])))  # the command last: it completes the tick
+            out = [("command/motor_speed", motor_bytes(ns, _HOVER))]  # the command first, as the graph's
+            out += [(f"debug/attitude/{k}", vector_bytes(ns, BODY_FRAME, (0.0, 0.0, 0.0))) for k in ATTITUDE_DEBUG]
         self._send(ns, out)
 
 

@@ -29,6 +29,7 @@ pytest.importorskip("rclpy")
 from builtin_interfaces.msg import Time  # noqa: E402
 from geometry_msgs.msg import PoseStamped, QuaternionStamped, Transform, Twist, Vector3Stamped  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
+from rclpy.serialization import deserialize_message  # noqa: E402
 from rclpy.time import Time as RclTime  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint  # noqa: E402
@@ -139,11 +140,13 @@ class Bus:
         self.routes: dict[str, list] = {}
         for node in self.nodes.values():
             for pub in node._counted:
-                pub.publish = self._sender(pub.topic_name.lstrip("/"))
+                pub.publish = self._sender(pub.topic_name.lstrip("/"), pub.msg_type)
         self.ticks = 0
 
-    def _sender(self, topic):
+    def _sender(self, topic, msg_type):
         def publish(msg):
+            if isinstance(msg, bytes):  # what a subscriber would take from the wire
+                msg = deserialize_message(msg, msg_type)
             self.sent.setdefault(topic, []).append(msg)
             for cb in self.routes.get(topic, []):
                 cb(msg)

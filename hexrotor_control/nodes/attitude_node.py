@@ -27,7 +27,6 @@ import sys
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
-from nav_msgs.msg import Odometry
 from sensor_msgs.msg import JointState
 
 from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups, warm_up
@@ -45,12 +44,12 @@ from .common import (
     declare,
     declare_groups,
     from_msg_time,
-    motor_msg,
+    motor_bytes,
     odometry_arrays,
     qos,
     run_node,
     setpoint_from_msgs,
-    vector_msg,
+    vector_bytes,
 )
 from .lockstep import InputWait, TickCache
 
@@ -106,9 +105,8 @@ class AttitudeNode(ControllerNode):
         self.debug_pubs = {
             k: self.counted_publisher(Vector3Stamped, f"debug/attitude/{k}", q) for k in ("sliding_surface", "k1", "k2", "torque", "euler", "setpoint")
         }
-        self.templates = {**{k: Vector3Stamped() for k in self.debug_pubs}, "motor": JointState()}
         self.declare_inputs(q, groups["inputs"])
-        self.create_subscription(Odometry, "odometry", self._on_odometry, q)
+        self.subscribe_odometry(q)
         self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
         self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)
         self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
@@ -202,16 +200,15 @@ class AttitudeNode(ControllerNode):
     def _publish(self, ns: int, eta: np.ndarray, cmd: np.ndarray, mode: str) -> None:
         dbg = self.loop.law.debug()
         sp = self.loop.setpoint
-        tm = self.templates  # one message per publisher, refilled every tick
         out = [
-            (self.debug_pubs["torque"], vector_msg(ns, BODY_FRAME, self.loop.torque, tm["torque"])),
-            (self.debug_pubs["euler"], vector_msg(ns, WORLD_FRAME, eta, tm["euler"])),
-            (self.debug_pubs["setpoint"], vector_msg(ns, WORLD_FRAME, (sp.roll, sp.pitch, sp.yaw), tm["setpoint"])),
+            (self.motor_pub, motor_bytes(ns, cmd)),  # first: the sim waits for it, the plots do not
+            (self.debug_pubs["torque"], vector_bytes(ns, BODY_FRAME, self.loop.torque)),
+            (self.debug_pubs["euler"], vector_bytes(ns, WORLD_FRAME, eta)),
+            (self.debug_pubs["setpoint"], vector_bytes(ns, WORLD_FRAME, (sp.roll, sp.pitch, sp.yaw))),
         ]
         for k in ("sliding_surface", "k1", "k2"):
             if k in dbg:
-                out.append((self.debug_pubs[k], vector_msg(ns, BODY_FRAME, dbg[k], tm[k])))
-        out.append((self.motor_pub, motor_msg(ns, cmd, tm["motor"])))
+                out.append((self.debug_pubs[k], vector_bytes(ns, BODY_FRAME, dbg[k])))
         self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode]))
 
 

@@ -5,6 +5,7 @@ Nothing here computes control; it turns messages into arrays and back.
 
 from __future__ import annotations
 
+import functools
 import gc
 import importlib
 import json
@@ -26,9 +27,11 @@ from rclpy.context import Context
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import deserialize_message
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint
 
+from hexrotor_control import cdr
 from hexrotor_control.params import ParameterError, ParamSpec
 from hexrotor_control.safety import INPUT_PARAMS, NOMINAL, odometry_problem, stamp_problem
 from hexrotor_control.series import from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array  # noqa: F401 (re-exported)
@@ -133,30 +136,61 @@ def to_msg_time(ns: int) -> Time:
 
 
 # -------------------------------------------------------------------- messages
-def _stamp(m, ns: int) -> None:  # noqa: ANN001
-    st = m.header.stamp
-    st.sec, st.nanosec = ns // NS_PER_S, ns % NS_PER_S
+# The per-tick messages are published as CDR bytes (hexrotor_control.cdr: a fraction of the
+# cost of rclpy's message objects); each ``*_msg`` helper is the same sample as an rclpy
+# message, read back from those bytes (tests, tools), so the encoding is written once.
+ODOMETRY_WRITER = cdr.OdometryWriter(WORLD_FRAME, BODY_FRAME)
+MOTOR_WRITER = cdr.JointStateWriter(BODY_FRAME, ROTOR_NAMES)
+ATTITUDE_WRITER = cdr.QuaternionStampedWriter(WORLD_FRAME)
 
 
-def odometry_msg(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float], out: Odometry | None = None) -> Odometry:
-    """nav_msgs/Odometry: pose in ``world``, twist in ``base_link`` (REP 103/105 convention).
+@functools.cache
+def vector_writer(frame: str) -> cdr.Vector3StampedWriter:
+    """The Vector3Stamped writer of a frame (one per frame, shared)."""
+    return cdr.Vector3StampedWriter(frame)
 
-    ``out``: fill this message instead of building one (a publisher's own template: rclpy
-    serialises on ``publish``, so the next tick may overwrite it; saves the nested constructors).
-    """
-    m = Odometry() if out is None else out
-    _stamp(m, ns)
-    m.header.frame_id = WORLD_FRAME
-    m.child_frame_id = BODY_FRAME
-    pp, oo = m.pose.pose.position, m.pose.pose.orientation
-    pp.x, pp.y, pp.z = (float(c) for c in p)
-    oo.x, oo.y, oo.z, oo.w = (float(c) for c in q)
-    qi = (-oo.x, -oo.y, -oo.z, oo.w)
-    vb = rotate(qi, tuple(float(c) for c in v_world))
-    lin, ang = m.twist.twist.linear, m.twist.twist.angular
-    lin.x, lin.y, lin.z = vb
-    ang.x, ang.y, ang.z = (float(c) for c in w_body)
-    return m
+
+def odometry_bytes(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float]) -> bytes:
+    """nav_msgs/Odometry (CDR): pose in ``world``, twist in ``base_link`` (REP 103/105 convention)."""
+    x, y, z, w = (float(c) for c in q)
+    vb = rotate((-x, -y, -z, w), tuple(float(c) for c in v_world))
+    return ODOMETRY_WRITER.pack(ns, tuple(float(c) for c in p), (x, y, z, w), vb, tuple(float(c) for c in w_body))
+
+
+def odometry_msg(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float]) -> Odometry:
+    """:func:`odometry_bytes` as an rclpy message."""
+    return deserialize_message(odometry_bytes(ns, p, v_world, q, w_body), Odometry)
+
+
+def setpoint_bytes(ns: int, sp: AttitudeSetpoint) -> tuple[bytes, bytes]:
+    """Attitude setpoint as QuaternionStamped (world) and collective thrust as Vector3Stamped (base_link z, N), CDR."""
+    return ATTITUDE_WRITER.pack(ns, euler_to_quat(sp.roll, sp.pitch, sp.yaw)), vector_writer(BODY_FRAME).pack(ns, (0.0, 0.0, float(sp.thrust)))
+
+
+def setpoint_msgs(ns: int, sp: AttitudeSetpoint) -> tuple[QuaternionStamped, Vector3Stamped]:
+    """:func:`setpoint_bytes` as rclpy messages."""
+    q, t = setpoint_bytes(ns, sp)
+    return deserialize_message(q, QuaternionStamped), deserialize_message(t, Vector3Stamped)
+
+
+def motor_bytes(ns: int, speeds: Sequence[float]) -> bytes:
+    """sensor_msgs/JointState (CDR) with the six rotor speeds (rad/s) in ``velocity``."""
+    return MOTOR_WRITER.pack(ns, speeds)
+
+
+def motor_msg(ns: int, speeds: Sequence[float]) -> JointState:
+    """:func:`motor_bytes` as an rclpy message."""
+    return deserialize_message(motor_bytes(ns, speeds), JointState)
+
+
+def vector_bytes(ns: int, frame: str, v: Sequence[float]) -> bytes:
+    """geometry_msgs/Vector3Stamped (CDR; debug quantities)."""
+    return vector_writer(frame).pack(ns, v)
+
+
+def vector_msg(ns: int, frame: str, v: Sequence[float]) -> Vector3Stamped:
+    """:func:`vector_bytes` as an rclpy message."""
+    return deserialize_message(vector_bytes(ns, frame, v), Vector3Stamped)
 
 
 def trajectory_msg(ns: int, ref: PositionReference) -> MultiDOFJointTrajectory:
@@ -180,38 +214,6 @@ def trajectory_msg(ns: int, ref: PositionReference) -> MultiDOFJointTrajectory:
     return m
 
 
-def setpoint_msgs(ns: int, sp: AttitudeSetpoint) -> tuple[QuaternionStamped, Vector3Stamped]:
-    """Attitude setpoint as QuaternionStamped (world) and collective thrust as Vector3Stamped (base_link z, N)."""
-    q = QuaternionStamped()
-    q.header.stamp = to_msg_time(ns)
-    q.header.frame_id = WORLD_FRAME
-    q.quaternion.x, q.quaternion.y, q.quaternion.z, q.quaternion.w = euler_to_quat(sp.roll, sp.pitch, sp.yaw)
-    t = Vector3Stamped()
-    t.header.stamp = q.header.stamp
-    t.header.frame_id = BODY_FRAME
-    t.vector.z = float(sp.thrust)
-    return q, t
-
-
-def motor_msg(ns: int, speeds: Sequence[float], out: JointState | None = None) -> JointState:
-    """sensor_msgs/JointState with the six rotor speeds (rad/s) in ``velocity`` (``out``: as in :func:`odometry_msg`)."""
-    m = JointState() if out is None else out
-    _stamp(m, ns)
-    m.header.frame_id = BODY_FRAME
-    m.name = ROTOR_NAMES
-    m.velocity = [float(w) for w in speeds]
-    return m
-
-
-def vector_msg(ns: int, frame: str, v: Sequence[float], out: Vector3Stamped | None = None) -> Vector3Stamped:
-    """geometry_msgs/Vector3Stamped (debug quantities; ``out``: as in :func:`odometry_msg`)."""
-    m = Vector3Stamped() if out is None else out
-    _stamp(m, ns)
-    m.header.frame_id = frame
-    m.vector.x, m.vector.y, m.vector.z = (float(c) for c in v)
-    return m
-
-
 # ------------------------------------------------------------------ counting
 class _CountedPublisher:
     """A publisher that counts what it publishes (for 'messages in the bag = messages published')."""
@@ -219,9 +221,11 @@ class _CountedPublisher:
     def __init__(self, pub, counts: dict[str, int]) -> None:  # noqa: ANN001
         self._pub, self._counts = pub, counts
         self.topic_name = pub.topic_name
+        self.msg_type = pub.msg_type
         counts.setdefault(self.topic_name, 0)
 
     def publish(self, msg) -> None:  # noqa: ANN001
+        """Publish a message of the topic's type, or its CDR bytes."""
         self._pub.publish(msg)
         self._counts[self.topic_name] += 1
 
@@ -296,6 +300,15 @@ class GraphNode(Node):
         per[kind] = per.get(kind, 0) + 1
         self.get_logger().warning(f"dropped a message on {topic}: {problem} ({sum(per.values())} dropped on this topic)", throttle_duration_sec=2.0)
         return False
+
+    def decoded(self, topic: str, read: Callable[[bytes], Any], data: bytes) -> Any | None:
+        """A sample taken as bytes, read by ``read`` (:mod:`hexrotor_control.cdr`); an unreadable one is counted and dropped (None)."""
+        try:
+            return read(data)
+        except cdr.DecodeError as exc:
+            self.count_in(topic)
+            self.accept(topic, f"unreadable sample ({exc})")
+            return None
 
     def diagnostic_values(self, ns: int) -> dict[str, object]:
         """Node-specific values of the diagnostics status (asked only when one is published)."""
@@ -408,6 +421,15 @@ class ControllerNode(GraphNode):
 
     def _compute(self, ns: int) -> None:
         raise NotImplementedError
+
+    def subscribe_odometry(self, q: QoSProfile) -> None:
+        """``odometry`` taken as bytes and read by :func:`hexrotor_control.cdr.read_odometry` (every sample, a fraction of rclpy's cost)."""
+        self.create_subscription(Odometry, "odometry", self._on_odometry_data, q, raw=True)
+
+    def _on_odometry_data(self, data: bytes) -> None:
+        msg = self.decoded("odometry", cdr.read_odometry, data)
+        if msg is not None:
+            self._on_odometry(msg)
 
     def _on_odometry(self, msg: Odometry) -> None:
         if not self.observers_matched():

@@ -26,6 +26,8 @@ RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history
 
 
 TOPICS: dict[str, type] = {topic: message_class(kind) for topic, kind in SERIES_TOPICS.items()}
+#: what the attitude node publishes per tick besides the command (the laws' internals only where a law has them)
+ATTITUDE_TICK_TOPICS = [t for t in TOPICS if t.startswith("debug/attitude/")]
 
 
 def expected_topics(attitude_only: bool) -> list[str]:
@@ -101,8 +103,16 @@ class Monitor(Node):
         return cb
 
     def ticks(self) -> int:
-        """Attitude ticks answered so far (motor commands with distinct stamps)."""
-        return len(self.by_stamp["command/motor_speed"])
+        """Attitude ticks heard whole so far: stamps of a motor command and of every attitude topic heard in the run.
+
+        The attitude node sends a tick's command first (the sim waits for it) and its
+        telemetry after, so a command alone does not yet make a complete row.
+        """
+        motor = self.by_stamp.get("command/motor_speed")
+        if not motor:
+            return 0
+        rest = [d for t in ATTITUDE_TICK_TOPICS if (d := self.by_stamp.get(t))]
+        return len(motor.keys() & set.intersection(*(set(d) for d in rest))) if rest else len(motor)
 
     def series(self) -> dict[str, np.ndarray]:
         """Time series in the runner's layout (see :func:`hexrotor_control.series.build_series`)."""

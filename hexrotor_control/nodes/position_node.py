@@ -26,7 +26,6 @@ import sys
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
-from nav_msgs.msg import Odometry
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
 from hexrotor_control.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups, warm_up
@@ -47,9 +46,9 @@ from .common import (
     odometry_arrays,
     qos,
     run_node,
-    setpoint_msgs,
+    setpoint_bytes,
     trajectory_reference,
-    vector_msg,
+    vector_bytes,
 )
 from .lockstep import InputWait, TickCache
 
@@ -108,7 +107,7 @@ class PositionNode(ControllerNode):
         self.debug_pubs = {k: self.counted_publisher(Vector3Stamped, f"debug/position/{k}", q) for k in ("sliding_surface", "disturbance_estimate", "force")}
         self.declare_inputs(q, groups["inputs"])
         self.lockstep = lockstep
-        self.create_subscription(Odometry, "odometry", self._on_odometry, q)
+        self.subscribe_odometry(q)
         self.create_subscription(MultiDOFJointTrajectory, "command/trajectory", self._on_reference, q)
         self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
         self.start_ticks(cfg.position_rate)
@@ -157,12 +156,11 @@ class PositionNode(ControllerNode):
             except FloatingPointError as exc:
                 self.accept("odometry", f"control law failed ({exc})")
                 sp = self.failsafe.level()
-        q, th = setpoint_msgs(ns, sp)
+        q, th = setpoint_bytes(ns, sp)
         dbg = self.loop.law.debug()
-        out = [(self.debug_pubs["force"], vector_msg(ns, WORLD_FRAME, self.loop.force))]
+        out = [(self.att_pub, q), (self.thrust_pub, th), (self.debug_pubs["force"], vector_bytes(ns, WORLD_FRAME, self.loop.force))]  # the setpoint first
         # internals a law does not have (PID has no sliding surface) are not published as zeros
-        out += [(self.debug_pubs[k], vector_msg(ns, WORLD_FRAME, dbg[k])) for k in ("sliding_surface", "disturbance_estimate") if k in dbg]
-        out += [(self.att_pub, q), (self.thrust_pub, th)]
+        out += [(self.debug_pubs[k], vector_bytes(ns, WORLD_FRAME, dbg[k])) for k in ("sliding_surface", "disturbance_estimate") if k in dbg]
         self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode]))
 
     def diagnostic_values(self, ns: int) -> dict[str, object]:

@@ -8,9 +8,12 @@ up and no start-up order is needed. At the end of the scenario the node exits wi
 if the vehicle diverges (non-finite state, upside down) it stops there and exits with code 3.
 
 Wall clock (``lockstep:=false``): the same start as lockstep (tick 0, re-sent until its
-command arrives); from then on a steady wall timer advances the plant at
-``real_time_factor`` times real time, publishing ``/clock`` and odometry every tick with the
-latest motor command held.
+command arrives); from then on a steady wall timer publishes a tick every period (at
+``real_time_factor`` times real time), odometry first and then ``/clock``: the odometry is
+the controllers' deadline. The plant integrates a tick as soon as that tick's command
+arrives, so the timer only publishes; a command that has not arrived when the timer fires
+is late (counted), and the plant integrates the tick with the last command held, as an ESC
+holds its last command.
 """
 
 from __future__ import annotations
@@ -25,6 +28,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
 
+from hexrotor_control.cdr import read_joint_state
 from hexrotor_control.loops import RATE_PARAMS
 from hexrotor_control.params import ParamSpec
 from hexrotor_control.safety import Link, motor_problem
@@ -32,7 +36,7 @@ from hexrotor_control.timing import Histogram
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import SimulatedVehicle, warm_up_plant
 
-from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, from_msg_time, odometry_msg, qos, run_node, to_msg_time
+from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, from_msg_time, odometry_bytes, qos, run_node, to_msg_time
 
 PARAMS: tuple[ParamSpec, ...] = (
     *RATE_PARAMS,
@@ -69,11 +73,12 @@ class SimNode(GraphNode):
         self.exit_code: int | None = None  # set when the run is over and the process should end
         self.failure: str | None = None
         self.odom_pub = self.counted_publisher(Odometry, "odometry", q)
-        self._odom_msg = Odometry()  # refilled every tick (rclpy serialises on publish)
+        self._fill_odometry()
+        self.published_ns = 0  # stamp of the last tick published (the vehicle may be a tick ahead on the wall clock)
         self.clock_pub = self.counted_publisher(ClockMsg, "/clock", q) if p["publish_clock"] else None
         self.declare_inputs(q)
         self.command_link = Link("command/motor_speed", sc.message_faults)
-        self.create_subscription(JointState, "command/motor_speed", self._on_command, q)
+        self.create_subscription(JointState, "command/motor_speed", self._on_command_data, q, raw=True)
         self.resends = 0
         self.latency = Histogram()  # odometry published -> the tick's command received, wall time
         self.late_commands = 0  # wall clock: ticks integrated before their own command had arrived
@@ -96,8 +101,8 @@ class SimNode(GraphNode):
             self._tick_timer = self.create_timer(self.vehicle.period / self._rtf, self._wall_tick, clock=self._steady)
 
     def now_ns(self) -> int | None:
-        """The sim owns time: its clock is the vehicle's."""
-        return self.vehicle.stamp_ns
+        """The sim owns time: its clock is the last tick it published."""
+        return self.published_ns
 
     def diagnostic_values(self, ns: int) -> dict[str, object]:
         """Rotor commands lost to message faults."""
@@ -122,14 +127,24 @@ class SimNode(GraphNode):
         }
 
     # ---------------------------------------------------------------- publish
-    def _publish_tick(self, count: bool = True) -> None:
+    def _fill_odometry(self) -> None:
+        """The current tick's odometry sample, as the bytes the next publish (and any re-send) sends."""
         v = self.vehicle
-        ns = v.stamp_ns
+        p, vel, q, w = v.measure()
+        self._odom_data = odometry_bytes(v.stamp_ns, p, vel, q, w)
+
+    def _publish_clock(self, ns: int) -> None:
         if self.clock_pub is not None:
             self.clock_pub.publish(ClockMsg(clock=to_msg_time(ns)))
-        p, vel, q, w = v.measure()
+
+    def _publish_tick(self, count: bool = True) -> None:
+        ns = self.published_ns = self.vehicle.stamp_ns
+        if self.lockstep:  # lockstep: the nodes' clocks move before the tick's odometry arrives
+            self._publish_clock(ns)
         self._t_pub = time.perf_counter_ns()
-        self.odom_pub.publish(odometry_msg(ns, p, vel, q, w, self._odom_msg))
+        self.odom_pub.publish(self._odom_data)
+        if not self.lockstep:  # wall clock: the odometry is the deadline, the clock follows it
+            self._publish_clock(ns)
         if count:
             diag = self.diagnostics(ns, "running")
             if diag is not None:
@@ -161,7 +176,8 @@ class SimNode(GraphNode):
             self._publish_tick(count=False)
 
     # ---------------------------------------------------------------- advance
-    def _advance(self, command: np.ndarray) -> None:
+    def _integrate(self, command: np.ndarray) -> bool:
+        """Hold ``command`` over the current tick and step to the next (its odometry filled in); False when the run ends there."""
         v = self.vehicle
         v.apply(command)
         reason = v.health(None)
@@ -169,11 +185,21 @@ class SimNode(GraphNode):
             self.failure = f"diverged at t={v.t:.3f} s: {reason}"
             self.get_logger().error(self.failure)
             self._finish()
-            return
+            return False
         if v.done:
             self._finish()
-            return
-        self._publish_tick()
+            return False
+        self._fill_odometry()
+        return True
+
+    def _advance(self, command: np.ndarray) -> None:
+        if self._integrate(command):
+            self._publish_tick()
+
+    def _on_command_data(self, data: bytes) -> None:
+        msg = self.decoded("command/motor_speed", read_joint_state, data)
+        if msg is not None:
+            self._on_command(msg)
 
     def _on_command(self, msg: JointState) -> None:
         """A rotor command: checked, passed through the scenario's message faults, clamped by the plant.
@@ -184,7 +210,8 @@ class SimNode(GraphNode):
         if self.finished:
             return
         ns = from_msg_time(msg.header.stamp)
-        if ns == self.vehicle.stamp_ns and ns != self._answered:  # first answer to this tick (tick 0: start-up, not timed)
+        first = ns == self.published_ns and ns != self._answered  # first answer to the tick out (tick 0: start-up, not timed)
+        if first:
             now = time.perf_counter_ns()
             if self._t_first is None:
                 self._t_first = now
@@ -195,12 +222,17 @@ class SimNode(GraphNode):
             return
         if self.accept("command/motor_speed", motor_problem(msg)):
             self.command_link.offer(ns, np.asarray(msg.velocity, dtype=float))
-        if self.lockstep and ns == self.vehicle.stamp_ns:  # (an earlier stamp answers a re-sent tick)
-            self._advance(self._command())
-        elif not self.lockstep and not self.running and ns == self.vehicle.stamp_ns:
+        if self.lockstep:
+            if ns == self.vehicle.stamp_ns:  # (an earlier stamp answers a re-sent tick)
+                self._advance(self._command())
+            return
+        if not first:
+            return
+        if not self.running:
             self.running = True  # tick 0 answered: real time starts now, on the tick timer's phase
             self.wall_start = time.monotonic()
             self._tick_timer.reset()
+        self._integrate(self._command())  # ahead of the timer, which then only publishes
 
     def _command(self) -> np.ndarray:
         """The command the plant holds now: the newest one the link lets through, else the last applied."""
@@ -213,11 +245,13 @@ class SimNode(GraphNode):
         v = self.vehicle
         # the timer fires at wall_start + n periods: rounding keeps a late or early firing on its own tick
         # (truncating would turn a firing 0.1 ms early into no tick, then two back to back)
-        due = round((time.monotonic() - self.wall_start) * self._rtf / v.period)
-        while v.tick < due and not self.finished:
-            if self._answered != v.stamp_ns:
+        due = round((time.monotonic() - self.wall_start) * self._rtf / v.period) * v.period_ns
+        while self.published_ns < due and not self.finished:
+            if v.stamp_ns == self.published_ns:  # the command of the tick out has not arrived: integrate with the one held
                 self.late_commands += 1
-            self._advance(self._command())
+                if not self._integrate(self._command()):
+                    return
+            self._publish_tick()
 
     def _finish(self) -> None:
         self.finished = True

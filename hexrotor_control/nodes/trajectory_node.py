@@ -18,6 +18,7 @@ from geometry_msgs.msg import PoseStamped, QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry, Path
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
+from hexrotor_control.cdr import stamp_ns
 from hexrotor_control.loops import RATE_PARAMS
 from hexrotor_control.params import ParamSpec
 from hexrotor_control.safety import pose_problem
@@ -37,7 +38,7 @@ from .common import (
     from_msg_time,
     qos,
     run_node,
-    setpoint_msgs,
+    setpoint_bytes,
     to_msg_time,
     trajectory_msg,
 )
@@ -83,7 +84,7 @@ class TrajectoryNode(GraphNode):
         self.create_subscription(PoseStamped, "command/pose", self._on_goal, q)
         # both time modes: the odometry ticks of the position grid (on the wall clock too, so
         # that tick 0 has a reference and the graph starts closed-loop)
-        self.create_subscription(Odometry, "odometry", self._on_odometry, q)
+        self.create_subscription(Odometry, "odometry", self._on_odometry_data, q, raw=True)  # only its stamp is read
 
     def _path(self) -> Path:
         """The scenario's reference sampled at 10 Hz, as nav_msgs/Path in ``world``."""
@@ -112,16 +113,23 @@ class TrajectoryNode(GraphNode):
         self.last_ns = ns
         if self.attitude_only:
             af = self.airframe
-            q, th = setpoint_msgs(ns, attitude_setpoint(self.scenario, t, af.mass, af.gravity))
+            q, th = setpoint_bytes(ns, attitude_setpoint(self.scenario, t, af.mass, af.gravity))
             out = [(self.att_pub, q), (self.thrust_pub, th)]
         else:
             out = [(self.traj_pub, trajectory_msg(ns, self.reference_at(t)))]
         self.tick.answer(ns, self.with_diagnostics(out, ns, "goal" if self.goal is not None else "scenario"))
 
+    def _on_odometry_data(self, data: bytes) -> None:
+        ns = self.decoded("odometry", stamp_ns, data)
+        if ns is not None:
+            self._on_tick(ns)
+
     def _on_odometry(self, msg: Odometry) -> None:
+        self._on_tick(from_msg_time(msg.header.stamp))
+
+    def _on_tick(self, ns: int) -> None:
         if not self.observers_matched():
             return  # lockstep start: the sim re-sends this tick until it is answered
-        ns = from_msg_time(msg.header.stamp)
         if not self.stamp_ok("odometry", ns) or not self.tick.due(ns):
             return
         self._publish(ns)
