@@ -184,14 +184,23 @@ def graph_in_process(scenario: str, executor: str, domain_id: int, lockstep: boo
             rclpy.shutdown(context=ctx)
 
 
-def _processes(commands: dict[str, list[str]], domain_id: int, stats: dict[str, Path], timeout: float, nice: dict[str, int] | None = None) -> list[dict]:
-    """Start one process per command (``nice``: niceness by name); wait for ``sim`` to exit, stop the rest; their stats files."""
+def _processes(
+    commands: dict[str, list[str]],
+    domain_id: int,
+    stats: dict[str, Path],
+    timeout: float,
+    nice: dict[str, int] | None = None,
+    cpus: dict[str, set[int] | None] | None = None,
+) -> list[dict]:
+    """Start one process per command (``nice``, ``cpus``: by name, as the bringup places them); wait for ``sim`` to exit, stop the rest; their stats files."""
     from .bringup import start_process, stop
 
-    nice = nice or {}
+    nice, cpus = nice or {}, cpus or {}
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    procs = {name: start_process(cmd, env, nice.get(name, 0), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE) for name, cmd in commands.items()}
+    procs = {
+        name: start_process(cmd, env, nice.get(name, 0), cpus.get(name), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE) for name, cmd in commands.items()
+    }
     try:
         rc = procs["sim"].wait(timeout=timeout)
     finally:
@@ -208,7 +217,7 @@ def graph_multiprocess(scenario: str, domain_id: int, lockstep: bool = True, tim
     key = {n: "sim" if n == "sim_node" else n for n in spec.nodes()}
     commands = {key[n]: [sys.executable, "-m", f"hexrotor_control.nodes.{n}", *spec.ros_args(n)] for n in spec.nodes()}
     stats = {n: spec.stats_file(n) for n in spec.nodes()}
-    return _processes(commands, domain_id, stats, timeout, {key[n]: spec.niceness(n) for n in spec.nodes()})
+    return _processes(commands, domain_id, stats, timeout, {key[n]: spec.niceness(n) for n in spec.nodes()}, {key[n]: spec.cpus(n) for n in spec.nodes()})
 
 
 def floor_multiprocess(ticks: int, domain_id: int, folder: Path, timeout: float = 600.0) -> list[dict]:

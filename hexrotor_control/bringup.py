@@ -43,6 +43,8 @@ NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
 #: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
 SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10}
+#: The 250 Hz chain: on the wall clock it gets a CPU of its own (:meth:`GraphSpec.cpus`).
+FAST_NODES = ("sim_node", "attitude_node")
 
 
 @dataclass
@@ -59,6 +61,7 @@ class GraphSpec:
     record: str | None = None  # output folder of the bag, None = no recording
     bag_name: str = ""
     monitor: bool = True  # the bringup's monitor observes the graph (off for benchmarks)
+    pin_cpus: bool = True  # wall clock: the 250 Hz chain on a CPU of its own (see cpus())
     parameters: dict[str, dict[str, object]] = field(default_factory=dict)  # more per-node settings
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
 
@@ -84,6 +87,24 @@ class GraphSpec:
         it (an unprivileged process can only lower its own priority). Lockstep has no deadlines.
         """
         return 0 if self.lockstep else SLOW_NODE_NICENESS.get(node, 0)
+
+    def cpus(self, node: str) -> set[int] | None:
+        """CPUs a node's process may run on (None: wherever the scheduler puts it).
+
+        On the wall clock, with two CPUs or more, the 250 Hz chain (sim and attitude node) runs
+        on the first CPU this process may use and every other node (and the bringup's
+        monitor) on the rest, so the 50 Hz nodes' bursts on the position grid never stand
+        between a tick's odometry and its rotor command. On the 2-core benchmark machine this
+        halved the attitude loop's jitter p99 (docs/performance.md). Lockstep, a single CPU
+        and ``pin_cpus=False`` (``--no-pin-cpus``: several graphs on one machine) leave it to
+        the scheduler.
+        """
+        if self.lockstep or not self.pin_cpus:
+            return None
+        avail = sorted(os.sched_getaffinity(0))
+        if len(avail) < 2:
+            return None
+        return {avail[0]} if node in FAST_NODES else set(avail[1:])
 
     def stats_file(self, node: str) -> Path:
         """Where a node writes its publication counts at shutdown."""
@@ -173,13 +194,15 @@ def _pdeathsig() -> None:  # runs in the child before exec
         pass
 
 
-def start_process(cmd: list[str], env: dict[str, str], nice: int = 0, **kwargs) -> subprocess.Popen:  # noqa: ANN003
-    """Start a node process that dies with this one, at niceness ``nice``."""
+def start_process(cmd: list[str], env: dict[str, str], nice: int = 0, cpus: set[int] | None = None, **kwargs) -> subprocess.Popen:  # noqa: ANN003
+    """Start a node process that dies with this one, at niceness ``nice``, on ``cpus`` (None: any)."""
 
     def pre() -> None:
         _pdeathsig()
         if nice:
             os.nice(nice)
+        if cpus:
+            os.sched_setaffinity(0, cpus)
 
     return subprocess.Popen(cmd, env=env, preexec_fn=pre, **kwargs)
 
@@ -334,10 +357,14 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
     ex.add_node(mon)
     procs: dict[str, subprocess.Popen] = {}
     code = 0
+    own_cpus = os.sched_getaffinity(0)
+    monitor_cpus = spec.cpus("monitor")  # the monitor hears every topic: it runs with the slower nodes
     try:
+        if monitor_cpus:
+            os.sched_setaffinity(0, monitor_cpus)
         for name in spec.nodes():
             cmd = [sys.executable, "-m", f"hexrotor_control.nodes.{name}", *spec.ros_args(name)]
-            procs[name] = start_process(cmd, env, spec.niceness(name))
+            procs[name] = start_process(cmd, env, spec.niceness(name), spec.cpus(name))
             print(f"started {name} (pid {procs[name].pid})", file=sys.stderr, flush=True)
         end = time.monotonic() + timeout
         while True:
@@ -375,6 +402,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
         code = 130
     finally:
         stop(procs)
+        os.sched_setaffinity(0, own_cpus)
     result = score(mon, spec.scenario, spec) if code == 0 else None
     if result is not None:
         if spec.lockstep:  # every tick is answered in lockstep; anything less is a fault
@@ -440,6 +468,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--single-process", action="store_true", help="all nodes in this process, one executor")
     ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor for --single-process")
     ap.add_argument("--real-time", action="store_true", help="1x wall clock instead of lockstep")
+    ap.add_argument(
+        "--no-pin-cpus", action="store_true", help="--real-time: leave every process to the scheduler (default: the 250 Hz chain on a CPU of its own)"
+    )
     ap.add_argument("--domain-id", type=int, default=int(os.environ.get("ROS_DOMAIN_ID", "0")), help="ROS domain id")
     ap.add_argument("--timeout", type=float, default=600.0, help="give up after this many seconds of wall time")
     ap.add_argument("--no-figures", action="store_true", help="with --record: no figures from the bag")
@@ -448,7 +479,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
     a = ap.parse_args(argv)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    spec = GraphSpec(a.scenario, a.position_controller, a.attitude_controller, a.params, a.namespace, lockstep=not a.real_time, record=a.record)
+    spec = GraphSpec(
+        a.scenario, a.position_controller, a.attitude_controller, a.params, a.namespace, lockstep=not a.real_time, record=a.record, pin_cpus=not a.no_pin_cpus
+    )
     try:
         spec.nodes()
         cfg = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller)

@@ -97,3 +97,16 @@ def test_parameter_overrides_reach_the_node(ros_context):
         assert node.get_parameter("controller").value == "smc"
     finally:
         node.destroy_node()
+
+
+def test_wall_clock_places_the_250_hz_chain_on_a_cpu_of_its_own(monkeypatch):
+    """--real-time: sim and attitude node on the first CPU, every other node on the rest; lockstep and --no-pin-cpus leave it to the scheduler."""
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {3, 1, 2})
+    spec = GraphSpec("helix", lockstep=False, record="/tmp/unused")
+    place = {n: spec.cpus(n) for n in [*spec.nodes(), "monitor"]}
+    assert place["sim_node"] == place["attitude_node"] == {1}
+    assert all(place[n] == {2, 3} for n in ("trajectory_node", "position_node", "recorder_node", "monitor"))
+    assert all(GraphSpec("helix").cpus(n) is None for n in spec.nodes())  # lockstep
+    assert all(GraphSpec("helix", lockstep=False, pin_cpus=False).cpus(n) is None for n in spec.nodes())
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0})
+    assert all(spec.cpus(n) is None for n in spec.nodes())  # one CPU: nothing to separate
