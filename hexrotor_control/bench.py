@@ -313,10 +313,28 @@ def bench_lockstep(domain: int, folder: Path, repeats: int = 3) -> list[dict]:
 
 
 # --------------------------------------------------------------- d. wall clock
+def cpu_times() -> list[int] | None:
+    """The machine's CPU time counters (``/proc/stat`` first line: user nice system idle iowait irq softirq steal), None off Linux."""
+    try:
+        with open("/proc/stat", encoding="ascii") as f:
+            return [int(x) for x in f.readline().split()[1:9]]
+    except (OSError, ValueError):
+        return None
+
+
 def bench_wall_clock(domain: int, folder: Path, duration: float = 30.0) -> dict:
-    """The graph on the wall clock (one process per node, as the bringup runs it) for ``duration`` s."""
+    """The graph on the wall clock (one process per node, as the bringup runs it) for ``duration`` s.
+
+    Also the share of the machine's CPU time the hypervisor took (``steal``) during the run: on
+    a shared virtual machine it stops a process for milliseconds at a time, which no code can hide.
+    """
+    before = cpu_times()
     stats = graph_multiprocess(scenario_file(folder, duration), domain, lockstep=False)
+    after = cpu_times()
     out = {"duration": duration, "sim": _sim_timing(stats)}
+    if before and after:
+        d = [b - a for a, b in zip(before, after)]
+        out["steal_pct"] = 100.0 * d[7] / max(sum(d), 1)
     for st in stats:
         name = st["node"].strip("/")
         if "period" in st.get("timing", {}):
@@ -525,7 +543,8 @@ def report(m: dict) -> str:
         "",
         f"## d. Wall clock ({wall['duration']:.0f} s)",
         "",
-        f"`hexrotor-bringup --real-time` layout (one process per node), the helix made {wall['duration']:.0f} s long. The loops run "
+        f"`hexrotor-bringup --real-time` layout (one process per node; the sim and the attitude node on a CPU of their own, the others on "
+        f"the rest, as `GraphSpec.cpus` places them), the helix made {wall['duration']:.0f} s long. The loops run "
         "on the odometry ticks; jitter is |wall time between consecutive ticks - period|. A missed step is a tick a loop skipped, "
         "or one the sim integrated before its own motor command had arrived (it then holds the previous one).",
         "",
@@ -541,7 +560,8 @@ def report(m: dict) -> str:
     lines += [
         "",
         f"At the sim: {s['ticks']} ticks, {s['late_commands']} integrated before their command arrived; command latency "
-        f"p50 / p99 / max {lat['p50_us']:.0f} / {lat['p99_us']:.0f} / {lat['max_us']:.0f} us.",
+        f"p50 / p99 / max {lat['p50_us']:.0f} / {lat['p99_us']:.0f} / {lat['max_us']:.0f} us."
+        + (f" The hypervisor took {wall['steal_pct']:.1f} % of the machine's CPU time during the run (steal, /proc/stat)." if "steal_pct" in wall else ""),
         "",
         "## e. Scaling",
         "",

@@ -96,22 +96,43 @@ class Twist(_Fields):
         self.linear, self.angular = linear, angular
 
 
+class _Covariance:
+    """A 6x6 covariance read from the sample's bytes when asked for (the checks never ask)."""
+
+    __slots__ = ("_data", "_at")
+    _ST = struct.Struct("<36d")
+
+    def __init__(self, data: bytes, at: int) -> None:
+        self._data, self._at = data, at
+
+    def get(self) -> tuple[float, ...]:
+        return self._ST.unpack_from(self._data, self._at)
+
+
 class PoseWithCovariance(_Fields):
     """geometry_msgs/PoseWithCovariance."""
 
-    __slots__ = ("pose", "covariance")
+    __slots__ = ("pose", "_covariance")
 
-    def __init__(self, pose: Pose, covariance: tuple[float, ...]) -> None:
-        self.pose, self.covariance = pose, covariance
+    def __init__(self, pose: Pose, covariance: tuple[float, ...] | _Covariance) -> None:
+        self.pose, self._covariance = pose, covariance
+
+    @property
+    def covariance(self) -> tuple[float, ...]:
+        """The 36 values, row-major."""
+        c = self._covariance
+        return c.get() if isinstance(c, _Covariance) else c
 
 
 class TwistWithCovariance(_Fields):
     """geometry_msgs/TwistWithCovariance."""
 
-    __slots__ = ("twist", "covariance")
+    __slots__ = ("twist", "_covariance")
 
-    def __init__(self, twist: Twist, covariance: tuple[float, ...]) -> None:
-        self.twist, self.covariance = twist, covariance
+    def __init__(self, twist: Twist, covariance: tuple[float, ...] | _Covariance) -> None:
+        self.twist, self._covariance = twist, covariance
+
+    covariance = PoseWithCovariance.covariance
 
 
 class Odometry(_Fields):
@@ -133,53 +154,12 @@ class JointState(_Fields):
 
 
 # -------------------------------------------------------------------- reading
-class _Reader:
-    """Sequential CDR reader over one sample (alignment from the payload's start)."""
-
-    __slots__ = ("data", "o")
-
-    def __init__(self, data: bytes) -> None:
-        _check_header(data)
-        self.data = data
-        self.o = 4
-
-    def _align(self, n: int) -> None:
-        r = (self.o - 4) % n
-        if r:
-            self.o += n - r
-
-    def unpack(self, fmt: str, size: int, align: int) -> tuple:
-        self._align(align)
-        try:
-            out = struct.unpack_from("<" + fmt, self.data, self.o)
-        except struct.error:
-            raise DecodeError("sample too short") from None
-        self.o += size
-        return out
-
-    def string(self) -> str:
-        (n,) = self.unpack("I", 4, 4)
-        end = self.o + n
-        if n == 0 or end > len(self.data):
-            raise DecodeError("bad string length")
-        raw = self.data[self.o : end - 1]
-        self.o = end
-        try:
-            return raw.decode()
-        except UnicodeDecodeError:
-            raise DecodeError("string not UTF-8") from None
-
-    def header(self) -> Header:
-        sec, nsec = self.unpack("iI", 8, 4)
-        return Header(Time(sec, nsec), self.string())
-
-    def doubles(self) -> list[float]:
-        (n,) = self.unpack("I", 4, 4)
-        if n == 0:
-            return []
-        if n > (len(self.data) - self.o) // 8:
-            raise DecodeError("bad sequence length")
-        return list(self.unpack(f"{n}d", 8 * n, 8))
+_U32 = struct.Struct("<I")
+_STAMP = struct.Struct("<iI")
+_STRINGS: dict[bytes, str] = {}  # decoded strings by their bytes (bounded)
+_POSE = struct.Struct("<7d")
+_TWIST = struct.Struct("<6d")
+_DOUBLES: dict[int, struct.Struct] = {}
 
 
 def _check_header(data: bytes) -> None:
@@ -190,30 +170,87 @@ def _check_header(data: bytes) -> None:
 def stamp_ns(data: bytes) -> int:
     """The header stamp (ns) of a sample of any message that starts with a std_msgs/Header."""
     _check_header(data)
-    sec, nsec = struct.unpack_from("<iI", data, 4)
+    sec, nsec = _STAMP.unpack_from(data, 4)
     return sec * NS_PER_S + nsec
+
+
+def _text(data: bytes, at: int) -> tuple[str, int]:
+    """The CDR string at payload offset ``at`` (a multiple of 4) and the offset after it."""
+    try:
+        (n,) = _U32.unpack_from(data, at)
+    except struct.error:
+        raise DecodeError("sample too short") from None
+    start, end = at + 4, at + 4 + n
+    if n == 0 or end > len(data):
+        raise DecodeError("bad string length")
+    raw = data[start : end - 1]
+    text = _STRINGS.get(raw)  # frame ids and joint names repeat in every sample
+    if text is None:
+        try:
+            text = raw.decode()
+        except UnicodeDecodeError:
+            raise DecodeError("string not UTF-8") from None
+        if len(_STRINGS) < 1024:
+            _STRINGS[raw] = text
+    return text, end
+
+
+def _aligned(o: int, n: int) -> int:
+    return o + (-(o - 4) % n)
 
 
 def read_odometry(data: bytes) -> Odometry:
     """nav_msgs/Odometry from its CDR bytes (:class:`DecodeError` if they are not one)."""
-    r = _Reader(data)
-    h = r.header()
-    child = r.string()
-    v = r.unpack("85d", 680, 8)
-    pose = PoseWithCovariance(Pose(Vector3(v[0], v[1], v[2]), Quaternion(v[3], v[4], v[5], v[6])), v[7:43])
-    twist = TwistWithCovariance(Twist(Vector3(v[43], v[44], v[45]), Vector3(v[46], v[47], v[48])), v[49:85])
-    return Odometry(h, child, pose, twist)
+    _check_header(data)
+    sec, nsec = _STAMP.unpack_from(data, 4)
+    frame, o = _text(data, 12)
+    child, o = _text(data, _aligned(o, 4))
+    o = _aligned(o, 8)
+    if len(data) < o + 680:
+        raise DecodeError("sample too short")
+    px, py, pz, qx, qy, qz, qw = _POSE.unpack_from(data, o)
+    vx, vy, vz, wx, wy, wz = _TWIST.unpack_from(data, o + 344)
+    pose = PoseWithCovariance(Pose(Vector3(px, py, pz), Quaternion(qx, qy, qz, qw)), _Covariance(data, o + 56))
+    twist = TwistWithCovariance(Twist(Vector3(vx, vy, vz), Vector3(wx, wy, wz)), _Covariance(data, o + 392))
+    return Odometry(Header(Time(sec, nsec), frame), child, pose, twist)
+
+
+def _doubles(data: bytes, at: int) -> tuple[list[float], int]:
+    """The CDR sequence of doubles at payload offset ``at`` (a multiple of 4) and the offset after it."""
+    try:
+        (n,) = _U32.unpack_from(data, at)
+    except struct.error:
+        raise DecodeError("sample too short") from None
+    if n == 0:
+        return [], at + 4
+    o = _aligned(at + 4, 8)
+    if n > (len(data) - o) // 8:
+        raise DecodeError("bad sequence length")
+    st = _DOUBLES.get(n) or _DOUBLES.setdefault(n, struct.Struct(f"<{n}d"))
+    return list(st.unpack_from(data, o)), o + 8 * n
 
 
 def read_joint_state(data: bytes) -> JointState:
     """sensor_msgs/JointState from its CDR bytes (:class:`DecodeError` if they are not one)."""
-    r = _Reader(data)
-    h = r.header()
-    (n,) = r.unpack("I", 4, 4)
+    _check_header(data)
+    sec, nsec = _STAMP.unpack_from(data, 4)
+    frame, o = _text(data, 12)
+    o = _aligned(o, 4)
+    try:
+        (n,) = _U32.unpack_from(data, o)
+    except struct.error:
+        raise DecodeError("sample too short") from None
     if n > len(data):
         raise DecodeError("bad sequence length")
-    names = [r.string() for _ in range(n)]
-    return JointState(h, names, r.doubles(), r.doubles(), r.doubles())
+    o += 4
+    names = []
+    for _ in range(n):
+        name, o = _text(data, _aligned(o, 4))
+        names.append(name)
+    position, o = _doubles(data, _aligned(o, 4))
+    velocity, o = _doubles(data, _aligned(o, 4))
+    effort, _ = _doubles(data, _aligned(o, 4))
+    return JointState(Header(Time(sec, nsec), frame), names, position, velocity, effort)
 
 
 # -------------------------------------------------------------------- writing

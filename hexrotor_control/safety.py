@@ -202,9 +202,9 @@ def input_limits(values: dict[str, Any] | None = None) -> dict[str, Any]:
 def safe_rotor_command(w: np.ndarray, w_max: float) -> np.ndarray | None:
     """``w`` clipped to ``[0, w_max]``, or None when it is not six finite numbers."""
     w = np.asarray(w, dtype=float)
-    if w.shape != (6,) or not np.all(np.isfinite(w)):
+    if w.shape != (6,) or not np.isfinite(w).all():
         return None
-    return np.clip(w, 0.0, w_max)
+    return np.minimum(np.maximum(w, 0.0), w_max)  # np.clip's dispatch costs more than the clipping, per tick
 
 
 # ------------------------------------------------------------------ link faults

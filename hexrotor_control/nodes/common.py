@@ -152,9 +152,9 @@ def vector_writer(frame: str) -> cdr.Vector3StampedWriter:
 
 def odometry_bytes(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float]) -> bytes:
     """nav_msgs/Odometry (CDR): pose in ``world``, twist in ``base_link`` (REP 103/105 convention)."""
-    x, y, z, w = (float(c) for c in q)
-    vb = rotate((-x, -y, -z, w), tuple(float(c) for c in v_world))
-    return ODOMETRY_WRITER.pack(ns, tuple(float(c) for c in p), (x, y, z, w), vb, tuple(float(c) for c in w_body))
+    x, y, z, w = map(float, q)
+    vb = rotate((-x, -y, -z, w), tuple(map(float, v_world)))
+    return ODOMETRY_WRITER.pack(ns, p, (x, y, z, w), vb, w_body)
 
 
 def odometry_msg(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float]) -> Odometry:
