@@ -622,3 +622,11 @@ def test_tick_cache_replays_only_a_re_sent_tick():
     assert not cache.due(0)  # the sim re-sent tick 0: replayed
     assert sent == ["answer 0", "answer 0"]
     assert cache.due(20) and sent == ["answer 0", "answer 0"]
+
+
+def test_wall_clock_timer_firing_counts_for_its_own_tick_until_three_quarters_late():
+    from hexrotor_control.nodes.sim_node import due_tick
+
+    p = 0.004
+    assert [due_tick(10 * p + d, p) for d in (-0.0011, -0.0001, 0.0, 0.0026, 0.0029)] == [9, 10, 10, 10, 10]
+    assert due_tick(10 * p + 0.0031, p) == 11  # a whole tick behind: caught up

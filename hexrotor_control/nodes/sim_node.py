@@ -18,6 +18,7 @@ holds its last command.
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 
@@ -49,6 +50,22 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("exit_at_end", True, description="exit (code 0) when the scenario's duration is reached"),
     ParamSpec("min_subscribers", 0, 0, 1000, "", "lockstep: wait for this many odometry subscribers before tick 0"),
 )
+
+
+#: Wall clock: how early (in periods) a timer firing may come and still count for its tick.
+DUE_EARLY = 0.25
+
+
+def due_tick(elapsed: float, period: float) -> int:
+    """The tick a wall-clock timer firing ``elapsed`` s of sim time after the start is for.
+
+    The timer fires at start + n periods. A firing counts for its own tick from a quarter
+    period early to three quarters late: truncating turned a firing 0.1 ms early into no tick
+    and then two back to back; rounding turned one 2.5 ms late (a stalled process) into two
+    back to back, the second before its command could arrive. Only a whole tick of lag is
+    caught up, so sim time stays within one period of real time.
+    """
+    return math.floor(elapsed / period + DUE_EARLY)
 
 
 class SimNode(GraphNode):
@@ -243,9 +260,7 @@ class SimNode(GraphNode):
         if self.finished or not self.running:
             return
         v = self.vehicle
-        # the timer fires at wall_start + n periods: rounding keeps a late or early firing on its own tick
-        # (truncating would turn a firing 0.1 ms early into no tick, then two back to back)
-        due = round((time.monotonic() - self.wall_start) * self._rtf / v.period) * v.period_ns
+        due = due_tick((time.monotonic() - self.wall_start) * self._rtf, v.period) * v.period_ns
         while self.published_ns < due and not self.finished:
             if v.stamp_ns == self.published_ns:  # the command of the tick out has not arrived: integrate with the one held
                 self.late_commands += 1
