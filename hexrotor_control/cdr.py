@@ -199,8 +199,8 @@ def _aligned(o: int, n: int) -> int:
     return o + (-(o - 4) % n)
 
 
-def read_odometry(data: bytes) -> Odometry:
-    """nav_msgs/Odometry from its CDR bytes (:class:`DecodeError` if they are not one)."""
+def _odometry_layout(data: bytes) -> tuple[int, str, str, int]:
+    """Stamp (ns), frames and the offset of the pose in an Odometry sample."""
     _check_header(data)
     sec, nsec = _STAMP.unpack_from(data, 4)
     frame, o = _text(data, 12)
@@ -208,11 +208,26 @@ def read_odometry(data: bytes) -> Odometry:
     o = _aligned(o, 8)
     if len(data) < o + 680:
         raise DecodeError("sample too short")
+    return sec * NS_PER_S + nsec, frame, child, o
+
+
+def read_odometry_values(data: bytes) -> tuple[int, str, str, tuple[float, ...]]:
+    """Stamp (ns), ``frame_id``, ``child_frame_id`` and the 13 values of :func:`hexrotor_control.series.odometry_values`.
+
+    What the nodes take from every odometry sample: no objects, a third of :func:`read_odometry`'s cost.
+    """
+    ns, frame, child, o = _odometry_layout(data)
+    return ns, frame, child, _POSE.unpack_from(data, o) + _TWIST.unpack_from(data, o + 344)
+
+
+def read_odometry(data: bytes) -> Odometry:
+    """nav_msgs/Odometry from its CDR bytes (:class:`DecodeError` if they are not one)."""
+    ns, frame, child, o = _odometry_layout(data)
     px, py, pz, qx, qy, qz, qw = _POSE.unpack_from(data, o)
     vx, vy, vz, wx, wy, wz = _TWIST.unpack_from(data, o + 344)
     pose = PoseWithCovariance(Pose(Vector3(px, py, pz), Quaternion(qx, qy, qz, qw)), _Covariance(data, o + 56))
     twist = TwistWithCovariance(Twist(Vector3(vx, vy, vz), Vector3(wx, wy, wz)), _Covariance(data, o + 392))
-    return Odometry(Header(Time(sec, nsec), frame), child, pose, twist)
+    return Odometry(Header(Time(*divmod(ns, NS_PER_S)), frame), child, pose, twist)
 
 
 def _doubles(data: bytes, at: int) -> tuple[list[float], int]:
@@ -228,6 +243,28 @@ def _doubles(data: bytes, at: int) -> tuple[list[float], int]:
         raise DecodeError("bad sequence length")
     st = _DOUBLES.get(n) or _DOUBLES.setdefault(n, struct.Struct(f"<{n}d"))
     return list(st.unpack_from(data, o)), o + 8 * n
+
+
+def read_joint_velocity(data: bytes) -> tuple[int, list[float]]:
+    """Stamp (ns) and ``velocity`` of a sensor_msgs/JointState sample, the names skipped unread (what the sim takes)."""
+    _check_header(data)
+    sec, nsec = _STAMP.unpack_from(data, 4)
+    _, o = _text(data, 12)
+    o = _aligned(o, 4)
+    try:
+        (n,) = _U32.unpack_from(data, o)
+        o += 4
+        for _ in range(min(n, len(data))):
+            o = _aligned(o, 4)
+            (k,) = _U32.unpack_from(data, o)
+            o += 4 + k
+    except struct.error:
+        raise DecodeError("sample too short") from None
+    if n > len(data) or o > len(data):
+        raise DecodeError("bad sequence length")
+    _, o = _doubles(data, _aligned(o, 4))  # position
+    velocity, _ = _doubles(data, _aligned(o, 4))
+    return sec * NS_PER_S + nsec, velocity
 
 
 def read_joint_state(data: bytes) -> JointState:

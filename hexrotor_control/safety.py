@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from .params import ParamSpec, resolve
+from .series import odometry_values
 from .types import AttitudeSetpoint, PositionReference
 
 NS_PER_S = 1_000_000_000
@@ -115,17 +116,23 @@ def stamp_problem(stamp_ns: int, now_ns: int | None, limits: dict[str, Any]) -> 
     return None
 
 
+def odometry_values_problem(frame_id: str, child_frame_id: str, v: Sequence[float], limits: dict[str, Any], world: str, body: str) -> str | None:
+    """Reason an odometry sample (frames and :func:`~hexrotor_control.series.odometry_values`) is refused, or None."""
+    if frame_id != world:
+        return f"frame_id {frame_id!r} (expected {world!r})"
+    if child_frame_id != body:
+        return f"child_frame_id {child_frame_id!r} (expected {body!r})"
+    return (
+        _vector_problem("position", v[0:3], limits["max_position"])
+        or _quaternion_problem(v[3:7], limits["quaternion_tolerance"])
+        or _vector_problem("velocity", v[7:10], limits["max_speed"])
+        or _vector_problem("angular velocity", v[10:13], limits["max_body_rate"])
+    )
+
+
 def odometry_problem(m: Any, limits: dict[str, Any], world: str, body: str) -> str | None:
     """Reason an Odometry message is refused, or None."""
-    pose, twist = m.pose.pose, m.twist.twist
-    return (
-        _frame_problem(m.header, world)
-        or (None if m.child_frame_id == body else f"child_frame_id {m.child_frame_id!r} (expected {body!r})")
-        or _vector_problem("position", _vec(pose.position), limits["max_position"])
-        or _quaternion_problem(_quat(pose.orientation), limits["quaternion_tolerance"])
-        or _vector_problem("velocity", _vec(twist.linear), limits["max_speed"])
-        or _vector_problem("angular velocity", _vec(twist.angular), limits["max_body_rate"])
-    )
+    return odometry_values_problem(m.header.frame_id, m.child_frame_id, odometry_values(m), limits, world, body)
 
 
 def trajectory_problem(m: Any, limits: dict[str, Any], world: str) -> str | None:
@@ -174,14 +181,18 @@ def thrust_problem(m: Any, body: str, max_thrust: float) -> str | None:
     return None
 
 
-def motor_problem(m: Any, n: int = 6) -> str | None:
-    """Reason a JointState rotor command is refused, or None (the range is the plant's to clamp)."""
-    v = m.velocity
+def rotor_speeds_problem(v: Sequence[float], n: int = 6) -> str | None:
+    """Reason a rotor command's speeds (a JointState's ``velocity``) are refused, or None (the range is the plant's to clamp)."""
     if len(v) != n:
         return f"{len(v)} rotor speeds (expected {n})"
     if not _finite(v):
         return "non-finite rotor speed"
     return None
+
+
+def motor_problem(m: Any, n: int = 6) -> str | None:
+    """Reason a JointState rotor command is refused, or None."""
+    return rotor_speeds_problem(m.velocity, n)
 
 
 def pose_problem(m: Any, limits: dict[str, Any], world: str) -> str | None:

@@ -6,6 +6,7 @@ decoded from an MCAP bag by ``mcap-ros2-support`` alike.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -34,13 +35,26 @@ def from_msg_time(t: Any) -> int:
     return t.sec * NS_PER_S + t.nanosec
 
 
+def odometry_values(m: Any) -> tuple[float, ...]:
+    """An Odometry message as 13 plain values: position, quaternion (x, y, z, w), body velocity, body rates.
+
+    The nodes keep odometry samples in this form (:func:`hexrotor_control.cdr.read_odometry_values`
+    reads it straight from a sample's bytes).
+    """
+    pp, oo = m.pose.pose.position, m.pose.pose.orientation
+    lin, ang = m.twist.twist.linear, m.twist.twist.angular
+    return (pp.x, pp.y, pp.z, oo.x, oo.y, oo.z, oo.w, lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
+
+
+def odometry_value_arrays(v: Sequence[float]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Position, velocity (world), ZYX Euler angles and body rates from :func:`odometry_values`."""
+    q = (v[3], v[4], v[5], v[6])
+    return np.array(v[0:3]), np.array(rotate(q, (v[7], v[8], v[9]))), np.array(quat_to_euler(*q)), np.array(v[10:13])
+
+
 def odometry_arrays(m: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Position, velocity (world), ZYX Euler angles and body rates from an Odometry message."""
-    pp, oo = m.pose.pose.position, m.pose.pose.orientation
-    q = (oo.x, oo.y, oo.z, oo.w)
-    lin, ang = m.twist.twist.linear, m.twist.twist.angular
-    v = rotate(q, (lin.x, lin.y, lin.z))
-    return np.array([pp.x, pp.y, pp.z]), np.array(v), np.array(quat_to_euler(*q)), np.array([ang.x, ang.y, ang.z])
+    return odometry_value_arrays(odometry_values(m))
 
 
 def trajectory_reference(m: Any) -> PositionReference:

@@ -13,7 +13,7 @@ from sensor_msgs.msg import JointState
 from hexrotor_control import cdr
 from hexrotor_control.nodes.common import ROTOR_NAMES, motor_msg, odometry_msg, vector_msg
 from hexrotor_control.safety import motor_problem, odometry_problem
-from hexrotor_control.series import odometry_arrays
+from hexrotor_control.series import odometry_arrays, odometry_values
 
 NS = 12_345_678_901
 #: lengths 0..9 put every field after a string at each alignment
@@ -77,6 +77,20 @@ def test_odometry_reader_reads_rclpy_bytes_as_the_checks_and_conversions_see_the
     assert odometry_problem(m, limits, "elsewhere", "base_link") == odometry_problem(ref, limits, "elsewhere", "base_link") is not None
     for a, b in zip(odometry_arrays(m), odometry_arrays(ref)):
         assert (a == b).all()
+    assert cdr.read_odometry_values(data) == (-NS, frame, "base_link", odometry_values(ref))  # what the nodes keep
+
+
+@pytest.mark.parametrize("names", [ROTOR_NAMES, ["a"], ["abc", "de", "fghij"], []])
+def test_joint_velocity_reader_skips_the_names_and_reads_what_rclpy_wrote(names: list[str]) -> None:
+    ref = JointState()
+    ref.header.stamp.sec, ref.header.stamp.nanosec, ref.header.frame_id = 3, 7, "base_link"
+    ref.name, ref.position, ref.velocity = list(names), [0.5] * len(names), [100.0 + i for i in range(len(names))]
+    assert cdr.read_joint_velocity(serialize_message(ref)) == (3 * 10**9 + 7, ref.velocity.tolist())
+    data = bytearray(serialize_message(ref))
+    if names:
+        data[32:36] = (10**6).to_bytes(4, "little")  # the first name's length, past the end
+        with pytest.raises(cdr.DecodeError):
+            cdr.read_joint_velocity(bytes(data))
 
 
 def test_joint_state_reader_reads_every_sequence() -> None:

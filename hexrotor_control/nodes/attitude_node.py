@@ -45,7 +45,7 @@ from .common import (
     declare_groups,
     from_msg_time,
     motor_bytes,
-    odometry_arrays,
+    odometry_value_arrays,
     qos,
     run_node,
     setpoint_from_msgs,
@@ -162,11 +162,11 @@ class AttitudeNode(ControllerNode):
             self.log_mode(before, mode, ns, {"odometry": self.odom_link.age(ns), "setpoint": self.sp_link.age(ns)})
             self.applied_ns = None
         if mode == "odometry_lost":
-            eta = np.zeros(3) if odo is None else odometry_arrays(odo[1])[2]
+            eta = np.zeros(3) if odo is None else odometry_value_arrays(odo[1])[2]
             cmd = self.failsafe.open_loop(ns)
             self.loop.torque = np.zeros(3)
         else:
-            _, v, eta, w = odometry_arrays(odo[1])
+            _, v, eta, w = odometry_value_arrays(odo[1])
             if mode == "setpoint_lost":
                 self.loop.set_setpoint(self.failsafe.setpoint(ns, eta, float(v[2])))
             elif sp is not None and sp[0] != self.applied_ns:

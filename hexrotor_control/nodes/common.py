@@ -33,8 +33,16 @@ from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectory
 
 from hexrotor_control import cdr
 from hexrotor_control.params import ParameterError, ParamSpec
-from hexrotor_control.safety import INPUT_PARAMS, NOMINAL, odometry_problem, stamp_problem
-from hexrotor_control.series import from_msg_time, odometry_arrays, setpoint_from_msgs, trajectory_reference, vector_array  # noqa: F401 (re-exported)
+from hexrotor_control.safety import INPUT_PARAMS, NOMINAL, odometry_values_problem, stamp_problem
+from hexrotor_control.series import (  # noqa: F401 (re-exported)
+    from_msg_time,
+    odometry_arrays,
+    odometry_value_arrays,
+    odometry_values,
+    setpoint_from_msgs,
+    trajectory_reference,
+    vector_array,
+)
 from hexrotor_control.timing import PeriodMonitor
 from hexrotor_control.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.rotation import euler_to_quat, rotate
@@ -387,8 +395,8 @@ class ControllerNode(GraphNode):
     the latest, and a ROS timer only notices when odometry stops coming, so the failsafe
     engages.
 
-    A subclass sets ``odom_link`` (:class:`~hexrotor_control.safety.Link` of good Odometry
-    messages; they are converted when a tick uses them), ``tick`` (:class:`TickCache`),
+    A subclass sets ``odom_link`` (:class:`~hexrotor_control.safety.Link` of good odometry
+    samples as :func:`~hexrotor_control.series.odometry_values`; converted when a tick uses them), ``tick`` (:class:`TickCache`),
     ``wait`` (:class:`InputWait` of the input a tick may wait for, named ``waits_for``) and
     ``lockstep``, calls :meth:`start_ticks`, and provides :meth:`tick_ready`,
     :meth:`input_seen` and ``_compute(ns)``.
@@ -423,22 +431,26 @@ class ControllerNode(GraphNode):
         raise NotImplementedError
 
     def subscribe_odometry(self, q: QoSProfile) -> None:
-        """``odometry`` taken as bytes and read by :func:`hexrotor_control.cdr.read_odometry` (every sample, a fraction of rclpy's cost)."""
+        """``odometry`` taken as bytes and read by :func:`hexrotor_control.cdr.read_odometry_values` (every sample, a fraction of rclpy's cost)."""
         self.create_subscription(Odometry, "odometry", self._on_odometry_data, q, raw=True)
 
     def _on_odometry_data(self, data: bytes) -> None:
-        msg = self.decoded("odometry", cdr.read_odometry, data)
-        if msg is not None:
-            self._on_odometry(msg)
+        sample = self.decoded("odometry", cdr.read_odometry_values, data)
+        if sample is not None:
+            self._on_odometry_sample(*sample)
 
     def _on_odometry(self, msg: Odometry) -> None:
+        """An Odometry message object (tools, tests): the same path as the bytes."""
+        self._on_odometry_sample(from_msg_time(msg.header.stamp), msg.header.frame_id, msg.child_frame_id, odometry_values(msg))
+
+    def _on_odometry_sample(self, ns: int, frame_id: str, child_frame_id: str, values: tuple[float, ...]) -> None:
+        """One odometry sample: checked, kept in ``odom_link`` as its :func:`~hexrotor_control.series.odometry_values`, and the tick it marks."""
         if not self.observers_matched():
             return  # lockstep start: the sim re-sends this tick until it is answered
-        ns = from_msg_time(msg.header.stamp)
         if not self.stamp_ok("odometry", ns):
             return
-        if self.accept("odometry", odometry_problem(msg, self.limits, WORLD_FRAME, BODY_FRAME)):
-            self.odom_link.offer(ns, msg)
+        if self.accept("odometry", odometry_values_problem(frame_id, child_frame_id, values, self.limits, WORLD_FRAME, BODY_FRAME)):
+            self.odom_link.offer(ns, values)
         if self.tick.due(ns):  # a bad sample still marks the tick (the sim owns time)
             self.tick_ns = ns
             self._try()

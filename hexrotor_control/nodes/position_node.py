@@ -43,7 +43,7 @@ from .common import (
     declare,
     declare_groups,
     from_msg_time,
-    odometry_arrays,
+    odometry_value_arrays,
     qos,
     run_node,
     setpoint_bytes,
@@ -140,7 +140,7 @@ class PositionNode(ControllerNode):
         ref = self.ref_link.latest(ns)
         p = v = None
         if odo is not None:  # converted here, at the position rate, not for every odometry sample
-            p, v, _, _ = odometry_arrays(odo[1])
+            p, v, _, _ = odometry_value_arrays(odo[1])
         before = self.failsafe.mode
         mode = self.failsafe.update(ns, self.odom_link.age(ns), self.ref_link.age(ns), p)
         if mode != before:

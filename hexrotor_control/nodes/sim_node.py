@@ -29,10 +29,10 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
 
-from hexrotor_control.cdr import read_joint_state
+from hexrotor_control.cdr import read_joint_velocity
 from hexrotor_control.loops import RATE_PARAMS
 from hexrotor_control.params import ParamSpec
-from hexrotor_control.safety import Link, motor_problem
+from hexrotor_control.safety import Link, rotor_speeds_problem
 from hexrotor_control.timing import Histogram
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import SimulatedVehicle, warm_up_plant
@@ -214,11 +214,15 @@ class SimNode(GraphNode):
             self._publish_tick()
 
     def _on_command_data(self, data: bytes) -> None:
-        msg = self.decoded("command/motor_speed", read_joint_state, data)
-        if msg is not None:
-            self._on_command(msg)
+        sample = self.decoded("command/motor_speed", read_joint_velocity, data)
+        if sample is not None:
+            self._on_command_sample(*sample)
 
     def _on_command(self, msg: JointState) -> None:
+        """A JointState message object (tools, tests): the same path as the bytes."""
+        self._on_command_sample(from_msg_time(msg.header.stamp), list(msg.velocity))
+
+    def _on_command_sample(self, ns: int, velocity: list[float]) -> None:
         """A rotor command: checked, passed through the scenario's message faults, clamped by the plant.
 
         A bad or lost command leaves the previous one applied (what an ESC does); in lockstep
@@ -226,7 +230,6 @@ class SimNode(GraphNode):
         """
         if self.finished:
             return
-        ns = from_msg_time(msg.header.stamp)
         first = ns == self.published_ns and ns != self._answered  # first answer to the tick out (tick 0: start-up, not timed)
         if first:
             now = time.perf_counter_ns()
@@ -237,8 +240,8 @@ class SimNode(GraphNode):
             self._answered = ns
         if not self.stamp_ok("command/motor_speed", ns):
             return
-        if self.accept("command/motor_speed", motor_problem(msg)):
-            self.command_link.offer(ns, np.asarray(msg.velocity, dtype=float))
+        if self.accept("command/motor_speed", rotor_speeds_problem(velocity)):
+            self.command_link.offer(ns, np.array(velocity))
         if self.lockstep:
             if ns == self.vehicle.stamp_ns:  # (an earlier stamp answers a re-sent tick)
                 self._advance(self._command())
