@@ -278,15 +278,21 @@ def step_figures(stats: list[dict], rate: float) -> dict[str, float]:
     }
 
 
-def bench_lockstep(domain: int, folder: Path, repeats: int = 3) -> list[dict]:
-    """Graph and floor in each layout, back to back, ``repeats`` times; the fastest of each."""
+def bench_lockstep(domain: int, folder: Path, repeats: int = 5) -> list[dict]:
+    """Graph and floor in each layout, back to back, ``repeats`` times.
+
+    The figures of each are its fastest run; the share is the median of the ``repeats``
+    back-to-back pairs' ratios. This shared VM has fast and slow spells lasting seconds to
+    minutes, and the fastest of each side can come from different spells (the floor, whose
+    runs are shorter, the more so): a pair run back to back shares its spell.
+    """
     rate = LoopConfig.from_file("bounded").attitude_rate
     sc = load("helix")
     ticks = round(sc.duration * rate)
     rows = []
     for i, layout in enumerate(("events", "single", "multi")):
         runs = []
-        for r in range(repeats):  # graph and floor alternate; the fastest of each (a shared machine only ever slows a run down)
+        for r in range(repeats):  # graph and floor alternate
             d = domain + 2 * (i * repeats + r)
             if layout == "multi":
                 runs.append((graph_multiprocess("helix", d), floor_multiprocess(ticks, d + 1, folder)))
@@ -301,12 +307,23 @@ def bench_lockstep(domain: int, folder: Path, repeats: int = 3) -> list[dict]:
         diff = max((abs(gc[t] - fc.get(t, 0.0)) * ticks for t in gc), default=0.0)
         resends = _sim_timing(g).get("resends", 0) + _sim_timing(f).get("resends", 0)
         same = set(gc) == set(fc) and diff <= resends + START_UP_MESSAGES
-        share = gf["steps_per_s"] / ff["steps_per_s"]
+        pairs = sorted(step_figures(gr, rate)["steps_per_s"] / step_figures(fl, rate)["steps_per_s"] for gr, fl in runs)
+        share = float(np.median(pairs))
         rows.append(
-            {"layout": layout, "graph": gf, "floor": ff, "share": share, "same_messages": same, "count_diff": diff, "messages_per_step": sum(gc.values())}
+            {
+                "layout": layout,
+                "graph": gf,
+                "floor": ff,
+                "share": share,
+                "pair_shares": pairs,
+                "same_messages": same,
+                "count_diff": diff,
+                "messages_per_step": sum(gc.values()),
+            }
         )
         print(
-            f"  {layout:7s} graph {gf['steps_per_s']:7.0f} steps/s ({gf['rtf']:.2f}x)  floor {ff['steps_per_s']:7.0f} steps/s  share {rows[-1]['share']:.2f}",
+            f"  {layout:7s} graph {gf['steps_per_s']:7.0f} steps/s ({gf['rtf']:.2f}x)  floor {ff['steps_per_s']:7.0f} steps/s  "
+            f"share {share:.2f} (pairs {pairs[0]:.2f}-{pairs[-1]:.2f})",
             flush=True,
         )
     return rows
@@ -526,7 +543,9 @@ def report(m: dict) -> str:
         f"but for the re-sends of tick 0 until every node is up and the answers replayed to them: "
         f"{'yes' if all(r['same_messages'] for r in rows) else '**no**'}, largest difference "
         f"{max(r['count_diff'] for r in rows):.0f} messages on a topic) with no work in the callbacks, in the same layout, "
-        "alternating with the graph; the fastest of three runs of each.",
+        f"alternating with the graph, {len(rows[0]['pair_shares'])} times. Steps/s and latency are each side's fastest run; graph / floor "
+        "is the median of the back-to-back pairs' ratios (their range in brackets): this shared VM has fast and slow spells, and the "
+        "fastest run of each side can come from different ones.",
         "",
         "| layout | graph steps/s | graph real time | graph latency p50 / p99 / max (us) | floor steps/s | floor latency p50 / p99 / max (us) "
         "| graph / floor |",
@@ -537,7 +556,8 @@ def report(m: dict) -> str:
         g, f = r["graph"], r["floor"]
         lines.append(
             f"| {names[r['layout']]} | {g['steps_per_s']:.0f} | {g['rtf']:.2f}x | {g['p50_us']:.0f} / {g['p99_us']:.0f} / {g['max_us']:.0f} "
-            f"| {f['steps_per_s']:.0f} | {f['p50_us']:.0f} / {f['p99_us']:.0f} / {f['max_us']:.0f} | {r['share']:.0%} |"
+            f"| {f['steps_per_s']:.0f} | {f['p50_us']:.0f} / {f['p99_us']:.0f} / {f['max_us']:.0f} "
+            f"| {r['share']:.0%} ({r['pair_shares'][0]:.0%}-{r['pair_shares'][-1]:.0%}) |"
         )
     lines += [
         "",

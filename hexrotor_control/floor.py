@@ -107,7 +107,7 @@ class FloorNode(Node):
             self._t_pub = self._t_first = 0
             self.resends = 0
             self.wall_s = float("nan")
-            self.create_timer(0.01, self._start)
+            self._start_timer = self.create_timer(0.01, self._start)
             self.create_timer(0.2, self._resend)
         else:
             self.create_subscription(Odometry, "odometry", self._on_odometry, q, raw=True)
@@ -178,6 +178,7 @@ class FloorNode(Node):
     def _start(self) -> None:
         if not self.started and self.pubs["odometry"].get_subscription_count() >= 3:
             self.started = True
+            self._start_timer.cancel()  # as the graph's sim
             self._publish_tick()
 
     def _resend(self) -> None:

@@ -109,7 +109,7 @@ class SimNode(GraphNode):
         self.running = False  # wall clock: time runs from the first command (for tick 0) on
         self._rtf = p["real_time_factor"]
         self._last_send = time.monotonic()
-        self.create_timer(0.01, self._start, clock=self._steady)
+        self._start_timer = self.create_timer(0.01, self._start, clock=self._steady)
         if self.lockstep:
             self.create_timer(self._resend_period, self._resend, clock=self._steady)
         else:
@@ -180,6 +180,7 @@ class SimNode(GraphNode):
         if not self.observers_matched({self.odom_pub.topic_name: self.min_subscribers}):
             return
         self.started = True
+        self._start_timer.cancel()  # 100 wake-ups a second less for the rest of the run
         self.wall_start = time.monotonic()
         self._publish_tick()
         self.get_logger().info(f"every subscriber and observer matched: tick 0 published, flying '{self.vehicle.scenario.name}'")
