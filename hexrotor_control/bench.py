@@ -499,7 +499,7 @@ def report(m: dict) -> str:
         ("lockstep, one process per node: >= 2x real time", f"{by['multi']['graph']['rtf']:.2f}x", by["multi"]["graph"]["rtf"] >= TARGETS["multi_rtf"]),
         (
             f"wall clock: attitude period jitter p99 < 1 ms, no step missed ({wall['duration']:.0f} s)",
-            f"p99 {jit.get('p99_us', float('nan')):.0f} us, {missed} missed",
+            f"p99 {jit.get('p99_us', float('nan')):.0f} us, {missed} missed" + (f" (steal {wall['steal_pct']:.1f} %)" if "steal_pct" in wall else ""),
             jit.get("p99_us", float("inf")) < TARGETS["jitter_p99_us"] and missed == 0,
         ),
         (
