@@ -241,7 +241,9 @@ def _doubles(data: bytes, at: int) -> tuple[list[float], int]:
     o = _aligned(at + 4, 8)
     if n > (len(data) - o) // 8:
         raise DecodeError("bad sequence length")
-    st = _DOUBLES.get(n) or _DOUBLES.setdefault(n, struct.Struct(f"<{n}d"))
+    st = _DOUBLES.get(n) or struct.Struct(f"<{n}d")
+    if n <= 64:
+        _DOUBLES[n] = st  # the lengths that repeat (a rotor command's six); bounded
     return list(st.unpack_from(data, o)), o + 8 * n
 
 
