@@ -16,9 +16,8 @@ length is a multiple of 4. The tests check every writer against the bytes Fast D
 for the same message (length, and rclpy reading them back as that message), and every
 reader on the bytes of ``rclpy.serialization.serialize_message``.
 
-What a reader returns has the attribute paths of the ROS message (``m.header.stamp.sec``,
-``m.pose.pose.position.x``, ``m.velocity``), so the checks and conversions that read
-messages (:mod:`hexrotor_control.safety`, :mod:`hexrotor_control.series`) take either.
+The readers return plain values, no message objects: what the nodes check and keep
+(:func:`hexrotor_control.series.odometry_values`, a command's speeds).
 """
 
 from __future__ import annotations
@@ -32,125 +31,6 @@ _LE_HEADER = b"\x00\x01\x00\x00"
 
 class DecodeError(ValueError):
     """Bytes that are not a sample of the expected message type."""
-
-
-# ---------------------------------------------------------------- light views
-class _Fields:
-    __slots__ = ()
-
-    def __repr__(self) -> str:
-        return f"{type(self).__name__}({', '.join(f'{k}={getattr(self, k)!r}' for k in self.__slots__)})"
-
-
-class Time(_Fields):
-    """builtin_interfaces/Time."""
-
-    __slots__ = ("sec", "nanosec")
-
-    def __init__(self, sec: int, nanosec: int) -> None:
-        self.sec, self.nanosec = sec, nanosec
-
-
-class Header(_Fields):
-    """std_msgs/Header."""
-
-    __slots__ = ("stamp", "frame_id")
-
-    def __init__(self, stamp: Time, frame_id: str) -> None:
-        self.stamp, self.frame_id = stamp, frame_id
-
-
-class Vector3(_Fields):
-    """geometry_msgs/Vector3 (and Point)."""
-
-    __slots__ = ("x", "y", "z")
-
-    def __init__(self, x: float, y: float, z: float) -> None:
-        self.x, self.y, self.z = x, y, z
-
-
-class Quaternion(_Fields):
-    """geometry_msgs/Quaternion."""
-
-    __slots__ = ("x", "y", "z", "w")
-
-    def __init__(self, x: float, y: float, z: float, w: float) -> None:
-        self.x, self.y, self.z, self.w = x, y, z, w
-
-
-class Pose(_Fields):
-    """geometry_msgs/Pose."""
-
-    __slots__ = ("position", "orientation")
-
-    def __init__(self, position: Vector3, orientation: Quaternion) -> None:
-        self.position, self.orientation = position, orientation
-
-
-class Twist(_Fields):
-    """geometry_msgs/Twist."""
-
-    __slots__ = ("linear", "angular")
-
-    def __init__(self, linear: Vector3, angular: Vector3) -> None:
-        self.linear, self.angular = linear, angular
-
-
-class _Covariance:
-    """A 6x6 covariance read from the sample's bytes when asked for (the checks never ask)."""
-
-    __slots__ = ("_data", "_at")
-    _ST = struct.Struct("<36d")
-
-    def __init__(self, data: bytes, at: int) -> None:
-        self._data, self._at = data, at
-
-    def get(self) -> tuple[float, ...]:
-        return self._ST.unpack_from(self._data, self._at)
-
-
-class PoseWithCovariance(_Fields):
-    """geometry_msgs/PoseWithCovariance."""
-
-    __slots__ = ("pose", "_covariance")
-
-    def __init__(self, pose: Pose, covariance: tuple[float, ...] | _Covariance) -> None:
-        self.pose, self._covariance = pose, covariance
-
-    @property
-    def covariance(self) -> tuple[float, ...]:
-        """The 36 values, row-major."""
-        c = self._covariance
-        return c.get() if isinstance(c, _Covariance) else c
-
-
-class TwistWithCovariance(_Fields):
-    """geometry_msgs/TwistWithCovariance."""
-
-    __slots__ = ("twist", "_covariance")
-
-    def __init__(self, twist: Twist, covariance: tuple[float, ...] | _Covariance) -> None:
-        self.twist, self._covariance = twist, covariance
-
-    covariance = PoseWithCovariance.covariance
-
-
-class Odometry(_Fields):
-    """nav_msgs/Odometry, as read by :func:`read_odometry`."""
-
-    __slots__ = ("header", "child_frame_id", "pose", "twist")
-
-    def __init__(self, header: Header, child_frame_id: str, pose: PoseWithCovariance, twist: TwistWithCovariance) -> None:
-        self.header, self.child_frame_id, self.pose, self.twist = header, child_frame_id, pose, twist
-
-
-class JointState(_Fields):
-    """sensor_msgs/JointState, as read by :func:`read_joint_state`."""
-
-    __slots__ = ("header", "name", "position", "velocity", "effort")
-
-    def __init__(self, header: Header, name: list[str], position: list[float], velocity: list[float], effort: list[float]) -> None:
-        self.header, self.name, self.position, self.velocity, self.effort = header, name, position, velocity, effort
 
 
 # -------------------------------------------------------------------- reading
@@ -214,20 +94,10 @@ def _odometry_layout(data: bytes) -> tuple[int, str, str, int]:
 def read_odometry_values(data: bytes) -> tuple[int, str, str, tuple[float, ...]]:
     """Stamp (ns), ``frame_id``, ``child_frame_id`` and the 13 values of :func:`hexrotor_control.series.odometry_values`.
 
-    What the nodes take from every odometry sample: no objects, a third of :func:`read_odometry`'s cost.
+    What the nodes take from every odometry sample (about 2 us).
     """
     ns, frame, child, o = _odometry_layout(data)
     return ns, frame, child, _POSE.unpack_from(data, o) + _TWIST.unpack_from(data, o + 344)
-
-
-def read_odometry(data: bytes) -> Odometry:
-    """nav_msgs/Odometry from its CDR bytes (:class:`DecodeError` if they are not one)."""
-    ns, frame, child, o = _odometry_layout(data)
-    px, py, pz, qx, qy, qz, qw = _POSE.unpack_from(data, o)
-    vx, vy, vz, wx, wy, wz = _TWIST.unpack_from(data, o + 344)
-    pose = PoseWithCovariance(Pose(Vector3(px, py, pz), Quaternion(qx, qy, qz, qw)), _Covariance(data, o + 56))
-    twist = TwistWithCovariance(Twist(Vector3(vx, vy, vz), Vector3(wx, wy, wz)), _Covariance(data, o + 392))
-    return Odometry(Header(Time(*divmod(ns, NS_PER_S)), frame), child, pose, twist)
 
 
 def _doubles(data: bytes, at: int) -> tuple[list[float], int]:
@@ -267,29 +137,6 @@ def read_joint_velocity(data: bytes) -> tuple[int, list[float]]:
     _, o = _doubles(data, _aligned(o, 4))  # position
     velocity, _ = _doubles(data, _aligned(o, 4))
     return sec * NS_PER_S + nsec, velocity
-
-
-def read_joint_state(data: bytes) -> JointState:
-    """sensor_msgs/JointState from its CDR bytes (:class:`DecodeError` if they are not one)."""
-    _check_header(data)
-    sec, nsec = _STAMP.unpack_from(data, 4)
-    frame, o = _text(data, 12)
-    o = _aligned(o, 4)
-    try:
-        (n,) = _U32.unpack_from(data, o)
-    except struct.error:
-        raise DecodeError("sample too short") from None
-    if n > len(data):
-        raise DecodeError("bad sequence length")
-    o += 4
-    names = []
-    for _ in range(n):
-        name, o = _text(data, _aligned(o, 4))
-        names.append(name)
-    position, o = _doubles(data, _aligned(o, 4))
-    velocity, o = _doubles(data, _aligned(o, 4))
-    effort, _ = _doubles(data, _aligned(o, 4))
-    return JointState(Header(Time(sec, nsec), frame), names, position, velocity, effort)
 
 
 # -------------------------------------------------------------------- writing

@@ -12,8 +12,8 @@ from sensor_msgs.msg import JointState
 
 from hexrotor_control import cdr
 from hexrotor_control.nodes.common import ROTOR_NAMES, motor_msg, odometry_msg, vector_msg
-from hexrotor_control.safety import motor_problem, odometry_problem
-from hexrotor_control.series import odometry_arrays, odometry_values
+from hexrotor_control.safety import odometry_problem, odometry_values_problem, rotor_speeds_problem
+from hexrotor_control.series import odometry_arrays, odometry_value_arrays, odometry_values
 
 NS = 12_345_678_901
 #: lengths 0..9 put every field after a string at each alignment
@@ -65,19 +65,18 @@ def test_joint_state_writer_matches_rclpy(names: list[str], frame: str) -> None:
 def test_odometry_reader_reads_rclpy_bytes_as_the_checks_and_conversions_see_the_message(frame: str) -> None:
     ref = odometry_msg(-NS, [1.0, -2.0, 3.5], [0.1, 0.2, -0.3], [0.0, 0.0, 0.6, 0.8], [0.01, -0.02, 0.03])
     ref.header.frame_id = frame
-    ref.pose.covariance[0], ref.twist.covariance[35] = 0.25, 0.5
+    ref.pose.covariance[0], ref.twist.covariance[35] = 0.25, 0.5  # covariances in between do not shift the twist
     data = serialize_message(ref)
-    m = cdr.read_odometry(data)
-    assert cdr.stamp_ns(data) == -NS and m.header.stamp.sec == ref.header.stamp.sec and m.header.stamp.nanosec == ref.header.stamp.nanosec
-    assert (m.header.frame_id, m.child_frame_id) == (frame, "base_link")
-    assert _odometry_fields(m) == _odometry_fields(ref)
-    assert tuple(m.pose.covariance) == tuple(ref.pose.covariance) and tuple(m.twist.covariance) == tuple(ref.twist.covariance)
+    ns, got_frame, child, values = cdr.read_odometry_values(data)
+    assert cdr.stamp_ns(data) == ns == -NS
+    assert (got_frame, child) == (frame, "base_link")
+    assert values == odometry_values(ref)  # what the nodes keep
     limits = {"max_position": 1e4, "max_speed": 100.0, "max_body_rate": 100.0, "quaternion_tolerance": 1e-3}
-    assert odometry_problem(m, limits, frame, "base_link") == odometry_problem(ref, limits, frame, "base_link")
-    assert odometry_problem(m, limits, "elsewhere", "base_link") == odometry_problem(ref, limits, "elsewhere", "base_link") is not None
-    for a, b in zip(odometry_arrays(m), odometry_arrays(ref)):
+    assert odometry_values_problem(got_frame, child, values, limits, frame, "base_link") == odometry_problem(ref, limits, frame, "base_link")
+    assert odometry_values_problem(got_frame, child, values, limits, "elsewhere", "base_link") == odometry_problem(ref, limits, "elsewhere", "base_link")
+    assert odometry_problem(ref, limits, "elsewhere", "base_link") is not None
+    for a, b in zip(odometry_value_arrays(values), odometry_arrays(ref)):
         assert (a == b).all()
-    assert cdr.read_odometry_values(data) == (-NS, frame, "base_link", odometry_values(ref))  # what the nodes keep
 
 
 @pytest.mark.parametrize("names", [ROTOR_NAMES, ["a"], ["abc", "de", "fghij"], []])
@@ -93,28 +92,28 @@ def test_joint_velocity_reader_skips_the_names_and_reads_what_rclpy_wrote(names:
             cdr.read_joint_velocity(bytes(data))
 
 
-def test_joint_state_reader_reads_every_sequence() -> None:
+def test_joint_velocity_reader_reads_the_velocity_between_the_other_sequences() -> None:
     ref = JointState()
     ref.header.stamp.sec, ref.header.stamp.nanosec, ref.header.frame_id = 7, 5, "base_link"
     ref.name, ref.position, ref.velocity, ref.effort = ["a", "bb"], [1.0, 2.0], [], [3.0]
-    m = cdr.read_joint_state(serialize_message(ref))
-    assert (m.header.stamp.sec, m.header.stamp.nanosec, m.header.frame_id) == (7, 5, "base_link")
-    assert (m.name, m.position, m.velocity, m.effort) == (["a", "bb"], [1.0, 2.0], [], [3.0])
-    m = cdr.read_joint_state(serialize_message(motor_msg(NS, [1.0, 2.0, float("nan"), 4.0, 5.0, 6.0])))
-    assert motor_problem(m) == "non-finite rotor speed"
+    assert cdr.read_joint_velocity(serialize_message(ref)) == (7 * 10**9 + 5, [])
+    ref.velocity, ref.position = [4.0, 5.0], []
+    assert cdr.read_joint_velocity(serialize_message(ref)) == (7 * 10**9 + 5, [4.0, 5.0])
+    _, speeds = cdr.read_joint_velocity(serialize_message(motor_msg(NS, [1.0, 2.0, float("nan"), 4.0, 5.0, 6.0])))
+    assert rotor_speeds_problem(speeds) == "non-finite rotor speed"
 
 
 def test_readers_refuse_what_is_not_a_sample_of_their_type() -> None:
     good = serialize_message(odometry_msg(NS, [0.0] * 3, [0.0] * 3, [0.0, 0.0, 0.0, 1.0], [0.0] * 3))
     for bad in (b"", good[:3], b"\x00\x00" + good[2:], b"\x01\x01" + good[2:], good[:100], good[:20]):
         with pytest.raises(cdr.DecodeError):
-            cdr.read_odometry(bad)
+            cdr.read_odometry_values(bad)
     with pytest.raises(cdr.DecodeError):
         cdr.stamp_ns(good[:8])
     huge = bytearray(serialize_message(motor_msg(NS, [1.0] * 6)))
     huge[28:32] = (10**6).to_bytes(4, "little")  # the name count
     with pytest.raises(cdr.DecodeError):
-        cdr.read_joint_state(bytes(huge))
+        cdr.read_joint_velocity(bytes(huge))
 
 
 def _ours(msg) -> bytes:  # noqa: ANN001
