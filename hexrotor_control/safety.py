@@ -99,9 +99,9 @@ def _quaternion_problem(q: Sequence[float], tol: float) -> str | None:
     return None
 
 
-def _frame_problem(header: Any, frame: str) -> str | None:
-    if header.frame_id != frame:
-        return f"frame_id {header.frame_id!r} (expected {frame!r})"
+def _frame_problem(frame_id: str, expected: str, field: str = "frame_id") -> str | None:
+    if frame_id != expected:
+        return f"{field} {frame_id!r} (expected {expected!r})"
     return None
 
 
@@ -118,12 +118,10 @@ def stamp_problem(stamp_ns: int, now_ns: int | None, limits: dict[str, Any]) -> 
 
 def odometry_values_problem(frame_id: str, child_frame_id: str, v: Sequence[float], limits: dict[str, Any], world: str, body: str) -> str | None:
     """Reason an odometry sample (frames and :func:`~hexrotor_control.series.odometry_values`) is refused, or None."""
-    if frame_id != world:
-        return f"frame_id {frame_id!r} (expected {world!r})"
-    if child_frame_id != body:
-        return f"child_frame_id {child_frame_id!r} (expected {body!r})"
     return (
-        _vector_problem("position", v[0:3], limits["max_position"])
+        _frame_problem(frame_id, world)
+        or _frame_problem(child_frame_id, body, "child_frame_id")
+        or _vector_problem("position", v[0:3], limits["max_position"])
         or _quaternion_problem(v[3:7], limits["quaternion_tolerance"])
         or _vector_problem("velocity", v[7:10], limits["max_speed"])
         or _vector_problem("angular velocity", v[10:13], limits["max_body_rate"])
@@ -137,7 +135,7 @@ def odometry_problem(m: Any, limits: dict[str, Any], world: str, body: str) -> s
 
 def trajectory_problem(m: Any, limits: dict[str, Any], world: str) -> str | None:
     """Reason a MultiDOFJointTrajectory reference is refused, or None (its first point is used)."""
-    bad = _frame_problem(m.header, world)
+    bad = _frame_problem(m.header.frame_id, world)
     if bad:
         return bad
     if not m.points or not m.points[0].transforms:
@@ -158,7 +156,7 @@ def trajectory_problem(m: Any, limits: dict[str, Any], world: str) -> str | None
 def attitude_setpoint_problem(m: Any, limits: dict[str, Any], world: str, tilt_max: float) -> str | None:
     """Reason a QuaternionStamped attitude setpoint is refused, or None."""
     q = _quat(m.quaternion)
-    bad = _frame_problem(m.header, world) or _quaternion_problem(q, limits["quaternion_tolerance"])
+    bad = _frame_problem(m.header.frame_id, world) or _quaternion_problem(q, limits["quaternion_tolerance"])
     if bad:
         return bad
     x, y, z, w = (c / _norm(q) for c in q)
@@ -170,7 +168,7 @@ def attitude_setpoint_problem(m: Any, limits: dict[str, Any], world: str, tilt_m
 
 def thrust_problem(m: Any, body: str, max_thrust: float) -> str | None:
     """Reason a Vector3Stamped collective thrust setpoint (z, N) is refused, or None."""
-    bad = _frame_problem(m.header, body)
+    bad = _frame_problem(m.header.frame_id, body)
     if bad:
         return bad
     v = _vec(m.vector)
@@ -198,7 +196,7 @@ def motor_problem(m: Any, n: int = 6) -> str | None:
 def pose_problem(m: Any, limits: dict[str, Any], world: str) -> str | None:
     """Reason a PoseStamped goal is refused, or None (an all-zero quaternion means 'keep yaw')."""
     q = _quat(m.pose.orientation)
-    bad = _frame_problem(m.header, world) if m.header.frame_id else None
+    bad = _frame_problem(m.header.frame_id, world) if m.header.frame_id else None
     bad = bad or _vector_problem("position", _vec(m.pose.position), limits["max_position"])
     if bad or q == (0.0, 0.0, 0.0, 0.0):
         return bad
