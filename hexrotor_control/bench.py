@@ -171,7 +171,6 @@ def graph_in_process(scenario: str, executor: str, domain_id: int, lockstep: boo
         ctx = Context()
         rclpy.init(context=ctx, domain_id=domain_id)
     graph = InProcessGraph([_graph_spec(scenario, lockstep)], ctx, executor, monitor=False)
-    freeze_heap()
     try:
         if not graph.spin_until_done(timeout=1800.0):
             raise RuntimeError("the graph did not finish")

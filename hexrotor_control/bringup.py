@@ -267,6 +267,7 @@ class InProcessGraph:
                 self.nodes.append(mon)
         for n in self.nodes:
             self.executor.add_node(n)
+        freeze_heap()  # as a node process does once its node is built: no full collection walks the start-up heap mid-flight
 
     def spin_until_done(self, timeout: float = 600.0) -> bool:
         """Spin until every sim finished its scenario; False on timeout."""
@@ -439,7 +440,6 @@ def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: 
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
     graph = InProcessGraph([spec], ctx, executor)  # its monitor announces itself ready
-    freeze_heap()
     stats: list[dict] = []
     try:
         ok = graph.spin_until_done(timeout)

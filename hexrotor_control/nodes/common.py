@@ -498,8 +498,9 @@ def freeze_heap() -> None:
     """Move every object alive now out of the cyclic garbage collector's reach (``gc.freeze``).
 
     What a node builds at start-up (sympy, pydantic, the node) lives for the whole run; frozen,
-    a full collection no longer walks it mid-flight (a pause of several ms otherwise). Called by
-    process entry points once the nodes are built.
+    a full collection no longer walks it mid-flight (a pause of several ms otherwise). Called
+    once the nodes are built: by a node process (:func:`spin_process`) and by an in-process
+    graph (:class:`hexrotor_control.bringup.InProcessGraph`).
     """
     gc.collect()
     gc.freeze()
