@@ -196,6 +196,9 @@ class QuaternionStampedWriter:
         return self._t.pack(ns, (float(q[0]), float(q[1]), float(q[2]), float(q[3])))
 
 
+_ZERO_COVARIANCE = (0.0,) * 36
+
+
 class OdometryWriter:
     """nav_msgs/Odometry with fixed frames and zero covariances: pose and twist change per sample."""
 
@@ -204,16 +207,14 @@ class OdometryWriter:
         _pad(prefix, 4)
         prefix += _string(child_frame_id)
         self._t = _Template(prefix, 85)
-        self._values = [0.0] * 85
 
     def pack(self, ns: int, p: Sequence[float], q: Sequence[float], v_body: Sequence[float], w_body: Sequence[float]) -> bytes:
         """The sample stamped ``ns``: position and orientation (x, y, z, w) in the frame, twist in the child frame."""
-        vals = self._values
-        vals[0:3] = p
-        vals[3:7] = q
-        vals[43:46] = v_body
-        vals[46:49] = w_body
-        return self._t.pack(ns, vals)
+        if (len(p), len(q), len(v_body), len(w_body)) != (3, 4, 3, 3):
+            raise ValueError(f"odometry needs 3 + 4 + 3 + 3 values, got {len(p)} + {len(q)} + {len(v_body)} + {len(w_body)}")
+        # a tuple per sample: a shared list would be one writer's state across threads, and a
+        # wrong-length slice assignment would have changed its length for every later sample
+        return self._t.pack(ns, (*p, *q, *_ZERO_COVARIANCE, *v_body, *w_body, *_ZERO_COVARIANCE))
 
 
 class JointStateWriter:

@@ -34,6 +34,8 @@ def test_odometry_writer_is_read_back_by_rclpy_as_the_message(frame: str, child:
     p, q, v, w = _odometry_fields(ref)
     data = cdr.OdometryWriter(frame, child).pack(NS, p, q, v, w)
     assert deserialize_message(data, Odometry) == ref
+    with pytest.raises(ValueError, match="3 \\+ 4"):
+        cdr.OdometryWriter(frame, child).pack(NS, (*p, 0.0), q, v, w)
 
 
 @pytest.mark.parametrize("frame", FRAMES)
