@@ -23,6 +23,7 @@ timer at ``attitude_rate`` computes on the clock only when odometry stops.
 from __future__ import annotations
 
 import sys
+from collections.abc import Iterator
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
@@ -198,18 +199,19 @@ class AttitudeNode(ControllerNode):
         return {"odometry age [s]": f"{self.odom_link.age(ns):.3f}", "setpoint age [s]": f"{self.sp_link.age(ns):.3f}", "lost by message faults": lost}
 
     def _publish(self, ns: int, eta: np.ndarray, cmd: np.ndarray, mode: str) -> None:
-        dbg = self.loop.law.debug()
+        self.tick.answer(ns, self.with_diagnostics(self._answer(ns, eta, cmd), ns, mode, _LEVELS[mode]))
+
+    def _answer(self, ns: int, eta: np.ndarray, cmd: np.ndarray) -> Iterator[tuple[object, bytes]]:
+        """The tick's messages, the rotor command first and out before the telemetry is packed: the sim waits for it, the plots do not."""
+        yield self.motor_pub, motor_bytes(ns, cmd)
         sp = self.loop.setpoint
-        out = [
-            (self.motor_pub, motor_bytes(ns, cmd)),  # first: the sim waits for it, the plots do not
-            (self.debug_pubs["torque"], vector_bytes(ns, BODY_FRAME, self.loop.torque)),
-            (self.debug_pubs["euler"], vector_bytes(ns, WORLD_FRAME, eta)),
-            (self.debug_pubs["setpoint"], vector_bytes(ns, WORLD_FRAME, (sp.roll, sp.pitch, sp.yaw))),
-        ]
+        yield self.debug_pubs["torque"], vector_bytes(ns, BODY_FRAME, self.loop.torque)
+        yield self.debug_pubs["euler"], vector_bytes(ns, WORLD_FRAME, eta)
+        yield self.debug_pubs["setpoint"], vector_bytes(ns, WORLD_FRAME, (sp.roll, sp.pitch, sp.yaw))
+        dbg = self.loop.law.debug()
         for k in ("sliding_surface", "k1", "k2"):
             if k in dbg:
-                out.append((self.debug_pubs[k], vector_bytes(ns, BODY_FRAME, dbg[k])))
-        self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode]))
+                yield self.debug_pubs[k], vector_bytes(ns, BODY_FRAME, dbg[k])
 
 
 def main(argv: list[str] | None = None) -> int:

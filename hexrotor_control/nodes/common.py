@@ -13,7 +13,7 @@ import math
 import os
 import sys
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Any
 
 import rclpy
@@ -358,10 +358,12 @@ class GraphNode(Node):
             self._matched = all(p.get_subscription_count() >= self.observers + extra.get(p.topic_name, 0) for p in self._counted)
         return self._matched
 
-    def with_diagnostics(self, out: list, ns: int, mode: str, level: bytes = DiagnosticStatus.OK) -> list:
-        """``out`` (``(publisher, message)`` pairs of a tick's answer) plus diagnostics when they are due."""
+    def with_diagnostics(self, out: Iterable[tuple[object, object]], ns: int, mode: str, level: bytes = DiagnosticStatus.OK) -> Iterator[tuple[object, object]]:
+        """``out`` (``(publisher, message)`` pairs of a tick's answer), then diagnostics when they are due (lazily, for :meth:`TickCache.answer`)."""
+        yield from out
         diag = self.diagnostics(ns, mode, level)
-        return out if diag is None else [*out, (self.diag_pub, diag)]
+        if diag is not None:
+            yield (self.diag_pub, diag)
 
     def timing(self) -> dict[str, object]:
         """Node-specific timing statistics for :meth:`stats` (none by default)."""

@@ -9,7 +9,7 @@ controllers' internal state advances exactly once per tick.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable
 
 
 class TickCache:
@@ -40,15 +40,21 @@ class TickCache:
         """True when ``ns`` is a tick of this loop not answered yet; never replays (for a second input, not a re-sent tick)."""
         return self.on_grid(ns) and (self.last_ns is None or ns > self.last_ns)
 
-    def answer(self, ns: int, messages: Sequence[tuple[object, object]]) -> None:
-        """Publish the answer to tick ``ns`` (``(publisher, message)`` pairs) and keep it for replay."""
-        batch = list(messages)
+    def answer(self, ns: int, messages: Iterable[tuple[object, object]]) -> None:
+        """Publish the answer to tick ``ns`` (``(publisher, message)`` pairs) and keep it for replay.
+
+        Each pair is published as it comes out of ``messages``: given a generator, the first
+        message (the one a deadline hangs on) is out before the later ones are even built.
+        """
+        batch = []
+        for pub, msg in messages:
+            pub.publish(msg)
+            batch.append((pub, msg))
 
         def publish() -> None:
             for pub, msg in batch:
                 pub.publish(msg)
 
-        publish()
         self.last_ns = ns
         self._replay = publish
 

@@ -22,6 +22,7 @@ show up as a tracking error.
 from __future__ import annotations
 
 import sys
+from collections.abc import Iterator
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticStatus
@@ -31,7 +32,7 @@ from trajectory_msgs.msg import MultiDOFJointTrajectory
 from hexrotor_control.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups, warm_up
 from hexrotor_control.params import ParameterError, ParamSpec
 from hexrotor_control.safety import NOMINAL, Link, PositionFailsafe, trajectory_problem
-from hexrotor_control.types import PositionReference
+from hexrotor_control.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import nominal_airframe
 
@@ -156,12 +157,19 @@ class PositionNode(ControllerNode):
             except FloatingPointError as exc:
                 self.accept("odometry", f"control law failed ({exc})")
                 sp = self.failsafe.level()
+        self.tick.answer(ns, self.with_diagnostics(self._answer(ns, sp), ns, mode, _LEVELS[mode]))
+
+    def _answer(self, ns: int, sp: AttitudeSetpoint) -> Iterator[tuple[object, bytes]]:
+        """The tick's messages, the setpoint first and out before the telemetry is packed."""
         q, th = setpoint_bytes(ns, sp)
+        yield self.att_pub, q
+        yield self.thrust_pub, th
+        yield self.debug_pubs["force"], vector_bytes(ns, WORLD_FRAME, self.loop.force)
         dbg = self.loop.law.debug()
-        out = [(self.att_pub, q), (self.thrust_pub, th), (self.debug_pubs["force"], vector_bytes(ns, WORLD_FRAME, self.loop.force))]  # the setpoint first
         # internals a law does not have (PID has no sliding surface) are not published as zeros
-        out += [(self.debug_pubs[k], vector_bytes(ns, WORLD_FRAME, dbg[k])) for k in ("sliding_surface", "disturbance_estimate") if k in dbg]
-        self.tick.answer(ns, self.with_diagnostics(out, ns, mode, _LEVELS[mode]))
+        for k in ("sliding_surface", "disturbance_estimate"):
+            if k in dbg:
+                yield self.debug_pubs[k], vector_bytes(ns, WORLD_FRAME, dbg[k])
 
     def diagnostic_values(self, ns: int) -> dict[str, object]:
         """Input ages and samples lost to message faults."""
