@@ -565,7 +565,9 @@ def report(m: dict) -> str:
         f"`hexrotor-bringup --real-time` layout (one process per node; the sim and the attitude node on a CPU of their own, the others on "
         f"the rest, as `GraphSpec.cpus` places them), the helix made {wall['duration']:.0f} s long. The loops run "
         "on the odometry ticks; jitter is |wall time between consecutive ticks - period|. A missed step is a tick a loop skipped, "
-        "or one the sim integrated before its own motor command had arrived (it then holds the previous one).",
+        "or one the sim integrated before its own motor command had arrived (it then holds the previous one). A command that misses "
+        "the timer firing is waited for up to `command_grace` (half a period): the tick's odometry then goes out when it comes, and "
+        "that lateness is in the attitude loop's jitter.",
         "",
         "| loop | ticks | jitter p50 / p99 / max (us) | missed |",
         "|---|---|---|---|",
@@ -576,10 +578,14 @@ def report(m: dict) -> str:
             lines.append(f"| {label} | {j['n'] + 1} | {j['p50_us']:.0f} / {j['p99_us']:.0f} / {j['max_us']:.0f} | {wall[name]['missed']} |")
     s = wall["sim"]
     lat = s["latency"]
+    waited, wait = s.get("waited_ticks", 0), s.get("wait", {})
+    p50, wmax = wait.get("p50_us", 0.0), wait.get("max_us", 0.0)
+    waits = f"{waited} waited past their timer for a command that came within the grace (wait p50 / max {p50:.0f} / {wmax:.0f} us)"
     lines += [
         "",
-        f"At the sim: {s['ticks']} ticks, {s['late_commands']} integrated before their command arrived; command latency "
-        f"p50 / p99 / max {lat['p50_us']:.0f} / {lat['p99_us']:.0f} / {lat['max_us']:.0f} us."
+        f"At the sim: {s['ticks']} ticks, {s['late_commands']} integrated before their command arrived; "
+        + (f"{waits}; " if waited else "none waited past its timer; ")
+        + f"command latency p50 / p99 / max {lat['p50_us']:.0f} / {lat['p99_us']:.0f} / {lat['max_us']:.0f} us."
         + (f" The hypervisor took {wall['steal_pct']:.1f} % of the machine's CPU time during the run (steal, /proc/stat)." if "steal_pct" in wall else ""),
         "",
         "## e. Scaling",

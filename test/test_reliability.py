@@ -630,3 +630,53 @@ def test_wall_clock_timer_firing_counts_for_its_own_tick_until_three_quarters_la
     p = 0.004
     assert [due_tick(10 * p + d, p) for d in (-0.0011, -0.0001, 0.0, 0.0026, 0.0029)] == [9, 10, 10, 10, 10]
     assert due_tick(10 * p + 0.0031, p) == 11  # a whole tick behind: caught up
+
+
+def test_wall_clock_late_command_is_waited_for_within_the_grace_then_held(ros_context):
+    """A command that misses its timer firing: the tick waits for it (its odometry goes out late); past the grace the plant holds the last one."""
+    bus = Bus(ros_context, ["sim_node"], lockstep=False)
+    sim = bus.nodes["sim_node"]
+    period = sim.vehicle.period
+    hover = sim.vehicle.plant.command.tolist()
+
+    def command(k):
+        msg = JointState(velocity=hover)
+        msg.header.stamp = to_msg_time(k * TICK)
+        sim._on_command(msg)
+
+    def timer_fires(k):  # the tick timer, k periods after the start
+        sim.wall_start = time.monotonic() - k * period
+        sim._wall_tick()
+
+    def out():
+        return [RclTime.from_msg(m.header.stamp).nanoseconds // TICK for m in bus.sent["odometry"]]
+
+    try:
+        sim._start()
+        command(0)  # tick 0 answered: time runs, tick 1 is integrated ahead of its timer
+        timer_fires(1)
+        assert out()[-1] == 1 and sim.vehicle.stamp_ns == TICK
+        timer_fires(2)  # tick 1's command is not in yet: tick 2 waits for it
+        assert out()[-1] == 1 and sim._waiting is not None
+        timer_fires(2)  # a second firing while waiting changes nothing
+        assert out()[-1] == 1
+        command(1)  # within the grace: integrated with its own command, tick 2 goes out now
+        assert out()[-1] == 2 and sim._waiting is None
+        assert sim.waits.n == 1 and sim.late_commands == 0
+        timer_fires(3)
+        assert out()[-1] == 2 and sim._waiting is not None
+        sim._grace_over()  # the grace is over: tick 2 is integrated with the command held, tick 3 goes out
+        assert out()[-1] == 3 and sim.late_commands == 1 and sim.waits.n == 1
+        assert sim.vehicle.stamp_ns == 3 * TICK  # nothing integrated ahead of tick 3's command
+        command(2)  # the late one, after all: too late to be this tick's
+        assert sim.vehicle.stamp_ns == 3 * TICK and out()[-1] == 3
+        command(3)
+        timer_fires(4)
+        assert out()[-1] == 4 and sim.late_commands == 1
+        sim._grace = 0.0  # no grace: a late command is held at once
+        timer_fires(5)
+        assert out()[-1] == 5 and sim.late_commands == 2 and sim._waiting is None
+        t = sim.timing()
+        assert t["waited_ticks"] == 1 and t["late_commands"] == 2
+    finally:
+        bus.close()

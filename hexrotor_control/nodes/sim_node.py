@@ -11,9 +11,10 @@ Wall clock (``lockstep:=false``): the same start as lockstep (tick 0, re-sent un
 command arrives); from then on a steady wall timer publishes a tick every period (at
 ``real_time_factor`` times real time), odometry first and then ``/clock``: the odometry is
 the controllers' deadline. The plant integrates a tick as soon as that tick's command
-arrives, so the timer only publishes; a command that has not arrived when the timer fires
-is late (counted), and the plant integrates the tick with the last command held, as an ESC
-holds its last command.
+arrives, so the timer only publishes. A command that has not arrived when the timer fires
+is waited for up to ``command_grace`` periods (the tick's odometry goes out when it comes,
+that much late; counted with the wait); one later than that is late (counted), and the
+plant integrates the tick with the last command held, as an ESC holds its last command.
 """
 
 from __future__ import annotations
@@ -47,6 +48,7 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("publish_clock", True, description="publish /clock (one clock source per graph)"),
     ParamSpec("resend_period", 0.5, 0.01, 60.0, "s", "lockstep: wall time between re-sends of the current tick while waiting"),
     ParamSpec("real_time_factor", 1.0, 0.01, 100.0, "", "wall-clock mode: simulated seconds per wall second"),
+    ParamSpec("command_grace", 0.5, 0.0, 0.7, "", "wall-clock mode: periods a tick waits past its timer for a late command before the plant holds the last"),
     ParamSpec("exit_at_end", True, description="exit (code 0) when the scenario's duration is reached"),
     ParamSpec("min_subscribers", 0, 0, 1000, "", "lockstep: wait for this many odometry subscribers before tick 0"),
 )
@@ -99,6 +101,8 @@ class SimNode(GraphNode):
         self.resends = 0
         self.latency = Histogram()  # odometry published -> the tick's command received, wall time
         self.late_commands = 0  # wall clock: ticks integrated before their own command had arrived
+        self.waits = Histogram()  # wall clock: timer firing -> a late command that came within the grace
+        self._waiting: int | None = None  # wall clock: when the timer found the tick out unanswered (perf_counter ns)
         self._t_pub = 0
         self._t_first: int | None = None  # the first command (tick 0's) arrived
         self._answered: int | None = None
@@ -114,8 +118,11 @@ class SimNode(GraphNode):
             self.create_timer(self._resend_period, self._resend, clock=self._steady)
         else:
             self._resend_period = 0.05  # tick 0 only, until the first command
-            self.create_timer(self._resend_period, self._resend, clock=self._steady)
+            self._resend_timer = self.create_timer(self._resend_period, self._resend, clock=self._steady)
             self._tick_timer = self.create_timer(self.vehicle.period / self._rtf, self._wall_tick, clock=self._steady)
+            self._grace = p["command_grace"] * self.vehicle.period / self._rtf
+            self._grace_timer = self.create_timer(max(self._grace, 1e-6), self._grace_over, clock=self._steady)
+            self._grace_timer.cancel()  # armed when a tick's command is late
 
     def now_ns(self) -> int | None:
         """The sim owns time: its clock is the last tick it published."""
@@ -126,7 +133,7 @@ class SimNode(GraphNode):
         return {"lost by message faults": self.command_link.dropped}
 
     def timing(self) -> dict[str, object]:
-        """Per-tick latency (odometry out -> command in), late commands, simulated and wall time.
+        """Per-tick latency (odometry out -> command in), waits for and late commands, simulated and wall time.
 
         ``steady_s`` is the wall time from the first command (tick 0 answered: every node is
         up) to the end, over ``steady_ticks`` ticks: the step rate without start-up.
@@ -135,6 +142,8 @@ class SimNode(GraphNode):
         return {
             "latency": self.latency.summary(),
             "late_commands": self.late_commands,
+            "waited_ticks": self.waits.n,
+            "wait": self.waits.summary(),
             "ticks": v.tick,
             "sim_s": v.t,
             "wall_s": self.wall_s,
@@ -253,7 +262,14 @@ class SimNode(GraphNode):
             self.running = True  # tick 0 answered: real time starts now, on the tick timer's phase
             self.wall_start = time.monotonic()
             self._tick_timer.reset()
-        self._integrate(self._command())  # ahead of the timer, which then only publishes
+            self._resend_timer.cancel()  # only tick 0 is ever re-sent
+        if not self._integrate(self._command()):  # ahead of the timer, which then only publishes
+            return
+        if self._waiting is not None:  # the timer has been and gone: this tick's odometry goes out now
+            self.waits.add(time.perf_counter_ns() - self._waiting)
+            self._waiting = None
+            self._grace_timer.cancel()
+            self._catch_up(hold=False)
 
     def _command(self) -> np.ndarray:
         """The command the plant holds now: the newest one the link lets through, else the last applied."""
@@ -261,15 +277,31 @@ class SimNode(GraphNode):
         return np.array(self.vehicle.plant.command) if latest is None else latest[1]
 
     def _wall_tick(self) -> None:
-        if self.finished or not self.running:
+        if self.finished or not self.running or self._waiting is not None:
+            return  # (a tick waiting for its command goes out when it comes, or when the grace is over)
+        self._catch_up(hold=False)
+
+    def _grace_over(self) -> None:
+        self._grace_timer.cancel()
+        if self._waiting is None or self.finished:
             return
+        self._waiting = None
+        self._catch_up(hold=True)
+
+    def _catch_up(self, hold: bool) -> None:
+        """Publish every tick due by now; a tick whose command has not arrived waits for it (``hold``: no longer, integrate with the one held)."""
         v = self.vehicle
         due = due_tick((time.monotonic() - self.wall_start) * self._rtf, v.period) * v.period_ns
         while self.published_ns < due and not self.finished:
-            if v.stamp_ns == self.published_ns:  # the command of the tick out has not arrived: integrate with the one held
+            if v.stamp_ns == self.published_ns:  # the command of the tick out has not arrived
+                if not hold and self._grace > 0.0:
+                    self._waiting = time.perf_counter_ns()
+                    self._grace_timer.reset()
+                    return
                 self.late_commands += 1
                 if not self._integrate(self._command()):
                     return
+            hold = False
             self._publish_tick()
 
     def _finish(self) -> None:
