@@ -578,7 +578,7 @@ def report(m: dict) -> str:
             lines.append(f"| {label} | {j['n'] + 1} | {j['p50_us']:.0f} / {j['p99_us']:.0f} / {j['max_us']:.0f} | {wall[name]['missed']} |")
     s = wall["sim"]
     lat = s["latency"]
-    waited, wait = s.get("waited_ticks", 0), s.get("wait", {})
+    waited, wait, tl = s.get("waited_ticks", 0), s.get("wait", {}), s.get("timer_late")
     p50, wmax = wait.get("p50_us", 0.0), wait.get("max_us", 0.0)
     waits = f"{waited} waited past their timer for a command that came within the grace (wait p50 / max {p50:.0f} / {wmax:.0f} us)"
     lines += [
@@ -586,6 +586,7 @@ def report(m: dict) -> str:
         f"At the sim: {s['ticks']} ticks, {s['late_commands']} integrated before their command arrived; "
         + (f"{waits}; " if waited else "none waited past its timer; ")
         + f"command latency p50 / p99 / max {lat['p50_us']:.0f} / {lat['p99_us']:.0f} / {lat['max_us']:.0f} us."
+        + (f" The sim's tick timer ran p50 / p99 / max {tl['p50_us']:.0f} / {tl['p99_us']:.0f} / {tl['max_us']:.0f} us after its deadline." if tl else "")
         + (f" The hypervisor took {wall['steal_pct']:.1f} % of the machine's CPU time during the run (steal, /proc/stat)." if "steal_pct" in wall else ""),
         "",
         "## e. Scaling",

@@ -678,5 +678,6 @@ def test_wall_clock_late_command_is_waited_for_within_the_grace_then_held(ros_co
         assert out()[-1] == 5 and sim.late_commands == 2 and sim._waiting is None
         t = sim.timing()
         assert t["waited_ticks"] == 1 and t["late_commands"] == 2
+        assert t["timer_late"]["n"] == 5 and t["timer_late"]["max_us"] < 0.5 * period * 1e6  # every firing but the one while waiting
     finally:
         bus.close()

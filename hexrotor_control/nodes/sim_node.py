@@ -102,6 +102,7 @@ class SimNode(GraphNode):
         self.latency = Histogram()  # odometry published -> the tick's command received, wall time
         self.late_commands = 0  # wall clock: ticks integrated before their own command had arrived
         self.waits = Histogram()  # wall clock: timer firing -> a late command that came within the grace
+        self.timer_late = Histogram()  # wall clock: a tick's deadline -> its timer callback (how late the process woke)
         self._waiting: int | None = None  # wall clock: when the timer found the tick out unanswered (perf_counter ns)
         self._t_pub = 0
         self._t_first: int | None = None  # the first command (tick 0's) arrived
@@ -143,6 +144,7 @@ class SimNode(GraphNode):
             "latency": self.latency.summary(),
             "late_commands": self.late_commands,
             "waited_ticks": self.waits.n,
+            "timer_late": self.timer_late.summary(),
             "wait": self.waits.summary(),
             "ticks": v.tick,
             "sim_s": v.t,
@@ -279,6 +281,8 @@ class SimNode(GraphNode):
     def _wall_tick(self) -> None:
         if self.finished or not self.running or self._waiting is not None:
             return  # (a tick waiting for its command goes out when it comes, or when the grace is over)
+        deadline = (self.published_ns // self.vehicle.period_ns + 1) * self.vehicle.period / self._rtf
+        self.timer_late.add(int((time.monotonic() - self.wall_start - deadline) * 1e9))
         self._catch_up(hold=False)
 
     def _grace_over(self) -> None:
