@@ -68,14 +68,15 @@ def test_ros2_run_position_node_advertises_and_stops_on_sigint(workspace, ros_co
     ex.add_node(probe)
     try:
         pubs, subs = set(), set()
+        want_pubs, want_subs = {"/command/attitude", "/command/thrust", "/debug/position/force"}, {"/odometry", "/command/trajectory"}
         end = time.monotonic() + 30
-        while time.monotonic() < end and not ({"/command/attitude", "/command/thrust"} <= pubs and "/odometry" in subs):
+        while time.monotonic() < end and not (want_pubs <= pubs and want_subs <= subs):  # discovery brings the topics in one by one
             ex.spin_once(timeout_sec=0.1)
             if ("position_node", "/") in [(n, ns) for n, ns in probe.get_node_names_and_namespaces()]:
                 pubs = {t for t, _ in probe.get_publisher_names_and_types_by_node("position_node", "/")}
                 subs = {t for t, _ in probe.get_subscriber_names_and_types_by_node("position_node", "/")}
-        assert {"/command/attitude", "/command/thrust", "/debug/position/force"} <= pubs, pubs
-        assert {"/odometry", "/command/trajectory"} <= subs, subs
+        assert want_pubs <= pubs, pubs
+        assert want_subs <= subs, subs
         assert proc.poll() is None
     finally:
         proc.send_signal(signal.SIGINT)
