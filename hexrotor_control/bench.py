@@ -210,13 +210,19 @@ def _processes(
     return [json.loads(f.read_text(encoding="utf-8")) for f in stats.values() if f.exists()]
 
 
-def graph_multiprocess(scenario: str, domain_id: int, lockstep: bool = True, timeout: float = 1800.0) -> list[dict]:
-    """The four flight nodes, one process each (as ``ros2 run`` starts them); their stats."""
+def graph_multiprocess(scenario: str, domain_id: int, lockstep: bool = True, timeout: float = 1800.0, keep_awake: bool = True) -> list[dict]:
+    """The four flight nodes, one process each (as ``ros2 run`` starts them, placed as the bringup places them); their stats."""
+    from .bringup import awake_command
+
     spec = _graph_spec(scenario, lockstep)
+    spec.keep_awake = keep_awake
     key = {n: "sim" if n == "sim_node" else n for n in spec.nodes()}
     commands = {key[n]: [sys.executable, "-m", f"hexrotor_control.nodes.{n}", *spec.ros_args(n)] for n in spec.nodes()}
+    cpus = {key[n]: spec.cpus(n) for n in spec.nodes()}
+    if spec.awake_cpus():
+        commands["awake"], cpus["awake"] = awake_command(), spec.awake_cpus()
     stats = {n: spec.stats_file(n) for n in spec.nodes()}
-    return _processes(commands, domain_id, stats, timeout, {key[n]: spec.niceness(n) for n in spec.nodes()}, {key[n]: spec.cpus(n) for n in spec.nodes()})
+    return _processes(commands, domain_id, stats, timeout, {key[n]: spec.niceness(n) for n in spec.nodes()}, cpus)
 
 
 def floor_multiprocess(ticks: int, domain_id: int, folder: Path, timeout: float = 600.0) -> list[dict]:
@@ -338,16 +344,18 @@ def cpu_times() -> list[int] | None:
         return None
 
 
-def bench_wall_clock(domain: int, folder: Path, duration: float = 30.0) -> dict:
+def bench_wall_clock(domain: int, folder: Path, duration: float = 30.0, keep_awake: bool = True) -> dict:
     """The graph on the wall clock (one process per node, as the bringup runs it) for ``duration`` s.
 
+    ``keep_awake``: with the chain's CPU kept out of idle (the bringup's default,
+    :meth:`~hexrotor_control.bringup.GraphSpec.awake_cpus`), or not (``--no-keep-cpu-awake``).
     Also the share of the machine's CPU time the hypervisor took (``steal``) during the run: on
     a shared virtual machine it stops a process for milliseconds at a time, which no code can hide.
     """
     before = cpu_times()
-    stats = graph_multiprocess(scenario_file(folder, duration), domain, lockstep=False)
+    stats = graph_multiprocess(scenario_file(folder, duration), domain, lockstep=False, keep_awake=keep_awake)
     after = cpu_times()
-    out = {"duration": duration, "sim": _sim_timing(stats)}
+    out = {"duration": duration, "keep_awake": keep_awake, "sim": _sim_timing(stats)}
     if before and after:
         d = [b - a for a, b in zip(before, after)]
         out["steal_pct"] = 100.0 * d[7] / max(sum(d), 1)
@@ -356,6 +364,34 @@ def bench_wall_clock(domain: int, folder: Path, duration: float = 30.0) -> dict:
         if "period" in st.get("timing", {}):
             out[name] = st["timing"]["period"]
     return out
+
+
+def _jitter(wall: dict) -> dict:
+    return wall.get("attitude_node", {}).get("jitter", {})
+
+
+def _steal(wall: dict) -> str:
+    return f" (steal {wall['steal_pct']:.1f} %)" if "steal_pct" in wall else ""
+
+
+def _missed(wall: dict) -> int:
+    """Steps missed in a wall-clock run: ticks the loops skipped and ticks the sim integrated without their command."""
+    return wall["sim"]["late_commands"] + sum(wall.get(n, {}).get("missed", 0) for n in ("attitude_node", "position_node"))
+
+
+def _sim_line(wall: dict) -> str:
+    s = wall["sim"]
+    lat = s["latency"]
+    waited, wait, tl = s.get("waited_ticks", 0), s.get("wait", {}), s.get("timer_late")
+    p50, wmax = wait.get("p50_us", 0.0), wait.get("max_us", 0.0)
+    waits = f"{waited} waited past their timer for a command that came within the grace (wait p50 / max {p50:.0f} / {wmax:.0f} us)"
+    return (
+        f"{s['ticks']} ticks, {s['late_commands']} integrated before their command arrived; "
+        + (f"{waits}; " if waited else "none waited past its timer; ")
+        + f"command latency p50 / p99 / max {lat['p50_us']:.0f} / {lat['p99_us']:.0f} / {lat['max_us']:.0f} us."
+        + (f" The sim's tick timer ran p50 / p99 / max {tl['p50_us']:.0f} / {tl['p99_us']:.0f} / {tl['max_us']:.0f} us after its deadline." if tl else "")
+        + (f" The hypervisor took {wall['steal_pct']:.1f} % of the machine's CPU time during the run (steal, /proc/stat)." if "steal_pct" in wall else "")
+    )
 
 
 # ----------------------------------------------------------------- e. scaling
@@ -481,8 +517,10 @@ def report(m: dict) -> str:
     ]
     mem = sc["memory"]
     growth = mem[-1]["rss_after_mb"] / mem[0]["rss_after_mb"] - 1.0
-    jit = wall.get("attitude_node", {}).get("jitter", {})
-    missed = wall["sim"]["late_commands"] + sum(wall.get(n, {}).get("missed", 0) for n in ("attitude_node", "position_node"))
+    jit = _jitter(wall)
+    missed = _missed(wall)
+    idle = m.get("wall_idle")
+    without = f"; without it: p99 {_jitter(idle).get('p99_us', float('nan')):.0f} us, {_missed(idle)} missed" if idle else ""
     summary = [
         ("ROS-free helix, proposed pair, 1 ms plant step: >= 50x real time", f"{core['runner_rtf']:.0f}x", core["runner_rtf"] >= TARGETS["runner_rtf"]),
         (
@@ -498,7 +536,7 @@ def report(m: dict) -> str:
         ("lockstep, one process per node: >= 2x real time", f"{by['multi']['graph']['rtf']:.2f}x", by["multi"]["graph"]["rtf"] >= TARGETS["multi_rtf"]),
         (
             f"wall clock: attitude period jitter p99 < 1 ms, no step missed ({wall['duration']:.0f} s)",
-            f"p99 {jit.get('p99_us', float('nan')):.0f} us, {missed} missed" + (f" (steal {wall['steal_pct']:.1f} %)" if "steal_pct" in wall else ""),
+            f"p99 {jit.get('p99_us', float('nan')):.0f} us, {missed} missed, CPU kept awake{without}" + _steal(wall),
             jit.get("p99_us", float("inf")) < TARGETS["jitter_p99_us"] and missed == 0,
         ),
         (
@@ -563,31 +601,25 @@ def report(m: dict) -> str:
         f"## d. Wall clock ({wall['duration']:.0f} s)",
         "",
         f"`hexrotor-bringup --real-time` layout (one process per node; the sim and the attitude node on a CPU of their own, the others on "
-        f"the rest, as `GraphSpec.cpus` places them), the helix made {wall['duration']:.0f} s long. The loops run "
+        f"the rest, as `GraphSpec.cpus` places them), the helix made {wall['duration']:.0f} s long, twice: as the bringup runs it, with "
+        "the chain's CPU kept out of idle (`GraphSpec.awake_cpus`), and with `--no-keep-cpu-awake`. The loops run "
         "on the odometry ticks; jitter is |wall time between consecutive ticks - period|. A missed step is a tick a loop skipped, "
         "or one the sim integrated before its own motor command had arrived (it then holds the previous one). A command that misses "
         "the timer firing is waited for up to `command_grace` (half a period): the tick's odometry then goes out when it comes, and "
         "that lateness is in the attitude loop's jitter.",
         "",
-        "| loop | ticks | jitter p50 / p99 / max (us) | missed |",
-        "|---|---|---|---|",
+        "| run | loop | ticks | jitter p50 / p99 / max (us) | missed |",
+        "|---|---|---|---|---|",
     ]
-    for name, label in (("attitude_node", "attitude, 250 Hz"), ("position_node", "position, 50 Hz")):
-        if name in wall:
-            j = wall[name]["jitter"]
-            lines.append(f"| {label} | {j['n'] + 1} | {j['p50_us']:.0f} / {j['p99_us']:.0f} / {j['max_us']:.0f} | {wall[name]['missed']} |")
-    s = wall["sim"]
-    lat = s["latency"]
-    waited, wait, tl = s.get("waited_ticks", 0), s.get("wait", {}), s.get("timer_late")
-    p50, wmax = wait.get("p50_us", 0.0), wait.get("max_us", 0.0)
-    waits = f"{waited} waited past their timer for a command that came within the grace (wait p50 / max {p50:.0f} / {wmax:.0f} us)"
+    runs = [("CPU kept awake (default)", wall)] + ([("`--no-keep-cpu-awake`", idle)] if idle else [])
+    for run, w in runs:
+        for name, label in (("attitude_node", "attitude, 250 Hz"), ("position_node", "position, 50 Hz")):
+            if name in w:
+                j = w[name]["jitter"]
+                lines.append(f"| {run} | {label} | {j['n'] + 1} | {j['p50_us']:.0f} / {j['p99_us']:.0f} / {j['max_us']:.0f} | {w[name]['missed']} |")
+    for run, w in runs:
+        lines += ["", f"At the sim, {run}: " + _sim_line(w)]
     lines += [
-        "",
-        f"At the sim: {s['ticks']} ticks, {s['late_commands']} integrated before their command arrived; "
-        + (f"{waits}; " if waited else "none waited past its timer; ")
-        + f"command latency p50 / p99 / max {lat['p50_us']:.0f} / {lat['p99_us']:.0f} / {lat['max_us']:.0f} us."
-        + (f" The sim's tick timer ran p50 / p99 / max {tl['p50_us']:.0f} / {tl['p99_us']:.0f} / {tl['max_us']:.0f} us after its deadline." if tl else "")
-        + (f" The hypervisor took {wall['steal_pct']:.1f} % of the machine's CPU time during the run (steal, /proc/stat)." if "steal_pct" in wall else ""),
         "",
         "## e. Scaling",
         "",
@@ -658,6 +690,7 @@ def main(argv: list[str] | None = None) -> int:
             print("b, c. lockstep graph and floor", flush=True)
             m["lockstep"] = bench_lockstep(a.domain_id, Path(tmp))
             print("d. wall clock", flush=True)
+            m["wall_idle"] = bench_wall_clock(a.domain_id + 11, Path(tmp), 10.0 if a.quick else 30.0, keep_awake=False)
             m["wall"] = bench_wall_clock(a.domain_id + 10, Path(tmp), 10.0 if a.quick else 30.0)
         print("f. campaigns", flush=True)
         m["batch"] = bench_batch(200 if a.quick else 1000)

@@ -62,6 +62,7 @@ class GraphSpec:
     bag_name: str = ""
     monitor: bool = True  # the bringup's monitor observes the graph (off for benchmarks)
     pin_cpus: bool = True  # wall clock: the 250 Hz chain on a CPU of its own (see cpus())
+    keep_awake: bool = True  # wall clock, pinned: that CPU kept out of idle (see awake_cpus())
     parameters: dict[str, dict[str, object]] = field(default_factory=dict)  # more per-node settings
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
 
@@ -105,6 +106,18 @@ class GraphSpec:
         if len(avail) < 2:
             return None
         return {avail[0]} if node in FAST_NODES else set(avail[1:])
+
+    def awake_cpus(self) -> set[int] | None:
+        """The CPU a ``SCHED_IDLE`` busy loop keeps out of idle while the graph runs (:mod:`hexrotor_control.awake`), None for none.
+
+        On the wall clock with the 250 Hz chain pinned (:meth:`cpus`) and ``keep_awake``
+        (``--no-keep-cpu-awake`` turns it off): the chain's CPU. On this benchmark machine, a
+        virtual machine, a halted vCPU took up to a millisecond or more to wake for its timer
+        when the host was busy. The loop keeps the CPU busy, so the attitude loop's jitter
+        p99 went from 1.1-1.3 ms to 0.33-0.5 ms in those spells (docs/performance.md). It
+        costs one CPU's worth of CPU time for as long as the graph runs.
+        """
+        return self.cpus("sim_node") if self.keep_awake else None
 
     def stats_file(self, node: str) -> Path:
         """Where a node writes its publication counts at shutdown."""
@@ -205,6 +218,11 @@ def start_process(cmd: list[str], env: dict[str, str], nice: int = 0, cpus: set[
             os.sched_setaffinity(0, cpus)
 
     return subprocess.Popen(cmd, env=env, preexec_fn=pre, **kwargs)
+
+
+def awake_command() -> list[str]:
+    """The command of the busy loop that keeps the chain's CPU out of idle (:meth:`GraphSpec.awake_cpus`)."""
+    return [sys.executable, "-m", "hexrotor_control.awake"]
 
 
 def node_class(name: str):  # noqa: ANN201
@@ -329,6 +347,10 @@ def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: A
     return res
 
 
+def _cpu_list(cpus: set[int]) -> str:
+    return ",".join(map(str, sorted(cpus)))
+
+
 def describe_exit(code: int) -> str:
     """``exited with code 1`` / ``was killed by SIGKILL``."""
     if code < 0:
@@ -357,16 +379,23 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
     ex = make_executor("events", ctx)  # the monitor hears every topic: the faster executor
     ex.add_node(mon)
     procs: dict[str, subprocess.Popen] = {}
+    helpers: dict[str, subprocess.Popen] = {}
     code = 0
     own_cpus = os.sched_getaffinity(0)
-    monitor_cpus = spec.cpus("monitor")  # the monitor hears every topic: it runs with the slower nodes
+    # placed from this process's CPUs before the monitor moves it (cpus() reads them)
+    place = {name: spec.cpus(name) for name in [*spec.nodes(), "monitor"]}
+    awake = spec.awake_cpus()
     try:
-        if monitor_cpus:
-            os.sched_setaffinity(0, monitor_cpus)
+        if place["monitor"]:  # the monitor hears every topic: it runs with the slower nodes
+            os.sched_setaffinity(0, place["monitor"])
+        if awake:
+            helpers["awake"] = start_process(awake_command(), env, 0, awake)
+            print(f"keeping CPU {_cpu_list(awake)} out of idle (pid {helpers['awake'].pid}; --no-keep-cpu-awake)", file=sys.stderr, flush=True)
         for name in spec.nodes():
             cmd = [sys.executable, "-m", f"hexrotor_control.nodes.{name}", *spec.ros_args(name)]
-            procs[name] = start_process(cmd, env, spec.niceness(name), spec.cpus(name))
-            print(f"started {name} (pid {procs[name].pid})", file=sys.stderr, flush=True)
+            procs[name] = start_process(cmd, env, spec.niceness(name), place[name])
+            where = f", CPU {_cpu_list(place[name])}" if place[name] else ""
+            print(f"started {name} (pid {procs[name].pid}{where})", file=sys.stderr, flush=True)
         end = time.monotonic() + timeout
         while True:
             ex.spin_once(timeout_sec=0.05)
@@ -402,7 +431,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
         print("interrupted: stopping the graph", file=sys.stderr)
         code = 130
     finally:
-        stop(procs)
+        stop({**procs, **helpers})
         os.sched_setaffinity(0, own_cpus)
     result = score(mon, spec.scenario, spec) if code == 0 else None
     if result is not None:
@@ -471,6 +500,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--no-pin-cpus", action="store_true", help="--real-time: leave every process to the scheduler (default: the 250 Hz chain on a CPU of its own)"
     )
+    ap.add_argument(
+        "--no-keep-cpu-awake",
+        action="store_true",
+        help="--real-time: let the 250 Hz chain's CPU idle between ticks (default: a SCHED_IDLE busy loop keeps it awake; see hexrotor_control.awake)",
+    )
     ap.add_argument("--domain-id", type=int, default=int(os.environ.get("ROS_DOMAIN_ID", "0")), help="ROS domain id")
     ap.add_argument("--timeout", type=float, default=600.0, help="give up after this many seconds of wall time")
     ap.add_argument("--no-figures", action="store_true", help="with --record: no figures from the bag")
@@ -480,7 +514,15 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     spec = GraphSpec(
-        a.scenario, a.position_controller, a.attitude_controller, a.params, a.namespace, lockstep=not a.real_time, record=a.record, pin_cpus=not a.no_pin_cpus
+        a.scenario,
+        a.position_controller,
+        a.attitude_controller,
+        a.params,
+        a.namespace,
+        lockstep=not a.real_time,
+        record=a.record,
+        pin_cpus=not a.no_pin_cpus,
+        keep_awake=not a.no_keep_cpu_awake,
     )
     try:
         spec.nodes()

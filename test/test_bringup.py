@@ -40,7 +40,7 @@ def wait_for_pids(proc, n, timeout=60):
     pids, end = [], time.monotonic() + timeout
     while len(pids) < n and time.monotonic() < end:
         line = proc.stderr.readline()
-        m = re.search(r"started \w+ \(pid (\d+)\)", line)
+        m = re.search(r"started \w+ \(pid (\d+)", line)
         if m:
             pids.append(int(m.group(1)))
     return pids
@@ -108,5 +108,49 @@ def test_wall_clock_places_the_250_hz_chain_on_a_cpu_of_its_own(monkeypatch):
     assert all(place[n] == {2, 3} for n in ("trajectory_node", "position_node", "recorder_node", "monitor"))
     assert all(GraphSpec("helix").cpus(n) is None for n in spec.nodes())  # lockstep
     assert all(GraphSpec("helix", lockstep=False, pin_cpus=False).cpus(n) is None for n in spec.nodes())
+    assert spec.awake_cpus() == {1}  # and that CPU is kept out of idle
+    assert GraphSpec("helix").awake_cpus() is None
+    assert GraphSpec("helix", lockstep=False, pin_cpus=False).awake_cpus() is None
+    assert GraphSpec("helix", lockstep=False, keep_awake=False).awake_cpus() is None
     monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0})
     assert all(spec.cpus(n) is None for n in spec.nodes())  # one CPU: nothing to separate
+    assert spec.awake_cpus() is None
+
+
+def test_keep_awake_loop_runs_at_idle_priority_and_stops_on_sigint():
+    from hexrotor_control.bringup import awake_command, start_process
+
+    p = start_process(awake_command(), dict(os.environ))
+    try:
+        end = time.monotonic() + 10
+        while os.sched_getscheduler(p.pid) != os.SCHED_IDLE and time.monotonic() < end and p.poll() is None:
+            time.sleep(0.01)  # the interpreter starting
+        assert os.sched_getscheduler(p.pid) == os.SCHED_IDLE
+    finally:
+        p.send_signal(signal.SIGINT)
+        assert p.wait(timeout=10) == 0
+
+
+@pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2, reason="the chain is pinned (and its CPU kept awake) only with two CPUs or more")
+def test_real_time_multiprocess_keeps_the_chain_cpu_awake_while_it_flies(domain_id, tmp_path, capfd):
+    """--real-time, one process per node: the flight is answered, and the busy loop runs on the chain's CPU only while the graph does."""
+    import yaml
+
+    from hexrotor_sim.scenario import scenario_dir
+
+    data = yaml.safe_load((scenario_dir() / "helix.yaml").read_text(encoding="utf-8"))
+    path = tmp_path / "helix_3s.yaml"
+    path.write_text(yaml.safe_dump({**data, "name": "helix_3s", "duration": 3.0}), encoding="utf-8")
+    spec = GraphSpec(str(path), "ta_smrc", "ga_stsmc", lockstep=False)
+    code, result, _ = run_multiprocess(spec, domain_id, timeout=120)
+    err = capfd.readouterr().err
+    assert code == 0 and result is not None and result.ok, err
+    m = re.search(r"keeping CPU (\d+) out of idle \(pid (\d+)", err)
+    assert m and {int(m.group(1))} == spec.awake_cpus(), err
+    assert not alive(int(m.group(2)))  # stopped with the graph
+    chain, rest = spec.cpus("sim_node"), spec.cpus("position_node")
+    for name in ("sim_node", "attitude_node", "trajectory_node", "position_node"):  # placed as GraphSpec.cpus says
+        cpus = chain if name in ("sim_node", "attitude_node") else rest
+        assert re.search(rf"started {name} \(pid \d+, CPU {','.join(map(str, sorted(cpus)))}\)", err), err
+    ticks = int(re.search(r"answered (\d+) of 750 ticks", err).group(1))
+    assert ticks >= 0.95 * 750, err

@@ -388,7 +388,7 @@ def test_sigkill_position_node_failsafe_report_and_closed_bag(domain_id, tmp_pat
     while time.monotonic() < end:
         line = p.stderr.readline()
         lines.append(line)
-        m = re.search(r"started (\w+) \(pid (\d+)\)", line)
+        m = re.search(r"started (\w+) \(pid (\d+)", line)
         if m:
             pids[m.group(1)] = int(m.group(2))
         if "tick 0 published" in line:
