@@ -188,11 +188,6 @@ def rotor_speeds_problem(v: Sequence[float], n: int = 6) -> str | None:
     return None
 
 
-def motor_problem(m: Any, n: int = 6) -> str | None:
-    """Reason a JointState rotor command is refused, or None."""
-    return rotor_speeds_problem(m.velocity, n)
-
-
 def pose_problem(m: Any, limits: dict[str, Any], world: str) -> str | None:
     """Reason a PoseStamped goal is refused, or None (an all-zero quaternion means 'keep yaw')."""
     q = _quat(m.pose.orientation)
