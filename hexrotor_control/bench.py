@@ -219,8 +219,9 @@ def graph_multiprocess(scenario: str, domain_id: int, lockstep: bool = True, tim
     key = {n: "sim" if n == "sim_node" else n for n in spec.nodes()}
     commands = {key[n]: [sys.executable, "-m", f"hexrotor_control.nodes.{n}", *spec.ros_args(n)] for n in spec.nodes()}
     cpus = {key[n]: spec.cpus(n) for n in spec.nodes()}
-    if spec.awake_cpus():
-        commands["awake"], cpus["awake"] = awake_command(), spec.awake_cpus()
+    awake = spec.awake_cpus()
+    if awake:
+        commands["awake"], cpus["awake"] = awake_command(), awake
     stats = {n: spec.stats_file(n) for n in spec.nodes()}
     return _processes(commands, domain_id, stats, timeout, {key[n]: spec.niceness(n) for n in spec.nodes()}, cpus)
 
