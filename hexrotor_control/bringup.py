@@ -28,6 +28,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import rclpy
 import yaml
 from rclpy.context import Context
@@ -130,7 +131,7 @@ class GraphSpec:
 
     def overrides(self, node: str) -> dict[str, object]:
         """Parameters the bringup sets for one node on top of the preset's files."""
-        sets: dict[str, object] = {"stats_file": str(self.stats_file(node)), "observers": self.observers if self.lockstep else 0}
+        sets: dict[str, object] = {"stats_file": str(self.stats_file(node)), "observers": self.observers}
         if node == RECORDER:
             from .nodes.monitor import expected_topics
 
@@ -433,21 +434,46 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
     finally:
         stop({**procs, **helpers})
         os.sched_setaffinity(0, own_cpus)
-    result = score(mon, spec.scenario, spec) if code == 0 else None
-    if result is not None:
-        if spec.lockstep:  # every tick is answered in lockstep; anything less is a fault
-            result.status = "ok" if mon.ticks() == round(expected) else f"incomplete: {mon.ticks()} of {round(expected)} ticks"
-        else:  # wall clock: time does not wait, a timer can skip a tick when /clock jumps
-            print(f"wall clock: the attitude loop answered {mon.ticks()} of {round(expected)} ticks", file=sys.stderr)
-    ex.shutdown()
-    mon.destroy_node()
-    rclpy.shutdown(context=ctx)
     stats = []
     for name in spec.nodes():
         f = spec.stats_file(name)
         if f.exists():
             stats.append(json.loads(f.read_text(encoding="utf-8")))
+    result = score(mon, spec.scenario, spec) if code == 0 else None
+    if result is not None:
+        if spec.lockstep:  # every tick is answered in lockstep; anything less is a fault
+            result.status = "ok" if mon.ticks() == round(expected) else f"incomplete: {mon.ticks()} of {round(expected)} ticks"
+        else:  # wall clock: time does not wait, a timer can skip a tick when /clock jumps
+            sim = next((s.get("timing", {}) for s in stats if s["node"].endswith("/sim_node")), {})
+            print(wall_clock_summary(mon, round(expected), sim), file=sys.stderr)
+    ex.shutdown()
+    mon.destroy_node()
+    rclpy.shutdown(context=ctx)
     return code, result, stats
+
+
+def wall_clock_summary(monitor, expected: int, sim_timing: dict) -> str:  # noqa: ANN001
+    """``wall clock: the attitude loop answered N of M ticks``, and when some are missing, where they went.
+
+    A tick is missing from the monitor's series either because the loop did not answer it in
+    time (the sim counts those, ``late_commands``) or because the monitor did not hear it;
+    the first and last rotor-command stamps heard, and the gaps between, tell which.
+    """
+    ticks = monitor.ticks()
+    line = f"wall clock: the attitude loop answered {ticks} of {expected} ticks"
+    if ticks >= expected:
+        return line
+    heard = sorted(monitor.by_stamp.get("command/motor_speed", {}))
+    late = sim_timing.get("late_commands")
+    why = [f"the sim held the last command for {late} late ones" if late is not None else "no timing from the sim"]
+    if heard:
+        steps = np.diff(heard)
+        gaps = int(np.count_nonzero(steps > 1.5 * steps.min())) if len(steps) else 0
+        span = f"{heard[0] / 1e9:.3f}-{heard[-1] / 1e9:.3f} s"
+        why.append(f"the monitor heard {len(heard)} rotor commands stamped {span} with {gaps} gap{'' if gaps == 1 else 's'}")
+    else:
+        why.append("the monitor heard no rotor command")
+    return f"{line} ({'; '.join(why)})"
 
 
 def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0) -> None:
@@ -545,7 +571,14 @@ def main(argv: list[str] | None = None) -> int:
         print(format_table([result]))
         sim_s = result.series["t"][-1] + 1.0 / LoopConfig.from_file(a.params).attitude_rate if len(result.series["t"]) else 0.0
         mode = "single process" if a.single_process else "multi-process"
-        print(f"{mode}, {'wall clock' if a.real_time else 'lockstep'}: {sim_s:.2f} s simulated in {wall:.2f} s wall ({sim_s / wall:.2f}x real time)")
+        timing = next((st.get("timing", {}) for st in stats if st["node"].endswith("/sim_node")), {})
+        flight = float(timing.get("wall_s") or "nan")  # the sim's own: tick 0 out to the last tick
+        kind = f"{mode}, {'wall clock' if a.real_time else 'lockstep'}"
+        if flight > 0:
+            rate = f"{sim_s:.2f} s simulated in {flight:.2f} s of flight ({sim_s / flight:.2f}x real time)"
+            print(f"{kind}: {rate}; {wall:.1f} s in all, start-up and shutdown included")
+        else:
+            print(f"{kind}: {sim_s:.2f} s simulated in {wall:.2f} s wall, start-up and shutdown included ({sim_s / wall:.2f}x real time)")
         if not result.ok:
             print(f"error: {result.status}", file=sys.stderr)
             code = code or 1

@@ -154,3 +154,31 @@ def test_real_time_multiprocess_keeps_the_chain_cpu_awake_while_it_flies(domain_
         assert re.search(rf"started {name} \(pid \d+, CPU {','.join(map(str, sorted(cpus)))}\)", err), err
     ticks = int(re.search(r"answered (\d+) of 750 ticks", err).group(1))
     assert ticks >= 0.95 * 750, err
+    # the start waits for the observers on the wall clock too: the monitor hears the flight from tick 0
+    assert result.series["t"][0] == 0.0 and result.series["t"][-1] == pytest.approx(2.996), err
+
+
+def test_wall_clock_start_waits_for_the_observers_as_lockstep_does():
+    """Every node of a --real-time graph is told the monitor (and the recorder) to match before it answers tick 0."""
+    for record in (None, "bags"):
+        for lockstep in (True, False):
+            spec = GraphSpec("helix", lockstep=lockstep, record=record)
+            for name in spec.control_nodes():
+                assert spec.overrides(name)["observers"] == 1 + bool(record), (name, lockstep, record)
+
+
+def test_wall_clock_summary_says_where_the_missing_ticks_went():
+    from types import SimpleNamespace
+
+    from hexrotor_control.bringup import wall_clock_summary
+
+    period = 4_000_000
+    stamps = [k * period for k in range(500, 750) if k != 600]  # the first 2 s unheard, one tick lost later
+    mon = SimpleNamespace(ticks=lambda: len(stamps), by_stamp={"command/motor_speed": dict.fromkeys(stamps)})
+    line = wall_clock_summary(mon, 750, {"late_commands": 2})
+    assert line == (
+        "wall clock: the attitude loop answered 249 of 750 ticks "
+        "(the sim held the last command for 2 late ones; the monitor heard 249 rotor commands stamped 2.000-2.996 s with 1 gap)"
+    )
+    mon = SimpleNamespace(ticks=lambda: 750, by_stamp={})
+    assert wall_clock_summary(mon, 750, {}) == "wall clock: the attitude loop answered 750 of 750 ticks"

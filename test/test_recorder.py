@@ -157,6 +157,28 @@ def test_recorder_stopped_mid_run(sig, domain_id, tmp_path):
             assert make_reader(f).get_summary().statistics.message_count == len(messages)
 
 
+def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(domain_id, tmp_path):
+    """--real-time: the recorder stopped for 0.4 s mid-flight (a disk stall) is re-sent what it missed from the writers' history."""
+    from hexrotor_sim.scenario import scenario_dir
+
+    data = yaml.safe_load((scenario_dir() / "helix.yaml").read_text(encoding="utf-8"))
+    path = tmp_path / "helix_3s.yaml"
+    path.write_text(yaml.safe_dump({**data, "name": "helix_3s", "duration": 3.0}), encoding="utf-8")
+    out = tmp_path / "bags"
+    p = bringup(["--scenario", str(path), "--real-time", "--record", str(out), "--bag-name", "stall", "--no-figures"], domain_id)
+    recorder = wait_for_pids(p, 5)[-1]
+    err = []
+    while not any("flying" in line for line in err) and p.poll() is None:
+        err.append(p.stderr.readline())
+    time.sleep(0.5)  # into the flight
+    os.kill(recorder, signal.SIGSTOP)
+    time.sleep(0.4)  # 100 samples of every 250 Hz topic; the writers keep 250
+    os.kill(recorder, signal.SIGCONT)
+    stdout, rest = p.communicate(timeout=120)
+    assert p.returncode == 0 and "MISMATCH" not in stdout, stdout + "".join(err) + rest
+    assert read_metadata(out / "stall").counts["/command/motor_speed"] == 750
+
+
 @pytest.mark.parametrize(
     "setup, message",
     [

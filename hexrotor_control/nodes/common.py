@@ -55,6 +55,12 @@ ROTOR_NAMES = [f"rotor_{i}" for i in range(1, 7)]
 
 #: Wall-clock traffic: reliable, short queue; a slow subscriber must not stall the vehicle.
 CONTROL_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST)
+#: Wall-clock writers keep more than their readers: the last second at the attitude rate.
+#: A reliable observer (monitor, recorder) that stalls, for a disk flush or a full garbage
+#: collection, has what it missed re-sent from this history instead of losing it (with 10,
+#: a 0.3 s stop of the recorder lost 22 samples per 250 Hz topic). KEEP_LAST never blocks
+#: the writer, and a controller's own reader still keeps only its last 10.
+CONTROL_WRITER_DEPTH = 250
 #: Lockstep traffic: reliable and KEEP_ALL, so nothing is dropped for a slow subscriber
 #: (the recorder included): the graph runs at the pace of its slowest member instead.
 LOCKSTEP_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
@@ -69,8 +75,15 @@ DIAGNOSTICS_PERIOD_NS = 1_000_000_000  # every second of graph time, and on ever
 
 
 def qos(lockstep: bool) -> QoSProfile:
-    """QoS of every control topic in the given time mode."""
+    """QoS of every control topic in the given time mode (a graph node's publishers deepen it: :func:`writer_qos`)."""
     return LOCKSTEP_QOS if lockstep else CONTROL_QOS
+
+
+def writer_qos(q: QoSProfile) -> QoSProfile:
+    """The publisher's side of ``q``: a ``KEEP_LAST`` history at least :data:`CONTROL_WRITER_DEPTH` deep."""
+    if q.history != HistoryPolicy.KEEP_LAST or q.depth >= CONTROL_WRITER_DEPTH:
+        return q
+    return QoSProfile(depth=CONTROL_WRITER_DEPTH, reliability=q.reliability, history=q.history, durability=q.durability)
 
 
 NS_PER_S = 1_000_000_000
@@ -253,7 +266,7 @@ class GraphNode(Node):
         desc = ParameterDescriptor(description="write per-topic publication counts here (JSON) at shutdown; empty = off", type=ParameterType.PARAMETER_STRING)
         self._stats_file = self.declare_parameter("stats_file", "", desc).value
         desc = ParameterDescriptor(
-            description="lockstep: observers (recorder, monitor) every publisher must have matched before the node answers a tick",
+            description="observers (recorder, monitor) every publisher must have matched before the node answers a tick (both time modes)",
             type=ParameterType.PARAMETER_INTEGER,
             integer_range=[IntegerRange(from_value=0, to_value=1000, step=1)],
         )
@@ -340,8 +353,8 @@ class GraphNode(Node):
         return arr
 
     def counted_publisher(self, msg_type, topic: str, qos: QoSProfile) -> _CountedPublisher:  # noqa: ANN001
-        """``create_publisher`` that counts every publish."""
-        pub = _CountedPublisher(self.create_publisher(msg_type, topic, qos), self.published)
+        """``create_publisher`` that counts every publish, with the writer's side of ``qos`` (:func:`writer_qos`)."""
+        pub = _CountedPublisher(self.create_publisher(msg_type, topic, writer_qos(qos)), self.published)
         self._counted.append(pub)
         return pub
 
@@ -448,7 +461,7 @@ class ControllerNode(GraphNode):
     def _on_odometry_sample(self, ns: int, frame_id: str, child_frame_id: str, values: tuple[float, ...]) -> None:
         """One odometry sample: checked, kept in ``odom_link`` as its :func:`~hexrotor_control.series.odometry_values`, and the tick it marks."""
         if not self.observers_matched():
-            return  # lockstep start: the sim re-sends this tick until it is answered
+            return  # the start (both time modes): the sim re-sends tick 0 until it is answered
         if not self.stamp_ok("odometry", ns):
             return
         if self.accept("odometry", odometry_values_problem(frame_id, child_frame_id, values, self.limits, WORLD_FRAME, BODY_FRAME)):
