@@ -157,6 +157,33 @@ def test_recorder_stopped_mid_run(sig, domain_id, tmp_path):
             assert make_reader(f).get_summary().statistics.message_count == len(messages)
 
 
+SIGINT_PROBE = """
+import os, signal, sys
+from rclpy.node import Node
+from hexrotor_control.nodes.common import run_node
+
+class Probe(Node):
+    def __init__(self):
+        super().__init__("sigint_probe")
+        self.create_timer(0.01, self.cb)
+
+    def cb(self):
+        os.kill(os.getpid(), signal.SIGINT)
+        n = sum(range(200_000))  # Python's SIGINT handler runs during this
+        print("callback finished", n, flush=True)
+
+sys.exit(run_node(Probe, [sys.argv[0]]))
+"""
+
+
+def test_sigint_ends_a_node_between_callbacks_never_inside_one(domain_id):
+    """A node process takes SIGINT through rclpy's shutdown: the callback it lands in runs to its end (the recorder's write and count)."""
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    r = subprocess.run([sys.executable, "-c", SIGINT_PROBE], env=env, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and "callback finished" in r.stdout, r.stdout + r.stderr
+    assert "KeyboardInterrupt" not in r.stderr, r.stderr
+
+
 def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(domain_id, tmp_path):
     """--real-time: the recorder stopped for 0.4 s mid-flight (a disk stall) is re-sent what it missed from the writers' history."""
     from hexrotor_sim.scenario import scenario_dir

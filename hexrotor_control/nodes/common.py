@@ -11,7 +11,9 @@ import importlib
 import json
 import math
 import os
+import signal
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Any
@@ -556,10 +558,12 @@ def spin_process(node: Node, done: Callable[[], bool] | None = None) -> None:
 def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
     """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
     args = sys.argv if argv is None else argv
+    previous = _sigint_through_rclpy()
     try:
         rclpy.init(args=args)
     except Exception as exc:  # RCLError: an unreadable or malformed --params-file, a bad --ros-args
         print(f"[ERROR] cannot start: {str(exc).removeprefix('failed to initialize rcl: ')}", file=sys.stderr)
+        _restore_sigint(previous)
         return 2
     files = [args[i + 1] for i, a in enumerate(args[:-1]) if a == "--params-file"]
     node = None
@@ -581,4 +585,29 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
             node.destroy_node()
         if rclpy.ok():
             rclpy.shutdown()
+        _restore_sigint(previous)
     return code
+
+
+def _sigint_through_rclpy() -> object:
+    """Let SIGINT end a node through rclpy's handler only, never as a ``KeyboardInterrupt``.
+
+    rclpy's handler (installed by ``rclpy.init``, which chains to the Python one set here)
+    shuts the context down, so the spin loop ends between callbacks. Python's default
+    handler would also raise ``KeyboardInterrupt`` at whatever line is running: between the
+    recorder's write of a message and its count, that left a bag whose ``metadata.yaml``
+    counted one message less than its MCAP held. Returns the previous handler (None off the
+    main thread, where nothing is changed).
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    return signal.signal(signal.SIGINT, _sigint_noted)
+
+
+def _sigint_noted(signum: int, frame: object) -> None:
+    """The Python side of SIGINT in a node process: nothing; rclpy's handler has shut the context down."""
+
+
+def _restore_sigint(previous: object) -> None:
+    if previous is not None and threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, previous)
