@@ -134,14 +134,9 @@ def test_keep_awake_loop_runs_at_idle_priority_and_stops_on_sigint():
 @pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2, reason="the chain is pinned (and its CPU kept awake) only with two CPUs or more")
 def test_real_time_multiprocess_keeps_the_chain_cpu_awake_while_it_flies(domain_id, tmp_path, capfd):
     """--real-time, one process per node: the flight is answered, and the busy loop runs on the chain's CPU only while the graph does."""
-    import yaml
+    from hexrotor_control.bench import scenario_file
 
-    from hexrotor_sim.scenario import scenario_dir
-
-    data = yaml.safe_load((scenario_dir() / "helix.yaml").read_text(encoding="utf-8"))
-    path = tmp_path / "helix_3s.yaml"
-    path.write_text(yaml.safe_dump({**data, "name": "helix_3s", "duration": 3.0}), encoding="utf-8")
-    spec = GraphSpec(str(path), "ta_smrc", "ga_stsmc", lockstep=False)
+    spec = GraphSpec(scenario_file(tmp_path, 3.0), "ta_smrc", "ga_stsmc", lockstep=False)
     code, result, _ = run_multiprocess(spec, domain_id, timeout=120)
     err = capfd.readouterr().err
     assert code == 0 and result is not None and result.ok, err

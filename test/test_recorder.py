@@ -186,13 +186,10 @@ def test_sigint_ends_a_node_between_callbacks_never_inside_one(domain_id):
 
 def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(domain_id, tmp_path):
     """--real-time: the recorder stopped for 0.4 s mid-flight (a disk stall) is re-sent what it missed from the writers' history."""
-    from hexrotor_sim.scenario import scenario_dir
+    from hexrotor_control.bench import scenario_file
 
-    data = yaml.safe_load((scenario_dir() / "helix.yaml").read_text(encoding="utf-8"))
-    path = tmp_path / "helix_3s.yaml"
-    path.write_text(yaml.safe_dump({**data, "name": "helix_3s", "duration": 3.0}), encoding="utf-8")
     out = tmp_path / "bags"
-    p = bringup(["--scenario", str(path), "--real-time", "--record", str(out), "--bag-name", "stall", "--no-figures"], domain_id)
+    p = bringup(["--scenario", scenario_file(tmp_path, 3.0), "--real-time", "--record", str(out), "--bag-name", "stall", "--no-figures"], domain_id)
     recorder = wait_for_pids(p, 5)[-1]
     err = []
     while not any("flying" in line for line in err) and p.poll() is None:
