@@ -252,10 +252,12 @@ def floor_in_process(ticks: int, executor: str, domain_id: int) -> list[dict]:
 
 
 def _sim_timing(stats: list[dict]) -> dict:
-    for st in stats:
-        if "latency" in st.get("timing", {}):
-            return st["timing"]
-    raise RuntimeError("no sim timing in the stats")
+    from .bringup import sim_timing
+
+    timing = sim_timing(stats)
+    if not timing:
+        raise RuntimeError("no sim timing in the stats")
+    return timing
 
 
 def per_step_counts(stats: list[dict], ticks: int) -> dict[str, float]:

@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import ctypes
 import json
+import math
 import os
 import signal
 import subprocess
@@ -444,12 +445,16 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
         if spec.lockstep:  # every tick is answered in lockstep; anything less is a fault
             result.status = "ok" if mon.ticks() == round(expected) else f"incomplete: {mon.ticks()} of {round(expected)} ticks"
         else:  # wall clock: time does not wait, a timer can skip a tick when /clock jumps
-            sim = next((s.get("timing", {}) for s in stats if s["node"].endswith("/sim_node")), {})
-            print(wall_clock_summary(mon, round(expected), sim), file=sys.stderr)
+            print(wall_clock_summary(mon, round(expected), sim_timing(stats)), file=sys.stderr)
     ex.shutdown()
     mon.destroy_node()
     rclpy.shutdown(context=ctx)
     return code, result, stats
+
+
+def sim_timing(stats: list[dict]) -> dict:
+    """The sim's timing (:meth:`SimNode.timing`: latency, late commands, wall time) among nodes' stats; {} when none has it."""
+    return next((st["timing"] for st in stats if "latency" in st.get("timing", {})), {})
 
 
 def wall_clock_summary(monitor, expected: int, sim_timing: dict) -> str:  # noqa: ANN001
@@ -571,8 +576,7 @@ def main(argv: list[str] | None = None) -> int:
         print(format_table([result]))
         sim_s = result.series["t"][-1] + 1.0 / LoopConfig.from_file(a.params).attitude_rate if len(result.series["t"]) else 0.0
         mode = "single process" if a.single_process else "multi-process"
-        timing = next((st.get("timing", {}) for st in stats if st["node"].endswith("/sim_node")), {})
-        flight = float(timing.get("wall_s") or "nan")  # the sim's own: tick 0 out to the last tick
+        flight = sim_timing(stats).get("wall_s", math.nan)  # the sim's own: tick 0 out to the last tick
         kind = f"{mode}, {'wall clock' if a.real_time else 'lockstep'}"
         if flight > 0:
             rate = f"{sim_s:.2f} s simulated in {flight:.2f} s of flight ({sim_s / flight:.2f}x real time)"
