@@ -15,6 +15,9 @@ Limits the paper does not state, applied in this order (``docs/controllers.md``)
    (altitude first).
 3. ``T`` is clipped to ``[thrust_min, thrust_max]`` keeping the direction.
 
+``enabled: false`` applies none of them (eqs. 21-28 alone, ``u_z <= 0`` giving a pitch past
+90 deg): only the ideal-attitude point mass (``hexrotor_sim.section_models``) can fly that.
+
 ``saturated`` is true when any limit changed ``u``; the position law uses it to stop its
 adaptation/integrators (anti-windup).
 """
@@ -34,6 +37,7 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("tilt_max_deg", 35.0, 1.0, 80.0, "deg", "largest roll/pitch tilt the position loop may command"),
     ParamSpec("thrust_min_ratio", 0.1, 0.0, 1.0, "", "least collective thrust as a fraction of the weight"),
     ParamSpec("thrust_max_ratio", 0.85, 0.05, 1.0, "", "largest collective thrust as a fraction of the rotors' maximum (rest is torque headroom)"),
+    ParamSpec("enabled", True, description="apply the limits; false: eqs. 21-28 alone (for the ideal-attitude section model, hexrotor_sim/section_models.py)"),
 )
 
 
@@ -60,6 +64,7 @@ class AttitudeCalculation:
         self.tan_tilt = math.tan(math.radians(p["tilt_max_deg"]))
         self.thrust_min = p["thrust_min_ratio"] * mass * gravity
         self.thrust_max = p["thrust_max_ratio"] * max_thrust
+        self.enabled = bool(p["enabled"])
         if self.thrust_max <= max(self.thrust_min, mass * gravity):
             raise ValueError("limits.thrust_max_ratio leaves no thrust margin above the weight")
 
@@ -69,7 +74,7 @@ class AttitudeCalculation:
         ``u`` of shape ``(B, 3)`` (a batch) gives a setpoint of arrays (B,); a row that is not
         finite gives NaN there instead of raising.
         """
-        limits = (self.mass, self.tan_tilt, self.thrust_min, self.thrust_max)
+        limits = (self.mass, self.tan_tilt, self.thrust_min, self.thrust_max, self.enabled)
         u = np.asarray(u, dtype=float)
         if u.ndim == 2:
             out = _setpoints(u, float(yaw), *limits)
@@ -82,9 +87,14 @@ class AttitudeCalculation:
 
 
 @njit
-def _setpoint(ux: float, uy: float, uz: float, yaw: float, mass: float, tan_tilt: float, thrust_min: float, thrust_max: float):  # noqa: ANN202
-    """Eqs. 21-28 with the limits (module docstring) for one specific force: roll, pitch, yaw, thrust, saturated, force."""
+def _setpoint(ux: float, uy: float, uz: float, yaw: float, mass: float, tan_tilt: float, thrust_min: float, thrust_max: float, enabled: bool):  # noqa: ANN202
+    """Eqs. 21-28 with the limits (module docstring; none unless ``enabled``) for one specific force: roll, pitch, yaw, thrust, saturated, force."""
     sat = False
+    if not enabled:
+        n = math.sqrt(ux * ux + uy * uy + uz * uz)
+        sy, cy = math.sin(yaw), math.cos(yaw)
+        roll = math.asin(max(-1.0, min(1.0, (ux * sy - uy * cy) / n))) if n > 0.0 else 0.0
+        return roll, math.atan2(ux * cy + uy * sy, uz), yaw, mass * n, sat, ux, uy, uz
     uz_min = thrust_min / mass
     if uz < uz_min:
         uz, sat = uz_min, True
@@ -106,13 +116,13 @@ def _setpoint(ux: float, uy: float, uz: float, yaw: float, mass: float, tan_tilt
 
 
 @njit
-def _setpoints(u: np.ndarray, yaw: float, mass: float, tan_tilt: float, thrust_min: float, thrust_max: float) -> np.ndarray:
+def _setpoints(u: np.ndarray, yaw: float, mass: float, tan_tilt: float, thrust_min: float, thrust_max: float, enabled: bool) -> np.ndarray:
     """:func:`_setpoint` of every row of ``u`` (B, 3): (B, 8) of roll, pitch, yaw, thrust, saturated, force."""
     out = np.full((u.shape[0], 8), np.nan)
     for b in range(u.shape[0]):
         ux, uy, uz = u[b, 0], u[b, 1], u[b, 2]
         if math.isfinite(ux) and math.isfinite(uy) and math.isfinite(uz):
-            r = _setpoint(ux, uy, uz, yaw, mass, tan_tilt, thrust_min, thrust_max)
+            r = _setpoint(ux, uy, uz, yaw, mass, tan_tilt, thrust_min, thrust_max, enabled)
             out[b, 0], out[b, 1], out[b, 2], out[b, 3] = r[0], r[1], r[2], r[3]
             out[b, 4], out[b, 5], out[b, 6], out[b, 7] = 1.0 if r[4] else 0.0, r[5], r[6], r[7]
     return out

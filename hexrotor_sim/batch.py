@@ -25,8 +25,8 @@ from hexrotor_control.types import AttitudeSetpoint, PositionReference
 
 from ._jit import njit
 from .disturbances import fill_many
-from .dynamics import fault_step, rk4_advance
-from .rotation import euler_to_quat, quat_to_euler, quat_to_euler_batch
+from .dynamics import fault_step
+from .rotation import euler_to_quat, euler_to_quat_batch, quat_to_euler, quat_to_euler_batch
 from .run import Recorder, RunResult, attitude_setpoint, score_series, score_series_batch
 from .scenario import Scenario, ScenarioError
 from .vehicle import SimulatedVehicle, known_efficiency, nominal_airframe
@@ -73,6 +73,11 @@ class BatchVehicle:
         self.efficiency = np.concatenate([p._eff for p in plants])
         self.alloc = np.concatenate([p._alloc for p in plants])
         self.phys = np.concatenate([p._phys for p in plants])
+        if any(p.model != plants[0].model for p in plants):
+            raise ScenarioError("a batch needs scenarios of one plant model")
+        self.kernel = type(plants[0]).kernel  # the plant model's integration kernel (batch-shaped)
+        self.uses_attitude_command = plants[0].uses_attitude_command
+        self.aux = None if plants[0]._aux is None else np.concatenate([p._aux for p in plants])
         self.lo = np.array([[p.airframe.rotor_speed_min] for p in plants])
         self.hi = np.array([[p.airframe.rotor_speed_max] for p in plants])
         self.tick = 0
@@ -120,8 +125,15 @@ class BatchVehicle:
             _add_noise(s, self._std, self._noise_row())  # a noiseless sample has std 0: unchanged
         return s[:, 0:3], s[:, 3:6], s[:, 6:10], s[:, 10:13]
 
-    def apply(self, rotor_speed: np.ndarray) -> None:
-        """Hold these commands (B, 6) over the tick (clamped to each rotor's range) and advance to the next tick."""
+    def apply(self, rotor_speed: np.ndarray, attitude: tuple[np.ndarray, np.ndarray] | None = None) -> None:
+        """Hold these commands (B, 6) over the tick (clamped to each rotor's range) and advance to the next tick.
+
+        ``attitude`` = (quaternions (B, 4), thrusts (B,)): held by a plant model that takes
+        the setpoint (the ideal-attitude point mass), as :meth:`SimulatedVehicle.apply` does.
+        """
+        if attitude is not None and self.uses_attitude_command:
+            self.state[:, 6:10] = attitude[0]
+            self.aux[:, 0] = attitude[1]
         np.minimum(np.maximum(rotor_speed, self.lo), self.hi, out=self.command)
         first, last = self.tick * self.sub, (self.tick + 1) * self.sub
         a = first
@@ -132,7 +144,8 @@ class BatchVehicle:
                 self.efficiency[row, rotor] = eff
             if self._faults and self._faults[0][0] < last:
                 b = self._faults[0][0]
-            rk4_advance(self.state, self.rotor, self.command, self.efficiency, self.alloc, self.phys, self._grid(2 * a, 2 * (b - a) + 1), self.dt, b - a)
+            grid = self._grid(2 * a, 2 * (b - a) + 1)
+            self.kernel(self.state, self.rotor, self.command, self.efficiency, self.alloc, self.phys, grid, self.dt, b - a, self.aux)
             a = b
         while self._faults and self._faults[0][0] <= last:
             _, row, rotor, eff = self._faults.pop(0)
@@ -253,7 +266,11 @@ def simulate_batch(scenarios: Sequence[Scenario], config: LoopConfig, dt: float 
             for b in np.flatnonzero(bad & alive):
                 finish(b, k, "control law produced non-finite output", t)
             recs.add(k, t, veh.state, ref, pos_loop, att_loop, cmd)
-            veh.apply(np.where(np.isfinite(cmd), cmd, 0.0))
+            held = None
+            if veh.uses_attitude_command:
+                sp = att_loop.setpoint
+                held = (euler_to_quat_batch(np.stack([sp.roll, sp.pitch, sp.yaw], axis=-1).astype(float)), np.asarray(sp.thrust, dtype=float))
+            veh.apply(np.where(np.isfinite(cmd), cmd, 0.0), held)
             for b, reason in veh.health(None if ref is None else ref.position[0]).items():
                 if alive[b]:
                     finish(b, k + 1, reason, t)

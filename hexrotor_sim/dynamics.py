@@ -192,7 +192,21 @@ class Plant:
         Linear drag against the wind, N s/m: adds ``c / m (v_wind - v)`` to the acceleration.
     faults : sequence of RotorFault
         Rotor failures or efficiency losses.
+
+    This is the scenarios' default ``plant.model``, ``rigid_body``; the paper's section models
+    (:mod:`hexrotor_sim.section_models`) are subclasses that swap :meth:`kernel`.
     """
+
+    model = "rigid_body"
+    #: whether the plant takes the attitude setpoint (``set_attitude_command``) besides the rotors
+    uses_attitude_command = False
+    #: a model's extra state (batch-shaped), handed to :meth:`kernel`; none for the rigid body
+    _aux: np.ndarray | None = None
+
+    @staticmethod
+    def kernel(state, rotor, command, efficiency, alloc, phys, dist, h, n, aux):  # noqa: ANN001, ANN205
+        """Advance a batch ``n`` steps: the model's integration kernel (here :func:`rk4_advance`; ``aux`` unused)."""
+        rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n)
 
     def __init__(
         self,
@@ -311,7 +325,7 @@ class Plant:
                 nf = self._steps_to_next_fault()
                 if nf is not None:
                     m = min(m, nf)
-            rk4_advance(self._s, self._rotor, self._cmd, self._eff, self._alloc, self._phys, self._disturbance_grid(m), self.dt, m)
+            self.kernel(self._s, self._rotor, self._cmd, self._eff, self._alloc, self._phys, self._disturbance_grid(m), self.dt, m, self._aux)
             self.steps += m
             self.t = self._t0 + self.steps * self.dt  # no accumulated round-off in time
             n -= m

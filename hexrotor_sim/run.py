@@ -31,7 +31,7 @@ from hexrotor_control.trajectory import ScenarioReference
 from hexrotor_control.types import AttitudeSetpoint
 
 from . import metrics as mt
-from .rotation import quat_to_euler, quat_to_euler_batch
+from .rotation import euler_to_quat, quat_to_euler, quat_to_euler_batch
 from .scenario import Scenario, ScenarioError, load
 from .vehicle import SimulatedVehicle, nominal_airframe
 
@@ -70,6 +70,11 @@ def attitude_setpoint(sc: Scenario, t: float, mass: float, gravity: float) -> At
     if sc.reference.thrust == "tilt_compensated":
         thrust /= max(math.cos(r) * math.cos(p), 0.2)
     return AttitudeSetpoint(r, p, y, thrust)
+
+
+def attitude_command(sp: AttitudeSetpoint) -> tuple[tuple[float, float, float, float], float]:
+    """The setpoint as the sim node receives it (``command/attitude`` quaternion, ``command/thrust``): what an ideal-attitude plant holds."""
+    return euler_to_quat(float(sp.roll), float(sp.pitch), float(sp.yaw)), float(sp.thrust)
 
 
 def score_series(series: dict[str, np.ndarray], sc: Scenario) -> dict[str, float]:
@@ -160,7 +165,7 @@ def simulate(
                 efficiency = eff
             cmd = att_loop.step(eta, w)
             rec.add(k, t, veh.plant.state, ref, pos_loop, att_loop, cmd)
-            veh.apply(cmd)
+            veh.apply(cmd, attitude_command(att_loop.setpoint) if veh.uses_attitude_command else None)
         except (FloatingPointError, ValueError) as exc:
             status = f"diverged at t={t:.3f} s: {exc}"
             break

@@ -146,6 +146,17 @@ class MessageFaultSpec(_Strict):
         return self
 
 
+class PlantSpec(_Strict):
+    """Which plant model flies the scenario (:mod:`hexrotor_sim.section_models`).
+
+    ``rigid_body`` (default) is the truthful 6-DOF plant; ``point_mass_ideal_attitude`` (the
+    paper's §4.2 read as a position loop over an ideal attitude) and ``rotational_only``
+    (§4.3: eq. 6 with R ~ I, position held) are the paper's section models.
+    """
+
+    model: Literal["rigid_body", "point_mass_ideal_attitude", "rotational_only"] = "rigid_body"
+
+
 class MetricsSpec(_Strict):
     """How metrics are computed for this scenario."""
 
@@ -168,6 +179,7 @@ class Scenario(_Strict):
     allocation: AllocationSpec = AllocationSpec()
     odometry_noise: NoiseSpec = NoiseSpec()
     message_faults: list[MessageFaultSpec] = []
+    plant: PlantSpec = PlantSpec()
     metrics: MetricsSpec = MetricsSpec()
 
     @field_validator("constants")
@@ -177,6 +189,20 @@ class Scenario(_Strict):
             if not k.isidentifier() or k == "t":
                 raise ValueError(f"constant name {k!r} must be an identifier other than 't'")
         return v
+
+    @model_validator(mode="after")
+    def _plant_model(self) -> Scenario:
+        model = self.plant.model
+        if model == "point_mass_ideal_attitude":
+            if self.reference.kind != "position":
+                raise ValueError("plant.model point_mass_ideal_attitude flies the position loop: it needs a position reference")
+            if self.faults:
+                raise ValueError("plant.model point_mass_ideal_attitude has no rotors: it takes no faults")
+        if model == "rotational_only" and self.reference.kind != "attitude":
+            raise ValueError("plant.model rotational_only holds the position: it needs an attitude reference")
+        if model != "rigid_body" and self.message_faults:
+            raise ValueError(f"plant.model {model} is a section model of the paper: message_faults need the rigid_body plant")
+        return self
 
     @model_validator(mode="after")
     def _expressions(self) -> Scenario:

@@ -8,6 +8,7 @@ command and integrates the plant over the period with the command held.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import replace
 from functools import lru_cache
 
@@ -18,6 +19,7 @@ from .disturbances import SampledDisturbance
 from .dynamics import Plant, RotorFault
 from .rotation import euler_to_quat, quat_to_euler
 from .scenario import Scenario
+from .section_models import PLANTS
 
 
 @lru_cache(maxsize=1)
@@ -83,7 +85,7 @@ class SimulatedVehicle:
     def __init__(self, sc: Scenario, attitude_rate: float, dt: float = 1e-3, divergence_error: float = 50.0) -> None:
         c = sc.compile()
         self.scenario = sc
-        self.plant = Plant(
+        self.plant = PLANTS[sc.plant.model](
             true_airframe(sc),
             dt=dt,
             disturbance=SampledDisturbance(c.acceleration, c.angular_acceleration, c.wind, dt=dt),
@@ -147,8 +149,19 @@ class SimulatedVehicle:
             self._sample = (p, v, q, w)
         return self._sample
 
-    def apply(self, rotor_speed: np.ndarray) -> None:
-        """Hold this command over the current tick and advance to the next tick."""
+    @property
+    def uses_attitude_command(self) -> bool:
+        """True when the plant model takes the attitude setpoint and thrust (the ideal-attitude point mass)."""
+        return self.plant.uses_attitude_command
+
+    def apply(self, rotor_speed: np.ndarray, attitude: tuple[Sequence[float], float] | None = None) -> None:
+        """Hold this command over the current tick and advance to the next tick.
+
+        ``attitude`` = (quaternion ``[x y z w]``, thrust N): the setpoint a plant model that
+        takes it (:attr:`uses_attitude_command`) holds from this tick on; None keeps the last.
+        """
+        if attitude is not None and self.plant.uses_attitude_command:
+            self.plant.set_attitude_command(*attitude)
         self.plant.set_command(rotor_speed)
         self.plant.advance(self.sub)
         self.tick += 1

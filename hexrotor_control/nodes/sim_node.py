@@ -7,6 +7,10 @@ current tick every ``resend_period`` seconds of wall time, so nodes that start l
 up and no start-up order is needed. At the end of the scenario the node exits with code 0;
 if the vehicle diverges (non-finite state, upside down) it stops there and exits with code 3.
 
+A scenario's ``plant.model`` selects the plant (:mod:`hexrotor_sim.section_models`); the
+ideal-attitude point mass also takes ``command/attitude`` + ``command/thrust`` and, in
+lockstep, integrates a position tick once that tick's setpoint pair is in as well.
+
 Wall clock (``lockstep:=false``): the same start as lockstep (tick 0, re-sent until its
 command arrives); from then on a steady wall timer publishes a tick every period (at
 ``real_time_factor`` times real time), odometry first and then ``/clock``: the odometry is
@@ -24,6 +28,7 @@ import sys
 import time
 
 import numpy as np
+from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -36,6 +41,7 @@ from hexrotor_control.params import ParamSpec
 from hexrotor_control.safety import Link, rotor_speeds_problem
 from hexrotor_control.timing import Histogram
 from hexrotor_sim.scenario import ScenarioError, load
+from hexrotor_sim.section_models import warm_up as warm_up_model
 from hexrotor_sim.vehicle import SimulatedVehicle, warm_up_plant
 
 from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, from_msg_time, odometry_bytes, qos, run_node, to_msg_time
@@ -82,6 +88,7 @@ class SimNode(GraphNode):
             raise StartupError(f"parameter 'scenario': {exc}") from None
         self.vehicle = SimulatedVehicle(sc, p["attitude_rate"], p["plant_dt"])
         warm_up_plant()  # load the compiled kernels now, not in the middle of the first tick
+        warm_up_model(sc.plant.model)
         self.lockstep = p["lockstep"]
         self.min_subscribers = p["min_subscribers"]
         self.ready_observers: set[str] = set()
@@ -98,6 +105,16 @@ class SimNode(GraphNode):
         self.declare_inputs(q)
         self.command_link = Link("command/motor_speed", sc.message_faults)
         self.create_subscription(JointState, "command/motor_speed", self._on_command_data, q, raw=True)
+        # a plant model that takes the attitude setpoint (the ideal-attitude point mass) hears the position node too
+        self.takes_setpoint = self.vehicle.uses_attitude_command
+        self.setpoint_period_ns = round(1e9 / p["position_rate"])
+        self._sp_parts: dict[str, tuple[int, object]] = {}
+        self.setpoint_ns: int | None = None  # stamp of the setpoint pair the plant holds
+        self._held: tuple[tuple[float, float, float, float], float] | None = None
+        self._commanded_ns: int | None = None  # lockstep: the tick whose rotor command is in
+        if self.takes_setpoint:
+            self.create_subscription(QuaternionStamped, "command/attitude", lambda m: self._on_setpoint_part("attitude", m), q)
+            self.create_subscription(Vector3Stamped, "command/thrust", lambda m: self._on_setpoint_part("thrust", m), q)
         self.resends = 0
         self.latency = Histogram()  # odometry published -> the tick's command received, wall time
         self.late_commands = 0  # wall clock: ticks integrated before their own command had arrived
@@ -208,7 +225,7 @@ class SimNode(GraphNode):
     def _integrate(self, command: np.ndarray) -> bool:
         """Hold ``command`` over the current tick and step to the next (its odometry filled in); False when the run ends there."""
         v = self.vehicle
-        v.apply(command)
+        v.apply(command, self._held)
         reason = v.health(None)
         if reason:  # a run that diverges ends with a clear status, never with NaN on the wire
             self.failure = f"diverged at t={v.t:.3f} s: {reason}"
@@ -256,7 +273,8 @@ class SimNode(GraphNode):
             self.command_link.offer(ns, np.array(velocity))
         if self.lockstep:
             if ns == self.vehicle.stamp_ns:  # (an earlier stamp answers a re-sent tick)
-                self._advance(self._command())
+                self._commanded_ns = ns
+                self._lockstep_advance()
             return
         if not first:
             return
@@ -272,6 +290,33 @@ class SimNode(GraphNode):
             self._waiting = None
             self._grace_timer.cancel()
             self._catch_up(hold=False)
+
+    def _lockstep_advance(self) -> None:
+        """Integrate the tick once its rotor command is in and, for a plant that takes it, the setpoint of a position tick too."""
+        ns = self.vehicle.stamp_ns
+        if self._commanded_ns != ns:
+            return
+        if self.takes_setpoint and ns % self.setpoint_period_ns == 0 and self.setpoint_ns != ns:
+            return  # the position node's answer to this tick is still on its way
+        self._advance(self._command())
+
+    def _on_setpoint_part(self, part: str, msg: QuaternionStamped | Vector3Stamped) -> None:
+        """Half of a setpoint pair (``command/attitude`` + ``command/thrust``); the plant holds a pair once both halves of one stamp are in."""
+        ns = from_msg_time(msg.header.stamp)
+        if self.finished or (self.setpoint_ns is not None and ns <= self.setpoint_ns):
+            return  # (a re-sent tick's answer, or one the plant already holds)
+        self._sp_parts[part] = (ns, msg)
+        att, thr = self._sp_parts.get("attitude"), self._sp_parts.get("thrust")
+        if att is None or thr is None or att[0] != thr[0]:
+            return
+        o = att[1].quaternion
+        held = ((o.x, o.y, o.z, o.w), thr[1].vector.z)
+        if not all(map(math.isfinite, (*held[0], held[1]))):
+            self.accept("command/attitude", "non-finite setpoint")
+            return
+        self.setpoint_ns, self._held = ns, held
+        if self.lockstep:
+            self._lockstep_advance()
 
     def _command(self) -> np.ndarray:
         """The command the plant holds now: the newest one the link lets through, else the last applied."""
