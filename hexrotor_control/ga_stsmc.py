@@ -6,7 +6,7 @@ paper's simplification ``d(eta)/dt = omega`` (R ~ I; the plant does not simplify
     s   = c3 e + de                                                  (eq. 33)
     tau = I (-c3 de - f - k1 sig(s)^(1/2) - k2 z),  z = int sgn(s) dt  (eq. 35)
     f   = -I^-1 (omega x I omega) - eta_dd_d                         (eq. 31, R ~ I)
-    dk1/dt = gamma1 if |s| > delta else 0                            (eq. 36, read)
+    dk1/dt = gamma1 if |s| > delta else 0                            (eq. 36, read; k1_switch "e": |e| as printed)
     dk2/dt = gamma2 |s|,   k2 > k1^2 / 4 kept                        (eq. 36)
 
 Gains are per axis. ``integral_form = "paper"`` multiplies the running integral by the
@@ -39,6 +39,7 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("k2_max", 1e6, 0.0, 1e9, "", "upper clamp on k2"),
     ParamSpec("k2_margin", 1.05, 1.0, 100.0, "", "k2 is kept >= k2_margin * k1^2 / 4"),
     ParamSpec("integral_form", "paper", unit="", description="'paper': k2(t) * int sgn(s); 'standard': int k2 sgn(s)", choices=("paper", "standard")),
+    ParamSpec("k1_switch", "s", unit="", description="eq. 36's k1 switch: 's' |s| > delta (our reading), 'e' |e| > delta (as printed)", choices=("s", "e")),
 )
 
 
@@ -71,10 +72,10 @@ def hold(frozen: bool | np.ndarray, old: np.ndarray, new: np.ndarray) -> np.ndar
 def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1, k2, integral, frozen, gains):  # noqa: ANN001, ANN201
     """Eq. 35 and the adaptation of eq. 36 for a batch: arrays (B, 3), ``frozen`` (B,); gains updated in place.
 
-    ``gains`` = (gamma1, gamma2, delta, k1_max, k2_max, k2_margin, standard_integral).
+    ``gains`` = (gamma1, gamma2, delta, k1_max, k2_max, k2_margin, standard_integral, switch_on_e).
     Returns the torque and the sliding surface, (B, 3) each.
     """
-    gamma1, gamma2, delta, k1_max, k2_max, margin, standard = gains
+    gamma1, gamma2, delta, k1_max, k2_max, margin, standard, on_e = gains
     nb = eta.shape[0]
     tau = np.empty((nb, 3))
     surface = np.empty((nb, 3))
@@ -94,7 +95,7 @@ def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1
             tau[b, i] = inertia[i] * (eta_d_ddot[b, i] - c3[i] * de - k1[b, i] * (sg * math.sqrt(abs_s)) - z) + gyro[i]
             if not frozen[b]:
                 integral[b, i] += dt * (k2[b, i] * sg if standard else sg)
-                k1n = k1[b, i] + gamma1 * dt if abs_s > delta else k1[b, i]
+                k1n = k1[b, i] + gamma1 * dt if (abs(e) if on_e else abs_s) > delta else k1[b, i]
                 k1n = min(k1n, k1_max)
                 k1[b, i] = k1n
                 k2[b, i] = min(max(k2[b, i] + gamma2 * dt * abs_s, margin * k1n * k1n / 4.0), k2_max)
@@ -126,7 +127,8 @@ class GaStsmc:
         if p["k2_init"] <= p["k1_init"] ** 2 / 4:
             raise ValueError("parameters 'ga_stsmc.k2_init' must exceed k1_init^2/4")
         self.inertia = np.asarray(inertia, dtype=float)
-        self._gains = (self.gamma1, self.gamma2, self.delta, self.k1_max, self.k2_max, self.k2_margin, self.standard_integral)
+        self.switch_on_e = p["k1_switch"] == "e"
+        self._gains = (self.gamma1, self.gamma2, self.delta, self.k1_max, self.k2_max, self.k2_margin, self.standard_integral, self.switch_on_e)
         self.reset()
 
     def reset(self) -> None:
