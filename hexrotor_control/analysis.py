@@ -8,17 +8,18 @@ with :func:`hexrotor_sim.metrics.score`. Several bags are compared side by side 
 controller pair). Writes ``metrics.md``, ``metrics.csv``, ``metrics.json`` and PNG figures
 corresponding to the paper's Figs. 5-18:
 
-========================  ==========================================================
-``tracking.png``          position per axis vs reference (Figs. 5, 12)
-``error_box.png``         box plots of the position error per axis (Figs. 6-8)
-``attitude.png``          roll / pitch / yaw vs setpoint (Figs. 10, 15)
-``gains.png``             GA-STSMC gains k1, k2 per axis (Fig. 9)
-``position_input.png``    position-law output u - g e3 per axis (Fig. 17)
-``attitude_input.png``    attitude-law output tau / I per axis (Fig. 18)
-``trajectory_3d.png``     3-D path vs reference (Fig. 14)
-``rotors.png``            the six rotor speed commands
-``disturbance.png``       TA-SMRC's disturbance estimate d_hat vs the scenario's d_v
-========================  ==========================================================
+============================  ==========================================================
+``tracking.png``              position per axis vs reference (Figs. 5, 12)
+``error_box.png``             box plots of the position error per axis, whole run (Figs. 6-8)
+``attitude_error_box.png``    box plots of the attitude error per axis, whole run (Figs. 11-13)
+``attitude.png``              roll / pitch / yaw vs setpoint (Figs. 10, 15)
+``gains.png``                 GA-STSMC gains k1, k2 per axis (Fig. 9)
+``position_input.png``        position-law output u - g e3 per axis (Fig. 17)
+``attitude_input.png``        attitude-law output tau / I per axis (Fig. 18)
+``trajectory_3d.png``         3-D path vs reference (Fig. 14)
+``rotors.png``                the six rotor speed commands
+``disturbance.png``           TA-SMRC's disturbance estimate d_hat vs the scenario's d_v
+============================  ==========================================================
 """
 
 from __future__ import annotations
@@ -85,6 +86,7 @@ def read_bag(bag: str | Path, namespace: str = "") -> BagRun:
     pc, ac = custom.get("position_controller", "?"), custom.get("attitude_controller", "?")
     run = BagRun(bag, f"{pc}+{ac}" if pc != "-" else ac, sc.name, pc, ac, series, counts=dict(counts))
     run.metrics = score_series(series, sc)
+    run.metrics.update(mt.paper_statistics(series, sc.is_attitude_only, sc.metrics.transient))  # the paper's box-plot statistics
     return run
 
 
@@ -132,6 +134,28 @@ AXES = ("x", "y", "z")
 ATT = ("roll", "pitch", "yaw")
 
 
+def box_figure(plt, runs: list[BagRun], key: str, axes: tuple[str, ...], scale: float, unit: str, title: str) -> None:  # noqa: ANN001
+    """Box plots of one error series per axis, a box per run, as the paper's Figs. 6-8 and 11-13 (a new current figure).
+
+    Drawn from :func:`hexrotor_sim.metrics.box_stats` (the numbers the report prints): median,
+    quartiles as MATLAB's ``prctile``, whiskers at the last samples within 1.5 IQR, the samples
+    beyond drawn as outliers; the whole run.
+    """
+    fig, ax = plt.subplots(1, len(axes), figsize=(12, 4.2))
+    for j, a in enumerate(axes):
+        stats = []
+        for r in runs:
+            e = r.series[key][:, j] * scale
+            st = mt.box_stats(e[np.isfinite(e)])
+            st["label"] = r.label
+            stats.append(st)
+        ax[j].bxp(stats, showfliers=True, flierprops={"marker": "+", "markersize": 4, "markeredgecolor": "tab:red", "alpha": 0.5})
+        ax[j].set_title(f"{a} ({unit})", fontsize=10)
+        ax[j].tick_params(axis="x", labelrotation=20, labelsize=8)
+        ax[j].grid(alpha=0.3)
+    fig.suptitle(f"{title}; whiskers at 1.5 IQR (Tukey), + outliers", fontsize=10)
+
+
 def figures(runs: list[BagRun], out: Path) -> list[Path]:
     """Write the PNG figures; returns their paths."""
     import matplotlib
@@ -163,14 +187,8 @@ def figures(runs: list[BagRun], out: Path) -> list[Path]:
         fig.suptitle(f"Position tracking: {r0.scenario}")
         save(fig, "tracking.png")
 
-        fig, ax = plt.subplots(1, 3, figsize=(11, 3.8))
-        for j, a in enumerate(AXES):
-            data = [r.series["pos_error"][mt.after(r.series["t"], 2.0), j] for r in position]
-            ax[j].boxplot(data, tick_labels=[r.label for r in position], showfliers=False)
-            ax[j].set_title(f"error {a} after 2 s (m)")
-            ax[j].tick_params(axis="x", labelrotation=20, labelsize=8)
-            ax[j].grid(alpha=0.3)
-        save(fig, "error_box.png")
+        box_figure(plt, position, "pos_error", AXES, 1.0, "m", "Position error, whole run (Figs. 6-8)")
+        save(plt.gcf(), "error_box.png")
 
         fig = plt.figure(figsize=(7, 6))
         ax3 = fig.add_subplot(projection="3d")
@@ -220,6 +238,9 @@ def figures(runs: list[BagRun], out: Path) -> list[Path]:
     ax[0].legend(fontsize=8, title="solid: attitude, dashed: setpoint")
     ax[-1].set_xlabel("t (s)")
     save(fig, "attitude.png")
+
+    box_figure(plt, runs, "att_error", ATT, 180.0 / math.pi, "deg", "Attitude error, whole run (Figs. 11-13)")
+    save(plt.gcf(), "attitude_error_box.png")
 
     inertia = np.asarray(nominal_airframe().inertia)
     fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)

@@ -17,6 +17,7 @@ pytest.importorskip("rclpy")
 from hexrotor_control import analysis  # noqa: E402
 from hexrotor_control.bag import read_metadata, readable_messages, recover  # noqa: E402
 from hexrotor_control.bringup import GraphSpec, InProcessGraph, traffic  # noqa: E402
+from hexrotor_sim import metrics as mt  # noqa: E402
 
 from .test_bringup import alive, bringup, wait_for_pids  # noqa: E402
 
@@ -116,10 +117,16 @@ def test_mcap_layout_is_rosbag2s(helix_bag):
 def test_analyze_makes_tables_and_figures(helix_bag, tmp_path):
     bag, _ = helix_bag
     assert analysis.main([str(bag), "--out", str(tmp_path)]) == 0
-    for name in ("metrics.md", "metrics.csv", "metrics.json", "tracking.png", "error_box.png", "attitude.png", "gains.png", "trajectory_3d.png"):
+    figs = ("tracking.png", "error_box.png", "attitude_error_box.png", "attitude.png", "gains.png", "trajectory_3d.png")
+    for name in ("metrics.md", "metrics.csv", "metrics.json", *figs):
         assert (tmp_path / name).stat().st_size > 0, name
     run = analysis.read_bag(bag)
     assert run.metrics["pos_max_x"] < 0.05 and run.position_controller == "ta_smrc"
+    # the paper's statistics, from the bag's whole run
+    ex = run.series["pos_error"][:, 0]
+    assert (run.metrics["pos_whisker_lo_x"], run.metrics["pos_whisker_hi_x"]) == mt.box_whiskers(ex)
+    assert run.metrics["pos_kurtosis_x"] == mt.kurtosis(ex)
+    assert run.metrics["att_median_pitch_deg"] == mt.quartiles(np.degrees(run.series["att_error"][:, 1]))[1]
 
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
