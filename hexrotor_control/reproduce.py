@@ -24,6 +24,8 @@ from dataclasses import dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
 
+from .paper_claims import claims_table, needs_table, verdict  # noqa: F401  (verdict: the rule, re-exported)
+
 PAIRS = (("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid"))
 SCENARIOS = ("position", "attitude", "helix")
 ROBUSTNESS = (
@@ -66,14 +68,48 @@ class Outcome:
     seconds: float
 
 
+def preset_resolves(preset: str, position_controller: str | None, attitude_controller: str) -> bool:
+    """True when the shipped preset exists for this law pair (``tuned`` has one overlay per pair, where tuned)."""
+    from .params import preset_paths
+
+    try:
+        try:
+            preset_paths(preset, position_controller, attitude_controller)  # a per-pair preset (tuned)
+        except TypeError:  # a preset_paths without pairs: only whole presets
+            preset_paths(preset)
+    except FileNotFoundError:
+        return False
+    return True
+
+
+#: the paper's section models (``docs/scenarios.md``), flown with Table 3: job prefix, scenario, position-node overrides
+SECTION_JOBS = (
+    ("section", "position", "position_point_mass", {"position_node": {"limits.enabled": False}}),
+    ("section_limits", "position", "position_point_mass", {}),
+    ("section", "attitude", "attitude_rotational_only", {}),
+)
+
+
 def jobs() -> list[Job]:
     """Every run of the report, in a fixed order."""
     out: list[Job] = []
-    for preset in ("paper", "bounded"):
+    for preset in ("paper", "bounded", "tuned"):
         for sc in SCENARIOS:
             for pc, ac in PAIRS:
                 pcs = None if sc == "attitude" else pc
-                out.append(Job(f"{preset}__{sc}__{pc}_{ac}", f"claims_{preset}", sc, preset, pcs, ac, label=f"{pc}+{ac}"))
+                if preset_resolves(preset, pcs, ac):
+                    out.append(Job(f"{preset}__{sc}__{pc}_{ac}", f"claims_{preset}", sc, preset, pcs, ac, label=f"{pc}+{ac}"))
+    # the paper's section models, and the model changes between them and the truthful plant (paper_claims.NEEDS)
+    for prefix, sc, scenario, params in SECTION_JOBS:
+        for pc, ac in PAIRS:
+            pcs = None if sc == "attitude" else pc
+            out.append(Job(f"{prefix}__{sc}__{pc}_{ac}", prefix, scenario, "paper", pcs, ac, params, f"{pc}+{ac}"))
+    tilt = {"position_node": {"limits.tilt_max_deg": 80.0, "limits.thrust_max_ratio": 1.0}}
+    for pc, ac in PAIRS:
+        out.append(Job(f"need_tilt80__position__{pc}_{ac}", "needs", "position", "paper", pc, ac, tilt, f"{pc}+{ac}"))
+    for scenario in ("attitude", "attitude_rotational_only"):
+        e = {"attitude_node": {"ga_stsmc.k1_switch": "e"}}
+        out.append(Job(f"need_eswitch__{scenario}__ta_smrc_ga_stsmc", "needs", scenario, "paper", None, "ga_stsmc", e, "ga_stsmc, k1 switch on e"))
     ab = "bounded"
     abl = [
         ("adaptation on (bounded preset)", {}),
@@ -131,9 +167,13 @@ def jobs() -> list[Job]:
     return out
 
 
-def _worker_init(domain_base: int) -> None:
+def _worker_init(domain_base: int, counter) -> None:  # noqa: ANN001
+    """Worker ``i`` (in start order, from a shared counter) flies in ROS domain ``domain_base + i``."""
+    with counter.get_lock():
+        i = counter.value
+        counter.value += 1
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-    os.environ["HEXROTOR_DOMAIN"] = str(domain_base + os.getpid() % 50)
+    os.environ["HEXROTOR_DOMAIN"] = str(domain_base + i)
 
 
 def run_job(job: Job, bags: str) -> Outcome:
@@ -177,152 +217,12 @@ def _fmt(v: float | None, unit: str = "", nd: int = 2) -> str:
     return f"{v:.{nd}f}{unit}"
 
 
-def verdict(ours: float, paper: float, lower_is_better: bool = True) -> str:
-    """Rule: ratio ours/paper <= 0.8 better, <= 1.25 reproduced, else worse (by the ratio)."""
-    if ours is None or math.isnan(ours):
-        return "not comparable (no value)"
-    r = ours / paper if paper else math.inf
-    if not lower_is_better:
-        r = 1.0 / r if r else math.inf
-    if r <= 0.8:
-        return "better"
-    if r <= 1.25:
-        return "reproduced"
-    return f"worse ({r:.1f}x)"
-
-
-def claims(res: dict[str, Outcome]) -> list[tuple[str, str, str, str, str]]:
-    """Rows: claim, paper, ours (paper preset), ours (bounded preset), verdict (bounded) with reason."""
-
-    def m(preset: str, sc: str, pair: str) -> dict[str, float]:
-        return res[f"{preset}__{sc}__{pair}"].metrics
-
-    rows = []
-    prop, smc, pid = "ta_smrc_ga_stsmc", "smc_smc", "pid_pid"
-
-    def triple(preset: str, sc: str, pair: str, keys: tuple[str, ...], nd: int = 2) -> str:
-        return " / ".join(_fmt(m(preset, sc, pair).get(k), nd=nd) for k in keys)
-
-    def worst(vs: list[str]) -> str:
-        order = ("worse", "not comparable", "reproduced", "better")
-        return min(vs, key=lambda v: next(i for i, o in enumerate(order) if v.startswith(o)))
-
-    keys = ("pos_max_x", "pos_max_y", "pos_max_z")
-    for pair, paper, name in ((prop, (0.12, 0.26, 0.10), "TA-SMRC+GA-STSMC"), (pid, (1.21, 1.18, 0.65), "PID")):
-        v = [verdict(m("bounded", "position", pair)[k], p) for k, p in zip(keys, paper)]
-        rows.append(
-            (
-                f"position scenario, max error x/y/z after 2 s (m), {name}",
-                " / ".join(map(str, paper)),
-                triple("paper", "position", pair, keys),
-                triple("bounded", "position", pair, keys),
-                worst(v),
-            )
-        )
-    rk = ("pos_rise_x_s", "pos_rise_y_s")
-    rows.append(
-        (
-            "position scenario, rise time x / y (s), SMC (paper: TA-SMRC faster)",
-            "1.25 / 2.91",
-            triple("paper", "position", smc, rk),
-            triple("bounded", "position", smc, rk) + f"; TA-SMRC {triple('bounded', 'position', prop, rk)}",
-            "faster than SMC" if all(m("bounded", "position", prop)[k] < m("bounded", "position", smc)[k] for k in rk) else "TA-SMRC not faster than SMC",
-        )
-    )
-
-    def att(preset: str, pair: str) -> dict[str, float]:
-        return m(preset, "attitude", pair)
-
-    def settle(x: dict[str, float]) -> float:
-        return max(x[f"att_settle_{a}_s"] for a in ("roll", "pitch", "yaw"))
-
-    def over(x: dict[str, float]) -> float:
-        return max(x[f"att_overshoot_{a}_pct"] for a in ("roll", "pitch", "yaw"))
-
-    def kstop(x: dict[str, float]) -> float:
-        return max(x.get(f"k1_stop_{a}_s", math.nan) for a in ("roll", "pitch", "yaw"))
-
-    for preset_vals in ((att("paper", prop), att("bounded", prop)),):
-        p_, b_ = preset_vals
-        rows.append(("attitude scenario: settling time, 2 % band, slowest axis (s)", "< 1", _fmt(settle(p_)), _fmt(settle(b_)), verdict(settle(b_), 1.0)))
-        rows.append(
-            (
-                "attitude scenario: overshoot, largest axis (%)",
-                "0 (none)",
-                _fmt(over(p_), nd=1),
-                _fmt(over(b_), nd=1),
-                "reproduced" if over(b_) < 2 else f"worse ({over(b_):.0f} % overshoot)",
-            )
-        )
-        rows.append(("attitude scenario: k1 stops growing (s), last axis", "~0.65", _fmt(kstop(p_)), _fmt(kstop(b_)), verdict(kstop(b_), 0.65)))
-    for other, paper in ((smc, 48.0), (pid, 60.0)):
-        vals = []
-        for preset in ("paper", "bounded"):
-            a, b = settle(att(preset, prop)), settle(att(preset, other))
-            vals.append((b - a) / b * 100 if b and not math.isnan(b) and not math.isnan(a) else math.nan)
-        name = "SMC" if other == smc else "PID"
-        v = (
-            "reproduced"
-            if not math.isnan(vals[1]) and abs(vals[1] - paper) <= 15
-            else ("not comparable (baseline never settles)" if math.isnan(vals[1]) else "different")
-        )
-        rows.append((f"attitude settling-time improvement vs {name} (%)", f"{paper:.0f}", _fmt(vals[0], nd=0), _fmt(vals[1], nd=0), v))
-    hx = ("pos_max_x", "pos_max_y", "pos_max_z")
-    hb = max(m("bounded", "helix", prop)[k] for k in hx)
-    hp = max(m("paper", "helix", prop)[k] for k in hx)
-    rows.append(("helix: steady-state position error after 2 s, proposed (m)", "within 0.05", _fmt(hp, nd=3), _fmt(hb, nd=3), verdict(hb, 0.05)))
-    for pair, paper, name in ((prop, 0.1, "proposed"), (pid, 0.4, "PID")):
-        rows.append(
-            (
-                f"helix: attitude error roll/pitch after 2 s, {name} (deg)",
-                f"within {paper}",
-                _fmt(m("paper", "helix", pair)["att_max_deg"], nd=3),
-                _fmt(m("bounded", "helix", pair)["att_max_deg"], nd=3),
-                verdict(m("bounded", "helix", pair)["att_max_deg"], paper),
-            )
-        )
-    rows.append(
-        (
-            "helix: PID max error x / z after 2 s (m)",
-            "0.23 / 0.25",
-            triple("paper", "helix", pid, ("pos_max_x", "pos_max_z"), 3),
-            triple("bounded", "helix", pid, ("pos_max_x", "pos_max_z"), 3),
-            worst([verdict(m("bounded", "helix", pid)["pos_max_x"], 0.23), verdict(m("bounded", "helix", pid)["pos_max_z"], 0.25)]),
-        )
-    )
-    pk = ("pos_input_peak_x", "pos_input_peak_y", "pos_input_peak_z")
-    rows.append(
-        (
-            "helix: peak position input x/y/z (m/s^2), time of x peak",
-            "14.6 / 23.8 / 5.2 at 0.23 s",
-            triple("paper", "helix", prop, pk, 1) + f" at {_fmt(m('paper', 'helix', prop)['pos_input_peak_x_t'])} s",
-            triple("bounded", "helix", prop, pk, 1) + f" at {_fmt(m('bounded', 'helix', prop)['pos_input_peak_x_t'])} s",
-            "not comparable: the paper's helix is not given; the peak is set by the start mismatch",
-        )
-    )
-    ak = ("att_input_peak_roll", "att_input_peak_pitch", "att_input_peak_yaw")
-    rows.append(
-        (
-            "helix: peak attitude input roll/pitch/yaw (rad/s^2), time of roll peak",
-            "0.68 / 0.55 / 0.37 at 0.21 s",
-            triple("paper", "helix", prop, ak) + f" at {_fmt(m('paper', 'helix', prop)['att_input_peak_roll_t'])} s",
-            triple("bounded", "helix", prop, ak) + f" at {_fmt(m('bounded', 'helix', prop)['att_input_peak_roll_t'])} s",
-            "not comparable: same reason; ours include the disturbance rejection d_w",
-        )
-    )
-    st = ("pos_settle_x_s", "pos_settle_y_s", "pos_settle_z_s")
-    sb, sp = max(m("bounded", "helix", prop)[k] for k in st), max(m("paper", "helix", prop)[k] for k in st)
-    rows.append(("abstract: stable (error stays within 0.05 m) after (s)", "0.15", _fmt(sp), _fmt(sb), verdict(sb, 0.15)))
-    rows.append(
-        (
-            "abstract: max errors after 2 s, position (m) / attitude (deg)",
-            "0.05 / 0.15",
-            f"{_fmt(hp, nd=3)} / {_fmt(m('paper', 'helix', prop)['att_max_deg'], nd=3)}",
-            f"{_fmt(hb, nd=3)} / {_fmt(m('bounded', 'helix', prop)['att_max_deg'], nd=3)}",
-            worst([verdict(hb, 0.05), verdict(m("bounded", "helix", prop)["att_max_deg"], 0.15)]),
-        )
-    )
-    return rows
+def claims_columns(res: dict[str, Outcome]) -> list[tuple[str, str]]:
+    """The claims table's columns: the section model, the truthful plant with each preset, ``tuned`` only where it was flown."""
+    cols = [("section", "ours: section model, Table 3"), ("paper", "ours: truthful, `paper`"), ("bounded", "ours: truthful, `bounded`")]
+    if any(name.startswith("tuned__") for name in res):
+        cols.append(("tuned", "ours: truthful, `tuned`"))
+    return cols
 
 
 # ------------------------------------------------------------------ report
@@ -341,6 +241,9 @@ def _pos_max(o: Outcome) -> float:
 def report(outcomes: list[Outcome], out: Path, wall: float, figure_groups: dict[str, list[str]]) -> str:
     """The markdown report."""
     res = {o.job.name: o for o in outcomes}
+    metrics = {name: o.metrics for name, o in res.items()}
+    status = {name: o.status for name, o in res.items()}
+    columns = claims_columns(res)
     rel = out.name
     lines = [
         "# Reproducing Han et al. (Actuators 2025) through the node graph",
@@ -352,32 +255,33 @@ def report(outcomes: list[Outcome], out: Path, wall: float, figure_groups: dict[
         "Definitions: [`metrics.md`](metrics.md). Presets: [`controllers.md`](controllers.md): `paper` is Table 3 exactly as",
         "printed; `bounded` keeps every Table-3 gain and widens the C1 blends of TA-SMRC (singularity_eps 2 m, reaching_eps 5 m/s).",
         "Baseline gains are stated once in `hexrotor_control/config/paper.yaml`. Verdict rule, for lower-is-better figures:",
-        "ours/paper <= 0.8 better, <= 1.25 reproduced, otherwise worse by the ratio; the verdict is for the `bounded` preset.",
+        "ours/paper <= 0.8 better, <= 1.25 reproduced, otherwise worse by the ratio; for two-sided figures (kurtosis, delay,",
+        "times, peaks) within a factor 1.25 either way reproduced, else different by the ratio.",
         "",
-        "## The paper's claims",
+        "## The paper's claims, each with the paper's statistic",
         "",
-        _table(["claim", "paper", "ours, `paper` preset", "ours, `bounded` preset", "verdict"], [list(r) for r in claims(res)]),
+        "Columns: the paper; ours on the paper's section model with Table 3 (`paper` preset): §4.2 on",
+        "`position_point_mass` (the position loop over an ideal attitude, a point mass at the setpoint's attitude and",
+        "thrust through the 50 Hz hold, the attitude calculation's limits off as the paper states none), §4.3 on",
+        "`attitude_rotational_only` (eq. 6 with R ~ I, position held), §4.4 on the truthful cascade (the section flies",
+        "it); ours on the truthful plant with `paper`, `bounded`"
+        + (" and `tuned` (where the preset has the pair's overlay)" if any(k == "tuned" for k, _ in columns) else " (no `tuned` preset flown)")
+        + ". The statistic of each row is named; the whisker",
+        "ends are Tukey's (1.5 IQR, quartiles as MATLAB's `prctile`) over the whole run, as the paper's box plots",
+        "(Figs. 6-8, 11-13) show them; the attitude box-plot figures print 'm' and are read as degrees (the pitch whisker",
+        "range -1.03 .. 0.1 only fits a 30 deg step in degrees). Kurtosis is Pearson's (normal = 3), per axis.",
+        "Definitions: [`metrics.md`](metrics.md); the claims and their rules: `hexrotor_control/paper_claims.py`.",
         "",
-        "Where ours is worse, what we think the cause is:",
+        _table(*claims_table(metrics, columns, status)),
         "",
-        "* **Table 3 as printed does not converge on the helix or the position scenario** (`paper` column): TA-SMRC's local",
-        "  gain near zero error (fractional powers with infinite slope) is far above what the Table-3 attitude loop and this",
-        "  airframe's torque authority (about 37 rad/s^2) can follow; the cascade limit-cycles between the 35 deg tilt limits.",
-        "  See [`controllers.md`](controllers.md) for the checks behind this.",
-        "* **Position scenario errors** stay large for every pair: the reference starts 3-5 m away, the tilt limit (35 deg) caps",
-        "  the horizontal acceleration at about 6.9 m/s^2, and `d_w = ln(1+t)` grows to 3 rad/s^2, beyond the attitude baselines'",
-        "  switching gains. The paper's values imply no tilt or thrust limit.",
-        "* **Attitude settling and overshoot**: GA-STSMC with k1(0) = 2, k2(0) = 5 reaches the 30 deg step slowly and overshoots",
-        "  while k1 is still adapting; the gain stops later than 0.65 s because |s| stays above delta until the step is done.",
-        "* **Helix attitude error**: ours is measured against the raw 50 Hz setpoint (the command filter's lag counts as error).",
-        "* **Attitude settling vs SMC**: our SMC baseline (linear reaching 5 1/s plus switching 4 rad/s^2 on the same c3",
-        "  surface) reaches the step faster than GA-STSMC with Table-3 k1(0), k2(0); the paper's SMC gains are not given, so",
-        "  the improvement percentages depend on a baseline we had to choose. The PID baseline never enters the 2 % band",
-        "  within 10 s against the growing ln(1+t) disturbance (no settling time, no percentage).",
-        "* **Helix 'stable after'**: the helix reference starts at 0.5 m/s while the vehicle is at rest; TA-SMRC saturates the",
-        "  tilt for the first tenths of a second, so the error enters the 0.05 m band later than the paper's 0.15 s.",
-        "* **Rise time**: both SMC and TA-SMRC are limited by the 35 deg tilt limit on the 3-5 m initial error, so their rise",
-        "  times are close; the paper's SMC values (1.25 / 2.91 s) suggest a slower SMC tuning than ours.",
+        "## What the paper's numbers need",
+        "",
+        "For each §4.2-4.3 claim with a figure, the claim on the truthful plant with Table 3 and on the model changes",
+        "towards the section model, smallest first, each a run through the graph scored from its bag; the last column",
+        "names the first that reproduces the claim (verdict rule above, in brackets). Rotor limits off is not among",
+        "them: the mixer's limits come from the nominal airframe, which no scenario changes.",
+        "",
+        _table(*needs_table(metrics, status)),
         "",
     ]
     lines += ["## All scenario runs", ""]
@@ -510,7 +414,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="hexrotor-reproduce", description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default="docs/results", help="report is <out>.md, figures in <out>/")
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--domain-base", type=int, default=120, help="ROS domain ids used: base .. base+49")
+    ap.add_argument("--domain-base", type=int, default=120, help="ROS domain ids used: base .. base + workers - 1 (one per worker)")
     ap.add_argument("--only", help="run only jobs whose name contains this (no report; for checks)")
     a = ap.parse_args(argv)
     from .analysis import figures, read_bag, write_tables
@@ -528,7 +432,8 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.monotonic()
     outcomes: list[Outcome] = []
     # spawn, never fork: a forked child of a process with live DDS threads can deadlock
-    with ProcessPoolExecutor(max_workers=a.workers, initializer=_worker_init, initargs=(a.domain_base,), mp_context=get_context("spawn")) as ex:
+    ctx = get_context("spawn")
+    with ProcessPoolExecutor(max_workers=a.workers, initializer=_worker_init, initargs=(a.domain_base, ctx.Value("i", 0)), mp_context=ctx) as ex:
         futures = [ex.submit(run_job, j, str(bags)) for j in todo]
         for i, f in enumerate(futures, 1):
             o = f.result()
@@ -546,6 +451,10 @@ def main(argv: list[str] | None = None) -> int:
         ("position", "bounded", "position"),
         ("attitude", "bounded", "attitude"),
         ("helix_table3_as_printed", "paper", "helix"),
+        ("position_table3_as_printed", "paper", "position"),
+        ("attitude_table3_as_printed", "paper", "attitude"),
+        ("position_section_model", "section", "position"),
+        ("attitude_section_model", "section", "attitude"),
     ):
         d = out / group
         d.mkdir(exist_ok=True)

@@ -202,6 +202,8 @@ def kurtosis(x: np.ndarray, excess: bool = False) -> float:
     x = np.asarray(x, dtype=float)
     d = x - x.mean()
     m2, m4 = np.mean(d * d), np.mean(d**4)
+    if not m2 > 0.0:  # a constant signal (or none): no kurtosis
+        return math.nan
     k = float(m4 / (m2 * m2))
     return k - 3.0 if excess else k
 
@@ -212,7 +214,7 @@ def tracking_delay(t: np.ndarray, reference: np.ndarray, response: np.ndarray, m
     Over lags ``L`` of whole samples in ``[-max_lag, max_lag]``, the Pearson correlation of
     ``reference[i]`` with ``response[i + L]`` (their overlap, each with its mean removed); the
     peak is refined by a parabola through it and its two neighbours. Positive: the response
-    is late. ``t`` is uniformly sampled.
+    is late. ``t`` is uniformly sampled. NaN when either signal is constant.
     """
     r, y = np.asarray(reference, dtype=float), np.asarray(response, dtype=float)
     dt = float(t[1] - t[0])
@@ -225,9 +227,11 @@ def tracking_delay(t: np.ndarray, reference: np.ndarray, response: np.ndarray, m
         a, b = a - a.mean(), b - b.mean()
         den = math.sqrt(float(a @ a) * float(b @ b))
         c[j] = float(a @ b) / den if den > 0 else -np.inf
+    if not np.isfinite(c).any():  # a constant signal: nothing to correlate
+        return math.nan
     i = int(np.argmax(c))
     shift = 0.0
-    if 0 < i < len(c) - 1:
+    if 0 < i < len(c) - 1 and np.isfinite(c[i - 1 : i + 2]).all():
         c0, c1, c2 = c[i - 1], c[i], c[i + 1]
         den = c0 - 2.0 * c1 + c2
         shift = 0.5 * (c0 - c2) / den if den < 0 else 0.0
@@ -243,8 +247,9 @@ def narrower_pct(range_a: tuple[float, float], range_b: tuple[float, float]) -> 
 def paper_statistics(series: dict[str, np.ndarray], attitude_only: bool, transient: float = 2.0) -> dict[str, float]:
     """The paper's statistics of one run (keys in ``docs/metrics.md``): box plot, median, kurtosis, delay.
 
-    Whole run for the box plot, the median and the kurtosis (the paper's box plots span it);
-    the tracking delay after ``transient`` (the initial offset would dominate the correlation).
+    Whole run for the box plot, the median and the kurtosis (the paper's box plots span it;
+    ``..._kurtosis_after_...`` is the kurtosis after ``transient`` too); the tracking delay
+    after ``transient`` (the initial offset would dominate the correlation).
     Attitude errors in degrees, position errors in m.
     """
     t = series["t"]
@@ -265,9 +270,12 @@ def paper_statistics(series: dict[str, np.ndarray], attitude_only: bool, transie
             out[f"{prefix}_median_{name}{unit}"] = med
             out[f"{prefix}_iqr_{name}{unit}"] = q3 - q1
             out[f"{prefix}_kurtosis_{name}"] = kurtosis(e)
+            tail = err[after(t, transient), j]
+            tail = tail[np.isfinite(tail)]
+            out[f"{prefix}_kurtosis_after_{name}"] = kurtosis(tail) if len(tail) >= 4 else math.nan
             out[f"{prefix}_max_abs_all_{name}{unit}"] = float(np.abs(e).max())
     if not attitude_only:
-        mask = after(t, transient) & np.isfinite(series["ref_position"]).all(axis=1)
+        mask = after(t, transient) & np.isfinite(series["ref_position"]).all(axis=1) & np.isfinite(series["position"]).all(axis=1)
         if mask.sum() > 10:
             for j, name in enumerate(AXES_P):
                 out[f"pos_delay_{name}_s"] = tracking_delay(t[mask], series["ref_position"][mask, j], series["position"][mask, j])

@@ -68,3 +68,13 @@ def test_paper_statistics_of_a_run():
     assert s["att_kurtosis_roll"] == pytest.approx((1 - 3 * q * (1 - q)) / (q * (1 - q)), rel=1e-9)
     only = mt.paper_statistics({"t": t, "att_error": att}, attitude_only=True)
     assert not any(k.startswith("pos_") for k in only)
+
+
+def test_statistics_of_degenerate_signals_are_nan_not_warnings():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert np.isnan(mt.kurtosis(np.zeros(10)))
+        t = np.arange(0.0, 2.0, 0.004)
+        assert np.isnan(mt.tracking_delay(t, np.sin(3 * t), np.zeros_like(t)))  # a constant response: nothing to correlate
