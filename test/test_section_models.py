@@ -154,3 +154,23 @@ def test_graph_equals_runner_on_a_section_model(ros_context, tmp_path, name, pc,
         np.testing.assert_allclose(res.series[key], runner.series[key], rtol=0, atol=1e-9, err_msg=key)
     moved = runner.series["position"][-1] - runner.series["position"][0]
     assert (np.linalg.norm(moved) > 0.1) == (pc is not None)  # the point mass flies; the rotational model holds the position
+
+
+def test_the_paper_scenarios_are_section_4_1():
+    """§4.1: P(0) = 0, eta(0) = 0, p_d, d_v, d_w and eta_d = pi/6 as read; k1(0) = 2, k2(0) = 5 in the paper preset."""
+    t = np.array([0.0, 0.7, 3.0, 9.5])
+    pos = load("position").compile()
+    np.testing.assert_allclose(
+        pos.position.sample(t), np.stack([2 * np.exp(-0.1 * t) + np.cos(t), 5 * np.exp(-0.1 * t) + np.sin(t), np.exp(-0.1 * t) - 0.5 * np.sin(2 * t)], 1)
+    )
+    for name in ("position", "attitude", "position_point_mass", "attitude_rotational_only"):
+        sc = load(name)
+        c = sc.compile()
+        assert sc.initial_state.position == [0.0, 0.0, 0.0] and sc.initial_state.attitude == [0.0, 0.0, 0.0] and sc.duration == 10.0
+        np.testing.assert_allclose(c.angular_acceleration.sample(t), np.stack([np.log1p(t), np.log1p(t), np.log1p(2 * t)], 1))
+        if sc.is_attitude_only:
+            np.testing.assert_allclose(c.attitude.sample(t), np.full((4, 3), np.pi / 6))
+        else:
+            np.testing.assert_allclose(c.acceleration.sample(t), np.stack([1.5 * np.sin(t), np.sin(t), 2 * np.cos(t)], 1))
+    ga = LoopConfig.from_file("paper").attitude_groups["ga_stsmc"]
+    assert (ga["k1_init"], ga["k2_init"]) == (2.0, 5.0)
