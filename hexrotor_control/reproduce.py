@@ -283,6 +283,12 @@ def report(outcomes: list[Outcome], out: Path, wall: float, figure_groups: dict[
         "",
         _table(*needs_table(metrics, status)),
         "",
+        "Readings tried: §4.2 as the position loop over an ideal attitude (a point mass), with and without the attitude",
+        "calculation's tilt and thrust limits; §4.3 as the attitude loop on eq. 6 with R ~ I; eq. 36's k1 switch on `|e|`",
+        "as printed (`ga_stsmc.k1_switch: e`) instead of our `|s|`, on the truthful plant and on R ~ I. A claim marked",
+        "'none of those tried' is brought within reach by none of them; the section-model runs are in the figures below",
+        "(`position_section_model`, `attitude_section_model`).",
+        "",
     ]
     lines += ["## All scenario runs", ""]
     for preset in ("paper", "bounded"):
