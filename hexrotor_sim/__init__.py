@@ -1,4 +1,4 @@
-"""hexrotor_sim: the truthful plant (airframe, rigid-body dynamics, disturbances), scenarios, metrics and the ROS-free runner.
+"""hexrotor_sim: the truthful plant (``plant``), scenarios (``scenarios``) and metrics.
 
-Nothing in this package imports ROS.
+Nothing in this package imports ROS or :mod:`hexrotor_control`.
 """

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from .expressions import VectorFunction, sample_many
+from hexrotor_sim.scenarios.expressions import VectorFunction, sample_many
 
 
 class SampledDisturbance:
@@ -70,7 +70,7 @@ def fill_many(disturbances: Sequence[SampledDisturbance], start: int, out: np.nd
 
     ``disturbances[i]``'s block goes to ``out[rows[i]]`` (``rows`` defaults to 0, 1, ...; other
     rows of ``out`` are left alone). The functions of each slot (d_v, d_w, wind) are grouped by
-    shape and each group is evaluated in one call (:func:`~hexrotor_sim.expressions.sample_many`),
+    shape and each group is evaluated in one call (:func:`~hexrotor_sim.scenarios.expressions.sample_many`),
     with the same bits as one by one.
     """
     rows = list(range(len(disturbances))) if rows is None else list(rows)

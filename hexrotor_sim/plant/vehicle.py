@@ -13,11 +13,11 @@ from functools import lru_cache
 
 import numpy as np
 
-from .airframe import Airframe
-from .disturbances import SampledDisturbance
-from .dynamics import Plant, RotorFault
-from .rotation import euler_to_quat, quat_to_euler
-from .scenario import Scenario
+from hexrotor_sim.plant.airframe import Airframe
+from hexrotor_sim.plant.disturbances import SampledDisturbance
+from hexrotor_sim.plant.dynamics import Plant, RotorFault
+from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
+from hexrotor_sim.scenarios.schema import Scenario
 
 
 @lru_cache(maxsize=1)

@@ -2,7 +2,7 @@
 
 This module is the single definition of the vehicle. The plant uses it for the forward
 map (rotor speeds -> thrust and torques) and the controllers use it (through
-:mod:`hexrotor_control.mixer`) for the inverse map.
+:mod:`hexrotor_control.laws.mixer`) for the inverse map.
 
 Frames: body frame ``base_link`` is FLU (x forward, y left, z up), REP 103.
 

@@ -19,7 +19,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from .expressions import ExpressionError, VectorFunction, parse, vector
+from hexrotor_sim.scenarios.expressions import ExpressionError, VectorFunction, parse, vector
 
 Expr = str | float
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]

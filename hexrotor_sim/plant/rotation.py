@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from ._jit import njit
+from hexrotor_sim._jit import njit
 
 
 @njit

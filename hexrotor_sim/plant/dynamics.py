@@ -36,9 +36,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._jit import njit
-from .airframe import Airframe
-from .disturbances import SampledDisturbance
+from hexrotor_sim._jit import njit
+from hexrotor_sim.plant.airframe import Airframe
+from hexrotor_sim.plant.disturbances import SampledDisturbance
 
 #: A disturbance source: time -> (d_v m/s^2 world, d_w rad/s^2 body, wind velocity m/s world).
 DisturbanceFn = Callable[[float], tuple[tuple[float, float, float], tuple[float, float, float], tuple[float, float, float]]]
@@ -345,7 +345,7 @@ class Plant:
 
     def angular_momentum_world(self) -> np.ndarray:
         """Angular momentum R I w in ``world`` (for conservation tests), kg m^2/s."""
-        from .rotation import rotate
+        from hexrotor_sim.plant.rotation import rotate
 
         ixx, iyy, izz = self.airframe.inertia
         wx, wy, wz = self.state[10:13]
