@@ -25,10 +25,9 @@ import math
 
 import numpy as np
 
+from hexrotor_control.laws.params import ParamSpec, resolve
+from hexrotor_control.laws.types import AttitudeSetpoint
 from hexrotor_sim._jit import njit
-
-from .params import ParamSpec, resolve
-from .types import AttitudeSetpoint
 
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("tilt_max_deg", 35.0, 1.0, 80.0, "deg", "largest roll/pitch tilt the position loop may command"),

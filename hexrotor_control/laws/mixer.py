@@ -1,6 +1,6 @@
 """Control allocation: collective thrust and body torques -> six rotor speeds (eq. 37).
 
-``w^2 = M^+ [T, tau]`` with ``M`` from :attr:`hexrotor_sim.airframe.Airframe.allocation_matrix`
+``w^2 = M^+ [T, tau]`` with ``M`` from :attr:`hexrotor_sim.plant.airframe.Airframe.allocation_matrix`
 (the one definition of the geometry). Rotor squared speeds are bounded to
 ``[w_min^2, w_max^2]``; when the request does not fit, allocation is *thrust first*: the
 torque part is scaled by the largest ``alpha in [0, 1]`` for which every rotor stays in
@@ -19,7 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from hexrotor_sim._jit import njit
-from hexrotor_sim.airframe import Airframe
+from hexrotor_sim.plant.airframe import Airframe
 
 _WEIGHTS = np.array([1e4, 1e2, 1e2, 1.0])
 _TIKHONOV = 1e-1  # weight of the pull towards the pseudo-inverse solution (unknowns scaled to ~1)

@@ -25,10 +25,9 @@ from typing import Any
 
 import numpy as np
 
+from hexrotor_control.laws.params import ParamSpec, resolve
+from hexrotor_control.laws.types import PositionReference
 from hexrotor_sim._jit import njit
-
-from .params import ParamSpec, resolve
-from .types import PositionReference
 
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("c1", (4.0, 4.0, 5.0), 0.0, 1e3, "1/s", "linear surface gain c1 (eq. 16, Table 3)"),

@@ -15,9 +15,8 @@ import math
 import numpy as np
 from scipy.linalg import expm
 
+from hexrotor_control.laws.params import ParamSpec, resolve
 from hexrotor_sim._jit import njit
-
-from .params import ParamSpec, resolve
 
 _TWO_PI = 2.0 * np.pi
 

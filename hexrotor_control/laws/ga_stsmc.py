@@ -24,9 +24,8 @@ from typing import Any
 
 import numpy as np
 
+from hexrotor_control.laws.params import ParamSpec, resolve
 from hexrotor_sim._jit import njit
-
-from .params import ParamSpec, resolve
 
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("c3", (5.0, 5.0, 7.0), 0.0, 1e4, "1/s", "sliding surface gain c3 (eq. 33, Table 3)"),

@@ -18,17 +18,16 @@ from typing import Any
 
 import numpy as np
 
-from hexrotor_sim.airframe import Airframe
-
-from .attitude_calculation import AttitudeCalculation
-from .baselines import PidAttitude, PidPosition, SmcAttitude, SmcPosition
-from .command_filter import CommandFilter
-from .ga_stsmc import GaStsmc
-from .mixer import Mixer
-from .params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
-from .safety import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
-from .ta_smrc import TaSmrc
-from .types import AttitudeSetpoint, PositionReference
+from hexrotor_control.laws.attitude_calculation import AttitudeCalculation
+from hexrotor_control.laws.baselines import PidAttitude, PidPosition, SmcAttitude, SmcPosition
+from hexrotor_control.laws.command_filter import CommandFilter
+from hexrotor_control.laws.failsafe import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
+from hexrotor_control.laws.ga_stsmc import GaStsmc
+from hexrotor_control.laws.mixer import Mixer
+from hexrotor_control.laws.params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
+from hexrotor_control.laws.ta_smrc import TaSmrc
+from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
+from hexrotor_sim.plant.airframe import Airframe
 
 POSITION_CONTROLLERS = {"ta_smrc": TaSmrc, "smc": SmcPosition, "pid": PidPosition}
 ATTITUDE_CONTROLLERS = {"ga_stsmc": GaStsmc, "smc": SmcAttitude, "pid": PidAttitude}

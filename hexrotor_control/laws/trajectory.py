@@ -1,4 +1,4 @@
-"""Reference generators: the scenario's reference, and minimum-jerk moves to a goal pose."""
+"""Reference generators: the scenario's reference, minimum-jerk moves to a goal pose, and an attitude-only scenario's setpoint."""
 
 from __future__ import annotations
 
@@ -6,9 +6,8 @@ import math
 
 import numpy as np
 
-from hexrotor_sim.scenario import CompiledScenario
-
-from .types import PositionReference
+from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
+from hexrotor_sim.scenarios.schema import CompiledScenario, Scenario
 
 
 class ScenarioReference:
@@ -60,3 +59,12 @@ class MinimumJerk:
         vel = (30 * s**2 - 60 * s**3 + 30 * s**4) / tt
         acc = (60 * s - 180 * s**2 + 120 * s**3) / tt**2
         return PositionReference(self.p0 + pos * self.d, vel * self.d, acc * self.d, self.yaw0 + pos * self.dyaw, vel * self.dyaw)
+
+
+def attitude_setpoint(sc: Scenario, t: float, mass: float, gravity: float) -> AttitudeSetpoint:
+    """Setpoint of an attitude-only scenario at ``t`` (thrust held as the scenario says)."""
+    r, p, y = sc.compile().attitude(t, 0)
+    thrust = mass * gravity
+    if sc.reference.thrust == "tilt_compensated":
+        thrust /= max(math.cos(r) * math.cos(p), 0.2)
+    return AttitudeSetpoint(r, p, y, thrust)

@@ -1,7 +1,7 @@
 """Baseline controllers the paper compares against: conventional SMC and PID, both loops.
 
-They broadcast over a leading batch axis (``batch`` sizes their state) and keep the contracts of :class:`~hexrotor_control.ta_smrc.TaSmrc` (position: state +
-reference -> specific force) and :class:`~hexrotor_control.ga_stsmc.GaStsmc` (attitude:
+They broadcast over a leading batch axis (``batch`` sizes their state) and keep the contracts of
+:class:`~hexrotor_control.laws.ta_smrc.TaSmrc` (position: state + reference -> specific force) and :class:`~hexrotor_control.laws.ga_stsmc.GaStsmc` (attitude:
 attitude + setpoint -> torque), so the graph swaps them by name. Gains are stated in
 ``config/*.yaml`` and justified in ``docs/controllers.md``.
 
@@ -21,9 +21,9 @@ from typing import Any
 
 import numpy as np
 
-from .ga_stsmc import attitude_error, gyroscopic, hold
-from .params import ParamSpec, resolve
-from .types import PositionReference
+from hexrotor_control.laws.ga_stsmc import attitude_error, gyroscopic, hold
+from hexrotor_control.laws.params import ParamSpec, resolve
+from hexrotor_control.laws.types import PositionReference
 
 V3 = (1.0, 1.0, 1.0)
 
