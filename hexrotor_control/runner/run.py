@@ -12,30 +12,24 @@ Timing (``docs/architecture.md`` has the same protocol for the nodes):
 
 Usage::
 
-    python -m hexrotor_sim.run --scenario helix --position-controller ta_smrc --attitude-controller ga_stsmc
+    hexrotor-run --scenario helix --position-controller ta_smrc --attitude-controller ga_stsmc
 """
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from hexrotor_control.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
-from hexrotor_control.trajectory import ScenarioReference
-from hexrotor_control.types import AttitudeSetpoint
-
-from . import metrics as mt
-from .rotation import quat_to_euler, quat_to_euler_batch
-from .scenario import Scenario, ScenarioError, load
-from .vehicle import SimulatedVehicle, nominal_airframe
-
-DEFAULT_PARAMS = "bounded"
+from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
+from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
+from hexrotor_sim import metrics as mt
+from hexrotor_sim.plant.rotation import quat_to_euler, quat_to_euler_batch
+from hexrotor_sim.plant.vehicle import SimulatedVehicle, nominal_airframe
+from hexrotor_sim.scenarios.schema import Scenario, ScenarioError
 
 
 @dataclass
@@ -61,15 +55,6 @@ class RunResult:
         names, values = np.array(list(self.metrics)), np.array(list(self.metrics.values()))
         np.savez_compressed(path, **self.series, metric_names=names, metric_values=values)
         return path
-
-
-def attitude_setpoint(sc: Scenario, t: float, mass: float, gravity: float) -> AttitudeSetpoint:
-    """Setpoint of an attitude-only scenario at ``t`` (thrust held as the scenario says)."""
-    r, p, y = sc.compile().attitude(t, 0)
-    thrust = mass * gravity
-    if sc.reference.thrust == "tilt_compensated":
-        thrust /= max(math.cos(r) * math.cos(p), 0.2)
-    return AttitudeSetpoint(r, p, y, thrust)
 
 
 def score_series(series: dict[str, np.ndarray], sc: Scenario) -> dict[str, float]:
@@ -311,7 +296,6 @@ def derive_series(rows: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     return d
 
 
-# ---------------------------------------------------------------------------- CLI
 SUMMARY = [
     ("pos_max_x", "max ex (m)", "{:.4f}"),
     ("pos_max_y", "max ey (m)", "{:.4f}"),
@@ -344,41 +328,3 @@ def format_table(results: list[RunResult], keys: list[tuple[str, str, str]] | No
         status = r.status if r.ok else r.status.split(":")[0]
         rows.append(f"| {r.scenario} | {r.position_controller} | {r.attitude_controller} | {status} | " + " | ".join(cells) + " |")
     return "\n".join(rows)
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Command-line entry point; returns the process exit code."""
-    ap = argparse.ArgumentParser(prog="python -m hexrotor_sim.run", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--scenario", default="helix", help="shipped scenario name or path to a scenario YAML")
-    ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
-    ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
-    ap.add_argument(
-        "--params",
-        default=DEFAULT_PARAMS,
-        help="parameter preset (paper = Table 3 as printed, bounded = Table 3 + bounded local gain; default) or a ROS params YAML path",
-    )
-    ap.add_argument("--dt", type=float, default=1e-3, help="plant step, s (default 1 ms)")
-    ap.add_argument("--out", help="write the time series here (.npz)")
-    ap.add_argument("--all-metrics", action="store_true", help="print every metric, not the summary")
-    a = ap.parse_args(argv)
-    try:
-        sc = load(a.scenario)
-        cfg = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller)
-        res = simulate(sc, cfg, dt=a.dt)
-    except (ScenarioError, ValueError, FileNotFoundError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    print(format_table([res]))
-    if a.all_metrics:
-        for k, v in res.metrics.items():
-            print(f"{k:28s} {v:.6g}")
-    if a.out:
-        print(f"series written to {res.save(a.out)}")
-    if not res.ok:
-        print(f"run ended early: {res.status}", file=sys.stderr)
-        return 1
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

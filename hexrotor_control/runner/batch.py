@@ -1,11 +1,11 @@
 """Batched ROS-free runner: many vehicles at once, with the single runner's semantics.
 
-Every sample is an ordinary :class:`~hexrotor_sim.scenario.Scenario` (its own plant
+Every sample is an ordinary :class:`~hexrotor_sim.scenarios.schema.Scenario` (its own plant
 parameters, disturbances, wind, noise, faults, initial state); they share the reference,
 the duration and the loop rates. The plant is the same compiled kernel
-(:func:`hexrotor_sim.dynamics.rk4_advance`) and the laws the same kernels, called on arrays
+(:func:`hexrotor_sim.plant.dynamics.rk4_advance`) and the laws the same kernels, called on arrays
 with a leading batch axis, so sample ``b`` of a batch follows the same arithmetic as
-:func:`hexrotor_sim.run.simulate` on that scenario alone (``test_batch`` checks 1e-9).
+:func:`hexrotor_control.runner.run.simulate` on that scenario alone (``test_batch`` checks 1e-9).
 
 A sample that diverges is finished at the same tick and with the same status as the single
 runner would finish it; the batch goes on with the others (the dead row keeps being computed,
@@ -19,17 +19,16 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from hexrotor_control.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
-from hexrotor_control.trajectory import ScenarioReference
-from hexrotor_control.types import AttitudeSetpoint, PositionReference
-
-from ._jit import njit
-from .disturbances import fill_many
-from .dynamics import fault_step, rk4_advance
-from .rotation import euler_to_quat, quat_to_euler, quat_to_euler_batch
-from .run import Recorder, RunResult, attitude_setpoint, score_series, score_series_batch
-from .scenario import Scenario, ScenarioError
-from .vehicle import SimulatedVehicle, known_efficiency, nominal_airframe
+from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
+from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
+from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
+from hexrotor_control.runner.run import Recorder, RunResult, score_series, score_series_batch
+from hexrotor_sim._jit import njit
+from hexrotor_sim.plant.disturbances import fill_many
+from hexrotor_sim.plant.dynamics import fault_step, rk4_advance
+from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler, quat_to_euler_batch
+from hexrotor_sim.plant.vehicle import SimulatedVehicle, known_efficiency, nominal_airframe
+from hexrotor_sim.scenarios.schema import Scenario, ScenarioError
 
 
 @njit
@@ -50,7 +49,7 @@ def _add_noise(s, std, z):  # noqa: ANN001, ANN202
 class BatchVehicle:
     """The plants and odometry of many scenarios, stepped one attitude period at a time.
 
-    Built from one :class:`~hexrotor_sim.vehicle.SimulatedVehicle` per scenario (the one
+    Built from one :class:`~hexrotor_sim.plant.vehicle.SimulatedVehicle` per scenario (the one
     definition of a scenario's plant, initial state, disturbances and noise), whose state is
     then stacked along a batch axis.
     """
@@ -180,7 +179,7 @@ def _same_reference(scenarios: Sequence[Scenario]) -> None:
 
 
 def simulate_batch(scenarios: Sequence[Scenario], config: LoopConfig, dt: float = 1e-3, divergence_error: float = 50.0) -> list[RunResult]:
-    """Run many scenarios closed-loop at once; one :class:`RunResult` per scenario, as :func:`~hexrotor_sim.run.simulate` gives.
+    """Run many scenarios closed-loop at once; one :class:`RunResult` per scenario, as :func:`~hexrotor_control.runner.run.simulate` gives.
 
     Parameters
     ----------
