@@ -30,15 +30,18 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Header
 
-from hexrotor_control.cdr import read_joint_velocity
-from hexrotor_control.loops import RATE_PARAMS
-from hexrotor_control.params import ParamSpec
-from hexrotor_control.safety import Link, rotor_speeds_problem
-from hexrotor_control.timing import Histogram
-from hexrotor_sim.scenario import ScenarioError, load
-from hexrotor_sim.vehicle import SimulatedVehicle, warm_up_plant
-
-from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, from_msg_time, odometry_bytes, qos, run_node, to_msg_time
+from hexrotor_control.graph.cdr import read_joint_velocity
+from hexrotor_control.graph.checks import Link, rotor_speeds_problem
+from hexrotor_control.graph.messages import odometry_bytes, to_msg_time
+from hexrotor_control.graph.node import GraphNode, run_node
+from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.qos import LATCHED_QOS, READY_TOPIC, qos
+from hexrotor_control.graph.series import from_msg_time
+from hexrotor_control.graph.timing import Histogram
+from hexrotor_control.laws.loops import RATE_PARAMS
+from hexrotor_control.laws.params import ParamSpec
+from hexrotor_sim.plant.vehicle import SimulatedVehicle, warm_up_plant
+from hexrotor_sim.scenarios.schema import ScenarioError, load
 
 PARAMS: tuple[ParamSpec, ...] = (
     *RATE_PARAMS,

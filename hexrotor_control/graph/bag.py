@@ -365,32 +365,3 @@ def read_metadata(bag: str | Path) -> BagSummary:
     info = yaml.safe_load((bag / "metadata.yaml").read_text(encoding="utf-8"))["rosbag2_bagfile_information"]
     counts = {t["topic_metadata"]["name"]: t["message_count"] for t in info["topics_with_message_count"]}
     return BagSummary(bag, counts, info["starting_time"]["nanoseconds_since_epoch"], info["duration"]["nanoseconds"], info.get("custom_data") or {})
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Entry point ``hexrotor-bag``: ``info BAG`` (as ros2 bag info) or ``recover BAG``."""
-    import argparse
-
-    ap = argparse.ArgumentParser(prog="hexrotor-bag", description="Inspect or recover a rosbag2 MCAP bag without ROS.")
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    sub.add_parser("info", help="counts per topic from metadata.yaml").add_argument("bag")
-    sub.add_parser("recover", help="rebuild a complete bag from what a killed recorder left").add_argument("bag")
-    a = ap.parse_args(argv)
-    try:
-        if a.cmd == "info":
-            s = read_metadata(a.bag)
-            print(f"bag:      {s.path}\nduration: {s.duration_ns / 1e9:.3f} s\nstart:    {s.start_ns} ns since epoch\nmessages: {sum(s.counts.values())}")
-            for topic, n in sorted(s.counts.items()):
-                print(f"  {topic:45s} {n}")
-            for k, v in s.custom.items():
-                print(f"  custom_data {k}: {v}")
-        else:
-            print(f"recovered bag: {recover(a.bag)}")
-    except (BagError, OSError, KeyError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

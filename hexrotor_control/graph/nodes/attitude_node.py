@@ -6,8 +6,8 @@ stamped with the tick it answers, ``debug/attitude/{sliding_surface,k1,k2,torque
 ``debug/attitude/{euler,setpoint}`` (roll, pitch, yaw of the measurement and the setpoint, rad)
 for plotting, and ``diagnostics`` (input counters and failsafe mode).
 
-Every input is checked (``hexrotor_control.safety``); a bad message is dropped and counted.
-The failsafe (:class:`~hexrotor_control.safety.AttitudeFailsafe`) takes over when the
+Every input is checked (``hexrotor_control.graph.checks``); a bad message is dropped and counted.
+The failsafe (:class:`~hexrotor_control.laws.failsafe.AttitudeFailsafe`) takes over when the
 odometry or the setpoints are older than their timeouts. The rotor command is always six
 finite speeds within the rotor range.
 
@@ -30,29 +30,18 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from sensor_msgs.msg import JointState
 
-from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups, warm_up
-from hexrotor_control.params import ParameterError, ParamSpec
-from hexrotor_control.safety import NOMINAL, AttitudeFailsafe, Link, attitude_setpoint_problem, safe_rotor_command, thrust_problem
-from hexrotor_sim.scenario import ScenarioError, load
-from hexrotor_sim.vehicle import known_efficiency, nominal_airframe
-
-from .common import (
-    BODY_FRAME,
-    NS_PER_S,
-    WORLD_FRAME,
-    ControllerNode,
-    StartupError,
-    declare,
-    declare_groups,
-    from_msg_time,
-    motor_bytes,
-    odometry_value_arrays,
-    qos,
-    run_node,
-    setpoint_from_msgs,
-    vector_bytes,
-)
-from .lockstep import InputWait, TickCache
+from hexrotor_control.graph.checks import Link, attitude_setpoint_problem, safe_rotor_command, thrust_problem
+from hexrotor_control.graph.lockstep import InputWait, TickCache
+from hexrotor_control.graph.messages import NS_PER_S, motor_bytes, vector_bytes
+from hexrotor_control.graph.node import ControllerNode, run_node
+from hexrotor_control.graph.parameters import StartupError, declare, declare_groups
+from hexrotor_control.graph.qos import BODY_FRAME, WORLD_FRAME, qos
+from hexrotor_control.graph.series import from_msg_time, odometry_value_arrays, setpoint_from_msgs
+from hexrotor_control.laws.failsafe import NOMINAL, AttitudeFailsafe
+from hexrotor_control.laws.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups, warm_up
+from hexrotor_control.laws.params import ParameterError, ParamSpec
+from hexrotor_sim.plant.vehicle import known_efficiency, nominal_airframe
+from hexrotor_sim.scenarios.schema import ScenarioError, load
 
 PARAMS: tuple[ParamSpec, ...] = (
     *ATTITUDE_NODE_PARAMS,

@@ -1,240 +1,39 @@
-"""Shared node plumbing: parameter declaration from :class:`ParamSpec`, QoS, message conversion, main().
+"""Node base classes and process running: :class:`GraphNode`, :class:`ControllerNode`, executors, :func:`run_node`.
 
 Nothing here computes control; it turns messages into arrays and back.
 """
 
 from __future__ import annotations
 
-import functools
 import gc
-import importlib
 import json
-import math
 import os
 import signal
 import sys
 import threading
 import time
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
 import rclpy
-from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType
+from rcl_interfaces.msg import IntegerRange, ParameterDescriptor, ParameterType
 from rclpy.clock import Clock, ClockType
 from rclpy.context import Context
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.serialization import deserialize_message
-from sensor_msgs.msg import JointState
-from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectoryPoint
+from rclpy.qos import QoSProfile
 
-from hexrotor_control import cdr
-from hexrotor_control.params import ParameterError, ParamSpec
-from hexrotor_control.safety import INPUT_PARAMS, NOMINAL, odometry_values_problem, stamp_problem
-from hexrotor_control.series import (  # noqa: F401 (re-exported)
-    from_msg_time,
-    odometry_arrays,
-    odometry_value_arrays,
-    odometry_values,
-    setpoint_from_msgs,
-    trajectory_reference,
-    vector_array,
-)
-from hexrotor_control.timing import PeriodMonitor
-from hexrotor_control.types import AttitudeSetpoint, PositionReference
-from hexrotor_sim.rotation import euler_to_quat, rotate
-
-from .lockstep import TickCache
-
-WORLD_FRAME = "world"
-BODY_FRAME = "base_link"
-ROTOR_NAMES = [f"rotor_{i}" for i in range(1, 7)]
-
-#: Wall-clock traffic: reliable, short queue; a slow subscriber must not stall the vehicle.
-CONTROL_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST)
-#: Wall-clock writers keep more than their readers: the last second at the attitude rate.
-#: A reliable observer (monitor, recorder) that stalls, for a disk flush or a full garbage
-#: collection, has what it missed re-sent from this history instead of losing it (with 10,
-#: a 0.3 s stop of the recorder lost 22 samples per 250 Hz topic). KEEP_LAST never blocks
-#: the writer, and a controller's own reader still keeps only its last 10.
-CONTROL_WRITER_DEPTH = 250
-#: Lockstep traffic: reliable and KEEP_ALL, so nothing is dropped for a slow subscriber
-#: (the recorder included): the graph runs at the pace of its slowest member instead.
-LOCKSTEP_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
-
-
-#: Latched topics (``recorder/ready``, ``reference_path``): a late subscriber still gets the last message.
-LATCHED_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-READY_TOPIC = "recorder/ready"
-#: Each node's input counters and failsafe mode (diagnostic_msgs/DiagnosticArray, as ``/diagnostics``).
-DIAGNOSTICS_TOPIC = "diagnostics"
-DIAGNOSTICS_PERIOD_NS = 1_000_000_000  # every second of graph time, and on every mode change
-
-
-def qos(lockstep: bool) -> QoSProfile:
-    """QoS of every control topic in the given time mode (a graph node's publishers deepen it: :func:`writer_qos`)."""
-    return LOCKSTEP_QOS if lockstep else CONTROL_QOS
-
-
-def writer_qos(q: QoSProfile) -> QoSProfile:
-    """The publisher's side of ``q``: a ``KEEP_LAST`` history at least :data:`CONTROL_WRITER_DEPTH` deep."""
-    if q.history != HistoryPolicy.KEEP_LAST or q.depth >= CONTROL_WRITER_DEPTH:
-        return q
-    return QoSProfile(depth=CONTROL_WRITER_DEPTH, reliability=q.reliability, history=q.history, durability=q.durability)
-
-
-NS_PER_S = 1_000_000_000
-
-
-class StartupError(RuntimeError):
-    """A node cannot start (bad parameter, missing scenario); the message says why."""
-
-
-def message_class(type_name: str) -> type:
-    """Python class of a message type ``pkg/msg/Type``."""
-    pkg, _, name = type_name.split("/")
-    return getattr(importlib.import_module(f"{pkg}.msg"), name)
-
-
-# ------------------------------------------------------------------- parameters
-def declare(node: Node, specs: Sequence[ParamSpec], prefix: str = "") -> dict[str, Any]:
-    """Declare ``specs`` as ROS parameters (with descriptors and ranges) and return checked values.
-
-    Scalars carry their range in the descriptor, so ``ros2 param describe`` shows it and
-    rclpy refuses out-of-range values at declaration; arrays, strings and choices are
-    checked by :meth:`ParamSpec.check`. Either way the error names the parameter.
-    """
-    group = prefix.rstrip(".")
-    out: dict[str, Any] = {}
-    for s in specs:
-        name = f"{prefix}{s.name}"
-        d = s.default
-        desc = ParameterDescriptor(name=name, description=f"{s.description}" + (f" [{s.unit}]" if s.unit else ""))
-        finite = math.isfinite(s.lo) and math.isfinite(s.hi)
-        if isinstance(d, bool):
-            desc.type = ParameterType.PARAMETER_BOOL
-        elif isinstance(d, str):
-            desc.type = ParameterType.PARAMETER_STRING
-            if s.choices:
-                desc.additional_constraints = "one of: " + ", ".join(s.choices)
-        elif isinstance(d, tuple):
-            desc.type = ParameterType.PARAMETER_DOUBLE_ARRAY
-            desc.additional_constraints = f"{len(d)} values, each in [{s.lo}, {s.hi}]"
-        elif isinstance(d, int):
-            desc.type = ParameterType.PARAMETER_INTEGER
-            if finite:
-                desc.integer_range = [IntegerRange(from_value=int(s.lo), to_value=int(s.hi), step=1)]
-        else:
-            desc.type = ParameterType.PARAMETER_DOUBLE
-            if finite:
-                desc.floating_point_range = [FloatingPointRange(from_value=float(s.lo), to_value=float(s.hi), step=0.0)]
-        default = list(d) if isinstance(d, tuple) else d
-        try:
-            value = node.declare_parameter(name, default, desc).value
-        except Exception as exc:  # rclpy raises several types; all mean "this parameter is bad"
-            raise StartupError(f"parameter '{name}': {exc}") from None
-        if isinstance(d, tuple):
-            value = tuple(value)
-        try:
-            out[s.name] = s.check(value, group)
-        except ParameterError as exc:
-            raise StartupError(str(exc)) from None
-    return out
-
-
-def declare_groups(node: Node, groups: dict[str, Sequence[ParamSpec]]) -> dict[str, dict[str, Any]]:
-    """Declare every parameter of every group (``group.name``)."""
-    return {g: declare(node, specs, f"{g}.") for g, specs in groups.items()}
-
-
-# ------------------------------------------------------------------------ time
-def to_msg_time(ns: int) -> Time:
-    """Integer nanoseconds -> builtin_interfaces/Time."""
-    return Time(sec=ns // NS_PER_S, nanosec=ns % NS_PER_S)
-
-
-# -------------------------------------------------------------------- messages
-# The per-tick messages are published as CDR bytes (hexrotor_control.cdr: a fraction of the
-# cost of rclpy's message objects); each ``*_msg`` helper is the same sample as an rclpy
-# message, read back from those bytes (tests, tools), so the encoding is written once.
-ODOMETRY_WRITER = cdr.OdometryWriter(WORLD_FRAME, BODY_FRAME)
-MOTOR_WRITER = cdr.JointStateWriter(BODY_FRAME, ROTOR_NAMES)
-ATTITUDE_WRITER = cdr.QuaternionStampedWriter(WORLD_FRAME)
-
-
-@functools.cache
-def vector_writer(frame: str) -> cdr.Vector3StampedWriter:
-    """The Vector3Stamped writer of a frame (one per frame, shared)."""
-    return cdr.Vector3StampedWriter(frame)
-
-
-def odometry_bytes(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float]) -> bytes:
-    """nav_msgs/Odometry (CDR): pose in ``world``, twist in ``base_link`` (REP 103/105 convention)."""
-    x, y, z, w = map(float, q)
-    vb = rotate((-x, -y, -z, w), tuple(map(float, v_world)))
-    return ODOMETRY_WRITER.pack(ns, p, (x, y, z, w), vb, w_body)
-
-
-def odometry_msg(ns: int, p: Sequence[float], v_world: Sequence[float], q: Sequence[float], w_body: Sequence[float]) -> Odometry:
-    """:func:`odometry_bytes` as an rclpy message."""
-    return deserialize_message(odometry_bytes(ns, p, v_world, q, w_body), Odometry)
-
-
-def setpoint_bytes(ns: int, sp: AttitudeSetpoint) -> tuple[bytes, bytes]:
-    """Attitude setpoint as QuaternionStamped (world) and collective thrust as Vector3Stamped (base_link z, N), CDR."""
-    return ATTITUDE_WRITER.pack(ns, euler_to_quat(sp.roll, sp.pitch, sp.yaw)), vector_writer(BODY_FRAME).pack(ns, (0.0, 0.0, float(sp.thrust)))
-
-
-def setpoint_msgs(ns: int, sp: AttitudeSetpoint) -> tuple[QuaternionStamped, Vector3Stamped]:
-    """:func:`setpoint_bytes` as rclpy messages."""
-    q, t = setpoint_bytes(ns, sp)
-    return deserialize_message(q, QuaternionStamped), deserialize_message(t, Vector3Stamped)
-
-
-def motor_bytes(ns: int, speeds: Sequence[float]) -> bytes:
-    """sensor_msgs/JointState (CDR) with the six rotor speeds (rad/s) in ``velocity``."""
-    return MOTOR_WRITER.pack(ns, speeds)
-
-
-def motor_msg(ns: int, speeds: Sequence[float]) -> JointState:
-    """:func:`motor_bytes` as an rclpy message."""
-    return deserialize_message(motor_bytes(ns, speeds), JointState)
-
-
-def vector_bytes(ns: int, frame: str, v: Sequence[float]) -> bytes:
-    """geometry_msgs/Vector3Stamped (CDR; debug quantities)."""
-    return vector_writer(frame).pack(ns, v)
-
-
-def vector_msg(ns: int, frame: str, v: Sequence[float]) -> Vector3Stamped:
-    """:func:`vector_bytes` as an rclpy message."""
-    return deserialize_message(vector_bytes(ns, frame, v), Vector3Stamped)
-
-
-def trajectory_msg(ns: int, ref: PositionReference) -> MultiDOFJointTrajectory:
-    """One-point MultiDOFJointTrajectory: pose, velocity (yaw rate as angular z), acceleration."""
-    m = MultiDOFJointTrajectory()
-    m.header.stamp = to_msg_time(ns)
-    m.header.frame_id = WORLD_FRAME
-    m.joint_names = [BODY_FRAME]
-    pt = MultiDOFJointTrajectoryPoint()
-    from geometry_msgs.msg import Transform, Twist
-
-    tf = Transform()
-    tf.translation.x, tf.translation.y, tf.translation.z = (float(c) for c in ref.position)
-    tf.rotation.x, tf.rotation.y, tf.rotation.z, tf.rotation.w = euler_to_quat(0.0, 0.0, ref.yaw)
-    vel, acc = Twist(), Twist()
-    vel.linear.x, vel.linear.y, vel.linear.z = (float(c) for c in ref.velocity)
-    vel.angular.z = float(ref.yaw_rate)
-    acc.linear.x, acc.linear.y, acc.linear.z = (float(c) for c in ref.acceleration)
-    pt.transforms, pt.velocities, pt.accelerations = [tf], [vel], [acc]
-    m.points = [pt]
-    return m
+from hexrotor_control.graph import cdr
+from hexrotor_control.graph.checks import odometry_values_problem, stamp_problem
+from hexrotor_control.graph.lockstep import TickCache
+from hexrotor_control.graph.messages import NS_PER_S, to_msg_time
+from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_PERIOD_NS, DIAGNOSTICS_TOPIC, WORLD_FRAME, writer_qos
+from hexrotor_control.graph.series import from_msg_time, odometry_values
+from hexrotor_control.graph.timing import PeriodMonitor
+from hexrotor_control.laws.failsafe import INPUT_PARAMS, NOMINAL
 
 
 # ------------------------------------------------------------------ counting
@@ -325,7 +124,7 @@ class GraphNode(Node):
         return False
 
     def decoded(self, topic: str, read: Callable[[bytes], Any], data: bytes) -> Any | None:
-        """A sample taken as bytes, read by ``read`` (:mod:`hexrotor_control.cdr`); an unreadable one is counted and dropped (None)."""
+        """A sample taken as bytes, read by ``read`` (:mod:`hexrotor_control.graph.cdr`); an unreadable one is counted and dropped (None)."""
         try:
             return read(data)
         except cdr.DecodeError as exc:
@@ -412,8 +211,8 @@ class ControllerNode(GraphNode):
     the latest, and a ROS timer only notices when odometry stops coming, so the failsafe
     engages.
 
-    A subclass sets ``odom_link`` (:class:`~hexrotor_control.safety.Link` of good odometry
-    samples as :func:`~hexrotor_control.series.odometry_values`; converted when a tick uses them), ``tick`` (:class:`TickCache`),
+    A subclass sets ``odom_link`` (:class:`~hexrotor_control.graph.checks.Link` of good odometry
+    samples as :func:`~hexrotor_control.graph.series.odometry_values`; converted when a tick uses them), ``tick`` (:class:`TickCache`),
     ``wait`` (:class:`InputWait` of the input a tick may wait for, named ``waits_for``) and
     ``lockstep``, calls :meth:`start_ticks`, and provides :meth:`tick_ready`,
     :meth:`input_seen` and ``_compute(ns)``.
@@ -448,7 +247,7 @@ class ControllerNode(GraphNode):
         raise NotImplementedError
 
     def subscribe_odometry(self, q: QoSProfile) -> None:
-        """``odometry`` taken as bytes and read by :func:`hexrotor_control.cdr.read_odometry_values` (every sample, a fraction of rclpy's cost)."""
+        """``odometry`` taken as bytes and read by :func:`hexrotor_control.graph.cdr.read_odometry_values` (every sample, a fraction of rclpy's cost)."""
         self.create_subscription(Odometry, "odometry", self._on_odometry_data, q, raw=True)
 
     def _on_odometry_data(self, data: bytes) -> None:
@@ -461,7 +260,7 @@ class ControllerNode(GraphNode):
         self._on_odometry_sample(from_msg_time(msg.header.stamp), msg.header.frame_id, msg.child_frame_id, odometry_values(msg))
 
     def _on_odometry_sample(self, ns: int, frame_id: str, child_frame_id: str, values: tuple[float, ...]) -> None:
-        """One odometry sample: checked, kept in ``odom_link`` as its :func:`~hexrotor_control.series.odometry_values`, and the tick it marks."""
+        """One odometry sample: checked, kept in ``odom_link`` as its :func:`~hexrotor_control.graph.series.odometry_values`, and the tick it marks."""
         if not self.observers_matched():
             return  # the start (both time modes): the sim re-sends tick 0 until it is answered
         if not self.stamp_ok("odometry", ns):
@@ -517,7 +316,7 @@ def freeze_heap() -> None:
     What a node builds at start-up (sympy, pydantic, the node) lives for the whole run; frozen,
     a full collection no longer walks it mid-flight (a pause of several ms otherwise). Called
     once the nodes are built: by a node process (:func:`spin_process`) and by an in-process
-    graph (:class:`hexrotor_control.bringup.InProcessGraph`).
+    graph (:class:`hexrotor_control.tools.launch.InProcessGraph`).
     """
     gc.collect()
     gc.freeze()

@@ -6,8 +6,8 @@ z = collective thrust in N), stamped with the tick they answer, the law's intern
 ``debug/position/{sliding_surface,disturbance_estimate,force}`` (Vector3Stamped) and
 ``diagnostics`` (input counters and failsafe mode).
 
-Every input is checked (``hexrotor_control.safety``); a bad message is dropped and counted.
-The failsafe (:class:`~hexrotor_control.safety.PositionFailsafe`) holds the position where
+Every input is checked (``hexrotor_control.graph.checks``); a bad message is dropped and counted.
+The failsafe (:class:`~hexrotor_control.laws.failsafe.PositionFailsafe`) holds the position where
 the reference was lost, or sends a level hover setpoint when the odometry is stale.
 
 Lockstep: computes when the odometry and the reference stamped with the same position
@@ -29,29 +29,19 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
-from hexrotor_control.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups, warm_up
-from hexrotor_control.params import ParameterError, ParamSpec
-from hexrotor_control.safety import NOMINAL, Link, PositionFailsafe, trajectory_problem
-from hexrotor_control.types import AttitudeSetpoint, PositionReference
-from hexrotor_sim.scenario import ScenarioError, load
-from hexrotor_sim.vehicle import nominal_airframe
-
-from .common import (
-    NS_PER_S,
-    WORLD_FRAME,
-    ControllerNode,
-    StartupError,
-    declare,
-    declare_groups,
-    from_msg_time,
-    odometry_value_arrays,
-    qos,
-    run_node,
-    setpoint_bytes,
-    trajectory_reference,
-    vector_bytes,
-)
-from .lockstep import InputWait, TickCache
+from hexrotor_control.graph.checks import Link, trajectory_problem
+from hexrotor_control.graph.lockstep import InputWait, TickCache
+from hexrotor_control.graph.messages import NS_PER_S, setpoint_bytes, vector_bytes
+from hexrotor_control.graph.node import ControllerNode, run_node
+from hexrotor_control.graph.parameters import StartupError, declare, declare_groups
+from hexrotor_control.graph.qos import WORLD_FRAME, qos
+from hexrotor_control.graph.series import from_msg_time, odometry_value_arrays, trajectory_reference
+from hexrotor_control.laws.failsafe import NOMINAL, PositionFailsafe
+from hexrotor_control.laws.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups, warm_up
+from hexrotor_control.laws.params import ParameterError, ParamSpec
+from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
+from hexrotor_sim.plant.vehicle import nominal_airframe
+from hexrotor_sim.scenarios.schema import ScenarioError, load
 
 PARAMS: tuple[ParamSpec, ...] = (
     *POSITION_NODE_PARAMS,

@@ -32,10 +32,12 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.serialization import deserialize_message
 from std_msgs.msg import Header
 
-from hexrotor_control.bag import BagError, BagWriter, qos_dict, schema_text
-from hexrotor_control.params import ParamSpec
-
-from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, message_class, run_node
+from hexrotor_control.graph.bag import BagError, BagWriter, qos_dict, schema_text
+from hexrotor_control.graph.messages import message_class
+from hexrotor_control.graph.node import GraphNode, run_node
+from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.qos import LATCHED_QOS, READY_TOPIC
+from hexrotor_control.laws.params import ParamSpec
 
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("output_dir", "bags", description="folder that receives the bag directory"),

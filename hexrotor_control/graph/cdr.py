@@ -17,7 +17,7 @@ for the same message (length, and rclpy reading them back as that message), and 
 reader on the bytes of ``rclpy.serialization.serialize_message``.
 
 The readers return plain values, no message objects: what the nodes check and keep
-(:func:`hexrotor_control.series.odometry_values`, a command's speeds).
+(:func:`hexrotor_control.graph.series.odometry_values`, a command's speeds).
 """
 
 from __future__ import annotations
@@ -92,7 +92,7 @@ def _odometry_layout(data: bytes) -> tuple[int, str, str, int]:
 
 
 def read_odometry_values(data: bytes) -> tuple[int, str, str, tuple[float, ...]]:
-    """Stamp (ns), ``frame_id``, ``child_frame_id`` and the 13 values of :func:`hexrotor_control.series.odometry_values`.
+    """Stamp (ns), ``frame_id``, ``child_frame_id`` and the 13 values of :func:`hexrotor_control.graph.series.odometry_values`.
 
     What the nodes take from every odometry sample (about 2 us).
     """

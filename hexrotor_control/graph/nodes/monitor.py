@@ -18,9 +18,9 @@ from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Header
 
-from hexrotor_control.series import SERIES_TOPICS, build_series, from_msg_time
-
-from .common import DIAGNOSTICS_TOPIC, LATCHED_QOS, READY_TOPIC, message_class
+from hexrotor_control.graph.messages import message_class
+from hexrotor_control.graph.qos import DIAGNOSTICS_TOPIC, LATCHED_QOS, READY_TOPIC
+from hexrotor_control.graph.series import SERIES_TOPICS, build_series, from_msg_time
 
 RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
 
@@ -115,5 +115,5 @@ class Monitor(Node):
         return len(motor.keys() & set.intersection(*(set(d) for d in rest))) if rest else len(motor)
 
     def series(self) -> dict[str, np.ndarray]:
-        """Time series in the runner's layout (see :func:`hexrotor_control.series.build_series`)."""
+        """Time series in the runner's layout (see :func:`hexrotor_control.graph.series.build_series`)."""
         return build_series(self.by_stamp)

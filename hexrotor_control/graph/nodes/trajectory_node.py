@@ -18,31 +18,20 @@ from geometry_msgs.msg import PoseStamped, QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry, Path
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
-from hexrotor_control.cdr import stamp_ns
-from hexrotor_control.loops import RATE_PARAMS
-from hexrotor_control.params import ParamSpec
-from hexrotor_control.safety import pose_problem
-from hexrotor_control.trajectory import MinimumJerk, ScenarioReference
-from hexrotor_sim.rotation import quat_to_euler
-from hexrotor_sim.run import attitude_setpoint
-from hexrotor_sim.scenario import ScenarioError, load
-from hexrotor_sim.vehicle import nominal_airframe
-
-from .common import (
-    LATCHED_QOS,
-    NS_PER_S,
-    WORLD_FRAME,
-    GraphNode,
-    StartupError,
-    declare,
-    from_msg_time,
-    qos,
-    run_node,
-    setpoint_bytes,
-    to_msg_time,
-    trajectory_msg,
-)
-from .lockstep import TickCache
+from hexrotor_control.graph.cdr import stamp_ns
+from hexrotor_control.graph.checks import pose_problem
+from hexrotor_control.graph.lockstep import TickCache
+from hexrotor_control.graph.messages import NS_PER_S, setpoint_bytes, to_msg_time, trajectory_msg
+from hexrotor_control.graph.node import GraphNode, run_node
+from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.qos import LATCHED_QOS, WORLD_FRAME, qos
+from hexrotor_control.graph.series import from_msg_time
+from hexrotor_control.laws.loops import RATE_PARAMS
+from hexrotor_control.laws.params import ParamSpec
+from hexrotor_control.laws.trajectory import MinimumJerk, ScenarioReference, attitude_setpoint
+from hexrotor_sim.plant.rotation import quat_to_euler
+from hexrotor_sim.plant.vehicle import nominal_airframe
+from hexrotor_sim.scenarios.schema import ScenarioError, load
 
 PARAMS: tuple[ParamSpec, ...] = (
     *RATE_PARAMS,

@@ -11,9 +11,8 @@ from typing import Any
 
 import numpy as np
 
-from hexrotor_sim.rotation import quat_to_euler, rotate
-
-from .types import AttitudeSetpoint, PositionReference
+from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
+from hexrotor_sim.plant.rotation import quat_to_euler, rotate
 
 NS_PER_S = 1_000_000_000
 
@@ -38,7 +37,7 @@ def from_msg_time(t: Any) -> int:
 def odometry_values(m: Any) -> tuple[float, ...]:
     """An Odometry message as 13 plain values: position, quaternion (x, y, z, w), body velocity, body rates.
 
-    The nodes keep odometry samples in this form (:func:`hexrotor_control.cdr.read_odometry_values`
+    The nodes keep odometry samples in this form (:func:`hexrotor_control.graph.cdr.read_odometry_values`
     reads it straight from a sample's bytes).
     """
     pp, oo = m.pose.pose.position, m.pose.pose.orientation

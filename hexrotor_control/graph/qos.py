@@ -1,0 +1,41 @@
+"""Frames, topic names and QoS profiles of the graph."""
+
+from __future__ import annotations
+
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+WORLD_FRAME = "world"
+BODY_FRAME = "base_link"
+ROTOR_NAMES = [f"rotor_{i}" for i in range(1, 7)]
+
+#: Wall-clock traffic: reliable, short queue; a slow subscriber must not stall the vehicle.
+CONTROL_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST)
+#: Wall-clock writers keep more than their readers: the last second at the attitude rate.
+#: A reliable observer (monitor, recorder) that stalls, for a disk flush or a full garbage
+#: collection, has what it missed re-sent from this history instead of losing it (with 10,
+#: a 0.3 s stop of the recorder lost 22 samples per 250 Hz topic). KEEP_LAST never blocks
+#: the writer, and a controller's own reader still keeps only its last 10.
+CONTROL_WRITER_DEPTH = 250
+#: Lockstep traffic: reliable and KEEP_ALL, so nothing is dropped for a slow subscriber
+#: (the recorder included): the graph runs at the pace of its slowest member instead.
+LOCKSTEP_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
+
+
+#: Latched topics (``recorder/ready``, ``reference_path``): a late subscriber still gets the last message.
+LATCHED_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+READY_TOPIC = "recorder/ready"
+#: Each node's input counters and failsafe mode (diagnostic_msgs/DiagnosticArray, as ``/diagnostics``).
+DIAGNOSTICS_TOPIC = "diagnostics"
+DIAGNOSTICS_PERIOD_NS = 1_000_000_000  # every second of graph time, and on every mode change
+
+
+def qos(lockstep: bool) -> QoSProfile:
+    """QoS of every control topic in the given time mode (a graph node's publishers deepen it: :func:`writer_qos`)."""
+    return LOCKSTEP_QOS if lockstep else CONTROL_QOS
+
+
+def writer_qos(q: QoSProfile) -> QoSProfile:
+    """The publisher's side of ``q``: a ``KEEP_LAST`` history at least :data:`CONTROL_WRITER_DEPTH` deep."""
+    if q.history != HistoryPolicy.KEEP_LAST or q.depth >= CONTROL_WRITER_DEPTH:
+        return q
+    return QoSProfile(depth=CONTROL_WRITER_DEPTH, reliability=q.reliability, history=q.history, durability=q.durability)
