@@ -15,7 +15,7 @@ setup(
     name=package_name,
     version="0.1.0",
     packages=find_packages(exclude=["test", "test.*"]),
-    package_data={"hexrotor_control": ["config/*.yaml"], "hexrotor_sim": ["scenarios/*.yaml", "scenarios/robustness/*.yaml", "campaigns/*.yaml"]},
+    package_data={"hexrotor_control": ["config/*.yaml"], "hexrotor_sim.scenarios": ["*.yaml", "robustness/*.yaml"], "hexrotor_sim": ["campaigns/*.yaml"]},
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
@@ -34,20 +34,20 @@ setup(
     entry_points={
         "console_scripts": [
             # ros2 run hexrotor_control <node> (installed to lib/hexrotor_control by setup.cfg)
-            "sim_node = hexrotor_control.nodes.sim_node:main",
-            "trajectory_node = hexrotor_control.nodes.trajectory_node:main",
-            "position_node = hexrotor_control.nodes.position_node:main",
-            "attitude_node = hexrotor_control.nodes.attitude_node:main",
-            "recorder_node = hexrotor_control.nodes.recorder_node:main",
+            "sim_node = hexrotor_control.graph.nodes.sim_node:main",
+            "trajectory_node = hexrotor_control.graph.nodes.trajectory_node:main",
+            "position_node = hexrotor_control.graph.nodes.position_node:main",
+            "attitude_node = hexrotor_control.graph.nodes.attitude_node:main",
+            "recorder_node = hexrotor_control.graph.nodes.recorder_node:main",
             # tools
-            "hexrotor-bringup = hexrotor_control.bringup:main",
-            "hexrotor-run = hexrotor_sim.run:main",
-            "hexrotor-compare = hexrotor_sim.compare:main",
-            "hexrotor-analyze = hexrotor_control.analysis:main",
-            "hexrotor-bag = hexrotor_control.bag:main",
-            "hexrotor-reproduce = hexrotor_control.reproduce:main",
-            "hexrotor-bench = hexrotor_control.bench:main",
-            "hexrotor-campaign = hexrotor_sim.campaign:main",
+            "hexrotor-bringup = hexrotor_control.tools.bringup:main",
+            "hexrotor-run = hexrotor_control.tools.run:main",
+            "hexrotor-compare = hexrotor_control.tools.compare:main",
+            "hexrotor-analyze = hexrotor_control.tools.analysis:main",
+            "hexrotor-bag = hexrotor_control.tools.bag:main",
+            "hexrotor-reproduce = hexrotor_control.tools.reproduce:main",
+            "hexrotor-bench = hexrotor_control.tools.bench:main",
+            "hexrotor-campaign = hexrotor_control.tools.campaign:main",
         ],
     },
 )

@@ -1,4 +1,4 @@
-"""hexrotor_control: the control laws (TA-SMRC, GA-STSMC, SMC, PID), attitude calculation, command filter, mixer and loops.
+"""hexrotor_control: the control laws, the ROS-free runner, the ROS 2 node graph and the tools, one sub-package per layer.
 
-The laws are plain numpy classes with no ROS import; the ROS nodes are thin wrappers.
+``laws`` (no ROS) <- ``runner`` (no ROS) and ``graph`` (rclpy) <- ``tools``; see ``docs/architecture.md``.
 """

@@ -13,7 +13,7 @@ leaves to ROS. ``hexrotor-bench`` runs it next to the graph, in the same process
 
 Run one role per process (what the benchmark's multi-process layout does)::
 
-    python -m hexrotor_control.floor sim --ticks 2500 --stats /tmp/sim.json
+    python -m hexrotor_control.tools.floor sim --ticks 2500 --stats /tmp/sim.json
 """
 
 from __future__ import annotations
@@ -35,26 +35,14 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
-from .cdr import stamp_ns
-from .nodes.common import (
-    BODY_FRAME,
-    DIAGNOSTICS_TOPIC,
-    NS_PER_S,
-    WORLD_FRAME,
-    from_msg_time,
-    make_executor,
-    motor_bytes,
-    odometry_bytes,
-    qos,
-    setpoint_bytes,
-    spin_process,
-    to_msg_time,
-    trajectory_msg,
-    vector_bytes,
-)
-from .nodes.lockstep import TickCache
-from .timing import Histogram
-from .types import AttitudeSetpoint, PositionReference
+from hexrotor_control.graph.cdr import stamp_ns
+from hexrotor_control.graph.lockstep import TickCache
+from hexrotor_control.graph.messages import NS_PER_S, motor_bytes, odometry_bytes, setpoint_bytes, to_msg_time, trajectory_msg, vector_bytes
+from hexrotor_control.graph.node import make_executor, spin_process
+from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_TOPIC, WORLD_FRAME, qos
+from hexrotor_control.graph.series import from_msg_time
+from hexrotor_control.graph.timing import Histogram
+from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
 
 ROLES = ("sim", "trajectory", "position", "attitude")
 POSITION_DEBUG = ("force", "sliding_surface", "disturbance_estimate")
@@ -246,8 +234,8 @@ def run_in_process(context: Context, executor: str, ticks: int, timeout: float =
 
 
 def main(argv: list[str] | None = None) -> int:
-    """One floor node in this process (``python -m hexrotor_control.floor ROLE``)."""
-    ap = argparse.ArgumentParser(prog="python -m hexrotor_control.floor", description=__doc__.split("\n\n")[0])
+    """One floor node in this process (``python -m hexrotor_control.tools.floor ROLE``)."""
+    ap = argparse.ArgumentParser(prog="python -m hexrotor_control.tools.floor", description=__doc__.split("\n\n")[0])
     ap.add_argument("role", choices=ROLES)
     ap.add_argument("--ticks", type=int, default=2500)
     ap.add_argument("--stats", help="write publication counts and timing here (JSON) at the end")

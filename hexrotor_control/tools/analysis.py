@@ -3,7 +3,7 @@
     hexrotor-analyze BAG [BAG ...] --out DIR
 
 Each bag is read with ``mcap-ros2-support``, its series rebuilt from the stamps with the
-same code the live monitor uses (:func:`hexrotor_control.series.build_series`), and scored
+same code the live monitor uses (:func:`hexrotor_control.graph.series.build_series`), and scored
 with :func:`hexrotor_sim.metrics.score`. Several bags are compared side by side (one per
 controller pair). Writes ``metrics.md``, ``metrics.csv``, ``metrics.json`` and PNG figures
 corresponding to the paper's Figs. 5-18:
@@ -34,12 +34,12 @@ from pathlib import Path
 
 import numpy as np
 
-from hexrotor_control.bag import BagError, read_metadata
-from hexrotor_control.series import SERIES_TOPICS, build_series, from_msg_time
+from hexrotor_control.graph.bag import BagError, read_metadata
+from hexrotor_control.graph.series import SERIES_TOPICS, build_series, from_msg_time
+from hexrotor_control.runner.run import score_series
 from hexrotor_sim import metrics as mt
-from hexrotor_sim.run import score_series
-from hexrotor_sim.scenario import ScenarioError, load
-from hexrotor_sim.vehicle import nominal_airframe
+from hexrotor_sim.plant.vehicle import nominal_airframe
+from hexrotor_sim.scenarios.schema import ScenarioError, load
 
 
 @dataclass

@@ -1,0 +1,282 @@
+"""The benchmarks of the node graph: b. lockstep, c. the floor, d. wall clock, e. scaling."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from hexrotor_control.graph.node import freeze_heap
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.tools.bench_measure import START_UP_MESSAGES, best_of, rss_mb, scenario_file
+from hexrotor_sim.scenarios.schema import load
+
+
+# --------------------------------------------------------- b, c. node graph
+def _graph_spec(scenario: str, lockstep: bool = True):  # noqa: ANN202
+    from hexrotor_control.tools.launch import GraphSpec
+
+    return GraphSpec(scenario, "ta_smrc", "ga_stsmc", "bounded", lockstep=lockstep, monitor=False)
+
+
+def graph_in_process(scenario: str, executor: str, domain_id: int, lockstep: bool = True, context=None) -> list[dict]:  # noqa: ANN001
+    """The four flight nodes in this process on one executor (of ``context``, else a new one); their stats."""
+    import rclpy
+    from rclpy.context import Context
+
+    from hexrotor_control.tools.launch import InProcessGraph
+
+    ctx = context
+    if ctx is None:
+        ctx = Context()
+        rclpy.init(context=ctx, domain_id=domain_id)
+    graph = InProcessGraph([_graph_spec(scenario, lockstep)], ctx, executor, monitor=False)
+    try:
+        if not graph.spin_until_done(timeout=1800.0):
+            raise RuntimeError("the graph did not finish")
+        if graph.sims[0].failure:
+            raise RuntimeError(graph.sims[0].failure)
+        return graph.stats()
+    finally:
+        graph.close()
+        if context is None:
+            rclpy.shutdown(context=ctx)
+
+
+def _processes(
+    commands: dict[str, list[str]],
+    domain_id: int,
+    stats: dict[str, Path],
+    timeout: float,
+    nice: dict[str, int] | None = None,
+    cpus: dict[str, set[int] | None] | None = None,
+) -> list[dict]:
+    """Start one process per command (``nice``, ``cpus``: by name, as the bringup places them); wait for ``sim`` to exit, stop the rest; their stats files."""
+    from hexrotor_control.tools.launch import start_process, stop
+
+    nice, cpus = nice or {}, cpus or {}
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    procs = {
+        name: start_process(cmd, env, nice.get(name, 0), cpus.get(name), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE) for name, cmd in commands.items()
+    }
+    try:
+        rc = procs["sim"].wait(timeout=timeout)
+    finally:
+        stop(procs)
+    if rc != 0:
+        err = procs["sim"].stderr.read().decode(errors="replace")[-2000:]
+        raise RuntimeError(f"sim process exited with code {rc}: {err}")
+    return [json.loads(f.read_text(encoding="utf-8")) for f in stats.values() if f.exists()]
+
+
+def graph_multiprocess(scenario: str, domain_id: int, lockstep: bool = True, timeout: float = 1800.0, keep_awake: bool = True) -> list[dict]:
+    """The four flight nodes, one process each (as ``ros2 run`` starts them, placed as the bringup places them); their stats."""
+    from hexrotor_control.tools.launch import awake_command
+
+    spec = _graph_spec(scenario, lockstep)
+    spec.keep_awake = keep_awake
+    key = {n: "sim" if n == "sim_node" else n for n in spec.nodes()}
+    commands = {key[n]: [sys.executable, "-m", f"hexrotor_control.graph.nodes.{n}", *spec.ros_args(n)] for n in spec.nodes()}
+    cpus = {key[n]: spec.cpus(n) for n in spec.nodes()}
+    awake = spec.awake_cpus()
+    if awake:
+        commands["awake"], cpus["awake"] = awake_command(), awake
+    stats = {n: spec.stats_file(n) for n in spec.nodes()}
+    return _processes(commands, domain_id, stats, timeout, {key[n]: spec.niceness(n) for n in spec.nodes()}, cpus)
+
+
+def floor_multiprocess(ticks: int, domain_id: int, folder: Path, timeout: float = 600.0) -> list[dict]:
+    """The floor, one process per role."""
+    from hexrotor_control.tools.floor import ROLES
+
+    stats = {r: folder / f"floor_{r}.json" for r in ROLES}
+    commands = {r: [sys.executable, "-m", "hexrotor_control.tools.floor", r, "--ticks", str(ticks), "--stats", str(stats[r])] for r in ROLES}
+    return _processes(commands, domain_id, stats, timeout)
+
+
+def floor_in_process(ticks: int, executor: str, domain_id: int) -> list[dict]:
+    """The floor's four nodes in this process on one executor."""
+    import rclpy
+    from rclpy.context import Context
+
+    from hexrotor_control.tools.floor import run_in_process
+
+    freeze_heap()
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=domain_id)
+    try:
+        return run_in_process(ctx, executor, ticks)
+    finally:
+        rclpy.shutdown(context=ctx)
+
+
+def _sim_timing(stats: list[dict]) -> dict:
+    from hexrotor_control.tools.bringup import sim_timing
+
+    timing = sim_timing(stats)
+    if not timing:
+        raise RuntimeError("no sim timing in the stats")
+    return timing
+
+
+def per_step_counts(stats: list[dict], ticks: int) -> dict[str, float]:
+    """Messages published per tick, per topic (latched and one-off topics left out)."""
+    out: dict[str, float] = {}
+    for st in stats:
+        for topic, n in st.get("published", {}).items():
+            if topic.endswith("reference_path"):
+                continue
+            out[topic] = out.get(topic, 0) + n / ticks
+    return out
+
+
+def step_figures(stats: list[dict], rate: float) -> dict[str, float]:
+    """Step rate (ticks/s after start-up), real-time factor and latency percentiles of one run."""
+    tm = _sim_timing(stats)
+    steps_per_s = tm["steady_ticks"] / tm["steady_s"]
+    lat = tm["latency"]
+    return {
+        "steps_per_s": steps_per_s,
+        "rtf": steps_per_s / rate,
+        "p50_us": lat["p50_us"],
+        "p99_us": lat["p99_us"],
+        "max_us": lat["max_us"],
+        "ticks": tm["ticks"],
+    }
+
+
+def bench_lockstep(domain: int, folder: Path, repeats: int = 5) -> list[dict]:
+    """Graph and floor in each layout, back to back, ``repeats`` times.
+
+    The figures of each are its fastest run; the share is the median of the ``repeats``
+    back-to-back pairs' ratios. This shared VM has fast and slow spells lasting seconds to
+    minutes, and the fastest of each side can come from different spells (the floor, whose
+    runs are shorter, the more so): a pair run back to back shares its spell.
+    """
+    rate = LoopConfig.from_file("bounded").attitude_rate
+    sc = load("helix")
+    ticks = round(sc.duration * rate)
+    rows = []
+    for i, layout in enumerate(("events", "single", "multi")):
+        runs = []
+        for r in range(repeats):  # graph and floor alternate
+            d = domain + 2 * (i * repeats + r)
+            if layout == "multi":
+                runs.append((graph_multiprocess("helix", d), floor_multiprocess(ticks, d + 1, folder)))
+            else:
+                runs.append((graph_in_process("helix", layout, d), floor_in_process(ticks, layout, d + 1)))
+        g = max((gr for gr, _ in runs), key=lambda st: step_figures(st, rate)["steps_per_s"])
+        f = max((fl for _, fl in runs), key=lambda st: step_figures(st, rate)["steps_per_s"])
+        gf, ff = step_figures(g, rate), step_figures(f, rate)
+        gc, fc = per_step_counts(g, ticks), per_step_counts(f, ticks)
+        # equal but for start-up: until every node is up, the sims re-send tick 0 and the nodes replay their answers,
+        # at most one message per topic for each re-send of either sim
+        diff = max((abs(gc[t] - fc.get(t, 0.0)) * ticks for t in gc), default=0.0)
+        resends = _sim_timing(g).get("resends", 0) + _sim_timing(f).get("resends", 0)
+        same = set(gc) == set(fc) and diff <= resends + START_UP_MESSAGES
+        pairs = sorted(step_figures(gr, rate)["steps_per_s"] / step_figures(fl, rate)["steps_per_s"] for gr, fl in runs)
+        share = float(np.median(pairs))
+        rows.append(
+            {
+                "layout": layout,
+                "graph": gf,
+                "floor": ff,
+                "share": share,
+                "pair_shares": pairs,
+                "same_messages": same,
+                "count_diff": diff,
+                "messages_per_step": sum(gc.values()),
+            }
+        )
+        print(
+            f"  {layout:7s} graph {gf['steps_per_s']:7.0f} steps/s ({gf['rtf']:.2f}x)  floor {ff['steps_per_s']:7.0f} steps/s  "
+            f"share {share:.2f} (pairs {pairs[0]:.2f}-{pairs[-1]:.2f})",
+            flush=True,
+        )
+    return rows
+
+
+# --------------------------------------------------------------- d. wall clock
+def cpu_times() -> list[int] | None:
+    """The machine's CPU time counters (``/proc/stat`` first line: user nice system idle iowait irq softirq steal), None off Linux."""
+    try:
+        with open("/proc/stat", encoding="ascii") as f:
+            return [int(x) for x in f.readline().split()[1:9]]
+    except (OSError, ValueError):
+        return None
+
+
+def bench_wall_clock(domain: int, folder: Path, duration: float = 30.0, keep_awake: bool = True) -> dict:
+    """The graph on the wall clock (one process per node, as the bringup runs it) for ``duration`` s.
+
+    ``keep_awake``: with the chain's CPU kept out of idle (the bringup's default,
+    :meth:`~hexrotor_control.tools.launch.GraphSpec.awake_cpus`), or not (``--no-keep-cpu-awake``).
+    Also the share of the machine's CPU time the hypervisor took (``steal``) during the run: on
+    a shared virtual machine it stops a process for milliseconds at a time, which no code can hide.
+    """
+    before = cpu_times()
+    stats = graph_multiprocess(scenario_file(folder, duration), domain, lockstep=False, keep_awake=keep_awake)
+    after = cpu_times()
+    out = {"duration": duration, "keep_awake": keep_awake, "sim": _sim_timing(stats)}
+    if before and after:
+        d = [b - a for a, b in zip(before, after)]
+        out["steal_pct"] = 100.0 * d[7] / max(sum(d), 1)
+    for st in stats:
+        name = st["node"].strip("/")
+        if "period" in st.get("timing", {}):
+            out[name] = st["timing"]["period"]
+    return out
+
+
+# ----------------------------------------------------------------- e. scaling
+def memory_probe(duration: float, domain_id: int) -> dict:
+    """In a fresh process: the in-process graph (events) for ``duration`` s; RSS before and after, MB."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = scenario_file(Path(tmp), duration)
+        import rclpy  # noqa: F401 - import cost is not part of the flight
+
+        from hexrotor_control.tools.launch import InProcessGraph  # noqa: F401
+
+        before = rss_mb()
+        t = time.perf_counter()
+        stats = graph_in_process(path, "events", domain_id)
+        wall = time.perf_counter() - t
+        return {"duration": duration, "rss_before_mb": before, "rss_after_mb": rss_mb(), "wall_s": wall, "steady": step_figures(stats, 250.0)}
+
+
+def bench_scaling(domain: int, lengths: tuple[float, ...], memory_lengths: tuple[float, ...]) -> dict:
+    """Runner wall time per length; graph memory per length (each in its own process)."""
+    from hexrotor_control.runner.run import simulate
+
+    cfg = LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc")
+    runner = []
+    with tempfile.TemporaryDirectory() as tmp:
+        scs = [load(scenario_file(Path(tmp), d)) for d in lengths]
+        simulate(scs[0], cfg, duration=1.0)
+        best = [float("inf")] * len(lengths)
+        for _ in range(3):  # the lengths interleaved, so a slow spell of the machine does not land on one of them
+            for i, sc in enumerate(scs):
+                best[i] = min(best[i], best_of(1, lambda sc=sc: simulate(sc, cfg)))
+        for d, wall in zip(lengths, best):
+            runner.append({"duration": d, "wall_s": wall, "us_per_sim_s": wall / d * 1e6})
+            print(f"  runner {d:6.0f} s: {wall:.2f} s wall", flush=True)
+    memory = []
+    for i, d in enumerate(memory_lengths):
+        out = subprocess.run(
+            [sys.executable, "-m", "hexrotor_control.tools.bench", "--memory-probe", str(d), "--domain-id", str(domain + i)],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        if out.returncode != 0:
+            raise RuntimeError(f"memory probe ({d} s) failed: {out.stderr[-2000:]}")
+        memory.append(json.loads(out.stdout.strip().splitlines()[-1]))
+        print(f"  graph  {d:6.0f} s: {memory[-1]['rss_after_mb']:.1f} MB after, {memory[-1]['wall_s']:.1f} s wall", flush=True)
+    return {"runner": runner, "memory": memory}

@@ -1,0 +1,172 @@
+"""The benchmarks' helpers (machine, scenario files, memory, best of n) and the ROS-free sections: a. core, f. campaigns."""
+
+from __future__ import annotations
+
+import os
+import platform
+import resource
+import time
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_sim.scenarios.schema import load, scenario_dir
+
+#: Messages per topic the graph and the floor may differ by, besides one per start-up re-send of tick 0.
+START_UP_MESSAGES = 10
+
+
+# --------------------------------------------------------------------- helpers
+def machine() -> dict[str, str]:
+    """What the figures were measured on."""
+    cpu = platform.processor() or "?"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+
+    def ver(name: str) -> str:
+        try:
+            return metadata.version(name)
+        except metadata.PackageNotFoundError:
+            return "-"
+
+    try:
+        from rclpy.utilities import get_rmw_implementation_identifier
+
+        rmw = get_rmw_implementation_identifier()
+    except Exception:  # noqa: BLE001 - no ROS here: reported, not fatal
+        rmw = "-"
+    return {
+        "cpu": cpu,
+        "cores": str(os.cpu_count()),
+        "os": f"{platform.system()} {platform.release()}",
+        "python": platform.python_version(),
+        "numpy": ver("numpy"),
+        "numba": ver("numba"),
+        "rclpy": ver("ros-jazzy-rclpy"),
+        "rmw": rmw,
+    }
+
+
+def scenario_file(folder: Path, duration: float, base: str = "helix") -> str:
+    """The shipped ``base`` scenario with another duration, written into ``folder``."""
+    data = yaml.safe_load((scenario_dir() / f"{base}.yaml").read_text(encoding="utf-8"))
+    data["name"] = f"{base}_{duration:g}s"
+    data["duration"] = float(duration)
+    path = folder / f"{data['name']}.yaml"
+    path.write_text(yaml.safe_dump(data), encoding="utf-8")
+    load(path)
+    return str(path)
+
+
+def rss_mb() -> float:
+    """Resident memory of this process now, MB."""
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024.0
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def best_of(n: int, fn) -> float:  # noqa: ANN001
+    """Smallest wall time of ``n`` calls of ``fn``, s."""
+    best = float("inf")
+    for _ in range(n):
+        t = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+# ------------------------------------------------------------------- a. core
+def bench_core(repeats: int = 5) -> dict[str, float]:
+    """The runner on the 10 s helix (proposed pair) and the plant alone, best of ``repeats``."""
+    from hexrotor_control.runner.run import simulate
+    from hexrotor_sim.plant.vehicle import SimulatedVehicle
+
+    sc = load("helix")
+    cfg = LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc")
+    res = simulate(sc, cfg)  # warm-up: compiles the kernels (cached on disk after the first run)
+    if not res.ok:
+        raise RuntimeError(f"helix run failed: {res.status}")
+    runner = best_of(repeats, lambda: simulate(sc, cfg))
+
+    def plant_only() -> None:
+        veh = SimulatedVehicle(sc, cfg.attitude_rate)
+        cmd = np.full(6, veh.plant.airframe.hover_speed)
+        for _ in range(veh.ticks):
+            veh.apply(cmd)
+
+    plant_only()
+    plant = best_of(repeats, plant_only)
+    steps = sc.duration / 1e-3
+    return {
+        "duration": sc.duration,
+        "runner_s": runner,
+        "runner_rtf": sc.duration / runner,
+        "runner_steps_per_s": steps / runner,
+        "runner_ticks_per_s": sc.duration * cfg.attitude_rate / runner,
+        "plant_s": plant,
+        "plant_rtf": sc.duration / plant,
+        "plant_steps_per_s": steps / plant,
+        "pos_max_x": res.metrics["pos_max_x"],
+    }
+
+
+# ------------------------------------------------------------ f. campaigns
+def bench_batch(samples: int = 1000, single: int = 40, batch_size: int = 250, passes: int = 2) -> dict:
+    """Vehicle-seconds per wall second of the shipped helix campaign: batched (``samples``) against one at a time (``single``).
+
+    Both fly the same prepared scenarios with the proposed pair, in this process; building the
+    scenarios (parsing their expressions) is timed apart, as it is the same work for both. The
+    two are interleaved batch by batch (``single / batches`` samples of a batch one at a time,
+    then the batch), so a slow spell of the machine falls on both; each is the best of
+    ``passes`` passes, batch by batch.
+    """
+    from hexrotor_control.runner.batch import simulate_batch
+    from hexrotor_control.runner.campaign import load_campaign
+    from hexrotor_control.runner.run import simulate
+
+    camp = load_campaign("helix_uncertainty")
+    cfg = LoopConfig.from_file(camp.spec.params, "ta_smrc", "ga_stsmc")
+    t = time.perf_counter()
+    scenarios = [camp.scenario(i) for i in range(samples)]
+    build = (time.perf_counter() - t) / samples
+    dur = scenarios[0].duration
+    simulate_batch(scenarios[:2], cfg)  # warm-up
+    chunks = [scenarios[a : a + batch_size] for a in range(0, samples, batch_size)]
+    per = max(1, single // len(chunks))
+    one = [float("inf")] * len(chunks)
+    many = [float("inf")] * len(chunks)
+    for _ in range(passes):
+        for i, c in enumerate(chunks):
+            t = time.perf_counter()
+            for sc in c[:per]:
+                simulate(sc, cfg)
+            one[i] = min(one[i], time.perf_counter() - t)
+            t = time.perf_counter()
+            simulate_batch(c, cfg)
+            many[i] = min(many[i], time.perf_counter() - t)
+    flown = sum(len(c[:per]) for c in chunks)
+    single_vs = flown * dur / sum(one)
+    batched_vs = samples * dur / sum(many)
+    pairs = [(len(c) / m) / (len(c[:per]) / o) for c, o, m in zip(chunks, one, many)]
+    return {
+        "samples": samples,
+        "single_samples": flown,
+        "batch_size": batch_size,
+        "passes": passes,
+        "duration": dur,
+        "build_ms": build * 1000,
+        "single_vs": single_vs,
+        "batched_vs": batched_vs,
+        "batched_s": sum(many),
+        "ratio": batched_vs / single_vs,
+        "ratio_per_batch": pairs,
+    }

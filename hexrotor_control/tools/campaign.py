@@ -1,0 +1,103 @@
+"""hexrotor-campaign: run a campaign file (:mod:`hexrotor_control.runner.campaign`), print its table, write its files.
+
+Under ``--out``: ``summary.md`` (the table), ``samples.csv`` (one row per sample and pair),
+``error_cdf.png`` and the worst samples as scenario files (``worst/<pair>/``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from hexrotor_control.runner.campaign import Campaign, load_campaign, run, table, worst
+from hexrotor_sim.scenarios.schema import ScenarioError
+
+
+def write(camp: Campaign, rows: list[dict], out: Path, k: int = 3) -> list[Path]:
+    """Table (md), rows (csv), plots (png) and the worst samples as scenario files under ``out``."""
+    import csv
+
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    md = out / "summary.md"
+    md.write_text(f"# Campaign {camp.spec.name}\n\n{camp.spec.description}\n\n{table(camp, rows)}\n", encoding="utf-8")
+    written.append(md)
+    with open(out / "samples.csv", "w", newline="", encoding="utf-8") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    written.append(out / "samples.csv")
+    written += plots(camp, rows, out)
+    for pair, idx in worst(camp, rows, k).items():
+        folder = out / "worst" / f"{pair[0]}_{pair[1]}"
+        folder.mkdir(parents=True, exist_ok=True)
+        for i in idx:
+            p = folder / f"{camp.spec.name}_{i:05d}.yaml"
+            p.write_text(yaml.safe_dump(camp.sample_dict(i), sort_keys=False), encoding="utf-8")
+            written.append(p)
+    return written
+
+
+def plots(camp: Campaign, rows: list[dict], out: Path) -> list[Path]:
+    """Distribution plots per pair: empirical CDFs of the max position and attitude errors."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for pair in camp.spec.pairs:
+        mine = [r for r in rows if (r["position"], r["attitude"]) == tuple(pair) and r["status"] == "ok"]
+        for ax, key in zip(axes, ("pos_max", "att_max_deg")):
+            x = np.sort([r[key] for r in mine])
+            if len(x):
+                ax.step(x, np.arange(1, len(x) + 1) / len(rows) * len(camp.spec.pairs), where="post", label=f"{pair[0]} + {pair[1]}")
+    s = camp.spec.success
+    for ax, label, lim in zip(axes, ("max position error (m)", "max attitude error (deg)"), (s.pos_max, s.att_max_deg)):
+        ax.axvline(lim, color="k", ls=":", lw=1, label="success bound")
+        ax.set_xscale("log")
+        ax.set_xlabel(label)
+        ax.set_ylabel("fraction of samples")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle(f"{camp.spec.name}: {camp.spec.samples} samples per pair (diverged samples never reach 1)")
+    fig.tight_layout()
+    path = out / "error_cdf.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return [path]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point ``hexrotor-campaign``."""
+    import argparse
+    import sys
+    import time
+
+    ap = argparse.ArgumentParser(prog="hexrotor-campaign", description=__doc__.split("\n\n")[0])
+    ap.add_argument("campaign", help="campaign file (YAML)")
+    ap.add_argument("--workers", type=int, default=1, help="processes (local), Dask workers or Ray CPUs")
+    ap.add_argument("--backend", choices=("local", "dask", "ray"), default="local")
+    ap.add_argument("--address", help="an existing Dask scheduler or Ray cluster to use instead of a local one")
+    ap.add_argument("--out", help="write summary.md, samples.csv, plots and the worst samples' scenario files here")
+    ap.add_argument("--worst", type=int, default=3, help="worst samples per pair written as scenario files")
+    ap.add_argument("--no-progress", action="store_true")
+    a = ap.parse_args(argv)
+    try:
+        camp = load_campaign(a.campaign)
+        t0 = time.monotonic()
+        rows = run(a.campaign, a.workers, a.backend, not a.no_progress, a.address)
+        wall = time.monotonic() - t0
+    except (ScenarioError, ValueError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(table(camp, rows))
+    n = len(rows)
+    dur = camp.scenario(0).duration
+    print(f"\n{n} runs ({n * dur:.0f} vehicle-seconds) in {wall:.1f} s wall with {a.workers} {a.backend} worker(s): {n * dur / wall:.0f} vehicle-s/s")
+    if a.out:
+        for p in write(camp, rows, Path(a.out), a.worst):
+            print(f"written: {p}")
+    return 0

@@ -1,0 +1,306 @@
+"""Starting the node graph: :class:`GraphSpec` (what to start), node processes, :class:`InProcessGraph`.
+
+Used by the bringup (:mod:`hexrotor_control.tools.bringup`), the reproduction, the benchmarks and the tests.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import yaml
+from rclpy.context import Context
+
+from hexrotor_control.graph.node import freeze_heap, make_executor
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.laws.params import preset_paths
+from hexrotor_sim.scenarios.schema import load
+
+NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
+RECORDER = "recorder_node"
+#: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
+SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10}
+#: The 250 Hz chain: on the wall clock it gets a CPU of its own (:meth:`GraphSpec.cpus`).
+FAST_NODES = ("sim_node", "attitude_node")
+
+
+@dataclass
+class GraphSpec:
+    """What to start: scenario, laws, parameter files, namespace, time mode."""
+
+    scenario: str = "helix"
+    position_controller: str | None = None
+    attitude_controller: str | None = None
+    params: str = "bounded"
+    namespace: str = ""
+    lockstep: bool = True
+    publish_clock: bool = True
+    record: str | None = None  # output folder of the bag, None = no recording
+    bag_name: str = ""
+    monitor: bool = True  # the bringup's monitor observes the graph (off for benchmarks)
+    pin_cpus: bool = True  # wall clock: the 250 Hz chain on a CPU of its own (see cpus())
+    keep_awake: bool = True  # wall clock, pinned: that CPU kept out of idle (see awake_cpus())
+    parameters: dict[str, dict[str, object]] = field(default_factory=dict)  # more per-node settings
+    _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
+
+    def control_nodes(self) -> list[str]:
+        """Nodes of the control graph (no position node when the position loop is off)."""
+        sc = load(self.scenario)
+        return [n for n in NODES if not (sc.is_attitude_only and n == "position_node")]
+
+    def nodes(self) -> list[str]:
+        """Every node to start: the control graph and, when recording, the recorder."""
+        return self.control_nodes() + ([RECORDER] if self.record else [])
+
+    @property
+    def observers(self) -> int:
+        """Observers the sim waits for: the monitor, and the recorder when recording."""
+        return int(self.monitor) + bool(self.record)
+
+    def niceness(self, node: str) -> int:
+        """Scheduling niceness of a node's process: rate-monotonic on the wall clock, 0 in lockstep.
+
+        On the wall clock the 250 Hz loop (sim and attitude node) has a 4 ms deadline and the
+        50 Hz nodes 20 ms; on a machine with fewer cores than nodes, the slower nodes yield to
+        it (an unprivileged process can only lower its own priority). Lockstep has no deadlines.
+        """
+        return 0 if self.lockstep else SLOW_NODE_NICENESS.get(node, 0)
+
+    def cpus(self, node: str) -> set[int] | None:
+        """CPUs a node's process may run on (None: wherever the scheduler puts it).
+
+        On the wall clock, with two CPUs or more, the 250 Hz chain (sim and attitude node) runs
+        on the first CPU this process may use and every other node (and the bringup's
+        monitor) on the rest, so the 50 Hz nodes' bursts on the position grid never stand
+        between a tick's odometry and its rotor command. On the 2-core benchmark machine this
+        halved the attitude loop's jitter p99 (docs/performance.md). Lockstep, a single CPU
+        and ``pin_cpus=False`` (``--no-pin-cpus``: several graphs on one machine) leave it to
+        the scheduler.
+        """
+        if self.lockstep or not self.pin_cpus:
+            return None
+        avail = sorted(os.sched_getaffinity(0))
+        if len(avail) < 2:
+            return None
+        return {avail[0]} if node in FAST_NODES else set(avail[1:])
+
+    def awake_cpus(self) -> set[int] | None:
+        """The CPU a ``SCHED_IDLE`` busy loop keeps out of idle while the graph runs (:mod:`hexrotor_control.tools.awake`), None for none.
+
+        On the wall clock with the 250 Hz chain pinned (:meth:`cpus`) and ``keep_awake``
+        (``--no-keep-cpu-awake`` turns it off): the chain's CPU. On this benchmark machine, a
+        virtual machine, a halted vCPU took up to a millisecond or more to wake for its timer
+        when the host was busy. The loop keeps the CPU busy, so the attitude loop's jitter
+        p99 went from 1.1-1.3 ms to 0.33-0.5 ms in those spells (docs/performance.md). It
+        costs one CPU's worth of CPU time for as long as the graph runs.
+        """
+        return self.cpus("sim_node") if self.keep_awake else None
+
+    def stats_file(self, node: str) -> Path:
+        """Where a node writes its publication counts at shutdown."""
+        return self._dir() / f"{node}.stats.json"
+
+    def _dir(self) -> Path:
+        if self._tmp is None:
+            self._tmp = tempfile.TemporaryDirectory(prefix="hexrotor-bringup-")
+        return Path(self._tmp.name)
+
+    def overrides(self, node: str) -> dict[str, object]:
+        """Parameters the bringup sets for one node on top of the preset's files."""
+        sets: dict[str, object] = {"stats_file": str(self.stats_file(node)), "observers": self.observers}
+        if node == RECORDER:
+            from hexrotor_control.graph.nodes.monitor import expected_topics
+
+            sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0)
+            sc = load(self.scenario)
+            sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
+            cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)
+            pc = "-" if sc.is_attitude_only else cfg.position["controller"]
+            info = {"scenario": self.scenario, "position_controller": pc, "attitude_controller": cfg.attitude["controller"], "params": self.params}
+            sets["run_info"] = ",".join(f"{k}={v}" for k, v in info.items())
+            return {**sets, **self.parameters.get(node, {})}
+        sets["lockstep"] = self.lockstep
+        if node in ("sim_node", "trajectory_node", "position_node", "attitude_node"):
+            sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
+        if node == "sim_node":
+            sets["publish_clock"] = self.publish_clock
+            # every other node subscribes to odometry; observers (monitor, recorder) announce
+            # themselves on recorder/ready once their own subscriptions have matched
+            sets["min_subscribers"] = len(self.control_nodes()) - 1
+        else:
+            sets["use_sim_time"] = True
+        if node == "position_node" and self.position_controller:
+            sets["controller"] = self.position_controller
+        if node == "attitude_node" and self.attitude_controller:
+            sets["controller"] = self.attitude_controller
+        sets.update(self.parameters.get(node, {}))
+        return sets
+
+    def ros_args(self, node: str) -> list[str]:
+        """``--ros-args ...`` for one node: namespace, the preset's files, then the overrides file.
+
+        Overrides go in a generated parameter file keyed ``/**/<node>`` and passed last: in
+        rclpy a node-specific entry of a file beats a global ``-p name:=value``, so ``-p``
+        would silently lose against the preset (e.g. ``controller``).
+        """
+        args = namespace_args(self.namespace) or ["--ros-args"]
+        for f in preset_paths(self.params):
+            args += ["--params-file", str(f)]
+        args += ["--params-file", str(self._overrides_file(node))]
+        return args
+
+    def _overrides_file(self, node: str) -> Path:
+        path = self._dir() / f"{node}.yaml"
+        path.write_text(yaml.safe_dump({f"/**/{node}": {"ros__parameters": nest(self.overrides(node))}}), encoding="utf-8")
+        return path
+
+
+def nest(flat: dict[str, object]) -> dict[str, object]:
+    """``{"a.b": 1}`` -> ``{"a": {"b": 1}}``.
+
+    rcl's YAML parser does not treat a dotted key like the nested form: a flat
+    ``ta_smrc.singularity_eps`` in a later file lost against a nested ``ta_smrc:
+    singularity_eps`` of an earlier one (found by the ablation, whose override had no effect).
+    """
+    out: dict[str, object] = {}
+    for key, value in flat.items():
+        *groups, leaf = key.split(".")
+        d = out
+        for g in groups:
+            d = d.setdefault(g, {})  # type: ignore[assignment]
+        d[leaf] = value  # type: ignore[index]
+    return out
+
+
+def namespace_args(namespace: str) -> list[str]:
+    """``--ros-args -r __ns:=/<namespace>`` (nothing for the root namespace)."""
+    return ["--ros-args", "-r", f"__ns:=/{namespace.strip('/')}"] if namespace.strip("/") else []
+
+
+def _pdeathsig() -> None:  # runs in the child before exec
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
+def start_process(cmd: list[str], env: dict[str, str], nice: int = 0, cpus: set[int] | None = None, **kwargs) -> subprocess.Popen:  # noqa: ANN003
+    """Start a node process that dies with this one, at niceness ``nice``, on ``cpus`` (None: any)."""
+
+    def pre() -> None:
+        _pdeathsig()
+        if nice:
+            os.nice(nice)
+        if cpus:
+            os.sched_setaffinity(0, cpus)
+
+    return subprocess.Popen(cmd, env=env, preexec_fn=pre, **kwargs)
+
+
+def awake_command() -> list[str]:
+    """The command of the busy loop that keeps the chain's CPU out of idle (:meth:`GraphSpec.awake_cpus`)."""
+    return [sys.executable, "-m", "hexrotor_control.tools.awake"]
+
+
+def node_class(name: str):  # noqa: ANN201
+    """The node class of a node module (for in-process graphs)."""
+    from hexrotor_control.graph.nodes import attitude_node, position_node, recorder_node, sim_node, trajectory_node
+
+    return {
+        RECORDER: recorder_node.RecorderNode,
+        "sim_node": sim_node.SimNode,
+        "trajectory_node": trajectory_node.TrajectoryNode,
+        "position_node": position_node.PositionNode,
+        "attitude_node": attitude_node.AttitudeNode,
+    }[name]
+
+
+def drain(executor, monitors: list, expected: list[int | None], idle: float = 3.0, cap: float = 120.0) -> None:  # noqa: ANN001
+    """Spin until every monitor holds its expected ticks, or nothing new arrived for ``idle`` s.
+
+    Lockstep topics are KEEP_ALL: a monitor that falls behind slows the graph instead of
+    losing messages, so after the sim stops there can be a backlog. Its size depends on the
+    machine's load, so the wait is on progress, not on a fixed time (``cap`` bounds it).
+    """
+    end = time.monotonic() + cap
+    last = [-1] * len(monitors)
+    last_change = time.monotonic()
+    while time.monotonic() < end:
+        counts = [m.ticks() for m in monitors]
+        if all(e is not None and c >= e for c, e in zip(counts, expected)):
+            break
+        if counts != last:
+            last, last_change = counts, time.monotonic()
+        elif time.monotonic() - last_change > idle:
+            break
+        executor.spin_once(timeout_sec=0.05)
+
+
+class InProcessGraph:
+    """Every node of one or more vehicles in this process, on one executor (tests, --single-process)."""
+
+    def __init__(self, specs: list[GraphSpec], context: Context, executor: str = "events", monitor: bool = True) -> None:
+        from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
+
+        self.context = context
+        self.executor = make_executor(executor, context)
+        self.nodes = []
+        self.sims = []
+        self.monitors = []
+        for spec in specs:
+            for name in spec.nodes():
+                if name == "sim_node":
+                    spec.parameters.setdefault(name, {})["exit_at_end"] = False  # this process keeps running
+                node = node_class(name)(context=context, cli_args=spec.ros_args(name))
+                self.nodes.append(node)
+                if name == "sim_node":
+                    self.sims.append(node)
+            if monitor:
+                ns = namespace_args(spec.namespace)
+                mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=context, cli_args=ns)
+                self.monitors.append(mon)
+                self.nodes.append(mon)
+        for n in self.nodes:
+            self.executor.add_node(n)
+        freeze_heap()  # as a node process does once its node is built: no full collection walks the start-up heap mid-flight
+
+    def spin_until_done(self, timeout: float = 600.0) -> bool:
+        """Spin until every sim finished its scenario; False on timeout."""
+        end = time.monotonic() + timeout
+        while not all(s.finished for s in self.sims):
+            if time.monotonic() > end:
+                return False
+            self.executor.spin_once(timeout_sec=0.1)
+        drain(self.executor, self.monitors, [s.vehicle.tick for s in self.sims], idle=1.0)
+        return True
+
+    def stats(self) -> list[dict]:
+        """Per-node publication (and recording) counts so far."""
+        return [n.stats() for n in self.nodes if hasattr(n, "stats")]
+
+    def close(self) -> None:
+        """Destroy every node and the executor."""
+        self.executor.shutdown()
+        for n in self.nodes:
+            n.destroy_node()
+
+
+def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0) -> None:
+    """SIGINT every live child, then SIGKILL what is still alive after ``grace`` seconds."""
+    for p in procs.values():
+        if p.poll() is None:
+            p.send_signal(signal.SIGINT)
+    end = time.monotonic() + grace
+    for p in procs.values():
+        try:
+            p.wait(timeout=max(0.0, end - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()

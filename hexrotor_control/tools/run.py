@@ -1,0 +1,55 @@
+"""hexrotor-run: one scenario closed-loop without ROS (:func:`hexrotor_control.runner.run.simulate`), its metrics table.
+
+Usage::
+
+    hexrotor-run --scenario helix --position-controller ta_smrc --attitude-controller ga_stsmc
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.runner.run import format_table, simulate
+from hexrotor_sim.scenarios.schema import ScenarioError, load
+
+DEFAULT_PARAMS = "bounded"
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command-line entry point; returns the process exit code."""
+    ap = argparse.ArgumentParser(prog="hexrotor-run", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--scenario", default="helix", help="shipped scenario name or path to a scenario YAML")
+    ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
+    ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
+    ap.add_argument(
+        "--params",
+        default=DEFAULT_PARAMS,
+        help="parameter preset (paper = Table 3 as printed, bounded = Table 3 + bounded local gain; default) or a ROS params YAML path",
+    )
+    ap.add_argument("--dt", type=float, default=1e-3, help="plant step, s (default 1 ms)")
+    ap.add_argument("--out", help="write the time series here (.npz)")
+    ap.add_argument("--all-metrics", action="store_true", help="print every metric, not the summary")
+    a = ap.parse_args(argv)
+    try:
+        sc = load(a.scenario)
+        cfg = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller)
+        res = simulate(sc, cfg, dt=a.dt)
+    except (ScenarioError, ValueError, FileNotFoundError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    print(format_table([res]))
+    if a.all_metrics:
+        for k, v in res.metrics.items():
+            print(f"{k:28s} {v:.6g}")
+    if a.out:
+        print(f"series written to {res.save(a.out)}")
+    if not res.ok:
+        print(f"run ended early: {res.status}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
