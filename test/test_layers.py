@@ -1,0 +1,155 @@
+"""The import direction of docs/architecture.md, read from the source with ``ast``.
+
+Layers, bottom to top: ``hexrotor_sim`` (``_jit`` <- ``scenarios`` <- ``plant``; ``metrics``
+alone) <- ``hexrotor_control.laws`` <- ``runner`` | ``graph`` (siblings: neither imports the
+other) <- ``tools``. A module may import its own layer and the layers listed for it in
+``ALLOWED``, nothing else; ROS (rclpy and the message packages) only in ``graph`` and ``tools``.
+Every import counts, at any depth (inside functions too), relative ones resolved.
+"""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("hexrotor_sim", "hexrotor_control")
+
+#: (module or package prefix, layer); the first match wins, so exact modules come first.
+LAYERS = (
+    ("hexrotor_sim._jit", "jit"),
+    ("hexrotor_sim.metrics", "metrics"),
+    ("hexrotor_sim.scenarios", "scenarios"),
+    ("hexrotor_sim.plant", "plant"),
+    ("hexrotor_control.laws", "laws"),
+    ("hexrotor_control.runner", "runner"),
+    ("hexrotor_control.graph", "graph"),
+    ("hexrotor_control.tools", "tools"),
+)
+#: The two top-level packages' own ``__init__`` (a docstring each).
+ROOTS = {"hexrotor_sim", "hexrotor_control"}
+
+_SIM = {"jit", "scenarios", "plant", "metrics"}
+#: What each layer may import besides itself.
+ALLOWED = {
+    "root": set(),
+    "jit": set(),
+    "metrics": set(),  # numpy only
+    "scenarios": {"jit"},
+    "plant": {"jit", "scenarios"},
+    "laws": _SIM,
+    "runner": _SIM | {"laws"},
+    "graph": _SIM | {"laws"},
+    "tools": _SIM | {"laws", "runner", "graph"},
+}
+#: Layers that may import ROS.
+ROS_LAYERS = {"graph", "tools"}
+ROS_PACKAGES = {"rclpy", "rcl_interfaces", "builtin_interfaces", "rosgraph_msgs"}
+
+
+def is_ros(module: str) -> bool:
+    top = module.split(".")[0]
+    return top in ROS_PACKAGES or top.endswith("_msgs")
+
+
+def module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def modules() -> dict[str, Path]:
+    """Every module of both packages by dotted name."""
+    return {module_name(p): p for pkg in PACKAGES for p in sorted((ROOT / pkg).rglob("*.py"))}
+
+
+def layer_of(module: str) -> str | None:
+    if module in ROOTS:
+        return "root"
+    for prefix, layer in LAYERS:
+        if module == prefix or module.startswith(prefix + "."):
+            return layer
+    return None
+
+
+def imports(source: str, module: str, is_package: bool, known: set[str]) -> list[tuple[int, str]]:
+    """``(line, imported module)`` of every import in ``source``, relative ones resolved against ``module``.
+
+    ``from a.b import c`` imports ``a.b.c`` when that is a module, else ``a.b``.
+    """
+    package = module if is_package else module.rpartition(".")[0]
+    out = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Import):
+            out += [(node.lineno, a.name) for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[: len(base) - (node.level - 1)]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module
+            for a in node.names:
+                sub = f"{target}.{a.name}"
+                out.append((node.lineno, sub if sub in known else target))
+    return out
+
+
+def violations(source: str, module: str, is_package: bool, known: set[str]) -> list[str]:
+    """Why ``module`` (with ``source``) breaks the layering; empty when it does not."""
+    mine = layer_of(module)
+    if mine is None:
+        return [f"{module}: no layer (add it to LAYERS in test/test_layers.py and to docs/architecture.md)"]
+    bad = []
+    for line, target in imports(source, module, is_package, known):
+        if is_ros(target) and mine not in ROS_LAYERS:
+            bad.append(f"{module}:{line} imports {target} (ROS outside graph/ and tools/)")
+        if target.split(".")[0] not in PACKAGES:
+            continue
+        if target not in known:
+            bad.append(f"{module}:{line} imports {target}, which is not a module of the packages")
+            continue
+        theirs = layer_of(target)
+        if theirs is not None and theirs != mine and theirs not in ALLOWED[mine] and theirs != "root":
+            bad.append(f"{module}:{line} ({mine}) imports {target} ({theirs})")
+    return bad
+
+
+def test_every_module_imports_only_the_layers_below_it():
+    found = modules()
+    known = set(found)
+    bad = [v for name, path in found.items() for v in violations(path.read_text(encoding="utf-8"), name, path.name == "__init__.py", known)]
+    assert not bad, "\n".join(bad)
+
+
+def test_every_layer_has_modules():
+    layers = {layer_of(m) for m in modules()}
+    assert {layer for _, layer in LAYERS} <= layers
+
+
+@pytest.mark.parametrize(
+    ("module", "source", "why"),
+    [
+        ("hexrotor_sim.plant.vehicle", "from hexrotor_control.laws.mixer import Mixer", "(plant) imports hexrotor_control.laws.mixer (laws)"),
+        ("hexrotor_control.laws.loops", "def f():\n    from ..tools import bringup", "(laws) imports hexrotor_control.tools.bringup (tools)"),
+        ("hexrotor_control.laws.loops", "import rclpy", "ROS outside"),
+        ("hexrotor_control.runner.run", "from geometry_msgs.msg import Vector3", "ROS outside"),
+        ("hexrotor_control.runner.run", "from hexrotor_control.graph import cdr", "(runner) imports hexrotor_control.graph.cdr (graph)"),
+        ("hexrotor_control.graph.nodes.sim_node", "from ...runner.run import simulate", "(graph) imports hexrotor_control.runner.run (runner)"),
+        ("hexrotor_control.graph.nodes.sim_node", "from hexrotor_control.tools import launch", "(graph) imports hexrotor_control.tools.launch (tools)"),
+        ("hexrotor_sim.scenarios.schema", "from ..plant import airframe", "(scenarios) imports hexrotor_sim.plant.airframe (plant)"),
+        ("hexrotor_sim.metrics", "from hexrotor_sim._jit import njit", "(metrics) imports hexrotor_sim._jit (jit)"),
+        ("hexrotor_control.laws.loops", "from hexrotor_control.safety import Link", "not a module of the packages"),
+        ("hexrotor_sim.newthing", "", "no layer"),
+    ],
+)
+def test_the_check_refuses(module, source, why):
+    """The checker itself: each of these imports is refused, with the reason."""
+    bad = violations(source, module, False, set(modules()))
+    assert any(why in b for b in bad), bad
+
+
+def test_the_check_accepts_imports_downwards():
+    known = set(modules())
+    assert not violations("from ..laws.loops import LoopConfig\nimport rclpy", "hexrotor_control.graph.node", False, known)
+    assert not violations("from hexrotor_control.runner.run import simulate\nfrom ..graph import cdr", "hexrotor_control.tools.run", False, known)
+    assert not violations("from . import dynamics\nfrom .._jit import njit", "hexrotor_sim.plant.vehicle", False, known)
