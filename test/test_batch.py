@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 import yaml
 
-from hexrotor_control.loops import LoopConfig
-from hexrotor_sim.batch import simulate_batch
-from hexrotor_sim.run import simulate
-from hexrotor_sim.scenario import from_dict, scenario_dir
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.runner.batch import simulate_batch
+from hexrotor_control.runner.run import simulate
+from hexrotor_sim.scenarios.schema import from_dict, scenario_dir
 
 BASE = yaml.safe_load((scenario_dir() / "helix.yaml").read_text())
 
@@ -77,7 +77,7 @@ def test_batch_of_one_and_attitude_scenario():
 
 def test_expressions_of_one_shape_share_one_compiled_function_and_evaluate_together():
     """Templates: numbers are arguments (exact doubles), equal shapes share code, and a group evaluates as its members alone."""
-    from hexrotor_sim.expressions import sample_many, vector
+    from hexrotor_sim.scenarios.expressions import sample_many, vector
 
     texts = ["A*sin(w*t) + 0.2", "A*cos(w*t + pi/4)", "A*sin(w*t)"]
     fns = [vector(texts, {"A": a, "w": w}, "d") for a, w in ((0.5, 1.3), (1.7, 0.61), (0.123456789012345678, 2.0))]

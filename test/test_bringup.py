@@ -12,13 +12,14 @@ import pytest
 
 pytest.importorskip("rclpy")
 
-from hexrotor_control.bringup import GraphSpec, run_multiprocess  # noqa: E402
+from hexrotor_control.tools.bringup import run_multiprocess  # noqa: E402
+from hexrotor_control.tools.launch import GraphSpec  # noqa: E402
 
 
 def bringup(args, domain_id, **kw):
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     return subprocess.Popen(
-        [sys.executable, "-m", "hexrotor_control.bringup", "--domain-id", str(domain_id), *args],
+        [sys.executable, "-m", "hexrotor_control.tools.bringup", "--domain-id", str(domain_id), *args],
         env=env,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
@@ -85,8 +86,8 @@ def test_stopping_the_bringup_leaves_no_orphans(domain_id, how):
 
 
 def test_parameter_overrides_reach_the_node(ros_context):
-    from hexrotor_control.bringup import GraphSpec
-    from hexrotor_control.nodes.position_node import PositionNode
+    from hexrotor_control.graph.nodes.position_node import PositionNode
+    from hexrotor_control.tools.launch import GraphSpec
 
     # a dotted override must beat the preset's nested value (rcl treats flat dotted keys differently)
     spec = GraphSpec("helix", "smc", params="bounded", parameters={"position_node": {"ta_smrc.singularity_eps": 0.01, "ta_smrc.k": 0.5}})
@@ -118,7 +119,7 @@ def test_wall_clock_places_the_250_hz_chain_on_a_cpu_of_its_own(monkeypatch):
 
 
 def test_keep_awake_loop_runs_at_idle_priority_and_stops_on_sigint():
-    from hexrotor_control.bringup import awake_command, start_process
+    from hexrotor_control.tools.launch import awake_command, start_process
 
     p = start_process(awake_command(), dict(os.environ))
     try:
@@ -134,7 +135,7 @@ def test_keep_awake_loop_runs_at_idle_priority_and_stops_on_sigint():
 @pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2, reason="the chain is pinned (and its CPU kept awake) only with two CPUs or more")
 def test_real_time_multiprocess_keeps_the_chain_cpu_awake_while_it_flies(domain_id, tmp_path, capfd):
     """--real-time, one process per node: the flight is answered, and the busy loop runs on the chain's CPU only while the graph does."""
-    from hexrotor_control.bench import scenario_file
+    from hexrotor_control.tools.bench_measure import scenario_file
 
     spec = GraphSpec(scenario_file(tmp_path, 3.0), "ta_smrc", "ga_stsmc", lockstep=False)
     code, result, _ = run_multiprocess(spec, domain_id, timeout=120)
@@ -165,7 +166,7 @@ def test_wall_clock_start_waits_for_the_observers_as_lockstep_does():
 def test_wall_clock_summary_says_where_the_missing_ticks_went():
     from types import SimpleNamespace
 
-    from hexrotor_control.bringup import wall_clock_summary
+    from hexrotor_control.tools.bringup import wall_clock_summary
 
     period = 4_000_000
     stamps = [k * period for k in range(500, 750) if k != 600]  # the first 2 s unheard, one tick lost later

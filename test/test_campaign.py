@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 import yaml
 
-from hexrotor_sim import campaign as cp
-from hexrotor_sim.scenario import ScenarioError, load
+from hexrotor_control.runner import campaign as cp
+from hexrotor_control.tools import campaign as cli
+from hexrotor_sim.scenarios.schema import ScenarioError, load
 
 SMALL = """
 name: small
@@ -91,7 +92,7 @@ def test_campaign_batched_equals_one_at_a_time_and_workers_and_dask(small, tmp_p
     table = cp.table(camp, on_dask)
     assert "| ta_smrc | ga_stsmc | 6 |" in table and "| pid | pid | 6 |" in table
     assert 0 < sum(r["success"] for r in serial) < len(serial)  # the draws span both outcomes: the table is not vacuous
-    written = cp.write(camp, serial, tmp_path / "out", k=1)
+    written = cli.write(camp, serial, tmp_path / "out", k=1)
     names = {p.name for p in written}
     assert {"summary.md", "samples.csv", "error_cdf.png"} <= names
     assert len([p for p in written if p.suffix == ".yaml"]) == 2
@@ -105,16 +106,17 @@ def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_reader
     from rosbags.highlevel import AnyReader
     from rosbags.typesys import Stores, get_typestore
 
-    from hexrotor_control.bag import read_metadata
-    from hexrotor_control.bringup import GraphSpec, InProcessGraph, score
-    from hexrotor_control.loops import LoopConfig
-    from hexrotor_sim.run import simulate
+    from hexrotor_control.graph.bag import read_metadata
+    from hexrotor_control.laws.loops import LoopConfig
+    from hexrotor_control.runner.run import simulate
+    from hexrotor_control.tools.bringup import score
+    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
 
     camp = cp.load_campaign(small)
     rows = cp.run_chunk(str(small), list(range(6)))
     mine = [r for r in rows if r["position"] == "ta_smrc"]
     worst = cp.worst(camp, mine, 1)[("ta_smrc", "ga_stsmc")][0]
-    path = next(p for p in cp.write(camp, mine, tmp_path / "out", k=1) if p.suffix == ".yaml")
+    path = next(p for p in cli.write(camp, mine, tmp_path / "out", k=1) if p.suffix == ".yaml")
     assert path.name == f"small_{worst:05d}.yaml"
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     ctx = Context()

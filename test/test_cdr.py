@@ -10,10 +10,11 @@ from nav_msgs.msg import Odometry
 from rclpy.serialization import deserialize_message, serialize_message
 from sensor_msgs.msg import JointState
 
-from hexrotor_control import cdr
-from hexrotor_control.nodes.common import ROTOR_NAMES, motor_msg, odometry_msg, vector_msg
-from hexrotor_control.safety import odometry_problem, odometry_values_problem, rotor_speeds_problem
-from hexrotor_control.series import odometry_arrays, odometry_value_arrays, odometry_values
+from hexrotor_control.graph import cdr
+from hexrotor_control.graph.checks import odometry_problem, odometry_values_problem, rotor_speeds_problem
+from hexrotor_control.graph.messages import motor_msg, odometry_msg, vector_msg
+from hexrotor_control.graph.qos import ROTOR_NAMES
+from hexrotor_control.graph.series import odometry_arrays, odometry_value_arrays, odometry_values
 
 NS = 12_345_678_901
 #: lengths 0..9 put every field after a string at each alignment
@@ -134,7 +135,7 @@ def test_writers_send_what_fast_dds_sends_for_the_message(ros_context) -> None:
     import rclpy
     from rclpy.node import Node
 
-    from hexrotor_control.nodes.common import LOCKSTEP_QOS
+    from hexrotor_control.graph.qos import LOCKSTEP_QOS
 
     js = JointState()
     js.header.frame_id, js.name, js.velocity = "b", ["abc", "de", "fghij"], [1.0, 2.0, 3.0]

@@ -1,9 +1,10 @@
 import numpy as np
 import pytest
 
-from hexrotor_control.loops import LoopConfig
-from hexrotor_sim import run as runner
-from hexrotor_sim.scenario import from_dict, load
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.runner import run as runner
+from hexrotor_control.tools import run as cli
+from hexrotor_sim.scenarios.schema import from_dict, load
 
 PAIRS = [("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid")]
 
@@ -70,9 +71,9 @@ def test_plant_step_convergence():
 
 def test_cli_prints_table_and_writes_series(tmp_path, capsys):
     out = tmp_path / "h.npz"
-    assert runner.main(["--scenario", "helix", "--out", str(out)]) == 0
+    assert cli.main(["--scenario", "helix", "--out", str(out)]) == 0
     text = capsys.readouterr().out
     assert "| helix | ta_smrc | ga_stsmc | ok |" in text
     data = np.load(out)
     assert data["position"].shape == (2500, 3)
-    assert runner.main(["--scenario", "nope"]) == 2
+    assert cli.main(["--scenario", "nope"]) == 2

@@ -3,15 +3,15 @@ import math
 import numpy as np
 import pytest
 
-from hexrotor_control.attitude_calculation import AttitudeCalculation, force_from_attitude
-from hexrotor_control.command_filter import CommandFilter
-from hexrotor_control.ga_stsmc import GaStsmc
-from hexrotor_control.loops import LoopConfig
-from hexrotor_control.mixer import Mixer
-from hexrotor_control.params import ParameterError
-from hexrotor_control.ta_smrc import TaSmrc
-from hexrotor_control.types import PositionReference
-from hexrotor_sim.airframe import Airframe
+from hexrotor_control.laws.attitude_calculation import AttitudeCalculation, force_from_attitude
+from hexrotor_control.laws.command_filter import CommandFilter
+from hexrotor_control.laws.ga_stsmc import GaStsmc
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.laws.mixer import Mixer
+from hexrotor_control.laws.params import ParameterError
+from hexrotor_control.laws.ta_smrc import TaSmrc
+from hexrotor_control.laws.types import PositionReference
+from hexrotor_sim.plant.airframe import Airframe
 
 AF = Airframe()
 
@@ -189,7 +189,7 @@ def test_box_lsq_meets_the_optimality_conditions_and_matches_scipy():
     """The mixer's bounded least squares: KKT to 1e-12 on random problems; where scipy's BVLS converged, the same x."""
     from scipy.optimize import lsq_linear
 
-    from hexrotor_control.mixer import box_lsq
+    from hexrotor_control.laws.mixer import box_lsq
 
     rng = np.random.default_rng(0)
 

@@ -8,10 +8,11 @@ import pytest
 pytest.importorskip("rclpy")
 from rclpy.serialization import serialize_message  # noqa: E402
 
-from hexrotor_control.bringup import GraphSpec, InProcessGraph, score  # noqa: E402
-from hexrotor_control.loops import LoopConfig  # noqa: E402
-from hexrotor_sim.run import simulate  # noqa: E402
-from hexrotor_sim.scenario import load  # noqa: E402
+from hexrotor_control.laws.loops import LoopConfig  # noqa: E402
+from hexrotor_control.runner.run import simulate  # noqa: E402
+from hexrotor_control.tools.bringup import score  # noqa: E402
+from hexrotor_control.tools.launch import GraphSpec, InProcessGraph  # noqa: E402
+from hexrotor_sim.scenarios.schema import load  # noqa: E402
 
 
 def fly(ctx, specs, executor="events"):

@@ -3,12 +3,12 @@
 import numpy as np
 import pytest
 
-from hexrotor_control.command_filter import CommandFilter
-from hexrotor_control.ga_stsmc import GaStsmc, _ga_stsmc_step
-from hexrotor_control.ta_smrc import TaSmrc
-from hexrotor_control.types import PositionReference
-from hexrotor_sim.airframe import Airframe
-from hexrotor_sim.dynamics import rk4_advance
+from hexrotor_control.laws.command_filter import CommandFilter
+from hexrotor_control.laws.ga_stsmc import GaStsmc, _ga_stsmc_step
+from hexrotor_control.laws.ta_smrc import TaSmrc
+from hexrotor_control.laws.types import PositionReference
+from hexrotor_sim.plant.airframe import Airframe
+from hexrotor_sim.plant.dynamics import rk4_advance
 
 RNG = np.random.default_rng(7)
 

@@ -7,7 +7,7 @@ what the benchmark measures is measured right.
 import numpy as np
 import pytest
 
-from hexrotor_control.timing import Histogram, PeriodMonitor
+from hexrotor_control.graph.timing import Histogram, PeriodMonitor
 
 
 def test_histogram_percentiles_match_numpy_to_a_microsecond():
@@ -49,8 +49,8 @@ def test_period_monitor_counts_jitter_and_skipped_ticks():
 
 def test_floor_sends_the_graphs_messages_per_tick(ros_context, domain_id):
     """The floor and the graph publish the same topics with the same counts per tick, in the same process."""
-    from hexrotor_control import bench
-    from hexrotor_control.floor import run_in_process
+    from hexrotor_control.tools import bench_graph as bench
+    from hexrotor_control.tools.floor import run_in_process
 
     floor = run_in_process(ros_context, "events", 300)
     graph = bench.graph_in_process("helix", "events", domain_id, context=ros_context)

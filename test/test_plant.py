@@ -4,11 +4,11 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from hexrotor_sim.airframe import Airframe
-from hexrotor_sim.disturbances import SampledDisturbance
-from hexrotor_sim.dynamics import Plant, RotorFault
-from hexrotor_sim.expressions import vector
-from hexrotor_sim.rotation import euler_to_quat, quat_to_euler, rotate, wrap_angle
+from hexrotor_sim.plant.airframe import Airframe
+from hexrotor_sim.plant.disturbances import SampledDisturbance
+from hexrotor_sim.plant.dynamics import Plant, RotorFault
+from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler, rotate, wrap_angle
+from hexrotor_sim.scenarios.expressions import vector
 
 AF = Airframe()
 

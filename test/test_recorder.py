@@ -14,9 +14,10 @@ import yaml
 
 pytest.importorskip("rclpy")
 
-from hexrotor_control import analysis  # noqa: E402
-from hexrotor_control.bag import read_metadata, readable_messages, recover  # noqa: E402
-from hexrotor_control.bringup import GraphSpec, InProcessGraph, traffic  # noqa: E402
+from hexrotor_control.graph.bag import read_metadata, readable_messages, recover  # noqa: E402
+from hexrotor_control.tools import analysis  # noqa: E402
+from hexrotor_control.tools.bringup import traffic  # noqa: E402
+from hexrotor_control.tools.launch import GraphSpec, InProcessGraph  # noqa: E402
 
 from .test_bringup import alive, bringup, wait_for_pids  # noqa: E402
 
@@ -160,7 +161,7 @@ def test_recorder_stopped_mid_run(sig, domain_id, tmp_path):
 SIGINT_PROBE = """
 import os, signal, sys
 from rclpy.node import Node
-from hexrotor_control.nodes.common import run_node
+from hexrotor_control.graph.node import run_node
 
 class Probe(Node):
     def __init__(self):
@@ -186,7 +187,7 @@ def test_sigint_ends_a_node_between_callbacks_never_inside_one(domain_id):
 
 def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(domain_id, tmp_path):
     """--real-time: the recorder stopped for 0.4 s mid-flight (a disk stall) is re-sent what it missed from the writers' history."""
-    from hexrotor_control.bench import scenario_file
+    from hexrotor_control.tools.bench_measure import scenario_file
 
     out = tmp_path / "bags"
     p = bringup(["--scenario", scenario_file(tmp_path, 3.0), "--real-time", "--record", str(out), "--bag-name", "stall", "--no-figures"], domain_id)
@@ -227,7 +228,7 @@ def test_bad_output_is_a_clear_error_at_start(setup, message, tmp_path, domain_i
     else:
         args = ["-p", "min_free_mb:=1e9"]
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    r = subprocess.run([sys.executable, "-m", "hexrotor_control.nodes.recorder_node", "--ros-args", "-p", f"output_dir:={target}", *args],
+    r = subprocess.run([sys.executable, "-m", "hexrotor_control.graph.nodes.recorder_node", "--ros-args", "-p", f"output_dir:={target}", *args],
                        env=env, capture_output=True, text=True, timeout=60)  # fmt: skip
     assert r.returncode == 2
     assert message in r.stderr and "Traceback" not in r.stderr, r.stderr
@@ -238,7 +239,7 @@ def test_foxglove_layout_paths_resolve_on_a_bag(helix_bag):
 
     from mcap_ros2.reader import read_ros2_messages
 
-    from hexrotor_control.foxglove import layout, plotted_paths
+    from hexrotor_control.tools.foxglove import layout, plotted_paths
 
     bag, _ = helix_bag
     first = {}

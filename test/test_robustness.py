@@ -5,9 +5,9 @@ import json
 import numpy as np
 import pytest
 
-from hexrotor_control.loops import LoopConfig
-from hexrotor_sim.run import simulate
-from hexrotor_sim.scenario import available, load
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.runner.run import simulate
+from hexrotor_sim.scenarios.schema import available, load
 
 ROBUST = [n for n in available() if n.startswith("robustness/")]
 
@@ -43,7 +43,7 @@ def test_noise_is_deterministic_per_seed():
 
 def test_reproduce_job_through_the_graph(tmp_path):
     pytest.importorskip("rclpy")
-    from hexrotor_control import reproduce
+    from hexrotor_control.tools import reproduce
 
     names = [j.name for j in reproduce.jobs()]
     assert len(names) == len(set(names))
@@ -58,7 +58,7 @@ def test_reproduce_job_through_the_graph(tmp_path):
 
 
 def test_verdict_rule():
-    from hexrotor_control.reproduce import verdict
+    from hexrotor_control.tools.reproduce_report import verdict
 
     assert verdict(0.05, 0.1) == "better"
     assert verdict(0.11, 0.1) == "reproduced"

@@ -100,7 +100,7 @@ def test_ros2_run_position_node_advertises_and_stops_on_sigint(workspace, ros_co
 def test_bad_parameter_exits_nonzero_naming_it(node, override, name, domain_id):
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     r = subprocess.run(
-        [sys.executable, "-m", f"hexrotor_control.nodes.{node}", "--ros-args", "-p", override], env=env, capture_output=True, text=True, timeout=60
+        [sys.executable, "-m", f"hexrotor_control.graph.nodes.{node}", "--ros-args", "-p", override], env=env, capture_output=True, text=True, timeout=60
     )
     assert r.returncode != 0
     assert name in r.stderr, r.stderr

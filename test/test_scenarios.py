@@ -1,6 +1,6 @@
 import pytest
 
-from hexrotor_sim import scenario as sc
+from hexrotor_sim.scenarios import schema as sc
 
 BASE = {"name": "t", "duration": 1.0, "reference": {"kind": "position", "position": ["t", 0, 0]}}
 

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from hexrotor_control.trajectory import MinimumJerk
-from hexrotor_control.types import PositionReference
+from hexrotor_control.laws.trajectory import MinimumJerk
+from hexrotor_control.laws.types import PositionReference
 
 
 def test_minimum_jerk_is_rest_to_rest_and_reaches_the_goal():
@@ -26,8 +26,10 @@ def test_trajectory_node_flies_to_a_command_pose_goal(ros_context):
     from rclpy.node import Node
     from trajectory_msgs.msg import MultiDOFJointTrajectory
 
-    from hexrotor_control.nodes.common import LOCKSTEP_QOS, odometry_msg, trajectory_reference
-    from hexrotor_control.nodes.trajectory_node import TrajectoryNode
+    from hexrotor_control.graph.messages import odometry_msg
+    from hexrotor_control.graph.nodes.trajectory_node import TrajectoryNode
+    from hexrotor_control.graph.qos import LOCKSTEP_QOS
+    from hexrotor_control.graph.series import trajectory_reference
 
     traj = TrajectoryNode(context=ros_context, cli_args=["--ros-args", "-p", "scenario:=helix"])
     probe = Node("probe", context=ros_context)
