@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hexrotor_control.ga_stsmc import GaStsmc
+from hexrotor_control.laws.ga_stsmc import GaStsmc
 
 
 @pytest.mark.parametrize("switch,grows", [("s", [True, True, False]), ("e", [False, True, False])])

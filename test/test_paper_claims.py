@@ -2,8 +2,8 @@
 
 import math
 
-from hexrotor_control import paper_claims as pc
-from hexrotor_control import reproduce
+from hexrotor_control.tools import paper_claims as pc
+from hexrotor_control.tools import reproduce, reproduce_report
 
 
 def _row(header, rows, claim_start):
@@ -25,9 +25,9 @@ def test_claims_table_reads_each_column_from_its_own_jobs():
 
 
 def test_the_tuned_column_appears_only_when_a_tuned_run_exists():
-    fake = lambda name: reproduce.Outcome(reproduce.Job(name, "", "", "", None, ""), "ok", {}, "", True, 0.0)  # noqa: E731
-    assert [k for k, _ in reproduce.claims_columns({"paper__helix__pid_pid": fake("paper__helix__pid_pid")})] == ["section", "paper", "bounded"]
-    assert [k for k, _ in reproduce.claims_columns({"tuned__helix__pid_pid": fake("tuned__helix__pid_pid")})][-1] == "tuned"
+    fake = lambda name: reproduce_report.Outcome(reproduce_report.Job(name, "", "", "", None, ""), "ok", {}, "", True, 0.0)  # noqa: E731
+    assert [k for k, _ in reproduce_report.claims_columns({"paper__helix__pid_pid": fake("paper__helix__pid_pid")})] == ["section", "paper", "bounded"]
+    assert [k for k, _ in reproduce_report.claims_columns({"tuned__helix__pid_pid": fake("tuned__helix__pid_pid")})][-1] == "tuned"
 
 
 def test_needs_names_the_smallest_change_that_reproduces():

@@ -7,14 +7,14 @@ import numpy as np
 import pytest
 import yaml
 
-from hexrotor_control.attitude_calculation import force_from_attitude
-from hexrotor_control.loops import LoopConfig
-from hexrotor_control.params import load_ros_params, preset_paths
-from hexrotor_sim.batch import simulate_batch
-from hexrotor_sim.run import simulate
-from hexrotor_sim.scenario import ScenarioError, from_dict, load, scenario_dir
-from hexrotor_sim.section_models import PointMassPlant, RotationalPlant
-from hexrotor_sim.vehicle import nominal_airframe
+from hexrotor_control.laws.attitude_calculation import force_from_attitude
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.laws.params import load_ros_params, preset_paths
+from hexrotor_control.runner.batch import simulate_batch
+from hexrotor_control.runner.run import simulate
+from hexrotor_sim.plant.section_models import PointMassPlant, RotationalPlant
+from hexrotor_sim.plant.vehicle import nominal_airframe
+from hexrotor_sim.scenarios.schema import ScenarioError, from_dict, load, scenario_dir
 
 SECTION = {"position_point_mass": ("position", "point_mass_ideal_attitude"), "attitude_rotational_only": ("attitude", "rotational_only")}
 
@@ -98,7 +98,7 @@ def test_rotational_model_is_eq6_with_r_equal_identity_and_holds_the_position():
     np.testing.assert_allclose(plant.angular_velocity, [0.0, 2.0 * t, 0.0], rtol=0, atol=1e-12)
     np.testing.assert_array_equal(plant.position, [1.0, 2.0, 3.0])
     np.testing.assert_array_equal(plant.velocity, 0.0)
-    from hexrotor_sim.rotation import quat_to_euler
+    from hexrotor_sim.plant.rotation import quat_to_euler
 
     np.testing.assert_allclose(quat_to_euler(*plant.quaternion), plant.eta, rtol=0, atol=1e-12)
 
@@ -136,7 +136,8 @@ def test_batch_equals_single_runner_on_a_section_model(name, pc):
 )
 def test_graph_equals_runner_on_a_section_model(ros_context, tmp_path, name, pc, limits):
     pytest.importorskip("rclpy")
-    from hexrotor_control.bringup import GraphSpec, InProcessGraph, score
+    from hexrotor_control.tools.bringup import score
+    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
 
     path = short(name, 1.0, tmp_path)
     spec = GraphSpec(str(path), pc, "ga_stsmc", "paper", parameters={} if limits else {"position_node": {"limits.enabled": False}})

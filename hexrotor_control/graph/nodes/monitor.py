@@ -1,0 +1,119 @@
+"""monitor: listens to a vehicle's topics and rebuilds the run's time series from the stamps.
+
+Used by the bringup to print the metrics table, and by the tests to compare the node graph
+with the ROS-free runner. The series has the runner's layout and semantics: one row per
+attitude tick, reference, setpoint and position-law output held from the latest position
+tick, so :func:`hexrotor_sim.metrics.score` scores both the same way. Every subscription is
+reliable with ``KEEP_ALL`` history: nothing is dropped, and message counts are kept per topic.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Header
+
+from hexrotor_control.graph.messages import message_class
+from hexrotor_control.graph.qos import DIAGNOSTICS_TOPIC, LATCHED_QOS, READY_TOPIC
+from hexrotor_control.graph.series import SERIES_TOPICS, build_series, from_msg_time
+
+RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
+
+
+TOPICS: dict[str, type] = {topic: message_class(kind) for topic, kind in SERIES_TOPICS.items()}
+#: what the attitude node publishes per tick besides the command (the laws' internals only where a law has them)
+ATTITUDE_TICK_TOPICS = [t for t in TOPICS if t.startswith("debug/attitude/")]
+
+
+def expected_topics(attitude_only: bool) -> list[str]:
+    """Topics that have a publisher in a graph (no position node in an attitude-only scenario)."""
+    series = [t for t in TOPICS if not (attitude_only and (t.startswith("debug/position/") or t == "command/trajectory"))]
+    return [*series, DIAGNOSTICS_TOPIC]
+
+
+class Monitor(Node):
+    """Collect every message of one vehicle's graph, keyed by stamp.
+
+    Parameters
+    ----------
+    expect : list of str, optional
+        Topics whose publishers must have matched this node's subscriptions before it
+        announces itself ready on ``recorder/ready`` (the lockstep sim waits for that, so
+        not even tick 0 can be missed).
+    """
+
+    def __init__(self, expect: list[str] | None = None, **kwargs) -> None:  # noqa: ANN003
+        super().__init__("monitor", **kwargs)
+        self.by_stamp: dict[str, dict[int, object]] = defaultdict(dict)
+        self.counts: dict[str, int] = defaultdict(int)
+        self.subs = {topic: self.create_subscription(kind, topic, self._make(topic), RECORD_QOS) for topic, kind in TOPICS.items()}
+        # an observer hears every topic of the graph (the lockstep start relies on it), so the
+        # monitor also takes /clock and the latched reference path, counting them only
+        for topic, kind, q in (
+            ("/clock", message_class("rosgraph_msgs/msg/Clock"), RECORD_QOS),
+            ("reference_path", message_class("nav_msgs/msg/Path"), LATCHED_QOS),
+        ):
+            self.create_subscription(kind, topic, self._counter(topic), q)
+        #: (node, stamp ns, mode, level) of every diagnostics status heard, in arrival order
+        self.modes: list[tuple[str, int, str, bytes]] = []
+        self.subs[DIAGNOSTICS_TOPIC] = self.create_subscription(DiagnosticArray, DIAGNOSTICS_TOPIC, self._on_diagnostics, RECORD_QOS)
+        self.ready = False
+        self._expect = list(expect or [])
+        self._ready_pub = self.create_publisher(Header, READY_TOPIC, LATCHED_QOS)
+        self._ready_timer = self.create_timer(0.02, self._check_ready, clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    def _check_ready(self) -> None:
+        if self.ready or not all(self.subs[t].get_publisher_count() >= 1 for t in self._expect):
+            return
+        self.ready = True
+        msg = Header(frame_id=self.get_fully_qualified_name())
+        msg.stamp = self.get_clock().now().to_msg()
+        self._ready_pub.publish(msg)
+        self._ready_timer.cancel()
+
+    def _on_diagnostics(self, msg) -> None:  # noqa: ANN001
+        self.counts[DIAGNOSTICS_TOPIC] += 1
+        for st in msg.status:
+            self.modes.append((st.name, from_msg_time(msg.header.stamp), st.message, st.level))
+
+    def failsafes(self) -> dict[str, tuple[int, str]]:
+        """First failsafe each node reported (a status above OK): node -> (stamp ns, mode)."""
+        out: dict[str, tuple[int, str]] = {}
+        for name, ns, mode, level in self.modes:
+            if level != DiagnosticStatus.OK and name not in out:
+                out[name] = (ns, mode)
+        return out
+
+    def _make(self, topic: str):  # noqa: ANN202
+        def cb(msg) -> None:  # noqa: ANN001
+            self.counts[topic] += 1
+            self.by_stamp[topic].setdefault(from_msg_time(msg.header.stamp), msg)  # re-sends keep the first
+
+        return cb
+
+    def _counter(self, topic: str):  # noqa: ANN202
+        def cb(msg) -> None:  # noqa: ANN001
+            self.counts[topic] += 1
+
+        return cb
+
+    def ticks(self) -> int:
+        """Attitude ticks heard whole so far: stamps of a motor command and of every attitude topic heard in the run.
+
+        The attitude node sends a tick's command first (the sim waits for it) and its
+        telemetry after, so a command alone does not yet make a complete row.
+        """
+        motor = self.by_stamp.get("command/motor_speed")
+        if not motor:
+            return 0
+        rest = [d for t in ATTITUDE_TICK_TOPICS if (d := self.by_stamp.get(t))]
+        return len(motor.keys() & set.intersection(*(set(d) for d in rest))) if rest else len(motor)
+
+    def series(self) -> dict[str, np.ndarray]:
+        """Time series in the runner's layout (see :func:`hexrotor_control.graph.series.build_series`)."""
+        return build_series(self.by_stamp)
