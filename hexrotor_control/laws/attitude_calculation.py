@@ -36,7 +36,7 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("tilt_max_deg", 35.0, 1.0, 80.0, "deg", "largest roll/pitch tilt the position loop may command"),
     ParamSpec("thrust_min_ratio", 0.1, 0.0, 1.0, "", "least collective thrust as a fraction of the weight"),
     ParamSpec("thrust_max_ratio", 0.85, 0.05, 1.0, "", "largest collective thrust as a fraction of the rotors' maximum (rest is torque headroom)"),
-    ParamSpec("enabled", True, description="apply the limits; false: eqs. 21-28 alone (for the ideal-attitude section model, hexrotor_sim/plant/section_models.py)"),
+    ParamSpec("enabled", True, description="apply the limits; false: eqs. 21-28 alone (for the ideal-attitude section model, plant/section_models.py)"),
 )
 
 
