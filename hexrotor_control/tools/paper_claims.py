@@ -425,7 +425,7 @@ def claims_table(results: Mapping[str, Metrics], columns: list[tuple[str, str]],
 NEEDS: dict[str, list[tuple[str, str, Callable[[str], str]]]] = {
     "position": [
         ("paper", "truthful, `paper`", lambda p: f"paper__position__{p}"),
-        ("tilt80", "tilt limit 80 deg, thrust to the rotors' maximum", lambda p: f"need_tilt80__position__{p}"),
+        ("tilt80", "tilt limit 80 deg (the attitude node's setpoint check 89 deg), thrust to the rotors' maximum", lambda p: f"need_tilt80__position__{p}"),
         ("ideal_limits", "ideal attitude (point mass), limits on", lambda p: f"section_limits__position__{p}"),
         ("ideal", "ideal attitude, no limits (the section model)", lambda p: f"section__position__{p}"),
     ],

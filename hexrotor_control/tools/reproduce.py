@@ -60,7 +60,8 @@ def jobs() -> list[Job]:
         for pc, ac in PAIRS:
             pcs = None if sc == "attitude" else pc
             out.append(Job(f"{prefix}__{sc}__{pc}_{ac}", prefix, scenario, "paper", pcs, ac, params, f"{pc}+{ac}"))
-    tilt = {"position_node": {"limits.tilt_max_deg": 80.0, "limits.thrust_max_ratio": 1.0}}
+    # the attitude node refuses setpoints steeper than its failsafe.setpoint_tilt_max_deg (60): raised with the limit
+    tilt = {"position_node": {"limits.tilt_max_deg": 80.0, "limits.thrust_max_ratio": 1.0}, "attitude_node": {"failsafe.setpoint_tilt_max_deg": 89.0}}
     for pc, ac in PAIRS:
         out.append(Job(f"need_tilt80__position__{pc}_{ac}", "needs", "position", "paper", pc, ac, tilt, f"{pc}+{ac}"))
     for scenario in ("attitude", "attitude_rotational_only"):
