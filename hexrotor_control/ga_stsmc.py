@@ -14,6 +14,36 @@ current k2 (as printed); ``"standard"`` integrates ``k2 sgn(s)`` (the usual adap
 super-twisting form, which does not rescale the stored disturbance compensation when k2
 changes). Adaptive gains are clamped to ``k1_max``/``k2_max`` and frozen, together with
 the integral, while the mixer reports saturated rotors (anti-windup).
+
+Gain law (``adaptation``), beyond the paper and selectable; ``paper`` is eq. 36 as read:
+
+* ``paper``: monotone, ``dk1/dt = gamma1`` while ``|s| > mu``, ``dk2/dt = gamma2 |s|``.
+  It cannot decrease, so noise or a sampling ripple that keeps ``|s|`` above the dead band
+  makes the gains grow without end (``docs/controllers.md``).
+* ``shtessel2012``: the adaptive-gain super-twisting law of Shtessel, Taleb & Plestan,
+  "A novel adaptive-gain supertwisting sliding mode controller: methodology and
+  application", Automatica 48(5):759-769, 2012 (the ``alpha``, ``beta`` adaptation of their
+  section 3, as read)::
+
+      dk1/dt = omega1 sqrt(gamma1/2) sgn(|s| - mu)   if k1 > k1_min     (``shtessel_rate``)
+             = eta                                    if k1 <= k1_min    (``shtessel_eta``)
+      k2     = 2 epsilon k1                                              (``shtessel_epsilon``)
+
+  so ``k1`` rises while the sliding variable is outside the dead band and *falls* once it is
+  inside: the gains settle where ``|s|`` sits around ``mu`` instead of growing. Their
+  super-twisting integral is ``dv/dt = -beta sgn(s)``, the ``standard`` integral form here
+  (required: the ``paper`` form would rescale the stored disturbance estimate each time
+  ``k2`` falls). ``k2 >= k2_margin k1^2 / 4`` is kept as with the paper law.
+
+Dead band ``mu``, both laws: ``mu = delta + noise_gain * sigma_s``. ``delta`` is a fixed
+floor (the paper's delta, rad/s); ``sigma_s`` is an online estimate, per axis, of the part
+of the sliding variable that the loop cannot remove: measurement noise and the
+discrete-time ripple of the sampled super-twisting loop. It is the RMS of the sample-to-
+sample increment of ``s`` over ``noise_window`` seconds, divided by sqrt(2)
+(``sigma_s^2 = EWMA((s_k - s_(k-1))^2) / 2``): for white noise of standard deviation sigma
+on ``s`` that is sigma; a smooth ``s`` (the real sliding motion, or a reaching phase with
+bounded ``ds/dt``) adds only ``(h ds/dt)^2 / 2``, which is the O(h) accuracy of the sampled
+loop. ``noise_gain = 0`` (the paper set) turns the estimate off.
 """
 
 from __future__ import annotations
@@ -39,6 +69,18 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("k2_max", 1e6, 0.0, 1e9, "", "upper clamp on k2"),
     ParamSpec("k2_margin", 1.05, 1.0, 100.0, "", "k2 is kept >= k2_margin * k1^2 / 4"),
     ParamSpec("integral_form", "paper", unit="", description="'paper': k2(t) * int sgn(s); 'standard': int k2 sgn(s)", choices=("paper", "standard")),
+    ParamSpec(
+        "adaptation",
+        "paper",
+        description="gain law: 'paper' = eq. 36 as read (monotone); 'shtessel2012' = Shtessel, Taleb & Plestan 2012 (k1 falls inside the dead band)",
+        choices=("paper", "shtessel2012"),
+    ),
+    ParamSpec("shtessel_rate", 4.0, 0.0, 1e4, "rad^(1/2)/s^(5/2)", "shtessel2012: |dk1/dt| = omega1 sqrt(gamma1/2) outside/inside the dead band"),
+    ParamSpec("shtessel_epsilon", 1.25, 1e-3, 1e3, "rad^(1/2)/s^(1/2)", "shtessel2012: k2 = 2 epsilon k1 (1.25 gives Table 3's k2/k1 = 5/2)"),
+    ParamSpec("k1_min", 2.0, 0.0, 1e4, "rad^(1/2)/s^(3/2)", "shtessel2012: alpha_m, k1 does not stay below it (default: Table 3's k1(0))"),
+    ParamSpec("shtessel_eta", 0.5, 0.0, 1e4, "rad^(1/2)/s^(5/2)", "shtessel2012: dk1/dt while k1 <= k1_min"),
+    ParamSpec("noise_gain", 0.0, 0.0, 100.0, "", "dead band mu = delta + noise_gain * sigma_s, sigma_s the online noise estimate of s (0 = off: mu = delta)"),
+    ParamSpec("noise_window", 1.0, 1e-3, 1e3, "s", "time constant of the online estimate sigma_s"),
 )
 
 
@@ -68,13 +110,17 @@ def hold(frozen: bool | np.ndarray, old: np.ndarray, new: np.ndarray) -> np.ndar
 
 
 @njit
-def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1, k2, integral, frozen, gains):  # noqa: ANN001, ANN201
-    """Eq. 35 and the adaptation of eq. 36 for a batch: arrays (B, 3), ``frozen`` (B,); gains updated in place.
+def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1, k2, integral, noise, frozen, gains):  # noqa: ANN001, ANN201
+    """Eq. 35 and the gain law for a batch: arrays (B, 3), ``frozen`` (B,); gains, integral and ``noise`` updated in place.
 
-    ``gains`` = (gamma1, gamma2, delta, k1_max, k2_max, k2_margin, standard_integral).
-    Returns the torque and the sliding surface, (B, 3) each.
+    ``gains`` = (gamma1, gamma2, delta, k1_max, k2_max, k2_margin, standard_integral,
+    shtessel, shtessel_rate, epsilon, k1_min, eta, noise_gain, noise_window).
+    ``noise`` (B, 6): previous ``s`` (NaN before the first step) and the running mean of
+    ``(s_k - s_(k-1))^2``. Returns the torque and the sliding surface, (B, 3) each.
     """
-    gamma1, gamma2, delta, k1_max, k2_max, margin, standard = gains
+    gamma1, gamma2, delta, k1_max, k2_max, margin, standard = gains[0], gains[1], gains[2], gains[3], gains[4], gains[5], gains[6]
+    shtessel, rate, epsilon, k1_min, grow_min, noise_gain, window = gains[7], gains[8], gains[9], gains[10], gains[11], gains[12], gains[13]
+    alpha = min(1.0, dt / window)
     nb = eta.shape[0]
     tau = np.empty((nb, 3))
     surface = np.empty((nb, 3))
@@ -92,12 +138,29 @@ def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1
             abs_s = abs(s)
             z = integral[b, i] if standard else k2[b, i] * integral[b, i]
             tau[b, i] = inertia[i] * (eta_d_ddot[b, i] - c3[i] * de - k1[b, i] * (sg * math.sqrt(abs_s)) - z) + gyro[i]
+            mu = delta
+            if noise_gain > 0.0:
+                prev = noise[b, i]
+                if prev == prev:  # not NaN: a previous sample exists
+                    d = s - prev
+                    noise[b, 3 + i] += alpha * (d * d - noise[b, 3 + i])
+                noise[b, i] = s
+                mu += noise_gain * math.sqrt(0.5 * noise[b, 3 + i])
             if not frozen[b]:
                 integral[b, i] += dt * (k2[b, i] * sg if standard else sg)
-                k1n = k1[b, i] + gamma1 * dt if abs_s > delta else k1[b, i]
-                k1n = min(k1n, k1_max)
-                k1[b, i] = k1n
-                k2[b, i] = min(max(k2[b, i] + gamma2 * dt * abs_s, margin * k1n * k1n / 4.0), k2_max)
+                if shtessel:
+                    if k1[b, i] > k1_min:
+                        k1n = k1[b, i] + dt * (rate if abs_s > mu else -rate)
+                    else:
+                        k1n = k1[b, i] + dt * grow_min
+                    k1n = min(k1n, k1_max)
+                    k1[b, i] = k1n
+                    k2[b, i] = min(max(2.0 * epsilon * k1n, margin * k1n * k1n / 4.0), k2_max)
+                else:
+                    k1n = k1[b, i] + gamma1 * dt if abs_s > mu else k1[b, i]
+                    k1n = min(k1n, k1_max)
+                    k1[b, i] = k1n
+                    k2[b, i] = min(max(k2[b, i] + gamma2 * dt * abs_s, margin * k1n * k1n / 4.0), k2_max)
     return tau, surface
 
 
@@ -122,11 +185,18 @@ class GaStsmc:
         self.gamma1, self.gamma2, self.delta = p["gamma1"], p["gamma2"], p["delta"]
         self.k1_max, self.k2_max, self.k2_margin = p["k1_max"], p["k2_max"], p["k2_margin"]
         self.standard_integral = p["integral_form"] == "standard"
+        self.adaptation = p["adaptation"]
         self._k_init = (p["k1_init"], p["k2_init"])
         if p["k2_init"] <= p["k1_init"] ** 2 / 4:
             raise ValueError("parameters 'ga_stsmc.k2_init' must exceed k1_init^2/4")
+        shtessel = self.adaptation == "shtessel2012"
+        if shtessel and not self.standard_integral:
+            raise ValueError("parameter 'ga_stsmc.adaptation' = 'shtessel2012' needs 'ga_stsmc.integral_form' = 'standard' (dv/dt = -k2 sgn(s))")
         self.inertia = np.asarray(inertia, dtype=float)
-        self._gains = (self.gamma1, self.gamma2, self.delta, self.k1_max, self.k2_max, self.k2_margin, self.standard_integral)
+        self._gains = (
+            *(float(x) for x in (self.gamma1, self.gamma2, self.delta, self.k1_max, self.k2_max, self.k2_margin, self.standard_integral, shtessel)),
+            *(float(p[k]) for k in ("shtessel_rate", "shtessel_epsilon", "k1_min", "shtessel_eta", "noise_gain", "noise_window")),
+        )
         self.reset()
 
     def reset(self) -> None:
@@ -135,6 +205,8 @@ class GaStsmc:
         self.k1 = np.full(shape, float(self._k_init[0]))
         self.k2 = np.full(shape, float(self._k_init[1]))
         self.integral = np.zeros(shape)
+        self.noise = np.full((1 if self.batch is None else self.batch, 6), np.nan)
+        self.noise[:, 3:] = 0.0
         self.sliding_surface = np.zeros(shape)
         self._frozen = np.zeros(1 if self.batch is None else self.batch, dtype=bool)
 
@@ -154,12 +226,18 @@ class GaStsmc:
         """Body torque (N m), eq. 35. Arrays are ``(3,)``, or ``(B, 3)`` for a batch of vehicles."""
         k1, k2, z = self.k1.reshape(-1, 3), self.k2.reshape(-1, 3), self.integral.reshape(-1, 3)  # views: updated in place
         args = (np.asarray(a, dtype=float).reshape(-1, 3) for a in (eta, omega, eta_d, eta_d_dot, eta_d_ddot))
-        tau, s = _ga_stsmc_step(dt, *args, self.c3, self.inertia, k1, k2, z, self._frozen, self._gains)
+        tau, s = _ga_stsmc_step(dt, *args, self.c3, self.inertia, k1, k2, z, self.noise, self._frozen, self._gains)
         if self.batch is None:
             tau, s = tau[0], s[0]
         self.sliding_surface = s
         return tau
 
+    @property
+    def dead_band(self) -> np.ndarray:
+        """The dead band ``mu = delta + noise_gain * sigma_s`` per axis (rad/s), as the last update used it."""
+        mu = self.delta + self._gains[12] * np.sqrt(0.5 * self.noise[:, 3:])
+        return mu[0] if self.batch is None else mu
+
     def debug(self) -> dict[str, np.ndarray]:
-        """Internals for analysis: s, k1, k2."""
-        return {"sliding_surface": self.sliding_surface.copy(), "k1": self.k1.copy(), "k2": self.k2.copy()}
+        """Internals for analysis: s, k1, k2 and the dead band."""
+        return {"sliding_surface": self.sliding_surface.copy(), "k1": self.k1.copy(), "k2": self.k2.copy(), "dead_band": self.dead_band}

@@ -98,7 +98,7 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any] | None, where:
 
 #: Shipped parameter sets: a name -> the files layered in order (later files win, as with
 #: several ``--params-file`` arguments to a ROS node).
-PRESETS: dict[str, tuple[str, ...]] = {"paper": ("paper",), "bounded": ("paper", "bounded")}
+PRESETS: dict[str, tuple[str, ...]] = {"paper": ("paper",), "bounded": ("paper", "bounded"), "settling": ("paper", "bounded", "settling")}
 
 
 def preset_paths(name_or_path: str) -> list[Path]:

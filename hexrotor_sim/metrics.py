@@ -92,6 +92,18 @@ def last_growth_time(t: np.ndarray, k: np.ndarray) -> np.ndarray:
     return np.where(d.any(axis=-2), t[last + 1], np.nan)
 
 
+def gain_growth_pct(k: np.ndarray, mask: np.ndarray | slice) -> np.ndarray:
+    """Largest relative growth of an adaptive gain ``k`` (..., n, c) over the selected samples: 100 (k_last / k_first - 1), percent.
+
+    Over the columns (axes); negative when every gain fell. NaN when nothing is selected.
+    """
+    x = k[..., mask, :]
+    if not x.shape[-2]:
+        return np.full(k.shape[:-2], np.nan)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return 100.0 * (x[..., -1, :] / x[..., 0, :] - 1.0).max(axis=-1)
+
+
 def score(
     series: dict[str, np.ndarray], transient: float, attitude_only: bool, gravity: float = 9.8, inertia: tuple = (0.035, 0.035, 0.06)
 ) -> dict[str, float]:
@@ -151,4 +163,5 @@ def score_batch(
             m[f"k1_final_{name}"] = series["k1"][..., -1, j]
             m[f"k2_final_{name}"] = series["k2"][..., -1, j]
             m[f"k1_stop_{name}_s"] = stop[..., j]
+        m["k_growth_pct"] = np.maximum(gain_growth_pct(series["k1"], mask), gain_growth_pct(series["k2"], mask))
     return m

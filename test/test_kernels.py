@@ -47,11 +47,14 @@ def test_plant_batch_equals_each_vehicle_alone_and_python():
     assert not np.array_equal(s_b, state)  # it moved
 
 
-@pytest.mark.parametrize("form", ["paper", "standard"])
-def test_attitude_law_batch_equals_single_laws(form):
+@pytest.mark.parametrize(
+    "params",
+    [{"integral_form": "paper"}, {"integral_form": "standard"}, {"integral_form": "standard", "adaptation": "shtessel2012", "noise_gain": 3.0, "k1_min": 1.0}],
+)
+def test_attitude_law_batch_equals_single_laws(params):
     n, steps = 5, 200
-    single = [GaStsmc({"integral_form": form}) for _ in range(n)]
-    batch = GaStsmc({"integral_form": form}, batch=n)
+    single = [GaStsmc(params) for _ in range(n)]
+    batch = GaStsmc(params, batch=n)
     for _ in range(steps):
         x = RNG.normal(scale=0.3, size=(5, n, 3))
         frozen = RNG.random(n) < 0.2
@@ -64,7 +67,8 @@ def test_attitude_law_batch_equals_single_laws(form):
         np.testing.assert_array_equal(law.k1, batch.k1[b])
         np.testing.assert_array_equal(law.k2, batch.k2[b])
         np.testing.assert_array_equal(law.integral, batch.integral[b])
-    assert (batch.k1 > 2.0).any()  # the gains adapted
+        np.testing.assert_array_equal(law.dead_band, batch.dead_band[b])
+    assert (batch.k1 != 2.0).any()  # the gains adapted
 
 
 def test_position_law_and_filter_batch_equal_single():
@@ -96,12 +100,18 @@ def test_attitude_kernel_python_equals_numba():
     n = 3
     x = RNG.normal(scale=0.3, size=(5, n, 3))
     args = (np.array([5.0, 5.0, 7.0]), np.array([0.035, 0.035, 0.06]))
-    gains = (4.0, 6.0, 0.01, 1e3, 1e6, 1.05, False)
-    st = [np.full((n, 3), 2.0), np.full((n, 3), 5.0), np.zeros((n, 3))]
-    st_py = [a.copy() for a in st]
-    fr = np.zeros(n, dtype=bool)
-    for _ in range(20):
-        a = _ga_stsmc_step(0.004, *x, *args, *st, fr, gains)
-        b = _ga_stsmc_step.py_func(0.004, *x, *args, *st_py, fr, gains)
-        for u, w in zip(a, b):
+    noise = np.full((n, 6), np.nan)
+    noise[:, 3:] = 0.0
+    paper = (4.0, 6.0, 0.01, 1e3, 1e6, 1.05, 0.0, 0.0, 4.0, 1.25, 2.0, 0.5, 0.0, 1.0)
+    shtessel = (4.0, 6.0, 0.01, 1e3, 1e6, 1.05, 1.0, 1.0, 4.0, 1.25, 2.0, 0.5, 3.0, 1.0)
+    for gains in (paper, shtessel):
+        st = [np.full((n, 3), 2.0), np.full((n, 3), 5.0), np.zeros((n, 3)), noise.copy()]
+        st_py = [a.copy() for a in st]
+        fr = np.zeros(n, dtype=bool)
+        for _ in range(20):
+            a = _ga_stsmc_step(0.004, *x, *args, *st, fr, gains)
+            b = _ga_stsmc_step.py_func(0.004, *x, *args, *st_py, fr, gains)
+            for u, w in zip(a, b):
+                np.testing.assert_allclose(u, w, rtol=1e-13, atol=1e-15)
+        for u, w in zip(st, st_py):
             np.testing.assert_allclose(u, w, rtol=1e-13, atol=1e-15)

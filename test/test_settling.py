@@ -1,0 +1,96 @@
+"""GA-STSMC gain laws: the paper's monotone eq. 36, and Shtessel et al. 2012, which settles.
+
+The closed-loop checks fly the shipped 40 s scenarios ``hover_noise_40s`` (helix_noise-level
+odometry noise), ``yaw_ramp`` (constant yaw rate) and ``circle`` (a tilt turning at a
+constant rate) with preset ``settling`` and the PID position law (Table-3-like baseline
+gains), so what is measured is the attitude gain law and not the position law's own noise
+gain (``docs/controllers.md``, "Adaptation that settles").
+"""
+
+import numpy as np
+import pytest
+
+from hexrotor_control.ga_stsmc import GaStsmc
+from hexrotor_control.loops import LoopConfig
+from hexrotor_control.params import ParameterError
+from hexrotor_sim.run import simulate
+from hexrotor_sim.scenario import load
+
+RNG = np.random.default_rng(11)
+DT = 0.004
+
+
+def _step(law: GaStsmc, s: np.ndarray) -> None:
+    """One update whose sliding variable is exactly ``s`` (c3 e with e = s / c3, no rates)."""
+    z = np.zeros(3)
+    law.update(DT, s / law.c3, z, z, z, z)
+
+
+def test_paper_law_is_monotone_and_unchanged():
+    law = GaStsmc()  # the paper set: eq. 36 as read
+    assert law.adaptation == "paper" and law.standard_integral is False
+    k1, k2 = law.k1.copy(), law.k2.copy()
+    for _ in range(2000):
+        s = RNG.normal(scale=0.03, size=3)
+        _step(law, s)
+        outside = np.abs(law.sliding_surface) > 0.01
+        np.testing.assert_allclose(law.k1, np.where(outside, k1 + 4.0 * DT, k1), rtol=1e-12)  # gamma1 = 4 while |s| > delta
+        np.testing.assert_allclose(law.k2, np.maximum(k2 + 6.0 * DT * np.abs(law.sliding_surface), 1.05 * law.k1**2 / 4), rtol=1e-12)
+        assert np.all(law.k1 >= k1) and np.all(law.k2 >= k2)  # never decreases
+        k1, k2 = law.k1.copy(), law.k2.copy()
+    np.testing.assert_array_equal(law.dead_band, 0.01)  # noise_gain = 0: the fixed delta
+
+
+def test_shtessel_law_rises_outside_and_falls_inside_the_dead_band():
+    p = {"adaptation": "shtessel2012", "integral_form": "standard", "delta": 0.05, "k1_min": 1.0, "shtessel_rate": 4.0, "shtessel_epsilon": 1.25}
+    law = GaStsmc(p)
+    for _ in range(250):  # 1 s outside: k1 rises at the rate
+        _step(law, np.full(3, 0.2))
+    np.testing.assert_allclose(law.k1, 2.0 + 4.0 * 250 * DT, rtol=1e-9)
+    np.testing.assert_allclose(law.k2, np.maximum(2 * 1.25 * law.k1, 1.05 * law.k1**2 / 4), rtol=1e-12)
+    for _ in range(1000):  # 4 s inside: k1 falls to k1_min and stays near it (eta pushes it back over)
+        _step(law, np.full(3, 0.01))
+    assert np.all(law.k1 <= 1.0 + 4.0 * DT) and np.all(law.k1 >= 1.0 - 4.0 * DT)
+    with pytest.raises(ValueError, match="integral_form"):
+        GaStsmc({"adaptation": "shtessel2012"})  # the paper's k2(t) int sgn(s) would rescale the stored estimate
+    with pytest.raises(ParameterError, match="ga_stsmc.adaptation"):
+        GaStsmc({"adaptation": "utkin"})
+
+
+def test_dead_band_estimates_the_noise_on_s():
+    law = GaStsmc({"noise_gain": 3.0, "noise_window": 1.0, "delta": 0.01}, batch=1)
+    sigma = np.array([0.02, 0.05, 0.1])
+    for _ in range(5000):
+        _step_batch = RNG.normal(size=3) * sigma
+        z = np.zeros((1, 3))
+        law.update(DT, (_step_batch / law.c3)[None], z, z, z, z)
+    np.testing.assert_allclose(law.dead_band[0], 0.01 + 3.0 * sigma, rtol=0.15)
+
+
+def _fly(name: str, params: str = "settling"):
+    return simulate(load(name), LoopConfig.from_file(params, "pid", "ga_stsmc"))
+
+
+def _growth(series: dict, last: float = 30.0) -> float:
+    t = series["t"]
+    i0 = np.searchsorted(t, t[-1] - last)
+    return float(max((series["k1"][-1] / series["k1"][i0]).max(), (series["k2"][-1] / series["k2"][i0]).max()))
+
+
+@pytest.mark.parametrize("name", ["hover_noise_40s", "yaw_ramp", "circle"])
+def test_shtessel_gains_settle_at_constant_rate_and_under_noise(name):
+    run = _fly(name)
+    assert run.ok, run.status
+    s = run.series
+    assert _growth(s) < 1.25  # k1, k2 grow by less than 25 % over the last 30 s
+    assert run.metrics["rotor_saturated_frac"] < 0.05
+    tail = s["t"] >= 10.0
+    tracked = np.degrees(np.abs((s["euler"] - s["setpoint_filtered"] + np.pi) % (2 * np.pi) - np.pi))[tail]
+    assert tracked.max() < 2.0  # attitude error against the setpoint the law tracks (the command filter's output)
+    assert max(run.metrics[f"att_rms_{a}_deg"] for a in ("roll", "pitch", "yaw")) < 2.0  # and against the raw setpoint
+
+
+def test_paper_law_keeps_growing_in_the_same_hover():
+    run = _fly("hover_noise_40s", "bounded")
+    assert run.ok
+    assert _growth(run.series) > 2.0  # the monotone law: noise keeps |s| above delta
