@@ -81,6 +81,7 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("shtessel_eta", 0.5, 0.0, 1e4, "rad^(1/2)/s^(5/2)", "shtessel2012: dk1/dt while k1 <= k1_min"),
     ParamSpec("noise_gain", 0.0, 0.0, 100.0, "", "dead band mu = delta + noise_gain * sigma_s, sigma_s the online noise estimate of s (0 = off: mu = delta)"),
     ParamSpec("noise_window", 1.0, 1e-3, 1e3, "s", "time constant of the online estimate sigma_s"),
+    ParamSpec("linear_gain", 0.0, 0.0, 1e4, "1/s", "k3 of the linear correction term -k3 s in the torque (Moreno & Osorio 2008; 0 = paper)"),
 )
 
 
@@ -114,13 +115,14 @@ def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1
     """Eq. 35 and the gain law for a batch: arrays (B, 3), ``frozen`` (B,); gains, integral and ``noise`` updated in place.
 
     ``gains`` = (gamma1, gamma2, delta, k1_max, k2_max, k2_margin, standard_integral,
-    shtessel, shtessel_rate, epsilon, k1_min, eta, noise_gain, noise_window).
+    shtessel, shtessel_rate, epsilon, k1_min, eta, noise_gain, noise_window, linear_gain).
     ``noise`` (B, 6): previous ``s`` (NaN before the first step) and the running mean of
     ``(s_k - s_(k-1))^2``. Returns the torque and the sliding surface, (B, 3) each.
     """
     gamma1, gamma2, delta, k1_max, k2_max, margin, standard = gains[0], gains[1], gains[2], gains[3], gains[4], gains[5], gains[6]
     shtessel, rate, epsilon, k1_min, grow_min, noise_gain, window = gains[7], gains[8], gains[9], gains[10], gains[11], gains[12], gains[13]
     alpha = min(1.0, dt / window)
+    k3 = gains[14]
     nb = eta.shape[0]
     tau = np.empty((nb, 3))
     surface = np.empty((nb, 3))
@@ -137,7 +139,7 @@ def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1
             sg = 1.0 if s > 0.0 else (-1.0 if s < 0.0 else 0.0)
             abs_s = abs(s)
             z = integral[b, i] if standard else k2[b, i] * integral[b, i]
-            tau[b, i] = inertia[i] * (eta_d_ddot[b, i] - c3[i] * de - k1[b, i] * (sg * math.sqrt(abs_s)) - z) + gyro[i]
+            tau[b, i] = inertia[i] * (eta_d_ddot[b, i] - c3[i] * de - k1[b, i] * (sg * math.sqrt(abs_s)) - k3 * s - z) + gyro[i]
             mu = delta
             if noise_gain > 0.0:
                 prev = noise[b, i]
@@ -195,7 +197,7 @@ class GaStsmc:
         self.inertia = np.asarray(inertia, dtype=float)
         self._gains = (
             *(float(x) for x in (self.gamma1, self.gamma2, self.delta, self.k1_max, self.k2_max, self.k2_margin, self.standard_integral, shtessel)),
-            *(float(p[k]) for k in ("shtessel_rate", "shtessel_epsilon", "k1_min", "shtessel_eta", "noise_gain", "noise_window")),
+            *(float(p[k]) for k in ("shtessel_rate", "shtessel_epsilon", "k1_min", "shtessel_eta", "noise_gain", "noise_window", "linear_gain")),
         )
         self.reset()
 

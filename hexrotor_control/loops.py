@@ -24,6 +24,7 @@ from .attitude_calculation import AttitudeCalculation
 from .baselines import PidAttitude, PidPosition, SmcAttitude, SmcPosition
 from .command_filter import CommandFilter
 from .ga_stsmc import GaStsmc
+from .governor import ReferenceGovernor
 from .mixer import Mixer
 from .params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
 from .safety import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
@@ -72,6 +73,7 @@ def position_groups() -> dict[str, tuple[ParamSpec, ...]]:
     return {
         **{k: c.PARAMS for k, c in POSITION_CONTROLLERS.items()},
         "limits": AttitudeCalculation.PARAMS,
+        "governor": ReferenceGovernor.PARAMS,
         "failsafe": POSITION_FAILSAFE_PARAMS,
         "inputs": INPUT_PARAMS,
     }
@@ -129,7 +131,7 @@ class LoopConfig:
 
 
 class PositionLoop:
-    """Position law + attitude calculation, with saturation fed back as anti-windup.
+    """Reference governor (optional) + position law + attitude calculation, with saturation fed back as anti-windup.
 
     ``batch=B`` runs B vehicles at once (arrays with a leading batch axis); a vehicle whose
     law output is not finite is flagged in :attr:`bad` instead of raising.
@@ -139,6 +141,7 @@ class PositionLoop:
         name = config.position["controller"]
         self.law = POSITION_CONTROLLERS[name](config.position_groups[name], gravity=airframe.gravity, batch=batch)
         self.calc = AttitudeCalculation(airframe.mass, airframe.gravity, airframe.max_thrust, config.position_groups["limits"])
+        self.governor = ReferenceGovernor(config.position_groups["governor"], batch=batch)
         self.dt = 1.0 / config.position["position_rate"]
         self.batch = batch
         self.last: AttitudeSetpoint | None = None
@@ -146,7 +149,8 @@ class PositionLoop:
         self.bad = np.zeros(batch or 1, dtype=bool)
 
     def step(self, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> AttitudeSetpoint:
-        """One position period: setpoint for the attitude loop."""
+        """One position period: setpoint for the attitude loop (``ref``: the scenario's reference, governed if enabled)."""
+        ref = self.governor(self.dt, position, velocity, ref)
         u = self.law.update(self.dt, position, velocity, ref)
         if self.batch is None:
             if not np.isfinite(u).all():
@@ -156,6 +160,7 @@ class PositionLoop:
         self.force = u
         sp = self.calc(u, ref.yaw)
         self.law.freeze_adaptation(sp.saturated)
+        self.governor.clipped(sp.saturated)
         self.last = sp
         return sp
 

@@ -104,6 +104,82 @@ def gain_growth_pct(k: np.ndarray, mask: np.ndarray | slice) -> np.ndarray:
         return 100.0 * (x[..., -1, :] / x[..., 0, :] - 1.0).max(axis=-1)
 
 
+#: The limit-cycle rule (:func:`limit_cycle`), stated once: a run limit-cycles after its
+#: transient when ANY of these holds over the samples after the transient.
+LIMIT_CYCLE_RULE = {
+    "tilt_limit_frac": 0.05,  # the commanded tilt sits within 0.5 deg of the tilt limit > 5 % of the time (position runs)
+    "rotor_sat_after_frac": 0.20,  # the mixer cuts the request > 20 % of the time
+    "att_osc_amp_deg": 3.0,  # roll or pitch error has a sustained oscillation of amplitude > 3 deg (both halves) ...
+}
+#: ... at a dominant frequency inside this band, Hz (below: drift, above: the loops' own chatter)
+LIMIT_CYCLE_BAND_HZ = (0.2, 20.0)
+
+
+def tilt_limit_fraction(setpoint: np.ndarray, mask: np.ndarray | slice, tilt_max_deg: float = 35.0, margin_deg: float = 0.5) -> np.ndarray:
+    """Fraction of the selected samples whose commanded tilt ``acos(cos roll cos pitch)`` is within ``margin_deg`` of ``tilt_max_deg``.
+
+    ``setpoint`` is (..., n, 3) roll, pitch, yaw (rad), as the position loop sent it.
+    """
+    x = setpoint[..., mask, :]
+    if not x.shape[-2]:
+        return np.full(setpoint.shape[:-2], np.nan)
+    tilt = np.degrees(np.arccos(np.clip(np.cos(x[..., 0]) * np.cos(x[..., 1]), -1.0, 1.0)))
+    return np.mean(tilt >= tilt_max_deg - margin_deg, axis=-1)
+
+
+def dominant_oscillation(t: np.ndarray, x: np.ndarray, band: tuple[float, float] = LIMIT_CYCLE_BAND_HZ) -> tuple[np.ndarray, np.ndarray]:
+    """Amplitude and frequency (Hz) of the strongest periodic component of ``x`` (..., n) inside ``band``.
+
+    The mean is removed; the amplitude is that of a sinusoid with the power of the spectrum
+    within a factor 1.25 of the peak frequency (``sqrt(2 P)``), so broadband noise of the same
+    RMS gives a much smaller figure than a limit cycle does.
+    """
+    n = x.shape[-1]
+    if n < 8:
+        return np.full(x.shape[:-1], np.nan), np.full(x.shape[:-1], np.nan)
+    dt = (t[-1] - t[0]) / (n - 1)
+    y = x - x.mean(axis=-1, keepdims=True)
+    spec = np.fft.rfft(y, axis=-1)
+    f = np.fft.rfftfreq(n, dt)
+    power = 2.0 * np.abs(spec) ** 2 / n**2  # one-sided: a sinusoid of amplitude A gives A^2 / 2 in its bin
+    power[..., 0] = 0.0
+    inside = (f >= band[0]) & (f <= band[1])
+    if not inside.any():
+        return np.full(x.shape[:-1], np.nan), np.full(x.shape[:-1], np.nan)
+    masked = np.where(inside, power, -1.0)
+    k = masked.argmax(axis=-1)
+    fp = f[k]
+    near = (f >= fp[..., None] / 1.25) & (f <= fp[..., None] * 1.25) & inside
+    return np.sqrt(2.0 * np.sum(np.where(near, power, 0.0), axis=-1)), fp
+
+
+def sustained_oscillation(t: np.ndarray, e: np.ndarray, mask: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray]:
+    """The smaller, over the two halves of the selected samples, of the largest roll/pitch :func:`dominant_oscillation` amplitude, and its frequency.
+
+    ``e`` is (..., n, 3) (roll, pitch, yaw); only roll and pitch count. A transient that dies
+    out shows in one half only; a limit cycle in both.
+    """
+    ts, x = t[mask], e[..., mask, :2]
+    n = ts.shape[0]
+    if n < 16:
+        return np.full(e.shape[:-2], np.nan), np.full(e.shape[:-2], np.nan)
+    halves = []
+    for sl in (slice(0, n // 2), slice(n // 2, n)):
+        amp, freq = dominant_oscillation(ts[sl], np.moveaxis(x[..., sl, :], -1, -2))  # (..., 2)
+        j = amp.argmax(axis=-1)[..., None]
+        halves.append((np.take_along_axis(amp, j, -1)[..., 0], np.take_along_axis(freq, j, -1)[..., 0]))
+    (a1, f1), (a2, f2) = halves
+    return np.minimum(a1, a2), np.where(a2 <= a1, f2, f1)
+
+
+def limit_cycle(tilt_limit_frac: np.ndarray, rotor_sat_after_frac: np.ndarray, att_osc_amp_deg: np.ndarray) -> np.ndarray:
+    """True where a run limit-cycles by :data:`LIMIT_CYCLE_RULE` (NaN components, e.g. no tilt for an attitude-only run, do not count)."""
+    out = np.zeros(np.shape(att_osc_amp_deg), dtype=bool)
+    for v, key in ((tilt_limit_frac, "tilt_limit_frac"), (rotor_sat_after_frac, "rotor_sat_after_frac"), (att_osc_amp_deg, "att_osc_amp_deg")):
+        out |= np.nan_to_num(np.asarray(v, dtype=float), nan=-np.inf) > LIMIT_CYCLE_RULE[key]
+    return out
+
+
 def score(
     series: dict[str, np.ndarray], transient: float, attitude_only: bool, gravity: float = 9.8, inertia: tuple = (0.035, 0.035, 0.06)
 ) -> dict[str, float]:
@@ -141,6 +217,12 @@ def score_batch(
         m["pos_max_norm"] = np.linalg.norm(tail, axis=-1).max(axis=-1) if tail.shape[-2] else np.full(ep.shape[:-2], np.nan)
         for j, v in enumerate(np.abs(ep).max(axis=-2).T):
             m[f"pos_max_all_{AXES_P[j]}"] = v
+        m["pos_max_all_norm"] = np.linalg.norm(ep, axis=-1).max(axis=-1)
+        e0 = ep[..., 0, :]
+        with np.errstate(invalid="ignore"):
+            past = (-np.sign(e0)[..., None, :] * ep).max(axis=-2)  # how far the error went past zero, against its start
+        for j, v in enumerate(np.where(np.abs(e0) > 1e-6, np.maximum(past, 0.0), np.nan).T):
+            m[f"pos_overshoot_{AXES_P[j]}"] = v
         for j, name in enumerate(AXES_P):
             m[f"pos_rise_{name}_s"] = rise_time(t, ep[..., j])
             m[f"pos_settle_{name}_s"] = settling_time(t, ep[..., j], 0.05)
@@ -155,8 +237,16 @@ def score_batch(
         m[f"att_input_peak_{name}"] = pk[..., j]
         m[f"att_input_peak_{name}_t"] = tp[..., j]
     m["rotor_tv_rate"] = total_variation_rate(t, series["rotor_cmd"])
+    nan = np.full(ea.shape[:-2], np.nan)
+    m["tilt_limit_frac"] = nan if attitude_only or "setpoint" not in series else tilt_limit_fraction(series["setpoint"], mask)
+    m["att_osc_amp_deg"], m["att_osc_freq_hz"] = sustained_oscillation(t, ea, mask)
+    sat_after = nan
     if "rotor_saturated" in series:  # the runner knows; a recorded graph does not publish it
         m["rotor_saturated_frac"] = np.mean(series["rotor_saturated"], axis=-1)
+        tail = series["rotor_saturated"][..., mask]
+        sat_after = np.mean(tail, axis=-1) if tail.shape[-1] else nan
+        m["rotor_sat_after_frac"] = sat_after
+    m["limit_cycle"] = limit_cycle(m["tilt_limit_frac"], sat_after, m["att_osc_amp_deg"]).astype(float)
     if "k1" in series:
         stop = last_growth_time(t, series["k1"])
         for j, name in enumerate(AXES_A):

@@ -106,6 +106,7 @@ def test_metrics_of_a_batch_equal_each_run_scored_alone():
     series = {
         "t": t,
         "att_error": rng.normal(0, 0.02, (b, n, 3)),
+        "setpoint": rng.normal(0, 0.3, (b, n, 3)),
         "pos_error": rng.normal(0, 0.05, (b, n, 3)) + np.linspace(1.0, 0.0, n)[None, :, None],
         "force": rng.normal(9.8, 1.0, (b, n, 3)),
         "torque": rng.normal(0, 0.1, (b, n, 3)),
