@@ -46,6 +46,7 @@ def _filter_step(r, x, v, coef, out, rate, acc):  # noqa: ANN001, ANN201
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("natural_frequency", 30.0, 0.0, 1e4, "rad/s", "command filter bandwidth wn (0 = off)"),
     ParamSpec("damping", 1.0, 0.1, 10.0, "", "command filter damping ratio zeta"),
+    ParamSpec("acceleration_feedforward", 1.0, 0.0, 1.0, "", "fraction of the filter's dd eta_d handed to the law (1 = eq. 31's f as read)"),
 )
 
 
@@ -65,6 +66,7 @@ class CommandFilter:
     def __init__(self, dt: float, params: dict | None = None) -> None:
         p = resolve(PARAMS, params, "command_filter")
         self.wn, self.zeta = p["natural_frequency"], p["damping"]
+        self.acceleration_feedforward = p["acceleration_feedforward"]
         self.enabled = self.wn > 0
         if self.enabled:
             a = np.array([[0.0, 1.0], [-(self.wn**2), -2 * self.zeta * self.wn]])
@@ -89,4 +91,6 @@ class CommandFilter:
             self.reset(r)
         out, rate, acc = np.empty_like(r), np.empty_like(r), np.empty_like(r)
         _filter_step(r.reshape(-1, 3), self._x.reshape(-1, 3), self._v.reshape(-1, 3), self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
+        if self.acceleration_feedforward != 1.0:
+            acc *= self.acceleration_feedforward
         return out, rate, acc

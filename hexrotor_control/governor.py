@@ -8,8 +8,9 @@ cannot brake: it overshoots by metres. The governor hands the law a reference
 ``r = p_d + o`` whose offset ``o`` starts at the vehicle's state (``o(0) = p(0) - p_d(0)``,
 ``do(0) = v(0) - v_d(0)``) and is driven to zero, per axis, with a bounded relative
 acceleration along the time-optimal braking curve of a double integrator, made linear near
-zero (the square-root controller: ``v* = -sgn(o) sqrt(2 a (|o| - a / (2 lam^2)))`` for
-``|o| > a / lam^2``, ``v* = -lam o`` inside; e.g. Athans & Falb, *Optimal Control*, 1966,
+zero (the square-root controller: ``v* = -sgn(o) sqrt(2 b (|o| - b / (2 lam^2)))`` for
+``|o| > b / lam^2``, ``v* = -lam o`` inside, braking at ``b = a / 2`` so that the rate loop
+has the other half of the bound ``a`` to catch up with the curve; e.g. Athans & Falb, *Optimal Control*, 1966,
 ch. 7, for the switching curve ``v = -sgn(x) sqrt(2 a |x|)``)::
 
     dd o = sat_a( kv (sat_vmax(v*(o)) - do) )
@@ -37,8 +38,8 @@ from .types import PositionReference
 
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("enabled", False, description="start the reference from the vehicle's state and join the scenario's (off: the paper)"),
-    ParamSpec("slope", 1.0, 1e-3, 100.0, "1/s", "lam: slope of the join near zero offset (v* = -lam o)"),
-    ParamSpec("velocity_gain", 4.0, 1e-3, 1000.0, "1/s", "kv: how fast the offset's rate follows the braking curve"),
+    ParamSpec("slope", 2.0, 1e-3, 100.0, "1/s", "lam: slope of the join near zero offset (v* = -lam o)"),
+    ParamSpec("velocity_gain", 8.0, 1e-3, 1000.0, "1/s", "kv: how fast the offset's rate follows the braking curve"),
     ParamSpec("accel_xy", 2.0, 1e-3, 100.0, "m/s^2", "largest horizontal acceleration of the offset (below the tilt limit's g tan(tilt_max))"),
     ParamSpec("accel_z", 2.0, 1e-3, 100.0, "m/s^2", "largest vertical acceleration of the offset"),
     ParamSpec("speed_max", 3.0, 1e-3, 100.0, "m/s", "largest speed of the offset relative to the scenario's reference"),
@@ -69,10 +70,11 @@ def _governor_step(h, position, velocity, ref_p, ref_v, ref_a, offset, started, 
         for i in range(3):
             amax = a_z if i == 2 else a_xy
             o, do = offset[b, i], offset[b, 3 + i]
-            linear = amax / (lam * lam)
+            brake = 0.5 * amax  # the curve brakes at half the bound: the rest lets the rate loop catch up with it
+            linear = brake / (lam * lam)
             ao = abs(o)
             if ao > linear:
-                target = -math.copysign(math.sqrt(2.0 * amax * (ao - 0.5 * linear)), o)
+                target = -math.copysign(math.sqrt(2.0 * brake * (ao - 0.5 * linear)), o)
             else:
                 target = -lam * o
             target = min(max(target, -v_max), v_max)

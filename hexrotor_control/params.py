@@ -98,15 +98,29 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any] | None, where:
 
 #: Shipped parameter sets: a name -> the files layered in order (later files win, as with
 #: several ``--params-file`` arguments to a ROS node).
-PRESETS: dict[str, tuple[str, ...]] = {"paper": ("paper",), "bounded": ("paper", "bounded"), "settling": ("paper", "bounded", "settling")}
+PRESETS: dict[str, tuple[str, ...]] = {
+    "paper": ("paper",),
+    "bounded": ("paper", "bounded"),
+    "settling": ("paper", "bounded", "shtessel", "governor"),
+}
 
 
 def preset_paths(name_or_path: str) -> list[Path]:
-    """Files of a shipped preset name, or ``[path]`` for a path to a parameter YAML."""
+    """Files of a shipped preset name, or ``[path]`` for a path to a parameter YAML.
+
+    ``a+b+...`` layers several, left to right: each part a preset, the name of a file in
+    ``hexrotor_control/config`` (an overlay such as ``governor``) or a path
+    (``bounded+governor`` = the ``bounded`` preset with the governor overlay on top).
+    """
+    if "+" in name_or_path and not Path(name_or_path).exists():
+        return [p for part in name_or_path.split("+") for p in preset_paths(part)]
     if name_or_path in PRESETS:
         return [config_path(n) for n in PRESETS[name_or_path]]
     p = Path(name_or_path)
     if not p.exists():
+        shipped = Path(str(resources.files("hexrotor_control") / "config" / f"{name_or_path}.yaml"))
+        if shipped.exists() and "/" not in name_or_path:
+            return [shipped]
         raise FileNotFoundError(f"no parameter file {p}; shipped presets: {', '.join(PRESETS)}")
     return [p]
 

@@ -238,7 +238,9 @@ def score_batch(
         m[f"att_input_peak_{name}_t"] = tp[..., j]
     m["rotor_tv_rate"] = total_variation_rate(t, series["rotor_cmd"])
     nan = np.full(ea.shape[:-2], np.nan)
-    m["tilt_limit_frac"] = nan if attitude_only or "setpoint" not in series else tilt_limit_fraction(series["setpoint"], mask)
+    no_tilt = attitude_only or "setpoint" not in series
+    m["tilt_limit_frac"] = nan if no_tilt else tilt_limit_fraction(series["setpoint"], mask)
+    m["tilt_limit_all_frac"] = nan if no_tilt else tilt_limit_fraction(series["setpoint"], slice(None))
     m["att_osc_amp_deg"], m["att_osc_freq_hz"] = sustained_oscillation(t, ea, mask)
     sat_after = nan
     if "rotor_saturated" in series:  # the runner knows; a recorded graph does not publish it

@@ -2,7 +2,7 @@
 
 The closed-loop checks fly the shipped 40 s scenarios ``hover_noise_40s`` (helix_noise-level
 odometry noise), ``yaw_ramp`` (constant yaw rate) and ``circle`` (a tilt turning at a
-constant rate) with preset ``settling`` and the PID position law (Table-3-like baseline
+constant rate) with ``bounded+shtessel`` (the gain-law overlay on ``bounded``) and the PID position law (Table-3-like baseline
 gains), so what is measured is the attitude gain law and not the position law's own noise
 gain (``docs/controllers.md``, "Adaptation that settles").
 """
@@ -67,7 +67,7 @@ def test_dead_band_estimates_the_noise_on_s():
     np.testing.assert_allclose(law.dead_band[0], 0.01 + 3.0 * sigma, rtol=0.15)
 
 
-def _fly(name: str, params: str = "settling"):
+def _fly(name: str, params: str = "bounded+shtessel"):
     return simulate(load(name), LoopConfig.from_file(params, "pid", "ga_stsmc"))
 
 
@@ -94,3 +94,15 @@ def test_paper_law_keeps_growing_in_the_same_hover():
     run = _fly("hover_noise_40s", "bounded")
     assert run.ok
     assert _growth(run.series) > 2.0  # the monotone law: noise keeps |s| above delta
+
+
+def test_presets_layer_with_plus():
+    from hexrotor_control.params import config_path, preset_paths
+
+    assert preset_paths("bounded+shtessel") == [config_path(n) for n in ("paper", "bounded", "shtessel")]
+    assert preset_paths("settling") == [config_path(n) for n in ("paper", "bounded", "shtessel", "governor")]
+    cfg = LoopConfig.from_file("bounded+governor")
+    assert cfg.position_groups["governor"]["enabled"] and cfg.attitude_groups["ga_stsmc"]["adaptation"] == "paper"
+    assert LoopConfig.from_file("paper").position_groups["governor"]["enabled"] is False  # the paper as read
+    with pytest.raises(FileNotFoundError):
+        preset_paths("bounded+nothing_of_that_name")
