@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 import yaml
 
-from hexrotor_control.governor import ReferenceGovernor
-from hexrotor_control.loops import LoopConfig
-from hexrotor_control.types import PositionReference
+from hexrotor_control.laws.governor import ReferenceGovernor
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.laws.types import PositionReference
+from hexrotor_control.runner.batch import simulate_batch
+from hexrotor_control.runner.run import simulate
 from hexrotor_sim import metrics as mt
-from hexrotor_sim.batch import simulate_batch
-from hexrotor_sim.run import simulate
-from hexrotor_sim.scenario import from_dict, load, scenario_dir
+from hexrotor_sim.scenarios.schema import from_dict, load, scenario_dir
 
 H = 0.02
 
@@ -119,7 +119,8 @@ def test_dominant_oscillation_tells_a_cycle_from_noise():
 
 def test_governor_and_shtessel_law_same_in_the_node_graph(ros_context, tmp_path):
     pytest.importorskip("rclpy")
-    from hexrotor_control.bringup import GraphSpec, InProcessGraph, score
+    from hexrotor_control.tools.bringup import score
+    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
 
     d = yaml.safe_load((scenario_dir() / "robustness" / "figure8_start_mismatch.yaml").read_text())
     d.update(duration=2.0, odometry_noise={"angular_velocity": 0.01, "seed": 5})  # the noise makes the dead band estimate work

@@ -10,11 +10,11 @@ gain (``docs/controllers.md``, "Adaptation that settles").
 import numpy as np
 import pytest
 
-from hexrotor_control.ga_stsmc import GaStsmc
-from hexrotor_control.loops import LoopConfig
-from hexrotor_control.params import ParameterError
-from hexrotor_sim.run import simulate
-from hexrotor_sim.scenario import load
+from hexrotor_control.laws.ga_stsmc import GaStsmc
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.laws.params import ParameterError
+from hexrotor_control.runner.run import simulate
+from hexrotor_sim.scenarios.schema import load
 
 RNG = np.random.default_rng(11)
 DT = 0.004
@@ -97,7 +97,7 @@ def test_paper_law_keeps_growing_in_the_same_hover():
 
 
 def test_presets_layer_with_plus():
-    from hexrotor_control.params import config_path, preset_paths
+    from hexrotor_control.laws.params import config_path, preset_paths
 
     assert preset_paths("bounded+shtessel") == [config_path(n) for n in ("paper", "bounded", "shtessel")]
     assert preset_paths("settling") == [config_path(n) for n in ("paper", "bounded", "shtessel", "governor")]

@@ -1,0 +1,325 @@
+"""hexrotor-bringup: start the whole node graph for one scenario, run it to the end, print the metrics.
+
+There is no ``launch`` package off a ROS machine, so this is plain Python::
+
+    hexrotor-bringup --scenario helix --position-controller ta_smrc --attitude-controller ga_stsmc
+
+* each node in its own process by default (``python -m hexrotor_control.graph.nodes.<node>``,
+  the same modules ``ros2 run hexrotor_control <node>`` starts), or all in one process with
+  one executor (``--single-process``, ``--executor events|single``);
+* lockstep sim time by default, ``--real-time`` for 1x wall clock;
+* the scenario runs to its end, then every node is stopped and the bringup exits 0;
+  Ctrl-C stops everything; a node that dies makes the bringup stop the others and exit
+  non-zero. Children are tied to the bringup (``PR_SET_PDEATHSIG``), so none is orphaned
+  even if the bringup itself is killed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import rclpy
+from rclpy.context import Context
+
+from hexrotor_control.graph.bag import BagError, check_output
+from hexrotor_control.graph.node import make_executor
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.runner.run import RunResult, format_table, score_series
+from hexrotor_control.tools.launch import GraphSpec, InProcessGraph, awake_command, drain, namespace_args, start_process, stop
+from hexrotor_sim.scenarios.schema import ScenarioError, load
+
+
+def traffic(stats: list[dict]) -> tuple[str, bool, str | None]:
+    """Published vs recorded per topic as a markdown table; True when they are all equal.
+
+    Returns the table, the verdict and the bag path (None when nothing was recorded).
+    ``/tf`` is derived by the recorder from odometry and is listed apart.
+    """
+    published: dict[str, int] = {}
+    recorded: dict[str, int] | None = None
+    bag = None
+    for st in stats:
+        for topic, n in st.get("published", {}).items():
+            published[topic] = published.get(topic, 0) + n
+        if "recorded" in st:
+            recorded, bag = st["recorded"], st.get("bag")
+    if recorded is None:
+        return "", True, None
+    rows = ["| topic | published | in the bag |", "|---|---|---|"]
+    ok = True
+    for topic in sorted(set(published) | set(recorded)):
+        if topic == "/tf":
+            continue
+        pub, rec = published.get(topic, 0), recorded.get(topic, 0)
+        ok &= pub == rec
+        rows.append(f"| {topic} | {pub} | {rec}{'' if pub == rec else '  <- MISMATCH'} |")
+    if "/tf" in recorded:
+        rows.append(f"| /tf (derived from odometry) | - | {recorded['/tf']} |")
+    return "\n".join(rows), ok, bag
+
+
+def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: ANN001
+    """Metrics of a monitored run, in the runner's result type."""
+    sc = load(scenario_name)
+    cfg = LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller)
+    series = monitor.series()
+    res = RunResult(sc.name, cfg.position["controller"] if not sc.is_attitude_only else "-", cfg.attitude["controller"], "ok", series)
+    res.metrics = score_series(series, sc)
+    return res
+
+
+def _cpu_list(cpus: set[int]) -> str:
+    return ",".join(map(str, sorted(cpus)))
+
+
+def describe_exit(code: int) -> str:
+    """``exited with code 1`` / ``was killed by SIGKILL``."""
+    if code < 0:
+        try:
+            return f"was killed by {signal.Signals(-code).name}"
+        except ValueError:
+            return f"was killed by signal {-code}"
+    return f"exited with code {code}"
+
+
+def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_grace: float = 3.0) -> tuple[int, RunResult | None, list[dict]]:
+    """Start each node as a process, monitor from here, stop everything at the end.
+
+    When a node dies mid-flight the others keep running for ``failsafe_grace`` seconds of
+    wall time, so their failsafes engage and are recorded; then the graph is stopped (the
+    recorder closes its bag) and the exit code is 1.
+    """
+    from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
+
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=domain_id)
+    ns = namespace_args(spec.namespace)
+    mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=ctx, cli_args=ns)
+    ex = make_executor("events", ctx)  # the monitor hears every topic: the faster executor
+    ex.add_node(mon)
+    procs: dict[str, subprocess.Popen] = {}
+    helpers: dict[str, subprocess.Popen] = {}
+    code = 0
+    own_cpus = os.sched_getaffinity(0)
+    # placed from this process's CPUs before the monitor moves it (cpus() reads them)
+    place = {name: spec.cpus(name) for name in [*spec.nodes(), "monitor"]}
+    awake = spec.awake_cpus()
+    try:
+        if place["monitor"]:  # the monitor hears every topic: it runs with the slower nodes
+            os.sched_setaffinity(0, place["monitor"])
+        if awake:
+            helpers["awake"] = start_process(awake_command(), env, 0, awake)
+            print(f"keeping CPU {_cpu_list(awake)} out of idle (pid {helpers['awake'].pid}; --no-keep-cpu-awake)", file=sys.stderr, flush=True)
+        for name in spec.nodes():
+            cmd = [sys.executable, "-m", f"hexrotor_control.graph.nodes.{name}", *spec.ros_args(name)]
+            procs[name] = start_process(cmd, env, spec.niceness(name), place[name])
+            where = f", CPU {_cpu_list(place[name])}" if place[name] else ""
+            print(f"started {name} (pid {procs[name].pid}{where})", file=sys.stderr, flush=True)
+        end = time.monotonic() + timeout
+        while True:
+            ex.spin_once(timeout_sec=0.05)
+            sim = procs["sim_node"].poll()
+            dead = {n: p.returncode for n, p in procs.items() if n != "sim_node" and p.poll() is not None}
+            if dead:
+                for n, rc in dead.items():
+                    print(f"error: {n} (pid {procs[n].pid}) {describe_exit(rc)} mid-flight", file=sys.stderr)
+                print(f"keeping the rest of the graph up for {failsafe_grace:g} s so its failsafes engage and are recorded", file=sys.stderr, flush=True)
+                grace_end = time.monotonic() + failsafe_grace
+                while time.monotonic() < grace_end and procs["sim_node"].poll() is None:
+                    ex.spin_once(timeout_sec=0.05)
+                for node, (ns, mode) in sorted(mon.failsafes().items()):
+                    print(f"failsafe: {node} entered {mode} at t={ns / 1e9:.3f} s", file=sys.stderr)
+                if not mon.failsafes():
+                    print("failsafe: no node reported a failsafe", file=sys.stderr)
+                print("stopping the graph", file=sys.stderr)
+                code = 1
+                break
+            if sim is not None:
+                if sim != 0:
+                    print(f"error: sim_node exited with code {sim}" + (" (the vehicle diverged)" if sim == 3 else ""), file=sys.stderr)
+                    code = 1
+                break
+            if time.monotonic() > end:
+                print(f"error: scenario did not finish within {timeout} s", file=sys.stderr)
+                code = 1
+                break
+        expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params).attitude_rate
+        if code == 0:
+            drain(ex, [mon], [round(expected) if spec.lockstep else None])
+    except KeyboardInterrupt:
+        print("interrupted: stopping the graph", file=sys.stderr)
+        code = 130
+    finally:
+        stop({**procs, **helpers})
+        os.sched_setaffinity(0, own_cpus)
+    stats = []
+    for name in spec.nodes():
+        f = spec.stats_file(name)
+        if f.exists():
+            stats.append(json.loads(f.read_text(encoding="utf-8")))
+    result = score(mon, spec.scenario, spec) if code == 0 else None
+    if result is not None:
+        if spec.lockstep:  # every tick is answered in lockstep; anything less is a fault
+            result.status = "ok" if mon.ticks() == round(expected) else f"incomplete: {mon.ticks()} of {round(expected)} ticks"
+        else:  # wall clock: time does not wait, a timer can skip a tick when /clock jumps
+            print(wall_clock_summary(mon, round(expected), sim_timing(stats)), file=sys.stderr)
+    ex.shutdown()
+    mon.destroy_node()
+    rclpy.shutdown(context=ctx)
+    return code, result, stats
+
+
+def sim_timing(stats: list[dict]) -> dict:
+    """The sim's timing (:meth:`SimNode.timing`: latency, late commands, wall time) among nodes' stats; {} when none has it."""
+    return next((st["timing"] for st in stats if "latency" in st.get("timing", {})), {})
+
+
+def wall_clock_summary(monitor, expected: int, sim_timing: dict) -> str:  # noqa: ANN001
+    """``wall clock: the attitude loop answered N of M ticks``, and when some are missing, where they went.
+
+    A tick is missing from the monitor's series either because the loop did not answer it in
+    time (the sim counts those, ``late_commands``) or because the monitor did not hear it;
+    the first and last rotor-command stamps heard, and the gaps between, tell which.
+    """
+    ticks = monitor.ticks()
+    line = f"wall clock: the attitude loop answered {ticks} of {expected} ticks"
+    if ticks >= expected:
+        return line
+    heard = sorted(monitor.by_stamp.get("command/motor_speed", {}))
+    late = sim_timing.get("late_commands")
+    why = [f"the sim held the last command for {late} late ones" if late is not None else "no timing from the sim"]
+    if heard:
+        steps = np.diff(heard)
+        gaps = int(np.count_nonzero(steps > 1.5 * steps.min())) if len(steps) else 0
+        span = f"{heard[0] / 1e9:.3f}-{heard[-1] / 1e9:.3f} s"
+        why.append(f"the monitor heard {len(heard)} rotor commands stamped {span} with {gaps} gap{'' if gaps == 1 else 's'}")
+    else:
+        why.append("the monitor heard no rotor command")
+    return f"{line} ({'; '.join(why)})"
+
+
+def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: float) -> tuple[int, RunResult | None, list[dict]]:
+    """All nodes in this process on one executor."""
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=domain_id)
+    graph = InProcessGraph([spec], ctx, executor)  # its monitor announces itself ready
+    stats: list[dict] = []
+    try:
+        ok = graph.spin_until_done(timeout)
+        result = score(graph.monitors[0], spec.scenario, spec)
+        failure = graph.sims[0].failure
+        if failure:
+            result.status = failure
+        code = 0 if ok and not failure else 1
+    except KeyboardInterrupt:
+        code, result = 130, None
+    finally:
+        stats = graph.stats()
+        graph.close()
+        rclpy.shutdown(context=ctx)
+    return code, result, stats
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point ``hexrotor-bringup``."""
+    ap = argparse.ArgumentParser(prog="hexrotor-bringup", description=__doc__.split("\n\n")[0])
+    ap.add_argument("--scenario", default="helix", help="shipped scenario name or path to a scenario YAML")
+    ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
+    ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
+    ap.add_argument("--params", default="bounded", help="parameter preset (bounded, paper) or a ROS params YAML path")
+    ap.add_argument("--namespace", default="", help="namespace of every node and topic, e.g. uav1")
+    ap.add_argument("--single-process", action="store_true", help="all nodes in this process, one executor")
+    ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor for --single-process")
+    ap.add_argument("--real-time", action="store_true", help="1x wall clock instead of lockstep")
+    ap.add_argument(
+        "--no-pin-cpus", action="store_true", help="--real-time: leave every process to the scheduler (default: the 250 Hz chain on a CPU of its own)"
+    )
+    ap.add_argument(
+        "--no-keep-cpu-awake",
+        action="store_true",
+        help="--real-time: let the 250 Hz chain's CPU idle between ticks (default: a SCHED_IDLE busy loop keeps it awake; see hexrotor_control.tools.awake)",
+    )
+    ap.add_argument("--domain-id", type=int, default=int(os.environ.get("ROS_DOMAIN_ID", "0")), help="ROS domain id")
+    ap.add_argument("--timeout", type=float, default=600.0, help="give up after this many seconds of wall time")
+    ap.add_argument("--no-figures", action="store_true", help="with --record: no figures from the bag")
+    ap.add_argument("--failsafe-grace", type=float, default=3.0, help="when a node dies, keep the rest up this long (s) before stopping")
+    ap.add_argument("--record", metavar="DIR", help="record a rosbag2 MCAP bag of every topic into DIR")
+    ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
+    a = ap.parse_args(argv)
+    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    spec = GraphSpec(
+        a.scenario,
+        a.position_controller,
+        a.attitude_controller,
+        a.params,
+        a.namespace,
+        lockstep=not a.real_time,
+        record=a.record,
+        pin_cpus=not a.no_pin_cpus,
+        keep_awake=not a.no_keep_cpu_awake,
+    )
+    try:
+        spec.nodes()
+        cfg = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller)
+        if a.record:
+            check_output(Path(a.record), 50 * 2**20)
+    except (ScenarioError, FileNotFoundError, BagError, ValueError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if a.record:
+        pc = "-" if load(a.scenario).is_attitude_only else cfg.position["controller"]
+        spec.bag_name = a.bag_name or f"{Path(a.scenario).stem}_{pc}_{cfg.attitude['controller']}_{time.strftime('%Y%m%d_%H%M%S')}".replace("-_", "")
+    t0 = time.monotonic()
+    if a.single_process:
+        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout)
+    else:
+        code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace)
+    wall = time.monotonic() - t0
+    if result is not None:
+        print(format_table([result]))
+        sim_s = result.series["t"][-1] + 1.0 / LoopConfig.from_file(a.params).attitude_rate if len(result.series["t"]) else 0.0
+        mode = "single process" if a.single_process else "multi-process"
+        flight = sim_timing(stats).get("wall_s", math.nan)  # the sim's own: tick 0 out to the last tick
+        kind = f"{mode}, {'wall clock' if a.real_time else 'lockstep'}"
+        if flight > 0:
+            rate = f"{sim_s:.2f} s simulated in {flight:.2f} s of flight ({sim_s / flight:.2f}x real time)"
+            print(f"{kind}: {rate}; {wall:.1f} s in all, start-up and shutdown included")
+        else:
+            print(f"{kind}: {sim_s:.2f} s simulated in {wall:.2f} s wall, start-up and shutdown included ({sim_s / wall:.2f}x real time)")
+        if not result.ok:
+            print(f"error: {result.status}", file=sys.stderr)
+            code = code or 1
+    table, same, bag = traffic(stats)
+    if bag and code != 0 and not result:
+        print(f"\nbag (what was published until the graph stopped): {bag}")
+    elif bag:
+        print("\nmessages per topic, published and recorded:\n" + table)
+        print(f"\nbag: {bag}")
+        if not same:
+            print("error: the bag does not hold every published message", file=sys.stderr)
+            code = code or 1
+        if not a.no_figures and code == 0:
+            from hexrotor_control.tools.analysis import figures, read_bag, write_tables
+
+            out = Path(a.record) / "figures" / Path(bag).name
+            out.mkdir(parents=True, exist_ok=True)
+            runs = [read_bag(bag, a.namespace)]  # the plots come from the bag, as a user's own analysis would
+            write_tables(runs, out)
+            for f in figures(runs, out):
+                print(f"figure: {f}")
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())
