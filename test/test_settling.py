@@ -90,6 +90,33 @@ def test_shtessel_gains_settle_at_constant_rate_and_under_noise(name):
     assert max(run.metrics[f"att_rms_{a}_deg"] for a in ("roll", "pitch", "yaw")) < 2.0  # and against the raw setpoint
 
 
+SLOWER_TA_SMRC = """
+/**/position_node:
+  ros__parameters:
+    ta_smrc: {a: [2.0, 2.0, 2.0], c1: [3.0, 3.0, 3.0], c2: [1.0, 1.0, 1.0]}
+"""
+
+
+@pytest.mark.parametrize("name", ["hover_noise_40s", "yaw_ramp", "circle"])
+def test_proposed_pair_settles_with_a_slower_position_law(name, tmp_path):
+    """The same checks for TA-SMRC + GA-STSMC on preset ``settling`` with a lower TA-SMRC local gain (a test overlay, not a preset).
+
+    Under ``bounded``'s TA-SMRC gains the noisy hover saturates the rotors whatever the gain
+    law (``docs/controllers.md``, "No limit cycles": a gain choice, the tuner's).
+    """
+    overlay = tmp_path / "slower.yaml"
+    overlay.write_text(SLOWER_TA_SMRC)
+    run = simulate(load(name), LoopConfig.from_file(f"settling+{overlay}", "ta_smrc", "ga_stsmc"))
+    assert run.ok, run.status
+    s = run.series
+    assert _growth(s) < 1.25
+    assert run.metrics["rotor_saturated_frac"] < 0.05 and run.metrics["limit_cycle"] == 0.0
+    tail = s["t"] >= 10.0
+    tracked = np.degrees(np.abs((s["euler"] - s["setpoint_filtered"] + np.pi) % (2 * np.pi) - np.pi))[tail]
+    assert tracked.max() < 2.0
+    assert max(run.metrics[f"att_rms_{a}_deg"] for a in ("roll", "pitch", "yaw")) < 2.0
+
+
 def test_paper_law_keeps_growing_in_the_same_hover():
     run = _fly("hover_noise_40s", "bounded")
     assert run.ok
