@@ -141,3 +141,80 @@ def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_reader
     assert dict(seen) == meta.counts
     decoded = collections.Counter(m.channel.topic for m in read_ros2_messages(str(next(bag.glob("*.mcap")))))
     assert dict(decoded) == meta.counts and decoded["/odometry"] >= n
+
+
+MULTI = """
+name: multi
+bases:
+  - {scenario: helix, samples: 3, set: {constants.r: 0.8}}
+  - {scenario: train/figure8, samples: 2}
+seed: 9
+batch_size: 2
+pairs: [[ta_smrc, ga_stsmc], [pid, pid]]
+set:
+  duration: 3.0
+  metrics.transient: 1.0
+vary:
+  vehicle.mass_scale: {uniform: [0.8, 1.2]}
+  vehicle.inertia_scale: {uniform: [0.7, 1.3], size: 3}
+  odometry_noise.angular_velocity: {uniform: [0.0, 0.01]}
+  initial_state.velocity: {normal: [0.0, 0.2], size: 3}
+"""
+
+
+def test_multi_base_campaign_batches_by_base_and_equals_one_at_a_time(tmp_path):
+    path = tmp_path / "multi.yaml"
+    path.write_text(MULTI)
+    camp = cp.load_campaign(path)
+    assert camp.spec.samples == 5 and [camp.base_of(i) for i in range(5)] == ["helix"] * 3 + ["train/figure8"] * 2
+    assert cp.tasks(camp) == [[0, 1], [2], [3, 4]]  # a batch never mixes two references
+    assert camp.sample_dict(1)["constants"]["r"] == 0.8 and "r" not in camp.sample_dict(3).get("constants", {})  # the base's own set
+    assert "base train/figure8" in camp.sample_dict(4)["description"]
+    one_by_one = cp.run_chunk(str(path), list(range(5)), batched=False)
+    batched = cp.run(path, progress=False)
+    key = lambda r: (r["position"], r["sample"])  # noqa: E731
+    for a, b in zip(sorted(one_by_one, key=key), sorted(batched, key=key)):
+        assert a["base"] == b["base"] == camp.base_of(a["sample"])
+        assert a["status"] == b["status"]
+        for k in cp.KEPT:
+            assert b[k] == pytest.approx(a[k], rel=1e-9, abs=1e-12, nan_ok=True), k
+    table = cp.table(camp, batched)
+    assert "| helix | ta_smrc | ga_stsmc | 3 |" in table and "| train/figure8 | pid | pid | 2 |" in table
+    written = cp.write(camp, batched, tmp_path / "out", k=1)
+    assert (tmp_path / "out" / "samples.csv").read_text().splitlines()[0].startswith("sample,base,position,attitude,status")
+    assert len([p for p in written if p.suffix == ".yaml"]) == 2
+    # several presets side by side: a row per (preset, pair), the worst samples per preset
+    both = cp.run(path, progress=False, params=["paper", "bounded"])
+    assert len(both) == 20 and [r["params"] for r in both[::5]] == ["paper", "paper", "bounded", "bounded"]
+    rows = cp.summary(camp, both)
+    assert [(r["params"], r["position"]) for r in rows] == [("paper", "ta_smrc"), ("paper", "pid"), ("bounded", "ta_smrc"), ("bounded", "pid")]
+    assert [r for r in both if r["params"] == "bounded"] == [{k: v for k, v in r.items()} | {"params": "bounded"} for r in batched]
+    assert "| params | position | attitude |" in cp.table(camp, both)
+    assert {p.parent.parent.name for p in cp.write(camp, both, tmp_path / "both", k=1) if p.suffix == ".yaml"} == {"paper", "bounded"}
+    with pytest.raises(FileNotFoundError, match="no parameter file"):
+        cp.run(path, progress=False, params=["nonexistent.yaml"])
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        ({"base": "helix"}, "exactly one of base"),
+        ({"samples": 4}, r"sum of the bases' samples \(5\)"),
+        ({"bases": [{"scenario": "nope", "samples": 1}]}, "cannot read the base scenario"),
+    ],
+)
+def test_bad_multi_base_campaigns_are_refused(tmp_path, change, message):
+    data = {**yaml.safe_load(MULTI), **change}
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ScenarioError, match=message):
+        cp.load_campaign(path)
+
+
+def test_shipped_train_and_validate_campaigns_cover_different_references():
+    train, val = cp.load_campaign("train"), cp.load_campaign("validate")
+    assert train.spec.seed != val.spec.seed and {b[0] for b in train.bases}.isdisjoint({b[0] for b in val.bases})
+    refs = lambda c: {str(c.scenario(first).reference) for _, first, _, _, _ in c.bases}  # noqa: E731
+    assert refs(train).isdisjoint(refs(val))
+    assert 20 <= train.spec.samples <= 60 and all(train.scenario(f).duration <= 10 for _, f, _, _, _ in train.bases)
+    assert val.spec.samples >= 200
