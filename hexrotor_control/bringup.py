@@ -169,7 +169,7 @@ class GraphSpec:
         would silently lose against the preset (e.g. ``controller``).
         """
         args = namespace_args(self.namespace) or ["--ros-args"]
-        for f in preset_paths(self.params):
+        for f in preset_paths(self.params, self.position_controller, self.attitude_controller):
             args += ["--params-file", str(f)]
         args += ["--params-file", str(self._overrides_file(node))]
         return args
@@ -426,7 +426,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
                 print(f"error: scenario did not finish within {timeout} s", file=sys.stderr)
                 code = 1
                 break
-        expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params).attitude_rate
+        expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller).attitude_rate
         if code == 0:
             drain(ex, [mon], [round(expected) if spec.lockstep else None])
     except KeyboardInterrupt:
@@ -523,7 +523,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scenario", default="helix", help="shipped scenario name or path to a scenario YAML")
     ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
     ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
-    ap.add_argument("--params", default="bounded", help="parameter preset (bounded, paper) or a ROS params YAML path")
+    ap.add_argument("--params", default="bounded", help="parameter preset (bounded, paper, tuned: the pair's own overlay) or a ROS params YAML path")
     ap.add_argument("--namespace", default="", help="namespace of every node and topic, e.g. uav1")
     ap.add_argument("--single-process", action="store_true", help="all nodes in this process, one executor")
     ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor for --single-process")
@@ -574,7 +574,8 @@ def main(argv: list[str] | None = None) -> int:
     wall = time.monotonic() - t0
     if result is not None:
         print(format_table([result]))
-        sim_s = result.series["t"][-1] + 1.0 / LoopConfig.from_file(a.params).attitude_rate if len(result.series["t"]) else 0.0
+        rate = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller).attitude_rate
+        sim_s = result.series["t"][-1] + 1.0 / rate if len(result.series["t"]) else 0.0
         mode = "single process" if a.single_process else "multi-process"
         flight = sim_timing(stats).get("wall_s", math.nan)  # the sim's own: tick 0 out to the last tick
         kind = f"{mode}, {'wall clock' if a.real_time else 'lockstep'}"

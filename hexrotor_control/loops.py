@@ -117,8 +117,11 @@ class LoopConfig:
 
     @classmethod
     def from_file(cls, path_or_name: str, position_controller: str | None = None, attitude_controller: str | None = None) -> LoopConfig:
-        """Read a parameter preset (``paper``, ``bounded``) or file, optionally overriding the laws."""
-        paths = preset_paths(path_or_name)
+        """Read a parameter preset (``paper``, ``bounded``, ``tuned``) or file, optionally overriding the laws.
+
+        ``tuned`` layers the pair's own overlay (:func:`~hexrotor_control.params.preset_paths`).
+        """
+        paths = preset_paths(path_or_name, position_controller, attitude_controller)
         pt = load_ros_params(paths, "position_node")
         at = load_ros_params(paths, "attitude_node")
         if position_controller:

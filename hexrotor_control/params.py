@@ -97,23 +97,56 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any] | None, where:
 
 
 #: Shipped parameter sets: a name -> the files layered in order (later files win, as with
-#: several ``--params-file`` arguments to a ROS node).
-PRESETS: dict[str, tuple[str, ...]] = {"paper": ("paper",), "bounded": ("paper", "bounded")}
+#: several ``--params-file`` arguments to a ROS node). ``{position}`` and ``{attitude}`` in a
+#: file name make the preset depend on the law pair: ``tuned`` is the ``bounded`` preset
+#: with each pair's own overlay from ``hexrotor-tune`` (``config/tuned/<position>_<attitude>.yaml``).
+PRESETS: dict[str, tuple[str, ...]] = {
+    "paper": ("paper",),
+    "bounded": ("paper", "bounded"),
+    "tuned": ("paper", "bounded", "tuned/{position}_{attitude}"),
+}
 
 
-def preset_paths(name_or_path: str) -> list[Path]:
-    """Files of a shipped preset name, or ``[path]`` for a path to a parameter YAML."""
+def preset_paths(name_or_path: str, position: str | None = None, attitude: str | None = None) -> list[Path]:
+    """Files of a shipped preset name for a law pair, or ``[path]`` for a path to a parameter YAML.
+
+    A preset that depends on the pair (``tuned``) takes the laws not given from its fixed
+    layers (the ``controller`` entries of ``paper.yaml``), and refuses a pair it has no
+    overlay for, naming the file and the pairs it has.
+    """
     if name_or_path in PRESETS:
-        return [config_path(n) for n in PRESETS[name_or_path]]
+        layers = PRESETS[name_or_path]
+        fixed = [config_path(n) for n in layers if "{" not in n]
+        if len(fixed) == len(layers):
+            return fixed
+        position = position or load_ros_params(fixed, "position_node").get("controller")
+        attitude = attitude or load_ros_params(fixed, "attitude_node").get("controller")
+        out = []
+        for n in layers:
+            name = n.format(position=position, attitude=attitude)
+            try:
+                out.append(config_path(name))
+            except FileNotFoundError:
+                have = sorted(str(q.relative_to(config_dir()).with_suffix("")) for q in config_dir().glob(n.format(position="*", attitude="*") + ".yaml"))
+                raise FileNotFoundError(
+                    f"preset {name_or_path!r} has no overlay for the pair {position} + {attitude}: {config_dir() / name}.yaml does not exist"
+                    f" (it has: {', '.join(have) or 'none'}); make it with hexrotor-tune --pair {position},{attitude}"
+                ) from None
+        return out
     p = Path(name_or_path)
     if not p.exists():
         raise FileNotFoundError(f"no parameter file {p}; shipped presets: {', '.join(PRESETS)}")
     return [p]
 
 
+def config_dir() -> Path:
+    """Folder of the parameter files shipped in ``hexrotor_control/config``."""
+    return Path(str(resources.files("hexrotor_control") / "config"))
+
+
 def config_path(name: str) -> Path:
     """Path of a parameter file shipped in ``hexrotor_control/config`` (``name`` without .yaml)."""
-    p = Path(str(resources.files("hexrotor_control") / "config" / f"{name}.yaml"))
+    p = config_dir() / f"{name}.yaml"
     if not p.exists():
         raise FileNotFoundError(f"no parameter file {p}")
     return p

@@ -1,0 +1,761 @@
+"""hexrotor-tune: tune one controller pair's gains on the training campaign, with Optuna.
+
+Every pair is tuned by the same procedure (``docs/tuning.md``): the same training campaign
+(``campaigns/train.yaml``) flown by the batched runner, the same objective
+(:func:`objective`), the same trial budget and the same TPE sampler seed. What is tuned, and
+within which bounds, is data (``hexrotor_control/config/tuning_space.yaml``): per law, the
+parameters with ``[lo, hi]`` and log or linear scale, each range checked against the
+parameter's declared :class:`~hexrotor_control.params.ParamSpec` range, so a law that
+declares a new parameter is tuned by naming it there.
+
+The study lives in an Optuna storage (SQLite by default), so a re-run resumes it and
+``--workers N`` processes share it. The result is one ROS parameter overlay per pair,
+``hexrotor_control/config/tuned/<position>_<attitude>.yaml``, layered after the preset the
+pair was tuned on (``bounded``): the ``tuned`` preset (:data:`hexrotor_control.params.PRESETS`).
+
+Usage::
+
+    hexrotor-tune --all --trials 120 --seed 17 --workers 2
+    hexrotor-tune --pair smc,smc --trials 120 --seed 17 --storage sqlite:///runs/tune/tune.db
+"""
+
+from __future__ import annotations
+
+import ast
+import copy
+import datetime
+import math
+import operator
+import shlex
+import sys
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from .campaign import Campaign, load_campaign, tasks
+from .scenario import ScenarioError
+
+PAIRS: tuple[tuple[str, str], ...] = (("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid"))
+NODES = {"position_node": "position", "attitude_node": "attitude"}
+
+# ----------------------------------------------------------------------------- objective
+#: Normalisation of the error terms: 0.1 m of position error and 5 deg of attitude error count 1.
+POS_SCALE, ATT_SCALE = 0.1, 5.0
+#: Per-sample cap on a normalised error (a diverged sample counts this much in both).
+CAP = 20.0
+#: Quantile of the per-sample errors that enters the objective.
+QUANTILE = 90.0
+#: Chatter: weight and scale of the rotor commands' total variation rate ((rad/s)/s, docs/metrics.md).
+TV_WEIGHT, TV_SCALE = 0.25, 2000.0
+#: Weight of the mean fraction of the time a rotor is saturated.
+SAT_WEIGHT = 2.0
+#: Weight of the fraction of samples that diverged.
+DIV_WEIGHT = 5.0
+#: The objective's terms, in the order of the docs.
+TERMS = ("position", "attitude", "chatter", "saturation", "divergence")
+#: Value of a parameter combination that is not allowed (a constraint, a law that refuses it).
+INFEASIBLE = 1000.0
+
+
+def sample_errors(results: Sequence) -> dict[str, np.ndarray]:
+    """Per sample: largest position (m) and attitude (deg) error after the transient, rotor TV rate, saturated fraction, diverged."""
+    ok = np.array([r.ok for r in results])
+    m = [r.metrics for r in results]
+    get = lambda keys: np.array([max(float(x.get(k, np.nan)) for k in keys) if r.ok else np.inf for x, r in zip(m, results)])  # noqa: E731
+    return {
+        "pos_max": get(("pos_max_x", "pos_max_y", "pos_max_z")),
+        "att_max_deg": get(("att_max_roll_deg", "att_max_pitch_deg", "att_max_yaw_deg")),
+        "tv_rate": np.array([float(x.get("rotor_tv_rate", np.nan)) if r.ok else np.nan for x, r in zip(m, results)]),
+        "saturated": np.array([float(x.get("rotor_saturated_frac", np.nan)) if r.ok else 1.0 for x, r in zip(m, results)]),
+        "diverged": ~ok,
+    }
+
+
+def objective(errors: Mapping[str, np.ndarray]) -> dict[str, float]:
+    """The one objective of every pair (lower is better), with its terms; ``docs/tuning.md`` states it.
+
+    ``J = q90(min(e_p / 0.1 m, 20)) + q90(min(e_a / 5 deg, 20)) + 0.25 mean(min(TV / 2000, 20))
+    + 2 mean(saturated) + 5 diverged``, where per sample e_p and e_a are the largest per-axis
+    max position and attitude errors after the transient, TV the rotor commands' total
+    variation rate and saturated the fraction of the time a rotor is at a limit; a diverged
+    sample counts 20 in both error terms, its TV as the cap, saturated 1.
+    """
+    div = np.asarray(errors["diverged"], dtype=bool)
+    ep = np.where(div, CAP, np.minimum(np.nan_to_num(errors["pos_max"] / POS_SCALE, nan=CAP), CAP))
+    ea = np.where(div, CAP, np.minimum(np.nan_to_num(errors["att_max_deg"] / ATT_SCALE, nan=CAP), CAP))
+    tv = np.where(div, CAP, np.minimum(np.nan_to_num(errors["tv_rate"] / TV_SCALE, nan=CAP), CAP))
+    terms = {
+        "position": float(np.percentile(ep, QUANTILE)),
+        "attitude": float(np.percentile(ea, QUANTILE)),
+        "chatter": TV_WEIGHT * float(np.mean(tv)),
+        "saturation": SAT_WEIGHT * float(np.mean(np.nan_to_num(errors["saturated"], nan=1.0))),
+        "divergence": DIV_WEIGHT * float(np.mean(div)),
+    }
+    return {"objective": sum(terms.values()), **terms}
+
+
+# ----------------------------------------------------------------------------- search space
+@dataclass(frozen=True)
+class Dim:
+    """One tuned dimension: a scalar parameter, or one axis group of a 3-vector (``xy`` and ``z``, or all three)."""
+
+    node: str  # position_node | attitude_node
+    group: str  # ta_smrc, ga_stsmc, smc, pid, command_filter, ...
+    param: str
+    lo: float
+    hi: float
+    log: bool
+    integer: bool
+    axes: tuple[int, ...] | None  # components of a vector parameter set by this dimension; None for a scalar
+    suffix: str = ""
+
+    @property
+    def name(self) -> str:
+        """The Optuna parameter name, e.g. ``attitude.smc.K`` or ``position.ta_smrc.c1_xy``."""
+        return f"{NODES[self.node]}.{self.group}.{self.param}{self.suffix}"
+
+
+AXES = {"xy_z": (("_xy", (0, 1)), ("_z", (2,))), "xyz": (("_x", (0,)), ("_y", (1,)), ("_z", (2,))), "all": (("", (0, 1, 2)),)}
+
+
+@dataclass
+class Space:
+    """What is tuned for one pair: dimensions, fixed values, constraints, and the preset it is layered on."""
+
+    pair: tuple[str, str]
+    preset: str
+    campaign: str
+    dims: list[Dim]
+    fixed: dict[str, dict[str, dict[str, Any]]]  # node -> group -> name -> value
+    constraints: list[tuple[str, str, str]]  # (node, group, expression)
+    source: Path | None = None
+    choices: dict[str, tuple[str, str, str, tuple]] = field(default_factory=dict)  # categorical: name -> (node, group, param, values)
+
+    def groups(self) -> list[tuple[str, str]]:
+        """The (node, group) pairs this space touches."""
+        out = [(d.node, d.group) for d in self.dims] + [(n, g) for n, gs in self.fixed.items() for g in gs]
+        out += [(n, g) for n, g, _, _ in self.choices.values()]
+        return list(dict.fromkeys(out))
+
+
+class SpaceError(ValueError):
+    """The search space file is invalid (names the entry)."""
+
+
+def space_path() -> Path:
+    """The shipped search space, ``hexrotor_control/config/tuning_space.yaml``."""
+    from hexrotor_control.params import config_dir
+
+    return config_dir() / "tuning_space.yaml"
+
+
+def _specs() -> dict[str, dict[str, dict[str, Any]]]:
+    from hexrotor_control.loops import attitude_groups, position_groups
+
+    return {
+        "position_node": {g: {s.name: s for s in specs} for g, specs in position_groups().items()},
+        "attitude_node": {g: {s.name: s for s in specs} for g, specs in attitude_groups().items()},
+    }
+
+
+def _applies(node: str, group: str, pair: tuple[str, str]) -> bool:
+    """A law's group is tuned for the pairs that fly that law; a group that is not a law's (``command_filter``) for every pair."""
+    from hexrotor_control.loops import ATTITUDE_CONTROLLERS, POSITION_CONTROLLERS
+
+    laws = POSITION_CONTROLLERS if node == "position_node" else ATTITUDE_CONTROLLERS
+    own = pair[0] if node == "position_node" else pair[1]
+    return group not in laws or group == own
+
+
+def load_space(pair: tuple[str, str], path: str | Path | None = None) -> Space:
+    """The search space of ``pair`` from a space file (default: the shipped one), every range checked against its ParamSpec."""
+    path = Path(path) if path else space_path()
+    try:
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise SpaceError(f"cannot read the search space {path}: {exc}") from None
+    if not isinstance(doc, dict):
+        raise SpaceError(f"{path}: top level must be a mapping")
+    unknown = sorted(set(doc) - {"preset", "campaign", "position_node", "attitude_node", "constraints"})
+    if unknown:
+        raise SpaceError(f"{path}: unknown key(s) {unknown}; known: preset, campaign, position_node, attitude_node, constraints")
+    specs = _specs()
+    dims: list[Dim] = []
+    fixed: dict[str, dict[str, dict[str, Any]]] = {}
+    choices: dict[str, tuple[str, str, str, tuple]] = {}
+    for node in NODES:
+        for group, entries in (doc.get(node) or {}).items():
+            if group not in specs[node]:
+                raise SpaceError(f"{path}: {node}.{group}: no such parameter group; known: {sorted(specs[node])}")
+            if not _applies(node, group, pair):
+                continue
+            for name, entry in (entries or {}).items():
+                where = f"{path}: {node}.{group}.{name}"
+                spec = specs[node][group].get(name)
+                if spec is None:
+                    raise SpaceError(f"{where}: no such parameter; {group} declares {sorted(specs[node][group])}")
+                if not isinstance(entry, dict):
+                    raise SpaceError(f"{where}: give {{range: [lo, hi], log: bool}}, {{choices: [...]}} or {{value: v}}")
+                if "value" in entry:
+                    try:
+                        value = spec.check(entry["value"], group)
+                    except ValueError as exc:
+                        raise SpaceError(f"{where}: {exc}") from None
+                    fixed.setdefault(node, {}).setdefault(group, {})[name] = list(value) if isinstance(value, tuple) else value
+                    continue
+                if "choices" in entry:
+                    values = tuple(entry["choices"])
+                    for v in values:
+                        try:
+                            spec.check(v, group)
+                        except ValueError as exc:
+                            raise SpaceError(f"{where}: {exc}") from None
+                    choices[f"{NODES[node]}.{group}.{name}"] = (node, group, name, values)
+                    continue
+                dims += _dims(where, node, group, spec, entry)
+    constraints = []
+    for key, exprs in (doc.get("constraints") or {}).items():
+        node, _, group = str(key).partition(".")
+        if node not in NODES or group not in specs[node]:
+            raise SpaceError(f"{path}: constraints.{key}: give <node>.<group>, e.g. attitude_node.ga_stsmc")
+        for e in exprs:
+            _check_expression(str(e), set(specs[node][group]), f"{path}: constraints.{key}")
+            if _applies(node, group, pair):
+                constraints.append((node, group, str(e)))
+    if not dims and not choices:
+        raise SpaceError(f"{path}: nothing to tune for the pair {pair[0]} + {pair[1]}")
+    return Space(tuple(pair), str(doc.get("preset", "bounded")), str(doc.get("campaign", "train")), dims, fixed, constraints, path, choices)
+
+
+def _dims(where: str, node: str, group: str, spec: Any, entry: dict) -> list[Dim]:  # noqa: ANN401
+    extra = sorted(set(entry) - {"range", "log", "axes"})
+    if extra:
+        raise SpaceError(f"{where}: unknown key(s) {extra}; known: range, log, axes (or choices, value)")
+    rng = entry.get("range")
+    if not (isinstance(rng, (list, tuple)) and len(rng) == 2 and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in rng)):
+        raise SpaceError(f"{where}: range must be [lo, hi], got {rng!r}")
+    lo, hi = float(rng[0]), float(rng[1])
+    log = bool(entry.get("log", False))
+    d = spec.default
+    if isinstance(d, (bool, str)):
+        raise SpaceError(f"{where}: {spec.name} is a {type(d).__name__}: give {{choices: [...]}} or {{value: ...}}, not a range")
+    if not lo < hi:
+        raise SpaceError(f"{where}: range [{lo:g}, {hi:g}] needs lo < hi")
+    if lo < spec.lo or hi > spec.hi:
+        raise SpaceError(f"{where}: range [{lo:g}, {hi:g}] is outside the parameter's declared range [{spec.lo:g}, {spec.hi:g}]")
+    if log and lo <= 0:
+        raise SpaceError(f"{where}: a log range needs lo > 0, got {lo:g}")
+    integer = isinstance(d, int)
+    if isinstance(d, tuple):
+        if len(d) != 3:
+            raise SpaceError(f"{where}: only 3-vectors can be tuned by axes")
+        axes = entry.get("axes", "xy_z")
+        if axes not in AXES:
+            raise SpaceError(f"{where}: axes must be one of {sorted(AXES)}, got {axes!r}")
+        return [Dim(node, group, spec.name, lo, hi, log, False, comps, suffix) for suffix, comps in AXES[axes]]
+    if "axes" in entry:
+        raise SpaceError(f"{where}: axes is for a vector parameter; {spec.name} is a scalar")
+    return [Dim(node, group, spec.name, lo, hi, log, integer, None)]
+
+
+_OPS = {
+    ast.Add: operator.add,
+    ast.Sub: operator.sub,
+    ast.Mult: operator.mul,
+    ast.Div: operator.truediv,
+    ast.Pow: operator.pow,
+    ast.USub: operator.neg,
+    ast.Lt: operator.lt,
+    ast.LtE: operator.le,
+    ast.Gt: operator.gt,
+    ast.GtE: operator.ge,
+}
+
+
+def _check_expression(text: str, names: set[str], where: str) -> None:
+    try:
+        tree = ast.parse(text, mode="eval")
+    except SyntaxError as exc:
+        raise SpaceError(f"{where}: {text!r} is not an expression: {exc.msg}") from None
+    if not isinstance(tree.body, ast.Compare):
+        raise SpaceError(f"{where}: {text!r} must be a comparison, e.g. 'k2_init > k1_init**2/4'")
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Name) and node.id not in names:
+            raise SpaceError(f"{where}: {text!r} names {node.id!r}, not a parameter of the group ({sorted(names)})")
+        if not isinstance(node, (ast.Expression, ast.Compare, ast.BinOp, ast.UnaryOp, ast.Name, ast.Constant, ast.Load, *_OPS)):
+            raise SpaceError(f"{where}: {text!r}: only numbers, parameter names, + - * / ** and comparisons are allowed")
+
+
+def holds(text: str, values: Mapping[str, Any]) -> bool:
+    """Evaluate a constraint (a comparison of arithmetic on a group's scalar parameters)."""
+
+    def ev(n: ast.AST) -> Any:  # noqa: ANN401
+        if isinstance(n, ast.Expression):
+            return ev(n.body)
+        if isinstance(n, ast.Constant):
+            return n.value
+        if isinstance(n, ast.Name):
+            return values[n.id]
+        if isinstance(n, ast.UnaryOp):
+            return _OPS[type(n.op)](ev(n.operand))
+        if isinstance(n, ast.BinOp):
+            return _OPS[type(n.op)](ev(n.left), ev(n.right))
+        if isinstance(n, ast.Compare):
+            left = ev(n.left)
+            for op, right in zip(n.ops, n.comparators):
+                r = ev(right)
+                if not _OPS[type(op)](left, r):
+                    return False
+                left = r
+            return True
+        raise SpaceError(f"constraint {text!r}: unsupported {type(n).__name__}")
+
+    return bool(ev(ast.parse(text, mode="eval")))
+
+
+# ----------------------------------------------------------------------------- trees
+def base_trees(space: Space) -> dict[str, dict]:
+    """The ``ros__parameters`` trees of both nodes under the preset the pair is tuned on, with the pair's laws."""
+    from hexrotor_control.params import load_ros_params, preset_paths
+
+    paths = preset_paths(space.preset, *space.pair)
+    trees = {node: load_ros_params(paths, node) for node in NODES}
+    trees["position_node"]["controller"], trees["attitude_node"]["controller"] = space.pair
+    return trees
+
+
+def overrides(space: Space, values: Mapping[str, Any], trees: Mapping[str, dict]) -> dict[str, dict[str, dict[str, Any]]]:
+    """The tuned and fixed values as ``node -> group -> name -> value`` (vectors completed from the base trees)."""
+    from hexrotor_control.params import resolve
+
+    specs = _specs()
+    out: dict[str, dict[str, dict[str, Any]]] = {}
+    for node, groups in space.fixed.items():
+        for group, entries in groups.items():
+            out.setdefault(node, {}).setdefault(group, {}).update(entries)
+    for d in space.dims:
+        if d.name not in values:
+            continue
+        g = out.setdefault(d.node, {}).setdefault(d.group, {})
+        v = values[d.name]
+        if d.axes is None:
+            g[d.param] = int(v) if d.integer else float(v)
+        else:
+            if d.param not in g:
+                base = resolve(tuple(specs[d.node][d.group].values()), (trees[d.node].get(d.group) or {}), d.group)[d.param]
+                g[d.param] = [float(x) for x in base]
+            for i in d.axes:
+                g[d.param][i] = float(v)
+    for name, (node, group, param, _) in space.choices.items():
+        if name in values:
+            out.setdefault(node, {}).setdefault(group, {})[param] = values[name]
+    return out
+
+
+def start_values(space: Space) -> dict[str, Any]:
+    """The base preset's values of the tuned dimensions (an axis group of a vector takes the mean of its components), clipped into the ranges."""
+    from hexrotor_control.params import resolve
+
+    trees = base_trees(space)
+    specs = _specs()
+    out: dict[str, Any] = {}
+    for d in space.dims:
+        v = resolve(tuple(specs[d.node][d.group].values()), trees[d.node].get(d.group) or {}, d.group)[d.param]
+        x = float(np.mean([v[i] for i in d.axes])) if d.axes is not None else float(v)
+        x = min(max(x, d.lo), d.hi)
+        out[d.name] = int(round(x)) if d.integer else x
+    for name, (node, group, param, values) in space.choices.items():
+        v = resolve(tuple(specs[node][group].values()), trees[node].get(group) or {}, group)[param]
+        out[name] = v if v in values else values[0]
+    return out
+
+
+def _merged(trees: Mapping[str, dict], over: Mapping[str, dict]) -> dict[str, dict]:
+    from hexrotor_control.params import _merge
+
+    out = {}
+    for node, tree in trees.items():
+        t = copy.deepcopy(dict(tree))
+        _merge(t, over.get(node, {}))
+        out[node] = t
+    return out
+
+
+# ----------------------------------------------------------------------------- evaluation
+_CACHE: dict[str, tuple[Campaign, list[list]]] = {}
+
+
+def _campaign(name: str) -> tuple[Campaign, list[list]]:
+    """The training campaign and its scenarios, batched by base (built once per process)."""
+    if name not in _CACHE:
+        camp = load_campaign(name)
+        _CACHE[name] = (camp, [[camp.scenario(i) for i in idx] for idx in tasks(camp)])
+    return _CACHE[name]
+
+
+def evaluate(space: Space, values: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """Fly the training campaign with the base preset overlaid by ``values`` (None: the base preset itself).
+
+    Returns the objective and its terms, and ``infeasible`` (the reason) when a constraint
+    fails or a law refuses the combination: then the objective is :data:`INFEASIBLE`.
+    """
+    from hexrotor_control.loops import AttitudeLoop, LoopConfig, PositionLoop
+
+    from .campaign import fly
+    from .vehicle import nominal_airframe
+
+    trees = base_trees(space)
+    over = overrides(space, values or {}, trees) if values is not None else {}
+    merged = _merged(trees, over)
+    for node, group, expr in space.constraints:
+        from hexrotor_control.params import resolve
+
+        vals = resolve(tuple(_specs()[node][group].values()), merged[node].get(group) or {}, group)
+        if not holds(expr, vals):
+            return {"objective": INFEASIBLE, "infeasible": f"{node}.{group}: {expr} does not hold"}
+    try:
+        cfg = LoopConfig.from_trees(merged["position_node"], merged["attitude_node"])
+        PositionLoop(cfg, nominal_airframe())
+        AttitudeLoop(cfg, nominal_airframe())
+    except ValueError as exc:
+        return {"objective": INFEASIBLE, "infeasible": str(exc)}
+    camp, batches = _campaign(space.campaign)
+    results = [r for scenarios in batches for r in fly(scenarios, cfg)]
+    err = sample_errors(results)
+    out: dict[str, Any] = objective(err)
+    out["success"] = float(np.mean((~err["diverged"]) & (err["pos_max"] <= camp.spec.success.pos_max) & (err["att_max_deg"] <= camp.spec.success.att_max_deg)))
+    out["samples"] = len(results)
+    return out
+
+
+# ----------------------------------------------------------------------------- the study
+def _optuna():  # noqa: ANN202
+    try:
+        import optuna
+    except ImportError:
+        raise SystemExit("hexrotor-tune needs Optuna: pip install optuna (requirements.txt)") from None
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    return optuna
+
+
+def storage(url: str):  # noqa: ANN201
+    """An Optuna storage for ``url``; SQLite waits for its lock instead of failing when workers write at once."""
+    optuna = _optuna()
+    if url.startswith("sqlite:///"):
+        Path(url.removeprefix("sqlite:///")).parent.mkdir(parents=True, exist_ok=True)
+        return optuna.storages.RDBStorage(url, engine_kwargs={"connect_args": {"timeout": 60}})
+    return url
+
+
+def _signature(space: Space) -> dict:
+    return {
+        "pair": list(space.pair),
+        "preset": space.preset,
+        "campaign": space.campaign,
+        "dims": [[d.name, d.lo, d.hi, d.log] for d in space.dims],
+        "choices": {k: list(v[3]) for k, v in space.choices.items()},
+        "fixed": space.fixed,
+        "constraints": [list(c) for c in space.constraints],
+    }
+
+
+def open_study(space: Space, url: str, name: str, seed: int):  # noqa: ANN201
+    """Create or load the study; refuse to resume a study made with another space, preset or campaign."""
+    import warnings
+
+    optuna = _optuna()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)  # multivariate TPE: experimental in name only since Optuna 2.2
+        sampler = optuna.samplers.TPESampler(seed=seed, multivariate=True, constant_liar=True)
+    study = optuna.create_study(study_name=name, storage=storage(url), direction="minimize", load_if_exists=True, sampler=sampler)
+    sig = _signature(space)
+    have = study.user_attrs.get("space")
+    if have is None:
+        study.set_user_attr("space", sig)
+        study.set_user_attr("seed", seed)
+        study.set_user_attr("preset_objective", evaluate(space, None))  # the preset's own gains, the reference of the result
+        study.enqueue_trial(start_values(space), user_attrs={"start": True})  # trial 0: the preset's gains, as near as the space gets
+    elif have != sig:
+        raise SpaceError(f"study {name!r} in {url} was made with another search space, preset or campaign; give another --study-name or --storage")
+    elif study.user_attrs.get("seed") != seed:
+        raise SpaceError(f"study {name!r} in {url} was made with seed {study.user_attrs.get('seed')}, not {seed}")
+    return study
+
+
+def _finished(study) -> list:  # noqa: ANN001
+    optuna = _optuna()
+    return [
+        t
+        for t in study.get_trials(deepcopy=False)
+        if t.state in (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.FAIL, optuna.trial.TrialState.PRUNED)
+    ]
+
+
+def _suggest(trial, space: Space) -> dict[str, Any]:  # noqa: ANN001
+    values: dict[str, Any] = {}
+    for d in space.dims:
+        values[d.name] = trial.suggest_int(d.name, int(d.lo), int(d.hi), log=d.log) if d.integer else trial.suggest_float(d.name, d.lo, d.hi, log=d.log)
+    for name, (_, _, _, vals) in space.choices.items():
+        values[name] = trial.suggest_categorical(name, list(vals))
+    return values
+
+
+def _objective(space: Space):  # noqa: ANN202
+    def run(trial) -> float:  # noqa: ANN001
+        out = evaluate(space, _suggest(trial, space))
+        for k, v in out.items():
+            if k != "objective":
+                trial.set_user_attr(k, v)
+        return out["objective"]
+
+    return run
+
+
+def optimize(space: Space, url: str, name: str, seed: int, trials: int, progress: bool = True, position: int = 0) -> None:
+    """Run trials in this process until the study has ``trials`` finished ones (resumes a stored study)."""
+    optuna = _optuna()
+    study = open_study(space, url, name, seed)
+    done = len(_finished(study))
+    if done >= trials:
+        return
+    from tqdm import tqdm
+
+    bar = tqdm(total=trials, initial=done, desc=f"{space.pair[0]}+{space.pair[1]}", unit="trial", disable=not progress, position=position, dynamic_ncols=True)
+    states = (optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.FAIL, optuna.trial.TrialState.PRUNED)
+
+    def tick(study, trial) -> None:  # noqa: ANN001
+        bar.n = min(len(_finished(study)), trials)
+        best = study.best_value if any(t.state == optuna.trial.TrialState.COMPLETE for t in study.get_trials(deepcopy=False)) else math.nan
+        bar.set_postfix_str(f"best {best:.3f}")
+        bar.refresh()
+
+    study.optimize(_objective(space), n_trials=trials - done, callbacks=[optuna.study.MaxTrialsCallback(trials, states=states), tick])
+    bar.close()
+
+
+def _worker(space: Space, url: str, name: str, seed: int, trials: int) -> None:
+    optimize(space, url, name, seed, trials, progress=False)
+
+
+def run_study(space: Space, url: str, name: str, seed: int, trials: int, workers: int = 1, progress: bool = True) -> Any:  # noqa: ANN401
+    """Optimise with ``workers`` processes sharing the study; returns the study."""
+    study = open_study(space, url, name, seed)  # made (and its start trial queued) once, before the workers
+    if workers <= 1:
+        optimize(space, url, name, seed, trials, progress)
+        return study
+    import multiprocessing as mp
+    import time
+    from concurrent.futures import ProcessPoolExecutor
+
+    from tqdm import tqdm
+
+    bar = tqdm(
+        total=trials,
+        initial=min(len(_finished(study)), trials),
+        desc=f"{space.pair[0]}+{space.pair[1]}",
+        unit="trial",
+        disable=not progress,
+        dynamic_ncols=True,
+    )
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
+        futures = [pool.submit(_worker, space, url, name, seed, trials) for _ in range(workers)]
+        while not all(f.done() for f in futures):
+            time.sleep(1.0)
+            bar.n = min(len(_finished(study)), trials)
+            bar.refresh()
+        for f in futures:
+            f.result()
+    bar.n = min(len(_finished(study)), trials)
+    bar.close()
+    return study
+
+
+def budget_trials(study, trials: int) -> list:  # noqa: ANN001
+    """The first ``trials`` finished trials by number (the budget, even if parallel workers ran one more)."""
+    return sorted(_finished(study), key=lambda t: t.number)[:trials]
+
+
+def best_trial(study, trials: int):  # noqa: ANN001, ANN201
+    """The best completed trial within the budget."""
+    optuna = _optuna()
+    done = [t for t in budget_trials(study, trials) if t.state == optuna.trial.TrialState.COMPLETE and t.value is not None]
+    if not done:
+        raise RuntimeError("no trial completed")
+    return min(done, key=lambda t: (t.value, t.number))
+
+
+# ----------------------------------------------------------------------------- output
+def overlay_path(pair: Sequence[str], folder: str | Path | None = None) -> Path:
+    """``<folder>/<position>_<attitude>.yaml`` (default folder: ``hexrotor_control/config/tuned``)."""
+    from hexrotor_control.params import config_dir
+
+    return Path(folder or config_dir() / "tuned") / f"{pair[0]}_{pair[1]}.yaml"
+
+
+def _round(v: Any) -> Any:  # noqa: ANN401
+    if isinstance(v, float):
+        return float(f"{v:.6g}")
+    if isinstance(v, list):
+        return [_round(x) for x in v]
+    if isinstance(v, dict):
+        return {k: _round(x) for k, x in v.items()}
+    return v
+
+
+def overlay(space: Space, values: Mapping[str, Any]) -> dict:
+    """The ROS parameter overlay: ``/**/position_node`` and ``/**/attitude_node`` with the pair's laws and tuned values."""
+    trees = base_trees(space)
+    over = _round(overrides(space, values, trees))
+    doc = {}
+    for node in NODES:
+        params: dict[str, Any] = {"controller": space.pair[0] if node == "position_node" else space.pair[1]}
+        params.update(over.get(node, {}))
+        doc[f"/**/{node}"] = {"ros__parameters": params}
+    return doc
+
+
+def write_overlay(space: Space, study, trials: int, seed: int, command: str, folder: str | Path | None = None) -> tuple[Path, dict]:  # noqa: ANN001
+    """Write the pair's overlay with a header (command, budget, seed, objective, date); returns its path and the best values."""
+    best = best_trial(study, trials)
+    start_value = study.user_attrs.get("preset_objective", {}).get("objective", math.nan)
+    values = {**best.params}
+    doc = overlay(space, values)
+    camp, _ = _campaign(space.campaign)
+    layers = " + ".join(f"{p}.yaml" for p in ("paper", "bounded")[: 1 + (space.preset == "bounded")]) if space.preset in ("paper", "bounded") else space.preset
+    date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    terms = ", ".join(f"{k} {best.user_attrs[k]:.3f}" for k in TERMS if k in best.user_attrs)
+    header = [
+        f"# Tuned gains of the pair {space.pair[0]} + {space.pair[1]}: an overlay on the `{space.preset}` preset",
+        f"# ({layers} + this file; --params tuned picks it for this pair). Generated, do not edit: docs/tuning.md.",
+        f"# Command: {command}",
+        f"# Campaign: {space.campaign} ({camp.spec.samples} samples); search space: {space.source.name if space.source else '-'}",
+        f"# Budget: {trials} trials, TPE sampler seed {seed}; best: trial {best.number}",
+        f"# Objective (docs/tuning.md, lower is better): {best.value:.4f} ({terms}); the {space.preset} preset's gains: {start_value:.4f}",
+        f"# Training success (0.1 m / 5 deg after the transient): {best.user_attrs.get('success', math.nan):.1%}",
+        f"# Date: {date}",
+    ]
+    path = overlay_path(space.pair, folder)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text("\n".join(header) + "\n" + yaml.safe_dump(doc, sort_keys=False, default_flow_style=None), encoding="utf-8")
+    return path, {"best": best, "start": start_value}
+
+
+def plot_history(space: Space, study, trials: int, out: Path) -> Path:  # noqa: ANN001
+    """The study's objective per trial and best so far (as Optuna's optimisation history), log scale."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    done = [t for t in budget_trials(study, trials) if t.value is not None]
+    n = np.array([t.number for t in done])
+    v = np.array([t.value for t in done])
+    fig, ax = plt.subplots(figsize=(7, 4))
+    feasible = v < INFEASIBLE
+    ax.scatter(n[feasible], v[feasible], s=12, color="C0", alpha=0.6, label="trial")
+    if (~feasible).any():
+        ax.scatter(
+            n[~feasible],
+            np.full((~feasible).sum(), v[feasible].max() if feasible.any() else INFEASIBLE),
+            s=12,
+            marker="x",
+            color="C3",
+            label="infeasible (not to scale)",
+        )
+    ax.step(n, np.minimum.accumulate(v), where="post", color="C1", label="best so far")
+    start = study.user_attrs.get("preset_objective", {}).get("objective")
+    if start is not None:
+        ax.axhline(start, color="k", ls=":", lw=1, label=f"{space.preset} preset's gains")
+    ax.set_yscale("log")
+    ax.set_xlabel("trial")
+    ax.set_ylabel("objective (docs/tuning.md)")
+    ax.set_title(f"{space.pair[0]} + {space.pair[1]}: {len(done)} trials, TPE seed {study.user_attrs.get('seed')}")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"history_{space.pair[0]}_{space.pair[1]}.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _pairs(text: str) -> list[tuple[str, str]]:
+    out = []
+    for item in text.split("|") if "|" in text else [text]:
+        parts = [p.strip() for p in item.replace("+", ",").split(",") if p.strip()]
+        if len(parts) != 2:
+            raise SpaceError(f"--pair wants position,attitude (e.g. ta_smrc,ga_stsmc), got {item!r}")
+        out.append((parts[0], parts[1]))
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point ``hexrotor-tune``."""
+    import argparse
+
+    ap = argparse.ArgumentParser(prog="hexrotor-tune", description=__doc__.split("\n\n")[0])
+    which = ap.add_mutually_exclusive_group(required=True)
+    which.add_argument("--pair", help="position,attitude laws, e.g. ta_smrc,ga_stsmc (several: 'smc,smc|pid,pid')")
+    which.add_argument("--all", action="store_true", help="the three pairs ta_smrc,ga_stsmc, smc,smc and pid,pid, one after the other")
+    ap.add_argument("--trials", type=int, default=100, help="trial budget per pair, the start trial (the preset's gains) included")
+    ap.add_argument("--seed", type=int, default=17, help="TPE sampler seed (the same for every pair)")
+    ap.add_argument("--space", help="search space file (default: hexrotor_control/config/tuning_space.yaml)")
+    ap.add_argument("--campaign", help="training campaign (default: the space file's, 'train')")
+    ap.add_argument("--storage", default="sqlite:///runs/tune/tune.db", help="Optuna storage URL (SQLite by default; any RDB or journal URL Optuna takes)")
+    ap.add_argument("--study-name", default="{position}_{attitude}", help="study name; {position} and {attitude} are the pair's laws")
+    ap.add_argument("--workers", type=int, default=1, help="processes sharing each study (trials in parallel)")
+    ap.add_argument("--out", help="folder of the overlays (default: hexrotor_control/config/tuned)")
+    ap.add_argument("--plots", default="runs/tune", help="folder of the best-so-far plots and summary.md")
+    ap.add_argument("--no-progress", action="store_true")
+    a = ap.parse_args(argv)
+    if a.trials < 1:
+        ap.error("--trials must be >= 1")
+    command = "hexrotor-tune " + " ".join(shlex.quote(x) for x in (sys.argv[1:] if argv is None else argv))
+    try:
+        pairs = list(PAIRS) if a.all else _pairs(a.pair)
+        spaces = [load_space(p, a.space) for p in pairs]
+        for s in spaces:
+            if a.campaign:
+                s.campaign = a.campaign
+            load_campaign(s.campaign)
+            base_trees(s)  # the preset must exist for the pair
+        rows = []
+        for s in spaces:
+            name = a.study_name.format(position=s.pair[0], attitude=s.pair[1])
+            if len(spaces) > 1 and "{" not in a.study_name:
+                name = f"{name}_{s.pair[0]}_{s.pair[1]}"
+            study = run_study(s, a.storage, name, a.seed, a.trials, a.workers, not a.no_progress)
+            path, info = write_overlay(s, study, a.trials, a.seed, command, a.out)
+            plot = plot_history(s, study, a.trials, Path(a.plots))
+            best = info["best"]
+            success = best.user_attrs.get("success", math.nan)
+            print(f"{s.pair[0]} + {s.pair[1]}: objective {info['start']:.4f} ({s.preset} preset) -> {best.value:.4f} (trial {best.number} of {a.trials})")
+            print(f"training success {success:.1%}")
+            print(f"written: {path}\nwritten: {plot}")
+            rows.append((s, best, info["start"], path))
+        summary = Path(a.plots) / "summary.md"
+        lines = [
+            "# hexrotor-tune",
+            "",
+            f"Command: `{command}`",
+            "",
+            "| position | attitude | objective, preset's gains | objective, tuned | " + " | ".join(TERMS) + " | training success | best trial | overlay |",
+            "|---" * 12 + "|",
+        ]
+        for s, best, start, path in rows:
+            u = best.user_attrs
+            terms = " | ".join(f"{u.get(k, math.nan):.3f}" for k in TERMS)
+            head = f"| {s.pair[0]} | {s.pair[1]} | {start:.3f} | {best.value:.3f} | {terms}"
+            lines.append(f"{head} | {u.get('success', math.nan):.1%} | {best.number} | `{path.name}` |")
+        summary.parent.mkdir(parents=True, exist_ok=True)
+        summary.write_text("\n".join(lines) + "\n", encoding="utf-8")
+        print(f"written: {summary}")
+    except (SpaceError, ScenarioError, FileNotFoundError, RuntimeError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
