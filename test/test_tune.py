@@ -3,9 +3,9 @@
 import pytest
 import yaml
 
-from hexrotor_control.loops import LoopConfig
-from hexrotor_control.params import config_dir, load_ros_params, preset_paths
-from hexrotor_sim import tune
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.laws.params import config_dir, load_ros_params, preset_paths
+from hexrotor_control.tools import tune
 
 optuna = pytest.importorskip("optuna")
 
@@ -15,7 +15,7 @@ bases:
   - {scenario: train/figure8, samples: 2}
   - {scenario: train/climb_yaw, samples: 1, set: {disturbance.acceleration: [0.3, 0.0, 0.2]}}
 seed: 5
-pairs: [[smc, smc]]
+pairs: [[ta_smrc, ga_stsmc]]
 set:
   duration: 3.0
   metrics.transient: 1.0
@@ -27,12 +27,15 @@ vary:
 SPACE = """
 preset: bounded
 campaign: {campaign}
-attitude_node:
+position_node:
+  ta_smrc:
+    c1: {{range: [0.5, 12.0], log: true}}
+    a: {{range: [0.5, 20.0], log: true}}
   smc:
-    c: {{range: [2.0, 40.0], log: true}}
-    K: {{range: [0.5, 20.0], log: true, axes: all}}
+    lam: {{range: [0.5, 12.0], log: true}}
+attitude_node:
   ga_stsmc:
-    c3: {{range: [2.0, 40.0], log: true}}
+    c3: {{range: [2.0, 40.0], log: true, axes: all}}
 """
 
 SHIPPED = sorted(config_dir().glob("tuned/*.yaml"))
@@ -107,33 +110,41 @@ def test_objective_counts_divergence_and_caps_each_sample():
 
 
 def test_tuner_on_a_small_budget_improves_on_the_preset_and_a_rerun_resumes(tiny, tmp_path):
-    space = tune.load_space(("smc", "smc"), tiny)
-    assert [d.name for d in space.dims] == ["attitude.smc.c_xy", "attitude.smc.c_z", "attitude.smc.K"]
+    space = tune.load_space(("ta_smrc", "ga_stsmc"), tiny)
+    assert [d.name for d in space.dims] == [
+        "position.ta_smrc.c1_xy",
+        "position.ta_smrc.c1_z",
+        "position.ta_smrc.a_xy",
+        "position.ta_smrc.a_z",
+        "attitude.ga_stsmc.c3",
+    ]  # smc's group is not this pair's
     url = f"sqlite:///{tmp_path / 'study.db'}"
     study = tune.run_study(space, url, "s", seed=3, trials=6, progress=False)
-    first = [t.params for t in tune.budget_trials(study, 6)]
-    assert len(first) == 6 and first[0] == tune.start_values(space)  # trial 0: the preset's gains
+    first = tune.budget_trials(study, 6)
+    assert len(first) == 6 and first[0].params == tune.start_values(space)  # trial 0: the preset's gains, as near as the space gets
+    assert first[0].params["position.ta_smrc.a_xy"] == pytest.approx(4.5)  # a = (6, 3, 2): the mean of x and y
     preset = study.user_attrs["preset_objective"]["objective"]
     best = tune.best_trial(study, 6)
-    assert best.value < preset  # bounded SMC limit-cycles on this campaign: six trials do better
+    assert best.number > 0 and best.value < min(preset, first[0].value)  # a sampled trial beats the preset's gains
     # a re-run with a larger budget continues the stored study: the first six trials are kept
     again = tune.run_study(space, url, "s", seed=3, trials=8, progress=False)
     trials = tune.budget_trials(again, 8)
-    assert len(trials) == 8 and [t.params for t in trials[:6]] == first
+    assert len(trials) == 8 and [t.params for t in trials[:6]] == [t.params for t in first]
     # one worker and a seed: the same trials again in a fresh study
     other = tune.run_study(space, f"sqlite:///{tmp_path / 'other.db'}", "s", seed=3, trials=6, progress=False)
-    assert [t.params for t in tune.budget_trials(other, 6)] == first
+    assert [t.params for t in tune.budget_trials(other, 6)] == [t.params for t in first]
     with pytest.raises(tune.SpaceError, match="seed"):
         tune.open_study(space, url, "s", seed=4)
     # the overlay: both nodes' sections, the pair's laws, the tuned values over the preset
     path, info = tune.write_overlay(space, again, 8, 3, "hexrotor-tune --test", tmp_path / "tuned")
     text = path.read_text()
-    assert text.startswith("# Tuned gains of the pair smc + smc") and "Budget: 8 trials, TPE sampler seed 3" in text
+    assert text.startswith("# Tuned gains of the pair ta_smrc + ga_stsmc") and "Budget: 8 trials, TPE sampler seed 3" in text
     cfg = LoopConfig.from_trees(*(load_ros_params([*preset_paths("bounded"), path], n) for n in ("position_node", "attitude_node")))
-    assert cfg.position["controller"] == "smc" and cfg.attitude["controller"] == "smc"
+    assert cfg.position["controller"] == "ta_smrc" and cfg.attitude["controller"] == "ga_stsmc"
     b = info["best"].params
-    assert cfg.attitude_groups["smc"]["c"] == pytest.approx((b["attitude.smc.c_xy"],) * 2 + (b["attitude.smc.c_z"],), rel=1e-5)
-    assert cfg.attitude_groups["smc"]["K"] == pytest.approx((b["attitude.smc.K"],) * 3, rel=1e-5)
+    assert cfg.position_groups["ta_smrc"]["c1"] == pytest.approx((b["position.ta_smrc.c1_xy"],) * 2 + (b["position.ta_smrc.c1_z"],), rel=1e-5)
+    assert cfg.attitude_groups["ga_stsmc"]["c3"] == pytest.approx((b["attitude.ga_stsmc.c3"],) * 3, rel=1e-5)
+    assert cfg.position_groups["ta_smrc"]["c2"] == (4.0, 5.0, 1.0)  # not tuned: the preset's
     assert tune.plot_history(space, again, 8, tmp_path).stat().st_size > 1000
 
 
@@ -143,7 +154,7 @@ def test_cli_refuses_a_missing_preset_pair_and_a_bad_pair(tiny, capsys):
 
 
 def test_tuned_preset_takes_the_pair_and_names_a_missing_overlay(tmp_path, monkeypatch):
-    import hexrotor_control.params as params
+    import hexrotor_control.laws.params as params
 
     monkeypatch.setattr(params, "config_dir", lambda: tmp_path)
     for name in ("paper", "bounded"):
@@ -163,10 +174,10 @@ def test_tuned_preset_takes_the_pair_and_names_a_missing_overlay(tmp_path, monke
 @pytest.mark.skipif(not SHIPPED, reason="no overlay shipped yet (hexrotor-tune --all writes them)")
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.stem)
 def test_every_shipped_overlay_loads_in_the_runner_and_in_the_nodes(path, ros_context):
-    from hexrotor_control.bringup import GraphSpec
-    from hexrotor_control.nodes.attitude_node import AttitudeNode
-    from hexrotor_control.nodes.position_node import PositionNode
-    from hexrotor_control.params import flatten
+    from hexrotor_control.graph.nodes.attitude_node import AttitudeNode
+    from hexrotor_control.graph.nodes.position_node import PositionNode
+    from hexrotor_control.laws.params import flatten
+    from hexrotor_control.tools.launch import GraphSpec
 
     doc = yaml.safe_load(path.read_text())
     pair = (doc["/**/position_node"]["ros__parameters"]["controller"], doc["/**/attitude_node"]["ros__parameters"]["controller"])
@@ -195,9 +206,10 @@ PROPOSED = config_dir() / "tuned" / "ta_smrc_ga_stsmc.yaml"
 def test_the_graph_flies_with_tuned_as_the_runner_does(ros_context, tmp_path):
     import numpy as np
 
-    from hexrotor_control.bringup import GraphSpec, InProcessGraph, score
-    from hexrotor_sim.run import simulate
-    from hexrotor_sim.scenario import load, scenario_dir
+    from hexrotor_control.runner.run import simulate
+    from hexrotor_control.tools.bringup import score
+    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
+    from hexrotor_sim.scenarios.schema import load, scenario_dir
 
     doc = yaml.safe_load((scenario_dir() / "helix.yaml").read_text())
     doc["duration"] = 2.5

@@ -1,0 +1,412 @@
+"""Node base classes and process running: :class:`GraphNode`, :class:`ControllerNode`, executors, :func:`run_node`.
+
+Nothing here computes control; it turns messages into arrays and back.
+"""
+
+from __future__ import annotations
+
+import gc
+import json
+import os
+import signal
+import sys
+import threading
+import time
+from collections.abc import Callable, Iterable, Iterator
+from typing import Any
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import IntegerRange, ParameterDescriptor, ParameterType
+from rclpy.clock import Clock, ClockType
+from rclpy.context import Context
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import QoSProfile
+
+from hexrotor_control.graph import cdr
+from hexrotor_control.graph.checks import odometry_values_problem, stamp_problem
+from hexrotor_control.graph.lockstep import TickCache
+from hexrotor_control.graph.messages import NS_PER_S, to_msg_time
+from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_PERIOD_NS, DIAGNOSTICS_TOPIC, WORLD_FRAME, writer_qos
+from hexrotor_control.graph.series import from_msg_time, odometry_values
+from hexrotor_control.graph.timing import PeriodMonitor
+from hexrotor_control.laws.failsafe import INPUT_PARAMS, NOMINAL
+
+
+# ------------------------------------------------------------------ counting
+class _CountedPublisher:
+    """A publisher that counts what it publishes (for 'messages in the bag = messages published')."""
+
+    def __init__(self, pub, counts: dict[str, int]) -> None:  # noqa: ANN001
+        self._pub, self._counts = pub, counts
+        self.topic_name = pub.topic_name
+        self.msg_type = pub.msg_type
+        counts.setdefault(self.topic_name, 0)
+
+    def publish(self, msg) -> None:  # noqa: ANN001
+        """Publish a message of the topic's type, or its CDR bytes."""
+        self._pub.publish(msg)
+        self._counts[self.topic_name] += 1
+
+    def get_subscription_count(self) -> int:
+        return self._pub.get_subscription_count()
+
+
+class GraphNode(Node):
+    """A node of the graph: counts its publications per topic and can write them to ``stats_file``."""
+
+    lockstep = False  # set by a node that answers lockstep ticks ...
+    tick: TickCache | None = None  # ... with this cache of the last tick answered
+
+    def __init__(self, name: str, **kwargs) -> None:  # noqa: ANN003
+        super().__init__(name, **kwargs)
+        self.published: dict[str, int] = {}
+        desc = ParameterDescriptor(description="write per-topic publication counts here (JSON) at shutdown; empty = off", type=ParameterType.PARAMETER_STRING)
+        self._stats_file = self.declare_parameter("stats_file", "", desc).value
+        desc = ParameterDescriptor(
+            description="observers (recorder, monitor) every publisher must have matched before the node answers a tick (both time modes)",
+            type=ParameterType.PARAMETER_INTEGER,
+            integer_range=[IntegerRange(from_value=0, to_value=1000, step=1)],
+        )
+        self.observers = self.declare_parameter("observers", 0, desc).value
+        self._matched = self.observers == 0
+        self._counted: list[_CountedPublisher] = []
+        self.limits: dict[str, Any] = {}
+        self.received: dict[str, int] = {}
+        self.dropped: dict[str, dict[str, int]] = {}
+        self.diag_pub: _CountedPublisher | None = None
+        self._diag_last: tuple[int, str] | None = None
+
+    # ------------------------------------------------------------- inputs
+    def declare_inputs(self, q: QoSProfile, limits: dict[str, Any] | None = None) -> None:
+        """The ``inputs.*`` limits (declared here unless given) and the diagnostics publisher."""
+        self.limits = limits if limits is not None else declare(self, INPUT_PARAMS, "inputs.")
+        self.diag_pub = self.counted_publisher(DiagnosticArray, DIAGNOSTICS_TOPIC, q)
+
+    def now_ns(self) -> int | None:
+        """The time incoming stamps are checked against, None when there is none yet.
+
+        Lockstep: the next tick this node expects (the last one it answered plus its period),
+        i.e. its own vehicle's sim time (several vehicles may share one ``/clock`` while each
+        sim runs at its own pace; before the first tick, nothing is checked). Wall clock:
+        ``/clock`` with ``use_sim_time``; a node on the system clock has nothing to compare
+        graph stamps with, so its stamp checks are off (the bringup sets ``use_sim_time``).
+        """
+        if self.lockstep:
+            last = None if self.tick is None else self.tick.last_ns
+            return None if last is None else last + self.tick.period_ns
+        clock = self.get_clock()
+        if not getattr(clock, "ros_time_is_active", False):
+            return None
+        n = clock.now().nanoseconds
+        return n if n > 0 else None
+
+    def count_in(self, topic: str) -> None:
+        """Count a message received on ``topic`` (reported on ``diagnostics``)."""
+        self.received[topic] = self.received.get(topic, 0) + 1
+
+    def stamp_ok(self, topic: str, ns: int) -> bool:
+        """Count a message on ``topic`` and check its stamp against the node's clock."""
+        self.count_in(topic)
+        return self.accept(topic, stamp_problem(ns, self.now_ns(), self.limits))
+
+    def accept(self, topic: str, problem: str | None) -> bool:
+        """True for a good message; a bad one is counted by reason and logged (throttled)."""
+        if problem is None:
+            return True
+        kind = problem.split(" (")[0]
+        per = self.dropped.setdefault(topic, {})
+        per[kind] = per.get(kind, 0) + 1
+        self.get_logger().warning(f"dropped a message on {topic}: {problem} ({sum(per.values())} dropped on this topic)", throttle_duration_sec=2.0)
+        return False
+
+    def decoded(self, topic: str, read: Callable[[bytes], Any], data: bytes) -> Any | None:
+        """A sample taken as bytes, read by ``read`` (:mod:`hexrotor_control.graph.cdr`); an unreadable one is counted and dropped (None)."""
+        try:
+            return read(data)
+        except cdr.DecodeError as exc:
+            self.count_in(topic)
+            self.accept(topic, f"unreadable sample ({exc})")
+            return None
+
+    def diagnostic_values(self, ns: int) -> dict[str, object]:
+        """Node-specific values of the diagnostics status (asked only when one is published)."""
+        return {}
+
+    def diagnostics(self, ns: int, mode: str, level: bytes = DiagnosticStatus.OK) -> DiagnosticArray | None:
+        """A DiagnosticArray when one is due (mode change, or a second since the last), else None."""
+        if self.diag_pub is None:
+            return None
+        last = self._diag_last
+        if last is not None and last[1] == mode and ns - last[0] < DIAGNOSTICS_PERIOD_NS:
+            return None
+        self._diag_last = (ns, mode)
+        st = DiagnosticStatus(level=level, name=self.get_fully_qualified_name(), message=mode, hardware_id="hexrotor")
+        kv = {"mode": mode, **self.diagnostic_values(ns)}
+        kv.update({f"received {t}": n for t, n in sorted(self.received.items())})
+        kv.update({f"dropped {t}: {k}": n for t, per in sorted(self.dropped.items()) for k, n in sorted(per.items())})
+        st.values = [KeyValue(key=k, value=str(v)) for k, v in kv.items()]
+        arr = DiagnosticArray(status=[st])
+        arr.header.stamp = to_msg_time(ns)
+        return arr
+
+    def counted_publisher(self, msg_type, topic: str, qos: QoSProfile) -> _CountedPublisher:  # noqa: ANN001
+        """``create_publisher`` that counts every publish, with the writer's side of ``qos`` (:func:`writer_qos`)."""
+        pub = _CountedPublisher(self.create_publisher(msg_type, topic, writer_qos(qos)), self.published)
+        self._counted.append(pub)
+        return pub
+
+    def observers_matched(self, extra: dict[str, int] | None = None) -> bool:
+        """True once every publisher has matched ``observers`` readers (plus ``extra[topic]``).
+
+        The observers check that their readers have matched each writer; this is the other
+        direction: a writer that has not yet matched a reader sends its first samples to
+        nobody, and VOLATILE samples are not sent again. Both directions confirmed, nothing
+        an observer should record is published before it can be delivered.
+        """
+        if not self._matched:
+            extra = extra or {}
+            self._matched = all(p.get_subscription_count() >= self.observers + extra.get(p.topic_name, 0) for p in self._counted)
+        return self._matched
+
+    def with_diagnostics(self, out: Iterable[tuple[object, object]], ns: int, mode: str, level: bytes = DiagnosticStatus.OK) -> Iterator[tuple[object, object]]:
+        """``out`` (``(publisher, message)`` pairs of a tick's answer), then diagnostics when they are due (lazily, for :meth:`TickCache.answer`)."""
+        yield from out
+        diag = self.diagnostics(ns, mode, level)
+        if diag is not None:
+            yield (self.diag_pub, diag)
+
+    def timing(self) -> dict[str, object]:
+        """Node-specific timing statistics for :meth:`stats` (none by default)."""
+        return {}
+
+    def stats(self) -> dict:
+        """What this node did, for the bringup's report (and the benchmark's timing)."""
+        out = {"node": self.get_fully_qualified_name(), "published": dict(self.published)}
+        timing = self.timing()
+        if timing:
+            out["timing"] = timing
+        if self.dropped:
+            out["dropped"] = {t: dict(per) for t, per in self.dropped.items()}
+        return out
+
+    def write_stats(self) -> None:
+        """Write :meth:`stats` to ``stats_file`` if one was given."""
+        if self._stats_file:
+            tmp = f"{self._stats_file}.tmp"
+            with open(tmp, "w", encoding="utf-8") as f:
+                json.dump(self.stats(), f)
+            os.replace(tmp, self._stats_file)
+
+
+class ControllerNode(GraphNode):
+    """What position_node and attitude_node share: odometry intake, the tick, the wait for a second input.
+
+    In both time modes the odometry sample stamped on this loop's grid triggers the loop
+    (a control update per sim tick, as on a vehicle whose controller runs on each state
+    estimate). Lockstep also waits for the tick's second input; the wall clock goes on with
+    the latest, and a ROS timer only notices when odometry stops coming, so the failsafe
+    engages.
+
+    A subclass sets ``odom_link`` (:class:`~hexrotor_control.graph.checks.Link` of good odometry
+    samples as :func:`~hexrotor_control.graph.series.odometry_values`; converted when a tick uses them), ``tick`` (:class:`TickCache`),
+    ``wait`` (:class:`InputWait` of the input a tick may wait for, named ``waits_for``) and
+    ``lockstep``, calls :meth:`start_ticks`, and provides :meth:`tick_ready`,
+    :meth:`input_seen` and ``_compute(ns)``.
+    """
+
+    waits_for = "input"
+    tick_ns: int | None = None  # the odometry tick to answer next
+    period: PeriodMonitor | None = None  # wall-time jitter of the loop and ticks it skipped
+
+    def timing(self) -> dict[str, object]:
+        """The loop's period jitter (wall time between consecutive ticks) and skipped ticks."""
+        return {} if self.period is None else {"period": self.period.summary()}
+
+    odometry_timeout = 0.1  # s, set from the node's failsafe parameters
+
+    def start_ticks(self, rate: float) -> None:
+        """Lockstep: a steady timer that gives up on a missing input; wall clock: the odometry watchdog at ``rate``."""
+        if self.lockstep:
+            self.create_timer(0.05, self._check_wait, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        else:
+            self.create_timer(1.0 / rate, self._watchdog)
+
+    def tick_ready(self, ns: int) -> bool:
+        """Lockstep: True when everything tick ``ns`` needs besides its odometry is in."""
+        raise NotImplementedError
+
+    def input_seen(self) -> bool:
+        """True once the waited-for input has arrived at least once (before that, nothing is computed)."""
+        raise NotImplementedError
+
+    def _compute(self, ns: int) -> None:
+        raise NotImplementedError
+
+    def subscribe_odometry(self, q: QoSProfile) -> None:
+        """``odometry`` taken as bytes and read by :func:`hexrotor_control.graph.cdr.read_odometry_values` (every sample, a fraction of rclpy's cost)."""
+        self.create_subscription(Odometry, "odometry", self._on_odometry_data, q, raw=True)
+
+    def _on_odometry_data(self, data: bytes) -> None:
+        sample = self.decoded("odometry", cdr.read_odometry_values, data)
+        if sample is not None:
+            self._on_odometry_sample(*sample)
+
+    def _on_odometry(self, msg: Odometry) -> None:
+        """An Odometry message object (tools, tests): the same path as the bytes."""
+        self._on_odometry_sample(from_msg_time(msg.header.stamp), msg.header.frame_id, msg.child_frame_id, odometry_values(msg))
+
+    def _on_odometry_sample(self, ns: int, frame_id: str, child_frame_id: str, values: tuple[float, ...]) -> None:
+        """One odometry sample: checked, kept in ``odom_link`` as its :func:`~hexrotor_control.graph.series.odometry_values`, and the tick it marks."""
+        if not self.observers_matched():
+            return  # the start (both time modes): the sim re-sends tick 0 until it is answered
+        if not self.stamp_ok("odometry", ns):
+            return
+        if self.accept("odometry", odometry_values_problem(frame_id, child_frame_id, values, self.limits, WORLD_FRAME, BODY_FRAME)):
+            self.odom_link.offer(ns, values)
+        if self.tick.due(ns):  # a bad sample still marks the tick (the sim owns time)
+            self.tick_ns = ns
+            self._try()
+
+    def _try(self) -> None:
+        ns = self.tick_ns
+        # pending, not due: _try also runs when another input arrives (a reference before its
+        # tick's odometry); that must not replay the last answer, which is for re-sent ticks
+        if ns is None or not self.tick.pending(ns):
+            return
+        if self.lockstep:
+            if self.wait.blocks(self.tick_ready(ns)):
+                return  # wait for this tick's input
+        elif not self.input_seen():
+            return  # as in lockstep: nothing is computed before the first input (the sim holds hover)
+        if self.period is None:
+            self.period = PeriodMonitor(self.tick.period_ns)
+        self.period.tick(ns, time.perf_counter_ns())
+        self._compute(ns)
+
+    def _check_wait(self) -> None:
+        """Lockstep: an input that has not come for ``failsafe.input_wait`` s of wall time is given up on."""
+        if self.wait.expired():
+            self.get_logger().error(f"no {self.waits_for} for tick {self.tick_ns / NS_PER_S:.3f} s after {self.wait.limit} s of wall time: going on without it")
+            self._try()
+
+    def _watchdog(self) -> None:
+        """Wall clock: odometry drives the loop; when none has come for ``failsafe.odometry_timeout``, compute on the clock."""
+        now = self.get_clock().now().nanoseconds
+        last = self.tick.last_ns
+        if last is not None and now - last > self.odometry_timeout * NS_PER_S and self.input_seen():
+            self._compute(now)  # the odometry is older than its timeout: the failsafe engages
+
+    def log_mode(self, before: str, mode: str, ns: int, ages: dict[str, float]) -> None:
+        """Log a failsafe mode change (error into a failsafe, info out of it)."""
+        text = f"failsafe: {before} -> {mode} at t={ns / NS_PER_S:.3f} s ({', '.join(f'{k} age {v:.3f} s' for k, v in ages.items())})"
+        if mode == NOMINAL:
+            self.get_logger().info(text)
+        else:
+            self.get_logger().error(text)
+
+
+# ------------------------------------------------------------------------ main
+def freeze_heap() -> None:
+    """Move every object alive now out of the cyclic garbage collector's reach (``gc.freeze``).
+
+    What a node builds at start-up (sympy, pydantic, the node) lives for the whole run; frozen,
+    a full collection no longer walks it mid-flight (a pause of several ms otherwise). Called
+    once the nodes are built: by a node process (:func:`spin_process`) and by an in-process
+    graph (:class:`hexrotor_control.tools.launch.InProcessGraph`).
+    """
+    gc.collect()
+    gc.freeze()
+
+
+def make_executor(kind: str, context: Context | None = None):  # noqa: ANN201
+    """``events`` (rclpy.experimental.EventsExecutor) or ``single`` (SingleThreadedExecutor)."""
+    if kind == "events":
+        from rclpy.experimental import EventsExecutor
+
+        return EventsExecutor(context=context)
+    if kind == "single":
+        return SingleThreadedExecutor(context=context)
+    raise ValueError(f"unknown executor {kind!r} (events, single)")
+
+
+#: Executor of a node process: the EventsExecutor, unless ``HEXROTOR_EXECUTOR=single``.
+NODE_EXECUTOR_ENV = "HEXROTOR_EXECUTOR"
+
+
+def process_executor():  # noqa: ANN201
+    """The executor a node process spins on (see :data:`NODE_EXECUTOR_ENV`)."""
+    return make_executor(os.environ.get(NODE_EXECUTOR_ENV, "events"))
+
+
+def spin_process(node: Node, done: Callable[[], bool] | None = None) -> None:
+    """Spin ``node`` alone in this process until shutdown (or ``done()``): the process executor, heap frozen first.
+
+    ``EventsExecutor.spin()`` busy-waits in Jazzy (a core per node); ``spin_once`` sleeps.
+    """
+    executor = process_executor()
+    executor.add_node(node)
+    freeze_heap()
+    while rclpy.ok() and not (done is not None and done()):
+        executor.spin_once(timeout_sec=0.5)
+
+
+def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
+    """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
+    args = sys.argv if argv is None else argv
+    previous = _sigint_through_rclpy()
+    try:
+        rclpy.init(args=args)
+    except Exception as exc:  # RCLError: an unreadable or malformed --params-file, a bad --ros-args
+        print(f"[ERROR] cannot start: {str(exc).removeprefix('failed to initialize rcl: ')}", file=sys.stderr)
+        _restore_sigint(previous)
+        return 2
+    files = [args[i + 1] for i, a in enumerate(args[:-1]) if a == "--params-file"]
+    node = None
+    code = 0
+    try:
+        node = factory()
+        spin_process(node, lambda: getattr(node, "exit_code", None) is not None)  # a node ends its own run (the sim at the end)
+        code = int(getattr(node, "exit_code", None) or 0)
+    except StartupError as exc:
+        where = f" (parameter files: {', '.join(files)})" if files and "parameter '" in str(exc) else ""
+        print(f"[ERROR] {exc}{where}", file=sys.stderr)
+        code = 2
+    except (KeyboardInterrupt, ExternalShutdownException):
+        code = 0
+    finally:
+        if node is not None:
+            if hasattr(node, "write_stats"):
+                node.write_stats()
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+        _restore_sigint(previous)
+    return code
+
+
+def _sigint_through_rclpy() -> object:
+    """Let SIGINT end a node through rclpy's handler only, never as a ``KeyboardInterrupt``.
+
+    rclpy's handler (installed by ``rclpy.init``, which chains to the Python one set here)
+    shuts the context down, so the spin loop ends between callbacks. Python's default
+    handler would also raise ``KeyboardInterrupt`` at whatever line is running: between the
+    recorder's write of a message and its count, that left a bag whose ``metadata.yaml``
+    counted one message less than its MCAP held. Returns the previous handler (None off the
+    main thread, where nothing is changed).
+    """
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    return signal.signal(signal.SIGINT, _sigint_noted)
+
+
+def _sigint_noted(signum: int, frame: object) -> None:
+    """The Python side of SIGINT in a node process: nothing; rclpy's handler has shut the context down."""
+
+
+def _restore_sigint(previous: object) -> None:
+    if previous is not None and threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, previous)

@@ -1,0 +1,219 @@
+"""The two loops as the nodes and the ROS-free runner both run them.
+
+* :class:`PositionLoop`: position law -> attitude calculation (with limits), anti-windup
+  from the limits back to the law. One call per position period.
+* :class:`AttitudeLoop`: command filter -> attitude law -> mixer, anti-windup from rotor
+  saturation back to the law. One call per attitude period.
+
+Configuration is the ``ros__parameters`` tree of the ``position_node`` / ``attitude_node``
+entries of a parameter file (``hexrotor_control/config/*.yaml``): the same file a ROS user
+passes with ``--params-file``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from hexrotor_control.laws.attitude_calculation import AttitudeCalculation
+from hexrotor_control.laws.baselines import PidAttitude, PidPosition, SmcAttitude, SmcPosition
+from hexrotor_control.laws.command_filter import CommandFilter
+from hexrotor_control.laws.failsafe import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
+from hexrotor_control.laws.ga_stsmc import GaStsmc
+from hexrotor_control.laws.mixer import Mixer
+from hexrotor_control.laws.params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
+from hexrotor_control.laws.ta_smrc import TaSmrc
+from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
+from hexrotor_sim.plant.airframe import Airframe
+
+POSITION_CONTROLLERS = {"ta_smrc": TaSmrc, "smc": SmcPosition, "pid": PidPosition}
+ATTITUDE_CONTROLLERS = {"ga_stsmc": GaStsmc, "smc": SmcAttitude, "pid": PidAttitude}
+
+#: Loop rates, shared by every node (``/**`` in the parameter files).
+RATE_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("position_rate", 50.0, 1.0, 1000.0, "Hz", "position loop rate (trajectory and position nodes)"),
+    ParamSpec("attitude_rate", 250.0, 1.0, 5000.0, "Hz", "attitude loop rate (attitude node; sim odometry rate)"),
+)
+POSITION_NODE_PARAMS: tuple[ParamSpec, ...] = (
+    *RATE_PARAMS,
+    ParamSpec("controller", "ta_smrc", description="position law", choices=tuple(POSITION_CONTROLLERS)),
+)
+ATTITUDE_NODE_PARAMS: tuple[ParamSpec, ...] = (
+    *RATE_PARAMS,
+    ParamSpec("controller", "ga_stsmc", description="attitude law", choices=tuple(ATTITUDE_CONTROLLERS)),
+    ParamSpec("reallocate", True, description="re-allocate over working rotors when told of a rotor fault"),
+)
+
+
+def check_rates(position_rate: float, attitude_rate: float) -> int:
+    """Attitude ticks per position tick; the rates must be integer multiples."""
+    every = round(attitude_rate / position_rate)
+    if every < 1 or abs(every * position_rate - attitude_rate) > 1e-9:
+        raise ParameterError(f"parameter 'attitude_rate' ({attitude_rate}) must be an integer multiple of 'position_rate' ({position_rate})")
+    return every
+
+
+def _split(tree: Mapping[str, Any], own: tuple[ParamSpec, ...], groups: Mapping[str, tuple[ParamSpec, ...]], where: str) -> tuple[dict, dict]:
+    tree = dict(tree or {})
+    top = {k: v for k, v in tree.items() if not isinstance(v, Mapping)}
+    nested = {k: v for k, v in tree.items() if isinstance(v, Mapping)}
+    unknown = sorted(set(nested) - set(groups))
+    if unknown:
+        raise ParameterError(f"unknown parameter group(s) {unknown} for {where}; known: {sorted(groups)}")
+    return resolve(own, top, where), {g: resolve(specs, nested.get(g), g) for g, specs in groups.items()}
+
+
+def position_groups() -> dict[str, tuple[ParamSpec, ...]]:
+    """Parameter groups of the position node (law gains and limits)."""
+    return {
+        **{k: c.PARAMS for k, c in POSITION_CONTROLLERS.items()},
+        "limits": AttitudeCalculation.PARAMS,
+        "failsafe": POSITION_FAILSAFE_PARAMS,
+        "inputs": INPUT_PARAMS,
+    }
+
+
+def attitude_groups() -> dict[str, tuple[ParamSpec, ...]]:
+    """Parameter groups of the attitude node (law gains and command filter)."""
+    return {
+        **{k: c.PARAMS for k, c in ATTITUDE_CONTROLLERS.items()},
+        "command_filter": CommandFilter.PARAMS,
+        "failsafe": ATTITUDE_FAILSAFE_PARAMS,
+        "inputs": INPUT_PARAMS,
+    }
+
+
+@dataclass
+class LoopConfig:
+    """Validated parameters of both loops (as read from a ROS parameter file)."""
+
+    position: dict[str, Any]
+    position_groups: dict[str, dict[str, Any]]
+    attitude: dict[str, Any]
+    attitude_groups: dict[str, dict[str, Any]]
+
+    @classmethod
+    def from_trees(cls, position_tree: Mapping | None, attitude_tree: Mapping | None) -> LoopConfig:
+        """Validate two ``ros__parameters`` trees."""
+        p, pg = _split(position_tree or {}, POSITION_NODE_PARAMS, position_groups(), "position_node")
+        a, ag = _split(attitude_tree or {}, ATTITUDE_NODE_PARAMS, attitude_groups(), "attitude_node")
+        check_rates(p["position_rate"], p["attitude_rate"])
+        check_rates(a["position_rate"], a["attitude_rate"])
+        return cls(p, pg, a, ag)
+
+    @property
+    def position_rate(self) -> float:
+        """Position loop rate, Hz."""
+        return self.position["position_rate"]
+
+    @property
+    def attitude_rate(self) -> float:
+        """Attitude loop rate, Hz."""
+        return self.attitude["attitude_rate"]
+
+    @classmethod
+    def from_file(cls, path_or_name: str, position_controller: str | None = None, attitude_controller: str | None = None) -> LoopConfig:
+        """Read a parameter preset (``paper``, ``bounded``, ``tuned``) or file, optionally overriding the laws.
+
+        ``tuned`` layers the pair's own overlay (:func:`~hexrotor_control.laws.params.preset_paths`).
+        """
+        paths = preset_paths(path_or_name, position_controller, attitude_controller)
+        pt = load_ros_params(paths, "position_node")
+        at = load_ros_params(paths, "attitude_node")
+        if position_controller:
+            pt["controller"] = position_controller
+        if attitude_controller:
+            at["controller"] = attitude_controller
+        return cls.from_trees(pt, at)
+
+
+class PositionLoop:
+    """Position law + attitude calculation, with saturation fed back as anti-windup.
+
+    ``batch=B`` runs B vehicles at once (arrays with a leading batch axis); a vehicle whose
+    law output is not finite is flagged in :attr:`bad` instead of raising.
+    """
+
+    def __init__(self, config: LoopConfig, airframe: Airframe, batch: int | None = None) -> None:
+        name = config.position["controller"]
+        self.law = POSITION_CONTROLLERS[name](config.position_groups[name], gravity=airframe.gravity, batch=batch)
+        self.calc = AttitudeCalculation(airframe.mass, airframe.gravity, airframe.max_thrust, config.position_groups["limits"])
+        self.dt = 1.0 / config.position["position_rate"]
+        self.batch = batch
+        self.last: AttitudeSetpoint | None = None
+        self.force = np.zeros(3 if batch is None else (batch, 3))
+        self.bad = np.zeros(batch or 1, dtype=bool)
+
+    def step(self, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> AttitudeSetpoint:
+        """One position period: setpoint for the attitude loop."""
+        u = self.law.update(self.dt, position, velocity, ref)
+        if self.batch is None:
+            if not np.isfinite(u).all():
+                raise FloatingPointError(f"position law produced non-finite output {u}")
+        else:
+            self.bad = ~np.isfinite(u).all(axis=1)
+        self.force = u
+        sp = self.calc(u, ref.yaw)
+        self.law.freeze_adaptation(sp.saturated)
+        self.last = sp
+        return sp
+
+
+class AttitudeLoop:
+    """Command filter + attitude law + mixer, with rotor saturation fed back as anti-windup.
+
+    ``batch=B`` runs B vehicles at once, as :class:`PositionLoop` does.
+    """
+
+    def __init__(self, config: LoopConfig, airframe: Airframe, batch: int | None = None) -> None:
+        name = config.attitude["controller"]
+        self.law = ATTITUDE_CONTROLLERS[name](config.attitude_groups[name], inertia=airframe.inertia, batch=batch)
+        self.dt = 1.0 / config.attitude["attitude_rate"]
+        self.batch = batch
+        self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"])
+        self.mixer = Mixer(airframe, reallocate=config.attitude["reallocate"], batch=batch)
+        shape = 3 if batch is None else (batch, 3)
+        hover = airframe.mass * airframe.gravity
+        self.set_setpoint(AttitudeSetpoint(0.0, 0.0, 0.0, hover) if batch is None else AttitudeSetpoint(*(np.full(batch, x) for x in (0.0, 0.0, 0.0, hover))))
+        self.torque = np.zeros(shape)
+        self.filtered = (np.zeros(shape), np.zeros(shape), np.zeros(shape))
+        self.bad = np.zeros(batch or 1, dtype=bool)
+
+    def set_setpoint(self, sp: AttitudeSetpoint) -> None:
+        """Latest setpoint from the position loop (held until the next)."""
+        self.setpoint = sp
+        self._angles = np.array([sp.roll, sp.pitch, sp.yaw]) if self.batch is None else np.stack([sp.roll, sp.pitch, sp.yaw], axis=-1)
+
+    def step(self, eta: np.ndarray, omega: np.ndarray) -> np.ndarray:
+        """One attitude period: six rotor speeds (rad/s), (6,) or (B, 6)."""
+        sp = self.setpoint
+        eta_d, deta_d, ddeta_d = self.filter.update(self._angles)
+        self.filtered = (eta_d, deta_d, ddeta_d)
+        tau = self.law.update(self.dt, eta, omega, eta_d, deta_d, ddeta_d)
+        if self.batch is None:
+            if not np.isfinite(tau).all():
+                raise FloatingPointError(f"attitude law produced non-finite torque {tau}")
+        else:
+            self.bad = ~np.isfinite(tau).all(axis=1)
+        self.torque = tau
+        w = self.mixer.mix(sp.thrust, tau)
+        self.law.freeze_adaptation(self.mixer.saturated)
+        return w
+
+
+def warm_up(kind: type[PositionLoop] | type[AttitudeLoop], config: LoopConfig, airframe: Airframe) -> None:
+    """Step a throwaway loop once, so its compiled kernels are loaded before the flight.
+
+    Loading one costs tens of ms; on the wall clock that would be a stall in the first tick,
+    or at the first saturation (the mixer's bounded solver), which comes in flight.
+    """
+    z = np.zeros(3)
+    loop = kind(config, airframe)
+    if isinstance(loop, PositionLoop):
+        loop.step(z, z, PositionReference())
+    else:
+        loop.step(z, z)
+        loop.mixer.mix(100.0 * airframe.mass * airframe.gravity, z)  # beyond the rotors: the saturated path
