@@ -98,22 +98,31 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any] | None, where:
 
 #: Shipped parameter sets: a name -> the files layered in order (later files win, as with
 #: several ``--params-file`` arguments to a ROS node). ``{position}`` and ``{attitude}`` in a
-#: file name make the preset depend on the law pair: ``tuned`` is the ``bounded`` preset
-#: with each pair's own overlay from ``hexrotor-tune`` (``config/tuned/<position>_<attitude>.yaml``).
+#: file name make the preset depend on the law pair: ``tuned`` is the preset the pairs were
+#: tuned on (:data:`TUNED_BASE`) with each pair's own overlay from ``hexrotor-tune``
+#: (``config/tuned/<position>_<attitude>.yaml``).
 PRESETS: dict[str, tuple[str, ...]] = {
     "paper": ("paper",),
     "bounded": ("paper", "bounded"),
-    "tuned": ("paper", "bounded", "tuned/{position}_{attitude}"),
+    "settling": ("paper", "bounded", "shtessel", "governor"),
 }
+#: The preset ``hexrotor-tune`` layers its overlays on (its search space's ``preset`` must be this one).
+TUNED_BASE = "bounded"
+PRESETS["tuned"] = (*PRESETS[TUNED_BASE], "tuned/{position}_{attitude}")
 
 
 def preset_paths(name_or_path: str, position: str | None = None, attitude: str | None = None) -> list[Path]:
     """Files of a shipped preset name for a law pair, or ``[path]`` for a path to a parameter YAML.
 
+    ``a+b+...`` layers several, left to right: each part a preset, the name of a file in
+    ``hexrotor_control/config`` (an overlay such as ``governor``) or a path
+    (``bounded+governor`` = the ``bounded`` preset with the governor overlay on top).
     A preset that depends on the pair (``tuned``) takes the laws not given from its fixed
     layers (the ``controller`` entries of ``paper.yaml``), and refuses a pair it has no
     overlay for, naming the file and the pairs it has.
     """
+    if "+" in name_or_path and not Path(name_or_path).exists():
+        return [p for part in name_or_path.split("+") for p in preset_paths(part, position, attitude)]
     if name_or_path in PRESETS:
         layers = PRESETS[name_or_path]
         fixed = [config_path(n) for n in layers if "{" not in n]
@@ -135,6 +144,9 @@ def preset_paths(name_or_path: str, position: str | None = None, attitude: str |
         return out
     p = Path(name_or_path)
     if not p.exists():
+        shipped = Path(str(resources.files("hexrotor_control") / "config" / f"{name_or_path}.yaml"))
+        if shipped.exists() and "/" not in name_or_path:
+            return [shipped]
         raise FileNotFoundError(f"no parameter file {p}; shipped presets: {', '.join(PRESETS)}")
     return [p]
 

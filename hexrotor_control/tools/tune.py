@@ -718,11 +718,15 @@ def main(argv: list[str] | None = None) -> int:
     try:
         pairs = list(PAIRS) if a.all else _pairs(a.pair)
         spaces = [load_space(p, a.space) for p in pairs]
+        from hexrotor_control.laws.params import TUNED_BASE
+
         for s in spaces:
             if a.campaign:
                 s.campaign = a.campaign
             load_campaign(s.campaign)
             base_trees(s)  # the preset must exist for the pair
+            if a.out is None and s.preset != TUNED_BASE:
+                raise SpaceError(f"the tuned preset layers its overlays on {TUNED_BASE!r} (params.TUNED_BASE), the space on {s.preset!r}: give --out")
         rows = []
         for s in spaces:
             name = a.study_name.format(position=s.pair[0], attitude=s.pair[1])
