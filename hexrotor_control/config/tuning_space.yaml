@@ -6,9 +6,12 @@
 #   name: {value: v}                                               # set, not tuned
 # Every range must lie within the parameter's declared range (ParamSpec): hexrotor-tune
 # refuses it otherwise. Roll and pitch (x and y) share a value: the airframe is symmetric.
-preset: bounded        # the overlay is layered on this preset: paper.yaml + bounded.yaml + tuned/<pair>.yaml
+preset: settling       # the overlay is layered on this preset: paper + bounded + shtessel + governor + tuned/<pair> (params.TUNED_BASE)
 campaign: train        # the training campaign (hexrotor_sim/campaigns/train.yaml)
 position_node:
+  governor:              # not a law's group: tuned for every pair (the reference governor is on in settling for all of them)
+    accel_xy: {range: [0.5, 5.0]}
+    velocity_gain: {range: [1.0, 10.0], log: true}
   ta_smrc:
     c1: {range: [1.0, 12.0], log: true}
     c2: {range: [0.2, 12.0], log: true}
@@ -26,13 +29,15 @@ position_node:
     ki: {range: [0.01, 20.0], log: true}
     kd: {range: [0.5, 20.0], log: true}
 attitude_node:
-  ga_stsmc:
-    c3: {range: [2.0, 60.0], log: true}
-    k1_init: {range: [0.1, 30.0], log: true}
-    k2_init: {range: [0.5, 1000.0], log: true}
-    gamma1: {range: [0.01, 20.0], log: true}
-    gamma2: {range: [0.01, 50.0], log: true}
-    delta: {range: [0.001, 1.0], log: true}
+  command_filter:        # not a law's group: tuned for every pair
+    natural_frequency: {range: [10.0, 40.0]}
+  ga_stsmc:              # settling's adaptation (shtessel2012, docs/controllers.md): k1_min, not k1_init, is the gain in calm flight
+    c3: {range: [3.0, 40.0], log: true}
+    k1_min: {range: [0.5, 30.0], log: true}
+    shtessel_rate: {range: [0.5, 40.0], log: true}
+    shtessel_epsilon: {range: [0.5, 20.0], log: true}
+    noise_gain: {range: [1.0, 6.0]}
+    linear_gain: {range: [0.0, 20.0]}
   smc:
     c: {range: [2.0, 60.0], log: true}
     ks: {range: [0.5, 60.0], log: true}

@@ -107,7 +107,7 @@ PRESETS: dict[str, tuple[str, ...]] = {
     "settling": ("paper", "bounded", "shtessel", "governor"),
 }
 #: The preset ``hexrotor-tune`` layers its overlays on (its search space's ``preset`` must be this one).
-TUNED_BASE = "bounded"
+TUNED_BASE = "settling"
 PRESETS["tuned"] = (*PRESETS[TUNED_BASE], "tuned/{position}_{attitude}")
 
 

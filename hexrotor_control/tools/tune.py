@@ -49,8 +49,8 @@ POS_SCALE, ATT_SCALE = 0.1, 5.0
 CAP = 20.0
 #: Quantile of the per-sample errors that enters the objective.
 QUANTILE = 90.0
-#: Chatter: weight and scale of the rotor commands' total variation rate ((rad/s)/s, docs/metrics.md).
-TV_WEIGHT, TV_SCALE = 0.25, 2000.0
+#: Chatter: weight, scale and per-sample cap of the rotor commands' total variation rate ((rad/s)/s, docs/metrics.md).
+TV_WEIGHT, TV_SCALE, TV_CAP = 0.25, 2000.0, 50.0
 #: Weight of the mean fraction of the time a rotor is saturated.
 SAT_WEIGHT = 2.0
 #: Weight of the fraction of samples that diverged.
@@ -78,16 +78,16 @@ def sample_errors(results: Sequence) -> dict[str, np.ndarray]:
 def objective(errors: Mapping[str, np.ndarray]) -> dict[str, float]:
     """The one objective of every pair (lower is better), with its terms; ``docs/tuning.md`` states it.
 
-    ``J = q90(min(e_p / 0.1 m, 20)) + q90(min(e_a / 5 deg, 20)) + 0.25 mean(min(TV / 2000, 20))
+    ``J = q90(min(e_p / 0.1 m, 20)) + q90(min(e_a / 5 deg, 20)) + 0.25 mean(min(TV / 2000, 50))
     + 2 mean(saturated) + 5 diverged``, where per sample e_p and e_a are the largest per-axis
     max position and attitude errors after the transient, TV the rotor commands' total
     variation rate and saturated the fraction of the time a rotor is at a limit; a diverged
-    sample counts 20 in both error terms, its TV as the cap, saturated 1.
+    sample counts 20 in both error terms, its TV as the cap (50), saturated 1.
     """
     div = np.asarray(errors["diverged"], dtype=bool)
     ep = np.where(div, CAP, np.minimum(np.nan_to_num(errors["pos_max"] / POS_SCALE, nan=CAP), CAP))
     ea = np.where(div, CAP, np.minimum(np.nan_to_num(errors["att_max_deg"] / ATT_SCALE, nan=CAP), CAP))
-    tv = np.where(div, CAP, np.minimum(np.nan_to_num(errors["tv_rate"] / TV_SCALE, nan=CAP), CAP))
+    tv = np.where(div, TV_CAP, np.minimum(np.nan_to_num(errors["tv_rate"] / TV_SCALE, nan=TV_CAP), TV_CAP))
     terms = {
         "position": float(np.percentile(ep, QUANTILE)),
         "attitude": float(np.percentile(ea, QUANTILE)),
