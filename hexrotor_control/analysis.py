@@ -35,10 +35,13 @@ from pathlib import Path
 import numpy as np
 
 from hexrotor_control.bag import BagError, read_metadata
+from hexrotor_control.loops import LoopConfig
+from hexrotor_control.params import DEFAULT_PRESET
+from hexrotor_control.provenance import BagOrigin, read_origin
 from hexrotor_control.series import SERIES_TOPICS, build_series, from_msg_time
 from hexrotor_sim import metrics as mt
-from hexrotor_sim.run import score_series
-from hexrotor_sim.scenario import ScenarioError, load
+from hexrotor_sim.run import RunResult, format_table, score_series
+from hexrotor_sim.scenario import Scenario
 from hexrotor_sim.vehicle import nominal_airframe
 
 
@@ -54,6 +57,8 @@ class BagRun:
     series: dict[str, np.ndarray]
     metrics: dict[str, float] = field(default_factory=dict)
     counts: dict[str, int] = field(default_factory=dict)
+    scenario_spec: Scenario | None = None  # the scenario as the bag carries it
+    origin: BagOrigin | None = None  # what made the bag
 
 
 def read_bag(bag: str | Path, namespace: str = "") -> BagRun:
@@ -76,16 +81,29 @@ def read_bag(bag: str | Path, namespace: str = "") -> BagRun:
     if not by_stamp["odometry"]:
         raise BagError(f"{bag} has no {prefix}odometry messages")
     custom = info.custom
-    scenario = custom.get("scenario", "helix")
-    try:
-        sc = load(scenario)
-    except ScenarioError as exc:
-        raise BagError(f"{bag}: scenario {scenario!r} of the bag cannot be loaded: {exc}") from None
+    origin = read_origin(bag)
+    sc = origin.scenario()  # the scenario file the bag carries (a bag alone is enough)
     series = build_series(by_stamp)
     pc, ac = custom.get("position_controller", "?"), custom.get("attitude_controller", "?")
-    run = BagRun(bag, f"{pc}+{ac}" if pc != "-" else ac, sc.name, pc, ac, series, counts=dict(counts))
+    run = BagRun(bag, f"{pc}+{ac}" if pc != "-" else ac, sc.name, pc, ac, series, counts=dict(counts), scenario_spec=sc, origin=origin)
     run.metrics = score_series(series, sc)
     return run
+
+
+def run_result(run: BagRun) -> RunResult:
+    """A bag's run as the runner's result: :func:`hexrotor_sim.run.format_table` prints it as the bringup does.
+
+    Its status is ``ok`` when the bag holds every attitude tick of the scenario (the bag's
+    own attitude rate when it carries the attitude node's parameters), ``incomplete`` otherwise.
+    """
+    params = run.origin.node_parameters("attitude_node") if run.origin else None
+    rate = float((params or {}).get("attitude_rate", LoopConfig.from_file(DEFAULT_PRESET).attitude_rate))
+    expected = round(run.scenario_spec.duration * rate)
+    ticks = len(run.series["t"])
+    status = "ok" if ticks >= expected else f"incomplete: {ticks} of {expected} ticks"
+    res = RunResult(run.scenario, run.position_controller, run.attitude_controller, status, run.series)
+    res.metrics = run.metrics
+    return res
 
 
 # ------------------------------------------------------------------- tables
@@ -196,7 +214,7 @@ def figures(runs: list[BagRun], out: Path) -> list[Path]:
 
         smrc = [r for r in position if np.isfinite(r.series["disturbance_estimate"]).any()]
         if smrc:
-            sc = load(smrc[0].scenario).compile()
+            sc = smrc[0].scenario_spec.compile()
             fig, ax = plt.subplots(3, 1, figsize=(9, 6), sharex=True)
             for j, a in enumerate(AXES):
                 t = smrc[0].series["t"]
@@ -268,12 +286,14 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     try:
         runs = [read_bag(b, a.namespace) for b in a.bags]
-    except (BagError, OSError) as exc:
+    except (BagError, OSError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     write_tables(runs, out)
+    print(format_table([run_result(r) for r in runs]))  # the table the bringup prints at the end of a flight
+    print()
     print(table(runs))
     if not a.no_figures:
         for p in figures(runs, out):

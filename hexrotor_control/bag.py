@@ -11,6 +11,10 @@ Layout of a bag directory (what ``ros2 bag info`` and Foxglove expect)::
   (``RIHS01_...``, as the publisher advertised it) in their metadata.
 * Messages are the publishers' raw CDR bytes; log time = receive time.
 * Chunks are zstd-compressed with message indexes, and the summary has statistics.
+* What made the bag (:mod:`hexrotor_control.provenance`) is in MCAP metadata records and
+  attachments, written outside the chunks as soon as they are known (so on disk from the
+  start); the ``hexrotor`` metadata record is the summary that ``metadata.yaml``'s
+  ``custom_data`` repeats.
 * The file is written unbuffered and every chunk goes to the OS as soon as it is full, so
   after a SIGKILL every chunk written before the kill is on disk; :func:`recover` rebuilds a
   complete bag (summary, index, metadata.yaml) from them.
@@ -30,7 +34,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
-from mcap.records import Channel, Chunk, Message, Schema
+from mcap.records import Attachment, Channel, Chunk, Message, Metadata, Schema
 from mcap.stream_reader import StreamReader
 from mcap.writer import CompressionType, IndexType, Writer
 
@@ -44,6 +48,10 @@ _PRIMITIVES = {
 BUILTIN_DEFINITIONS = {
     "tf2_msgs/TFMessage": "geometry_msgs/TransformStamped[] transforms\n",
 }
+
+
+#: Name of the metadata record that holds the bag's ``custom_data`` summary.
+SUMMARY_RECORD = "hexrotor"
 
 
 class BagError(RuntimeError):
@@ -220,7 +228,27 @@ class BagWriter:
         self.start_ns: int | None = None
         self.end_ns: int | None = None
         self.custom_data: dict[str, str] = {}
+        self.metadata_records: list[tuple[str, dict[str, str]]] = []
+        self.attachments: list[tuple[str, str, bytes]] = []
+        self._summary_written = False
         self.closed = False
+
+    def add_metadata(self, name: str, data: dict[str, str]) -> None:
+        """Write an MCAP metadata record now (outside the chunks: on disk at once)."""
+        data = {str(k): str(v) for k, v in data.items()}
+        self._w.add_metadata(name, data)
+        self.metadata_records.append((name, data))
+
+    def add_attachment(self, name: str, data: bytes, media_type: str = "text/plain", log_time_ns: int = 0) -> None:
+        """Write an MCAP attachment now (outside the chunks: on disk at once)."""
+        self._w.add_attachment(create_time=log_time_ns, log_time=log_time_ns, name=name, media_type=media_type, data=data)
+        self.attachments.append((name, media_type, data))
+
+    def write_summary(self) -> None:
+        """Write ``custom_data`` as the ``hexrotor`` metadata record now (once; :meth:`close` does it otherwise)."""
+        if not self._summary_written:
+            self._summary_written = True
+            self.add_metadata(SUMMARY_RECORD, self.custom_data)
 
     def add_topic(self, name: str, msgtype: str, qos: list[dict], type_hash: str = "", definition: str | None = None) -> Topic:
         """Register a topic (its schema once per type); returns the topic record."""
@@ -247,8 +275,8 @@ class BagWriter:
             return self.path
         self.closed = True
         meta = metadata(self.path.name, self.mcap_path.name, list(self.topics.values()), self.start_ns, self.end_ns, self.compression, self.custom_data)
-        if self.custom_data:
-            self._w.add_metadata("hexrotor", dict(self.custom_data))
+        if self.custom_data and not self._summary_written:
+            self.write_summary()
         self._w.add_metadata("rosbag2", {"serialized_metadata": yaml.safe_dump(meta["rosbag2_bagfile_information"], sort_keys=False), "ROS_DISTRO": "jazzy"})
         self._w.finish()
         self._file.close()
@@ -302,26 +330,74 @@ def write_metadata(bag: Path, meta: dict) -> None:
 
 
 # ----------------------------------------------------------------- recovery
-def readable_messages(mcap_file: Path) -> tuple[dict[int, Schema], dict[int, Channel], list[Message]]:
-    """Every record that can be read from the start of a possibly truncated MCAP file."""
-    schemas: dict[int, Schema] = {}
-    channels: dict[int, Channel] = {}
-    messages: list[Message] = []
+@dataclass
+class Readable:
+    """What can be read from the start of a possibly truncated MCAP file."""
+
+    schemas: dict[int, Schema] = field(default_factory=dict)
+    channels: dict[int, Channel] = field(default_factory=dict)
+    messages: list[Message] = field(default_factory=list)
+    metadata: list[Metadata] = field(default_factory=list)
+    attachments: list[Attachment] = field(default_factory=list)
+
+
+def readable_records(mcap_file: Path, messages: bool = True) -> Readable:
+    """Every record that can be read from the start of a possibly truncated MCAP file (messages too unless ``messages=False``)."""
+    out = Readable()
     with open(mcap_file, "rb") as f:
-        reader = StreamReader(f, skip_magic=False, emit_chunks=False)
+        reader = StreamReader(f, skip_magic=False, emit_chunks=not messages)
         try:
             for rec in reader.records:
                 if isinstance(rec, Schema):
-                    schemas[rec.id] = rec
+                    out.schemas[rec.id] = rec
                 elif isinstance(rec, Channel):
-                    channels[rec.id] = rec
+                    out.channels[rec.id] = rec
                 elif isinstance(rec, Message):
-                    messages.append(rec)
-                elif isinstance(rec, Chunk):  # pragma: no cover - emit_chunks=False decodes them
+                    out.messages.append(rec)
+                elif isinstance(rec, Metadata):
+                    out.metadata.append(rec)
+                elif isinstance(rec, Attachment):
+                    out.attachments.append(rec)
+                elif isinstance(rec, Chunk):  # messages=False: chunks are skipped undecoded
                     pass
         except Exception:  # noqa: BLE001 - a truncated tail ends the readable part, by design
             pass
-    return schemas, channels, messages
+    return out
+
+
+def readable_messages(mcap_file: Path) -> tuple[dict[int, Schema], dict[int, Channel], list[Message]]:
+    """Schemas, channels and messages that can be read from a possibly truncated MCAP file."""
+    r = readable_records(mcap_file)
+    return r.schemas, r.channels, r.messages
+
+
+def bag_records(bag: str | Path) -> tuple[list[tuple[str, dict[str, str]]], list[tuple[str, str, bytes]]]:
+    """The MCAP metadata records ``(name, map)`` and attachments ``(name, media type, data)`` of a bag, in file order.
+
+    A finished file is read through its summary (indexes); a file a killed recorder left
+    (no summary) is scanned from its start, chunks skipped.
+    """
+    from mcap.reader import make_reader
+
+    bag = Path(bag)
+    files = sorted(bag.glob("*.mcap")) if bag.is_dir() else [bag]
+    if not files:
+        raise BagError(f"no .mcap file in {bag}")
+    metas: list[tuple[str, dict[str, str]]] = []
+    atts: list[tuple[str, str, bytes]] = []
+    for path in files:
+        try:
+            with open(path, "rb") as f:
+                reader = make_reader(f)
+                if reader.get_summary() is None:
+                    raise ValueError("no summary")
+                metas += [(m.name, dict(m.metadata)) for m in reader.iter_metadata()]
+                atts += [(a.name, a.media_type, bytes(a.data)) for a in reader.iter_attachments()]
+        except Exception:  # noqa: BLE001 - no summary or index (killed recorder): scan what is there
+            r = readable_records(path, messages=False)
+            metas += [(m.name, dict(m.metadata)) for m in r.metadata]
+            atts += [(a.name, a.media_type, bytes(a.data)) for a in r.attachments]
+    return metas, atts
 
 
 def recover(bag: str | Path) -> Path:
@@ -333,11 +409,19 @@ def recover(bag: str | Path) -> Path:
     files = sorted(bag.glob("*.mcap"))
     if not files:
         raise BagError(f"no .mcap file in {bag}")
-    schemas, channels, messages = readable_messages(files[0])
+    r = readable_records(files[0])
+    schemas, channels, messages = r.schemas, r.channels, r.messages
     out = BagWriter(bag.parent, f"{bag.name}_recovered", min_free_bytes=0)
     meta_file = bag / "metadata.yaml"
     if meta_file.exists():  # a killed recorder leaves none; a recovered copy of a closed bag keeps it
         out.custom_data.update(yaml.safe_load(meta_file.read_text())["rosbag2_bagfile_information"].get("custom_data") or {})
+    for m in r.metadata:  # written at the start, outside the chunks: what made the bag survives the kill
+        if m.name == SUMMARY_RECORD:
+            out.custom_data.update(m.metadata)
+        elif m.name != "rosbag2":
+            out.add_metadata(m.name, dict(m.metadata))
+    for a in r.attachments:
+        out.add_attachment(a.name, bytes(a.data), a.media_type, a.log_time)
     by_channel: dict[int, Topic] = {}
     for cid, ch in sorted(channels.items()):
         sc = schemas[ch.schema_id]
@@ -373,7 +457,7 @@ def main(argv: list[str] | None = None) -> int:
 
     ap = argparse.ArgumentParser(prog="hexrotor-bag", description="Inspect or recover a rosbag2 MCAP bag without ROS.")
     sub = ap.add_subparsers(dest="cmd", required=True)
-    sub.add_parser("info", help="counts per topic from metadata.yaml").add_argument("bag")
+    sub.add_parser("info", help="counts per topic from metadata.yaml, and what made the bag (MCAP metadata and attachments)").add_argument("bag")
     sub.add_parser("recover", help="rebuild a complete bag from what a killed recorder left").add_argument("bag")
     a = ap.parse_args(argv)
     try:
@@ -384,6 +468,9 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"  {topic:45s} {n}")
             for k, v in s.custom.items():
                 print(f"  custom_data {k}: {v}")
+            from hexrotor_control.provenance import describe, read_origin
+
+            print(describe(read_origin(a.bag)))  # what made the bag: MCAP metadata records and attachments
         else:
             print(f"recovered bag: {recover(a.bag)}")
     except (BagError, OSError, KeyError) as exc:

@@ -21,6 +21,7 @@ import ctypes
 import json
 import math
 import os
+import shlex
 import signal
 import subprocess
 import sys
@@ -37,7 +38,8 @@ from rclpy.context import Context
 from hexrotor_control.bag import BagError, check_output
 from hexrotor_control.loops import LoopConfig
 from hexrotor_control.nodes.common import freeze_heap, make_executor
-from hexrotor_control.params import preset_paths
+from hexrotor_control.params import nest, preset_paths  # noqa: F401 (nest re-exported)
+from hexrotor_control.provenance import scenario_argument
 from hexrotor_sim.run import RunResult, format_table, score_series
 from hexrotor_sim.scenario import ScenarioError, load
 
@@ -66,7 +68,18 @@ class GraphSpec:
     pin_cpus: bool = True  # wall clock: the 250 Hz chain on a CPU of its own (see cpus())
     keep_awake: bool = True  # wall clock, pinned: that CPU kept out of idle (see awake_cpus())
     parameters: dict[str, dict[str, object]] = field(default_factory=dict)  # more per-node settings
+    command_line: str = ""  # stored in the bag (empty: the recorder's own)
+    preset: str = ""  # the preset's name for the bag's summary (empty: ``params``)
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
+
+    @property
+    def preset_label(self) -> str:
+        """The preset as the bag's summary names it."""
+        return self.preset or self.params
+
+    def scenario_param(self) -> str:
+        """The nodes' ``scenario`` parameter: a shipped name as is, a file as an absolute path (the nodes may run elsewhere)."""
+        return str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
 
     def control_nodes(self) -> list[str]:
         """Nodes of the control graph (no position node when the position loop is off)."""
@@ -141,12 +154,14 @@ class GraphSpec:
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
             cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)
             pc = "-" if sc.is_attitude_only else cfg.position["controller"]
-            info = {"scenario": self.scenario, "position_controller": pc, "attitude_controller": cfg.attitude["controller"], "params": self.params}
+            info = {"scenario": sc.name, "position_controller": pc, "attitude_controller": cfg.attitude["controller"], "params": self.preset_label}
             sets["run_info"] = ",".join(f"{k}={v}" for k, v in info.items())
+            sets["scenario"] = self.scenario_param()
+            sets["command_line"] = self.command_line
             return {**sets, **self.parameters.get(node, {})}
         sets["lockstep"] = self.lockstep
         if node in ("sim_node", "trajectory_node", "position_node", "attitude_node"):
-            sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
+            sets["scenario"] = self.scenario_param()
         if node == "sim_node":
             sets["publish_clock"] = self.publish_clock
             # every other node subscribes to odometry; observers (monitor, recorder) announce
@@ -178,23 +193,6 @@ class GraphSpec:
         path = self._dir() / f"{node}.yaml"
         path.write_text(yaml.safe_dump({f"/**/{node}": {"ros__parameters": nest(self.overrides(node))}}), encoding="utf-8")
         return path
-
-
-def nest(flat: dict[str, object]) -> dict[str, object]:
-    """``{"a.b": 1}`` -> ``{"a": {"b": 1}}``.
-
-    rcl's YAML parser does not treat a dotted key like the nested form: a flat
-    ``ta_smrc.singularity_eps`` in a later file lost against a nested ``ta_smrc:
-    singularity_eps`` of an earlier one (found by the ablation, whose override had no effect).
-    """
-    out: dict[str, object] = {}
-    for key, value in flat.items():
-        *groups, leaf = key.split(".")
-        d = out
-        for g in groups:
-            d = d.setdefault(g, {})  # type: ignore[assignment]
-        d[leaf] = value  # type: ignore[index]
-    return out
 
 
 def namespace_args(namespace: str) -> list[str]:
@@ -520,10 +518,10 @@ def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: 
 def main(argv: list[str] | None = None) -> int:
     """Entry point ``hexrotor-bringup``."""
     ap = argparse.ArgumentParser(prog="hexrotor-bringup", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--scenario", default="helix", help="shipped scenario name or path to a scenario YAML")
+    ap.add_argument("--scenario", default="helix", help="shipped scenario name, path to a scenario YAML, or a bag (its scenario and parameters flown again)")
     ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
     ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
-    ap.add_argument("--params", default="bounded", help="parameter preset (bounded, paper) or a ROS params YAML path")
+    ap.add_argument("--params", help="parameter preset (bounded, paper) or a ROS params YAML path (default: bounded, or a --scenario bag's own)")
     ap.add_argument("--namespace", default="", help="namespace of every node and topic, e.g. uav1")
     ap.add_argument("--single-process", action="store_true", help="all nodes in this process, one executor")
     ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor for --single-process")
@@ -544,6 +542,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
     a = ap.parse_args(argv)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    try:
+        a.scenario, a.params, preset = scenario_argument(a.scenario, a.params)
+    except (BagError, ScenarioError, OSError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     spec = GraphSpec(
         a.scenario,
         a.position_controller,
@@ -554,6 +557,8 @@ def main(argv: list[str] | None = None) -> int:
         record=a.record,
         pin_cpus=not a.no_pin_cpus,
         keep_awake=not a.no_keep_cpu_awake,
+        command_line=shlex.join(["hexrotor-bringup", *(sys.argv[1:] if argv is None else argv)]),
+        preset=preset,
     )
     try:
         spec.nodes()

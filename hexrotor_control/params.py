@@ -99,6 +99,8 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any] | None, where:
 #: Shipped parameter sets: a name -> the files layered in order (later files win, as with
 #: several ``--params-file`` arguments to a ROS node).
 PRESETS: dict[str, tuple[str, ...]] = {"paper": ("paper",), "bounded": ("paper", "bounded")}
+#: The preset of every command when none is given.
+DEFAULT_PRESET = "bounded"
 
 
 def preset_paths(name_or_path: str) -> list[Path]:
@@ -160,3 +162,49 @@ def flatten(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
         else:
             out[name] = v
     return out
+
+
+def nest(flat: dict[str, object]) -> dict[str, object]:
+    """``{"a.b": 1}`` -> ``{"a": {"b": 1}}``.
+
+    rcl's YAML parser does not treat a dotted key like the nested form: a flat
+    ``ta_smrc.singularity_eps`` in a later file lost against a nested ``ta_smrc:
+    singularity_eps`` of an earlier one (found by the ablation, whose override had no effect).
+    """
+    out: dict[str, object] = {}
+    for key, value in flat.items():
+        *groups, leaf = key.split(".")
+        d = out
+        for g in groups:
+            d = d.setdefault(g, {})  # type: ignore[assignment]
+        d[leaf] = value  # type: ignore[index]
+    return out
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, (list, tuple)) or isinstance(b, (list, tuple)):
+        return isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)) and len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, bool) or isinstance(b, bool):
+        return a is b
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        return float(a) == float(b)
+    return a == b
+
+
+def matching_preset(node: str, values: Mapping[str, Any]) -> str:
+    """The shipped preset a node's parameter values are (``custom`` when none).
+
+    ``values`` are the node's parameters by ROS name (``ta_smrc.c1``). A preset matches when
+    every entry its files hold for ``node`` has that value; of several, the one with the most
+    entries (``bounded`` is ``paper`` and an overlay); presets with the same entries for the
+    node are all named (``paper = bounded`` for the attitude node). What a node says it flies
+    (its start-up line) without knowing which files it was given.
+    """
+    best: list[str] = []
+    size = -1
+    for name in PRESETS:
+        tree = flatten(load_ros_params(preset_paths(name), node))
+        if len(tree) >= size and all(k in values and _same(values[k], v) for k, v in tree.items()):
+            best = [*best, name] if len(tree) == size else [name]
+            size = len(tree)
+    return " = ".join(best) or "custom"

@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from hexrotor_control.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
+from hexrotor_control.params import DEFAULT_PRESET
 from hexrotor_control.trajectory import ScenarioReference
 from hexrotor_control.types import AttitudeSetpoint
 
@@ -35,7 +36,7 @@ from .rotation import quat_to_euler, quat_to_euler_batch
 from .scenario import Scenario, ScenarioError, load
 from .vehicle import SimulatedVehicle, nominal_airframe
 
-DEFAULT_PARAMS = "bounded"
+DEFAULT_PARAMS = DEFAULT_PRESET
 
 
 @dataclass
@@ -349,23 +350,27 @@ def format_table(results: list[RunResult], keys: list[tuple[str, str, str]] | No
 def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the process exit code."""
     ap = argparse.ArgumentParser(prog="python -m hexrotor_sim.run", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--scenario", default="helix", help="shipped scenario name or path to a scenario YAML")
+    ap.add_argument("--scenario", default="helix", help="shipped scenario name, path to a scenario YAML, or a bag (its scenario and parameters flown again)")
     ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
     ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
     ap.add_argument(
         "--params",
-        default=DEFAULT_PARAMS,
-        help="parameter preset (paper = Table 3 as printed, bounded = Table 3 + bounded local gain; default) or a ROS params YAML path",
+        help="parameter preset (paper = Table 3 as printed, bounded = Table 3 + bounded local gain; default) or a ROS params YAML path"
+        " (default: bounded, or a --scenario bag's own parameters)",
     )
     ap.add_argument("--dt", type=float, default=1e-3, help="plant step, s (default 1 ms)")
     ap.add_argument("--out", help="write the time series here (.npz)")
     ap.add_argument("--all-metrics", action="store_true", help="print every metric, not the summary")
     a = ap.parse_args(argv)
+    from hexrotor_control.bag import BagError
+    from hexrotor_control.provenance import scenario_argument
+
     try:
-        sc = load(a.scenario)
-        cfg = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller)
+        scenario, params, _ = scenario_argument(a.scenario, a.params)
+        sc = load(scenario)
+        cfg = LoopConfig.from_file(params, a.position_controller, a.attitude_controller)
         res = simulate(sc, cfg, dt=a.dt)
-    except (ScenarioError, ValueError, FileNotFoundError) as exc:
+    except (ScenarioError, ValueError, OSError, BagError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     print(format_table([res]))

@@ -264,8 +264,8 @@ def available() -> list[str]:
     return sorted(str(p.relative_to(root).with_suffix("")) for p in root.rglob("*.yaml"))
 
 
-def load(name_or_path: str | Path) -> Scenario:
-    """Load a shipped scenario by name, or any scenario file by path."""
+def scenario_file(name_or_path: str | Path) -> Path:
+    """The file of a shipped scenario name, or the path itself (what :func:`load` reads)."""
     p = Path(name_or_path)
     if not p.suffix and not p.exists():
         p = scenario_dir() / f"{name_or_path}.yaml"
@@ -273,6 +273,12 @@ def load(name_or_path: str | Path) -> Scenario:
             p = scenario_dir() / "robustness" / f"{name_or_path}.yaml"
         if not p.exists():
             raise ScenarioError(f"no scenario named {name_or_path!r}; shipped: {', '.join(available())}")
+    return p
+
+
+def load(name_or_path: str | Path) -> Scenario:
+    """Load a shipped scenario by name, or any scenario file by path."""
+    p = scenario_file(name_or_path)
     try:
         with open(p, encoding="utf-8") as f:
             data = yaml.safe_load(f)

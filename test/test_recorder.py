@@ -17,6 +17,8 @@ pytest.importorskip("rclpy")
 from hexrotor_control import analysis  # noqa: E402
 from hexrotor_control.bag import read_metadata, readable_messages, recover  # noqa: E402
 from hexrotor_control.bringup import GraphSpec, InProcessGraph, traffic  # noqa: E402
+from hexrotor_control.provenance import read_origin  # noqa: E402
+from hexrotor_sim.scenario import scenario_dir  # noqa: E402
 
 from .test_bringup import alive, bringup, wait_for_pids  # noqa: E402
 
@@ -148,6 +150,11 @@ def test_recorder_stopped_mid_run(sig, domain_id, tmp_path):
         meta = read_metadata(fixed)
         assert sum(meta.counts.values()) == len(messages)
         assert analysis.read_bag(fixed).series["t"].size > 0
+        # what made the bag was written at the start, outside the chunks: the kill kept it
+        origin = read_origin(fixed)
+        assert origin.scenario_text == (scenario_dir() / "helix.yaml").read_text()
+        assert origin.summary["scenario"] == "helix" and origin.summary["git_commit"]
+        assert origin.node_parameters("position_node")["controller"] == "ta_smrc"
     else:
         meta = read_metadata(bag)  # finished properly: complete and readable
         assert sum(meta.counts.values()) == len(messages)

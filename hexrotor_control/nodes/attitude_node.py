@@ -31,7 +31,7 @@ from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from sensor_msgs.msg import JointState
 
 from hexrotor_control.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups, warm_up
-from hexrotor_control.params import ParameterError, ParamSpec
+from hexrotor_control.params import ParameterError, ParamSpec, flatten, matching_preset
 from hexrotor_control.safety import NOMINAL, AttitudeFailsafe, Link, attitude_setpoint_problem, safe_rotor_command, thrust_problem
 from hexrotor_sim.scenario import ScenarioError, load
 from hexrotor_sim.vehicle import known_efficiency, nominal_airframe
@@ -112,6 +112,12 @@ class AttitudeNode(ControllerNode):
         self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)
         self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
         self.start_ticks(cfg.attitude_rate)
+        law = cfg.attitude["controller"]
+        preset = matching_preset("attitude_node", flatten({**own, **groups}))
+        self.announce(
+            f"attitude law {law} ({preset} preset), {cfg.attitude_rate:g} Hz, setpoints at {cfg.attitude['position_rate']:g} Hz, {self.time_mode()};"
+            f" scenario {scenario or '(none)'}"
+        )
 
     # --------------------------------------------------------------- inputs
     def tick_ready(self, ns: int) -> bool:

@@ -273,7 +273,7 @@ class GraphNode(Node):
             integer_range=[IntegerRange(from_value=0, to_value=1000, step=1)],
         )
         self.observers = self.declare_parameter("observers", 0, desc).value
-        self._matched = self.observers == 0
+        self._matched = False  # observers_matched() latches it (with no observers, once the extra readers it is asked for have matched)
         self._counted: list[_CountedPublisher] = []
         self.limits: dict[str, Any] = {}
         self.received: dict[str, int] = {}
@@ -345,6 +345,10 @@ class GraphNode(Node):
         if last is not None and last[1] == mode and ns - last[0] < DIAGNOSTICS_PERIOD_NS:
             return None
         self._diag_last = (ns, mode)
+        return self.diagnostic_array(ns, mode, level)
+
+    def diagnostic_array(self, ns: int, mode: str, level: bytes = DiagnosticStatus.OK) -> DiagnosticArray:
+        """The node's status stamped ``ns``: ``mode``, :meth:`diagnostic_values`, inputs received and dropped."""
         st = DiagnosticStatus(level=level, name=self.get_fully_qualified_name(), message=mode, hardware_id="hexrotor")
         kv = {"mode": mode, **self.diagnostic_values(ns)}
         kv.update({f"received {t}": n for t, n in sorted(self.received.items())})
@@ -353,6 +357,37 @@ class GraphNode(Node):
         arr = DiagnosticArray(status=[st])
         arr.header.stamp = to_msg_time(ns)
         return arr
+
+    # ------------------------------------------------------------- start-up
+    def announce(self, summary: str) -> None:
+        """Say what the node is doing from its first second (call once it is built).
+
+        ``summary`` (law, preset, rates, time mode) is logged once at INFO; ``diagnostics``
+        carry :meth:`waiting_for` at 1 Hz of wall time (a steady timer: there is no sim
+        clock before the first tick) until the node's ticks publish their own. Stamped with
+        the node's time (0 under ``use_sim_time`` before the first ``/clock``). With
+        ``observers`` (the bringup's monitor and recorder), nothing is published before the
+        diagnostics writer has matched them all, so every message published is delivered to
+        them (published == recorded); the lockstep protocol never waits for these.
+        """
+        self.get_logger().info(summary)
+        self._status_timer = self.create_timer(DIAGNOSTICS_PERIOD_NS / NS_PER_S, self._status_before_ticks, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._status_before_ticks()
+
+    def waiting_for(self) -> str:
+        """What the node waits for before its first tick (the status of :meth:`announce`)."""
+        return "starting"
+
+    def _status_before_ticks(self) -> None:
+        if self._diag_last is not None or self.diag_pub is None:  # the ticks publish diagnostics now
+            self._status_timer.cancel()
+            return
+        if self.diag_pub.get_subscription_count() < self.observers:
+            return  # not every observer would get it (the bag would miss a published message)
+        ns = self.now_ns()
+        if ns is None:
+            ns = max(self.get_clock().now().nanoseconds, 0)
+        self.diag_pub.publish(self.diagnostic_array(ns, self.waiting_for()))
 
     def counted_publisher(self, msg_type, topic: str, qos: QoSProfile) -> _CountedPublisher:  # noqa: ANN001
         """``create_publisher`` that counts every publish, with the writer's side of ``qos`` (:func:`writer_qos`)."""
@@ -446,6 +481,19 @@ class ControllerNode(GraphNode):
 
     def _compute(self, ns: int) -> None:
         raise NotImplementedError
+
+    def waiting_for(self) -> str:
+        """Before the first tick: ``waiting for odometry``, then for the second input (``waits_for``)."""
+        if not self.received.get("odometry"):
+            return "waiting for odometry"
+        if not self.input_seen():
+            return f"waiting for a {self.waits_for}"
+        return f"waiting for the {self.waits_for} of a tick"
+
+    def time_mode(self) -> str:
+        """``lockstep, sim time`` / ``wall clock, sim time`` / ... for the start-up line."""
+        sim = self.get_parameter("use_sim_time").value
+        return f"{'lockstep' if self.lockstep else 'wall clock'}, {'sim time (/clock)' if sim else 'system time'}"
 
     def subscribe_odometry(self, q: QoSProfile) -> None:
         """``odometry`` taken as bytes and read by :func:`hexrotor_control.cdr.read_odometry_values` (every sample, a fraction of rclpy's cost)."""

@@ -30,7 +30,7 @@ from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
 from hexrotor_control.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups, warm_up
-from hexrotor_control.params import ParameterError, ParamSpec
+from hexrotor_control.params import ParameterError, ParamSpec, flatten, matching_preset
 from hexrotor_control.safety import NOMINAL, Link, PositionFailsafe, trajectory_problem
 from hexrotor_control.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.scenario import ScenarioError, load
@@ -112,6 +112,9 @@ class PositionNode(ControllerNode):
         self.create_subscription(MultiDOFJointTrajectory, "command/trajectory", self._on_reference, q)
         self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
         self.start_ticks(cfg.position_rate)
+        law = cfg.position["controller"]
+        preset = matching_preset("position_node", flatten({**own, **groups}))
+        self.announce(f"position law {law} ({preset} preset), {cfg.position_rate:g} Hz, {self.time_mode()}; scenario {scenario or '(none)'}")
 
     # --------------------------------------------------------------- inputs
     def tick_ready(self, ns: int) -> bool:

@@ -10,6 +10,10 @@
   recorder writes its schema and CDR itself;
 * announces itself on ``recorder/ready`` once every topic in ``expect_topics`` has matched
   a publisher (the lockstep sim waits for that, so the bag starts at tick 0);
+* stores what made the bag (:mod:`hexrotor_control.provenance`) as soon as it knows it: at
+  start the scenario file (``scenario``) and the version, commit, libraries, command line
+  and machine; then every other node's parameters, asked over its parameter services once
+  it is discovered (``ready`` waits up to ``parameters_wait`` s for those answers);
 * on SIGINT or SIGTERM it finishes the bag (summary, indexes, ``metadata.yaml``); after a
   SIGKILL every chunk written before the kill is on disk and ``hexrotor-bag recover``
   rebuilds a complete bag from them.
@@ -24,16 +28,21 @@ import re
 import signal
 import sys
 import time
+from dataclasses import dataclass
 
 from mcap_ros2._dynamic import serialize_dynamic
 from nav_msgs.msg import Odometry
+from rcl_interfaces.srv import GetParameters, ListParameters
 from rclpy.clock import Clock, ClockType
+from rclpy.parameter import parameter_value_to_python
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import deserialize_message
 from std_msgs.msg import Header
 
+from hexrotor_control import provenance
 from hexrotor_control.bag import BagError, BagWriter, qos_dict, schema_text
 from hexrotor_control.params import ParamSpec
+from hexrotor_sim.scenario import ScenarioError
 
 from .common import LATCHED_QOS, READY_TOPIC, GraphNode, StartupError, declare, message_class, run_node
 
@@ -49,6 +58,9 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("min_free_mb", 50.0, 0.0, 1e9, "MiB", "refuse to start with less free disk space than this"),
     ParamSpec("discovery_period", 0.1, 0.01, 60.0, "s", "how often to look for new topics (wall time)"),
     ParamSpec("run_info", "", description="key=value pairs, comma-separated, stored in the bag (scenario, laws, preset)"),
+    ParamSpec("scenario", "", description="scenario name or file flown: its file is attached to the bag (empty = none)"),
+    ParamSpec("command_line", "", description="command line stored in the bag (empty = this process's)"),
+    ParamSpec("parameters_wait", 2.0, 0.0, 60.0, "s", "before announcing ready, wait at most this long (wall time) for the nodes' parameters"),
 )
 
 TF_TYPE = "tf2_msgs/msg/TFMessage"
@@ -56,6 +68,17 @@ TF_TYPE = "tf2_msgs/msg/TFMessage"
 
 def _policy(p) -> str:  # noqa: ANN001
     return p.name.lower()
+
+
+@dataclass
+class _ParameterQuery:
+    """One node's parameters, asked over its parameter services: list, then get."""
+
+    node: str
+    list_client: object
+    get_client: object
+    names: list[str] | None = None
+    state: str = "waiting"  # waiting -> listing -> getting -> done (or failed)
 
 
 class RecorderNode(GraphNode):
@@ -79,7 +102,11 @@ class RecorderNode(GraphNode):
         except ValueError:
             raise StartupError(f"parameter 'run_info' must be key=value pairs, got {p['run_info']!r}") from None
         self.bag.custom_data.update(info)
+        self._describe_bag(p["scenario"], p["command_line"])
         self.get_logger().info(f"recording to {self.bag.path}")
+        self.parameters_wait = p["parameters_wait"]
+        self.queries: dict[str, _ParameterQuery] = {}
+        self._topics_matched_at: float | None = None
         self.record_tf = p["record_tf"]
         self.expect = [self.resolve_topic_name(t.strip()) for t in p["expect_topics"].split(",") if t.strip()]
         self.subs: dict[str, object] = {}
@@ -92,6 +119,69 @@ class RecorderNode(GraphNode):
         self.create_timer(p["discovery_period"], self._discover, clock=steady)
         self._discover()
 
+    # ------------------------------------------------------------ provenance
+    def _describe_bag(self, scenario: str, command_line: str) -> None:
+        """What made the bag, written at start: the summary, provenance and the scenario file."""
+        prov = provenance.provenance(command_line or None)
+        if scenario:
+            try:
+                sc, text, name = provenance.scenario_source(scenario)
+            except (ScenarioError, OSError) as exc:
+                raise StartupError(f"parameter 'scenario': {exc}") from None
+            self.bag.add_attachment(name, text.encode("utf-8"), provenance.YAML_MEDIA_TYPE, time.time_ns())
+            self.bag.custom_data.setdefault("scenario", sc.name)
+            self.bag.custom_data["scenario_file"] = name
+        self.bag.add_metadata(provenance.PROVENANCE_RECORD, prov)
+        keep = ("hexrotor_version", "git_commit", "numpy_version", "numba_version", "rclpy_version", "command_line", "host")
+        self.bag.custom_data.update({k: prov[k] for k in keep})
+        self.bag.write_summary()
+
+    def _query_parameters(self) -> None:
+        """Ask every node discovered (but this one) for its parameters; store each answer in the bag as it comes."""
+        me = self.get_fully_qualified_name()
+        for name, ns in self.get_node_names_and_namespaces():
+            fqn = f"{ns.rstrip('/')}/{name}"
+            if fqn == me or fqn in self.queries or name.startswith("_"):
+                continue
+            self.queries[fqn] = _ParameterQuery(
+                fqn, self.create_client(ListParameters, f"{fqn}/list_parameters"), self.create_client(GetParameters, f"{fqn}/get_parameters")
+            )
+        for q in self.queries.values():
+            if q.state == "waiting" and q.list_client.service_is_ready() and q.get_client.service_is_ready():
+                q.state = "listing"
+                q.list_client.call_async(ListParameters.Request()).add_done_callback(lambda f, q=q: self._on_list(q, f))
+
+    def _on_list(self, q: _ParameterQuery, future) -> None:  # noqa: ANN001
+        try:
+            q.names = sorted(future.result().result.names)
+        except Exception as exc:  # noqa: BLE001 - the node went away: its parameters are not in the bag
+            q.state = "failed"
+            self.get_logger().warning(f"no parameters from {q.node}: {exc}")
+            return
+        q.state = "getting"
+        q.get_client.call_async(GetParameters.Request(names=q.names)).add_done_callback(lambda f, q=q: self._on_get(q, f))
+
+    def _on_get(self, q: _ParameterQuery, future) -> None:  # noqa: ANN001
+        try:
+            values = {n: parameter_value_to_python(v) for n, v in zip(q.names, future.result().values)}
+        except Exception as exc:  # noqa: BLE001
+            q.state = "failed"
+            self.get_logger().warning(f"no parameters from {q.node}: {exc}")
+            return
+        if self.bag.closed:
+            return
+        values = {k: list(v) if isinstance(v, tuple) else v for k, v in values.items()}
+        name = f"{provenance.PARAMETERS_PREFIX}{q.node.strip('/')}.yaml"
+        self.bag.add_attachment(name, provenance.parameters_file(q.node, values).encode(), provenance.YAML_MEDIA_TYPE, time.time_ns())
+        self.bag.add_metadata(f"{provenance.PARAMETERS_RECORD_PREFIX}{q.node}", provenance.parameters_record(values))
+        q.state = "done"
+        done = sorted(n for n, x in self.queries.items() if x.state == "done")
+        self.bag.custom_data["parameters_of"] = ", ".join(done)
+
+    def parameters_pending(self) -> bool:
+        """True while a node discovered has not answered for its parameters."""
+        return any(q.state not in ("done", "failed") for q in self.queries.values())
+
     # ------------------------------------------------------------ discovery
     def _discover(self) -> None:
         for topic, types in self.get_topic_names_and_types():
@@ -101,12 +191,19 @@ class RecorderNode(GraphNode):
             if not infos:
                 continue  # only subscribers so far: wait for a publisher to learn its QoS
             self._subscribe(topic, types[0], infos)
-        if not self.ready and all(t in self.subs and self.subs[t].get_publisher_count() >= 1 for t in self.expect):
-            self.ready = True
-            msg = Header(frame_id=self.get_fully_qualified_name())
-            msg.stamp = self.get_clock().now().to_msg()
-            self._ready_pub.publish(msg)
-            self.get_logger().info(f"ready: {len(self.subs)} topics matched")
+        self._query_parameters()
+        if self.ready or not all(t in self.subs and self.subs[t].get_publisher_count() >= 1 for t in self.expect):
+            return
+        if self._topics_matched_at is None:
+            self._topics_matched_at = time.monotonic()
+        if self.parameters_pending() and time.monotonic() - self._topics_matched_at < self.parameters_wait:
+            return  # a moment for the parameters: the flight starts once they are in the bag
+        self.ready = True
+        msg = Header(frame_id=self.get_fully_qualified_name())
+        msg.stamp = self.get_clock().now().to_msg()
+        self._ready_pub.publish(msg)
+        params = sum(q.state == "done" for q in self.queries.values())
+        self.get_logger().info(f"ready: {len(self.subs)} topics matched, parameters of {params} of {len(self.queries)} nodes in the bag")
 
     def _subscribe(self, topic: str, type_name: str, infos: list) -> None:  # noqa: ANN001
         try:

@@ -124,6 +124,14 @@ class SimNode(GraphNode):
             self._grace = p["command_grace"] * self.vehicle.period / self._rtf
             self._grace_timer = self.create_timer(max(self._grace, 1e-6), self._grace_over, clock=self._steady)
             self._grace_timer.cancel()  # armed when a tick's command is late
+        mode = "lockstep (a tick when the last is answered)" if self.lockstep else f"wall clock at {self._rtf:g}x real time"
+        clock = "publishes /clock" if self.clock_pub is not None else "no /clock"
+        self.announce(f"scenario '{sc.name}' ({sc.duration:g} s): plant RK4 at {p['plant_dt'] * 1e3:g} ms, ticks at {p['attitude_rate']:g} Hz, {mode}, {clock}")
+
+    def waiting_for(self) -> str:
+        """Before tick 0: the subscribers and observers it waits for."""
+        subs = self.odom_pub.get_subscription_count()
+        return f"waiting for {self.min_subscribers} subscribers on odometry ({subs} matched) and {self.observers} observers ({len(self.ready_observers)} ready)"
 
     def now_ns(self) -> int | None:
         """The sim owns time: its clock is the last tick it published."""

@@ -85,6 +85,15 @@ class TrajectoryNode(GraphNode):
         # both time modes: the odometry ticks of the position grid (on the wall clock too, so
         # that tick 0 has a reference and the graph starts closed-loop)
         self.create_subscription(Odometry, "odometry", self._on_odometry_data, q, raw=True)  # only its stamp is read
+        what = "attitude setpoints" if self.attitude_only else "reference"
+        sim = "sim time (/clock)" if self.get_parameter("use_sim_time").value else "system time"
+        mode = "lockstep" if self.lockstep else "wall clock"
+        sc = self.scenario
+        self.announce(f"scenario '{sc.name}' ({sc.duration:g} s): {what} at {p['position_rate']:g} Hz on the odometry ticks, {mode}, {sim}")
+
+    def waiting_for(self) -> str:
+        """Its ticks come with the odometry."""
+        return "waiting for odometry"
 
     def _path(self) -> Path:
         """The scenario's reference sampled at 10 Hz, as nav_msgs/Path in ``world``."""
