@@ -39,6 +39,7 @@ setup(
             "position_node = hexrotor_control.nodes.position_node:main",
             "attitude_node = hexrotor_control.nodes.attitude_node:main",
             "recorder_node = hexrotor_control.nodes.recorder_node:main",
+            "foxglove_node = hexrotor_control.nodes.foxglove_node:main",
             # tools
             "hexrotor-bringup = hexrotor_control.bringup:main",
             "hexrotor-run = hexrotor_sim.run:main",

@@ -45,8 +45,10 @@ from hexrotor_sim.scenario import ScenarioError, load
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
+FOXGLOVE = "foxglove_node"
+FOXGLOVE_PORT = 8765  # Foxglove's default for a WebSocket connection (foxglove_node's ``port``)
 #: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
-SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10}
+SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10, FOXGLOVE: 10}
 #: The 250 Hz chain: on the wall clock it gets a CPU of its own (:meth:`GraphSpec.cpus`).
 FAST_NODES = ("sim_node", "attitude_node")
 
@@ -69,6 +71,7 @@ class GraphSpec:
     keep_awake: bool = True  # wall clock, pinned: that CPU kept out of idle (see awake_cpus())
     parameters: dict[str, dict[str, object]] = field(default_factory=dict)  # more per-node settings
     command_line: str = ""  # stored in the bag (empty: the recorder's own)
+    foxglove: int | None = None  # port of a live Foxglove WebSocket server (foxglove_node; 0: any free port), None = none
     preset: str = ""  # the preset's name for the bag's summary (empty: ``params``)
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
 
@@ -88,7 +91,7 @@ class GraphSpec:
 
     def nodes(self) -> list[str]:
         """Every node to start: the control graph and, when recording, the recorder."""
-        return self.control_nodes() + ([RECORDER] if self.record else [])
+        return self.control_nodes() + ([RECORDER] if self.record else []) + ([FOXGLOVE] if self.foxglove is not None else [])
 
     @property
     def observers(self) -> int:
@@ -145,6 +148,8 @@ class GraphSpec:
 
     def overrides(self, node: str) -> dict[str, object]:
         """Parameters the bringup sets for one node on top of the preset's files."""
+        if node == FOXGLOVE:  # a viewer, not an observer: the graph never waits for it
+            return {"port": int(self.foxglove or 0), **self.parameters.get(node, {})}
         sets: dict[str, object] = {"stats_file": str(self.stats_file(node)), "observers": self.observers}
         if node == RECORDER:
             from .nodes.monitor import expected_topics
@@ -229,6 +234,10 @@ def node_class(name: str):  # noqa: ANN201
     """The node class of a node module (for in-process graphs)."""
     from .nodes import attitude_node, position_node, recorder_node, sim_node, trajectory_node
 
+    if name == FOXGLOVE:
+        from .nodes.foxglove_node import FoxgloveNode
+
+        return FoxgloveNode
     return {
         RECORDER: recorder_node.RecorderNode,
         "sim_node": sim_node.SimNode,
@@ -539,6 +548,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-figures", action="store_true", help="with --record: no figures from the bag")
     ap.add_argument("--failsafe-grace", type=float, default=3.0, help="when a node dies, keep the rest up this long (s) before stopping")
     ap.add_argument("--record", metavar="DIR", help="record a rosbag2 MCAP bag of every topic into DIR")
+    ap.add_argument(
+        "--foxglove",
+        nargs="?",
+        type=int,
+        const=FOXGLOVE_PORT,
+        metavar="PORT",
+        help="serve every topic live over the Foxglove WebSocket protocol on PORT (default 8765): open ws://localhost:PORT in Foxglove",
+    )
     ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
     a = ap.parse_args(argv)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
@@ -559,6 +576,7 @@ def main(argv: list[str] | None = None) -> int:
         keep_awake=not a.no_keep_cpu_awake,
         command_line=shlex.join(["hexrotor-bringup", *(sys.argv[1:] if argv is None else argv)]),
         preset=preset,
+        foxglove=a.foxglove,
     )
     try:
         spec.nodes()

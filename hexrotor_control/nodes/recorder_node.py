@@ -81,6 +81,29 @@ class _ParameterQuery:
     state: str = "waiting"  # waiting -> listing -> getting -> done (or failed)
 
 
+def tf_encoder():  # noqa: ANN201
+    """The CDR encoder of tf2_msgs/TFMessage (no Python wheel of tf2_msgs: from its schema text)."""
+    return serialize_dynamic(TF_TYPE, schema_text(TF_TYPE))[TF_TYPE]
+
+
+def tf_message(topic: str, data: bytes) -> dict:
+    """The ``/tf`` message (``world`` -> ``base_link``, the child under the topic's namespace) of one odometry sample's CDR."""
+    odo = deserialize_message(data, Odometry)
+    ns = topic.rsplit("/", 1)[0].strip("/")
+    child = f"{ns}/{odo.child_frame_id}" if ns else odo.child_frame_id
+    p, q = odo.pose.pose.position, odo.pose.pose.orientation
+    st = odo.header.stamp
+    return {
+        "transforms": [
+            {
+                "header": {"stamp": {"sec": st.sec, "nanosec": st.nanosec}, "frame_id": odo.header.frame_id},
+                "child_frame_id": child,
+                "transform": {"translation": {"x": p.x, "y": p.y, "z": p.z}, "rotation": {"x": q.x, "y": q.y, "z": q.z, "w": q.w}},
+            }
+        ]
+    }
+
+
 class RecorderNode(GraphNode):
     """Bag recorder (see module docstring)."""
 
@@ -250,25 +273,10 @@ class RecorderNode(GraphNode):
 
     def _write_tf(self, topic: str, data: bytes, now: int) -> None:
         if self._tf_topic is None:
-            text = schema_text(TF_TYPE)
-            self._tf_topic = self.bag.add_topic("/tf", TF_TYPE, [qos_dict("keep_last", 100, "reliable", "volatile")], "", text)
-            self._tf_encode = serialize_dynamic(TF_TYPE, text)[TF_TYPE]
+            self._tf_topic = self.bag.add_topic("/tf", TF_TYPE, [qos_dict("keep_last", 100, "reliable", "volatile")], "", schema_text(TF_TYPE))
+            self._tf_encode = tf_encoder()
             self.recorded["/tf"] = 0
-        odo = deserialize_message(data, Odometry)
-        ns = topic.rsplit("/", 1)[0].strip("/")
-        child = f"{ns}/{odo.child_frame_id}" if ns else odo.child_frame_id
-        p, q = odo.pose.pose.position, odo.pose.pose.orientation
-        st = odo.header.stamp
-        msg = {
-            "transforms": [
-                {
-                    "header": {"stamp": {"sec": st.sec, "nanosec": st.nanosec}, "frame_id": odo.header.frame_id},
-                    "child_frame_id": child,
-                    "transform": {"translation": {"x": p.x, "y": p.y, "z": p.z}, "rotation": {"x": q.x, "y": q.y, "z": q.z, "w": q.w}},
-                }
-            ]
-        }
-        self.bag.write(self._tf_topic, self._tf_encode(msg), now)
+        self.bag.write(self._tf_topic, self._tf_encode(tf_message(topic, data)), now)
         self.recorded["/tf"] += 1
 
     def stats(self) -> dict:

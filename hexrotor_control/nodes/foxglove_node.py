@@ -1,0 +1,174 @@
+"""foxglove_node: every graph topic, live, over the Foxglove WebSocket protocol (foxglove-sdk).
+
+    ros2 run hexrotor_control foxglove_node --ros-args -p port:=8765
+    hexrotor-bringup --scenario helix --real-time --foxglove        # the same, started with the graph
+
+Open ``ws://localhost:8765`` in Foxglove (*Open connection* -> *Foxglove WebSocket*), then
+*Layout -> Import from file* -> ``docs/foxglove_layout.json``: the layout of the bags works
+on the live connection, because the channels are what a bag holds:
+
+* one channel per topic, discovered as the recorder discovers them (``include_regex``,
+  ``exclude_regex``), with the ``ros2msg`` schema the bag stores
+  (:func:`hexrotor_control.bag.schema_text`) and the publishers' ``cdr`` bytes unchanged
+  (raw subscriptions);
+* ``/tf`` (``world`` -> ``base_link``) made from each odometry sample, as the recorder does
+  (:func:`hexrotor_control.nodes.recorder_node.tf_message`);
+* every message's log time is its header stamp, i.e. sim time (a message without a header:
+  the latest stamp seen), and the server's time (Foxglove's clock) follows ``/clock``.
+
+It is a viewer, never part of the flight: not an observer the sim waits for, and its
+subscriptions are best effort (but latched topics, to get ``reference_path``), so a slow
+viewer or a stalled browser cannot slow or stall a lockstep graph; it may miss samples
+instead. With no client subscribed to a channel, a message costs a callback and nothing more.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from hexrotor_control.bag import BagError, schema_text
+from hexrotor_control.cdr import DecodeError, stamp_ns
+from hexrotor_control.params import ParamSpec
+
+from .common import StartupError, declare, message_class, run_node
+from .recorder_node import PARAMS as RECORDER_PARAMS
+from .recorder_node import TF_TYPE, tf_encoder, tf_message
+
+DEFAULT_PORT = 8765  # Foxglove's default for a WebSocket connection (hexrotor-bringup --foxglove too)
+_FROM_RECORDER = {s.name: s for s in RECORDER_PARAMS}
+PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec("port", DEFAULT_PORT, 0, 65535, "", "TCP port of the WebSocket server (0: any free port, logged)"),
+    ParamSpec("host", "127.0.0.1", description="address to listen on (0.0.0.0: every interface)"),
+    _FROM_RECORDER["include_regex"],
+    _FROM_RECORDER["exclude_regex"],
+    _FROM_RECORDER["record_tf"],
+    _FROM_RECORDER["discovery_period"],
+)
+#: Field types a message's stamp is read from when it is its first field (offset 4 of the CDR sample).
+_STAMPED_FIRST = ("std_msgs/Header ", "Header ", "builtin_interfaces/Time ")
+ODOMETRY_TYPE = "nav_msgs/msg/Odometry"
+
+
+def first_field_is_stamp(definition: str) -> bool:
+    """True when a ``ros2msg`` schema's first field is a Header or a Time (its sample starts with the stamp)."""
+    for raw in definition.splitlines():
+        line = raw.split("#", 1)[0].strip()
+        if line:
+            return line.startswith(_STAMPED_FIRST)
+    return False
+
+
+class FoxgloveNode(Node):
+    """Foxglove WebSocket server of the graph's topics (see module docstring)."""
+
+    def __init__(self, **kwargs) -> None:  # noqa: ANN003
+        super().__init__("foxglove_node", **kwargs)
+        import foxglove
+
+        p = declare(self, PARAMS)
+        try:
+            self.include = re.compile(p["include_regex"])
+            self.exclude = re.compile(p["exclude_regex"]) if p["exclude_regex"] else None
+        except re.error as exc:
+            raise StartupError(f"parameter 'include_regex'/'exclude_regex': {exc}") from None
+        self._fox = foxglove
+        self.fox_context = foxglove.Context()  # its own: several servers in one process do not share channels
+        try:
+            self.server = foxglove.start_server(
+                name="hexrotor", host=p["host"], port=p["port"], capabilities=[foxglove.Capability.Time], context=self.fox_context
+            )
+        except Exception as exc:  # noqa: BLE001 - the SDK raises its own error types (port in use, bad host)
+            raise StartupError(f"parameter 'port'/'host': cannot serve on {p['host']}:{p['port']}: {exc}") from None
+        self.port = self.server.port
+        self.url = f"ws://{'localhost' if p['host'] in ('127.0.0.1', '0.0.0.0') else p['host']}:{self.port}"
+        self.record_tf = p["record_tf"]
+        self.subs: dict[str, object] = {}
+        self.channels: dict[str, object] = {}
+        self.forwarded: dict[str, int] = {}
+        self.last_ns = 0
+        self._tf = None
+        self._tf_encode = None
+        self.create_timer(p["discovery_period"], self._discover, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self.get_logger().info(f"serving every topic live on {self.url} (Foxglove: Open connection -> Foxglove WebSocket)")
+        self._discover()
+
+    # ------------------------------------------------------------ channels
+    def _channel(self, topic: str, type_name: str, definition: str):  # noqa: ANN202
+        schema = self._fox.Schema(name=type_name, encoding="ros2msg", data=definition.encode())
+        ch = self._fox.Channel(topic, message_encoding="cdr", schema=schema, context=self.fox_context)
+        self.channels[topic] = ch
+        self.forwarded[topic] = 0
+        return ch
+
+    def _discover(self) -> None:
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self.subs or not types or not self.include.search(topic) or (self.exclude and self.exclude.search(topic)):
+                continue
+            infos = self.get_publishers_info_by_topic(topic)
+            if not infos:
+                continue
+            self._subscribe(topic, types[0], infos)
+
+    def _subscribe(self, topic: str, type_name: str, infos: list) -> None:  # noqa: ANN001
+        try:
+            cls = message_class(type_name)
+            definition = schema_text(type_name)
+        except (ImportError, AttributeError, BagError) as exc:
+            self.get_logger().warning(f"not serving {topic} ({type_name}): {exc}")
+            self.subs[topic] = None
+            return
+        latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos)
+        if latched:  # reference_path: reliable and transient-local, or the one message is never seen
+            qos = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        else:  # a viewer: never a reader a reliable writer has to wait for
+            qos = QoSProfile(depth=50, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT)
+        ch = self._channel(topic, type_name, definition)
+        stamped = first_field_is_stamp(definition)
+        tf = self.record_tf and type_name == ODOMETRY_TYPE
+        clock = type_name == "rosgraph_msgs/msg/Clock"
+        self.subs[topic] = self.create_subscription(cls, topic, self._make_callback(topic, ch, stamped, tf, clock), qos, raw=True)
+
+    def _make_callback(self, topic: str, ch, stamped: bool, tf: bool, clock: bool):  # noqa: ANN001, ANN202
+        def cb(data: bytes) -> None:
+            ns = self.last_ns
+            if stamped:
+                try:
+                    ns = stamp_ns(data)
+                except DecodeError:
+                    pass
+                if ns > self.last_ns:
+                    self.last_ns = ns
+            ch.log(data, log_time=ns)
+            self.forwarded[topic] += 1
+            if clock:
+                self.server.broadcast_time(ns)
+            if tf:
+                self._log_tf(topic, data, ns)
+
+        return cb
+
+    def _log_tf(self, topic: str, data: bytes, ns: int) -> None:
+        if self._tf is None:
+            self._tf = self._channel("/tf", TF_TYPE, schema_text(TF_TYPE))
+            self._tf_encode = tf_encoder()
+        self._tf.log(self._tf_encode(tf_message(topic, data)), log_time=ns)
+        self.forwarded["/tf"] += 1
+
+    def destroy_node(self) -> None:
+        """Stop the server before the node goes."""
+        self.server.stop()
+        super().destroy_node()
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Console entry point ``foxglove_node``."""
+    return run_node(FoxgloveNode, argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,186 @@
+"""Live Foxglove: foxglove_node serves the graph's topics over the Foxglove WebSocket protocol (issue 19, item 3)."""
+
+import json
+import struct
+import time
+
+import pytest
+
+pytest.importorskip("rclpy")
+pytest.importorskip("foxglove")
+websockets_sync = pytest.importorskip("websockets.sync.client")
+from mcap_ros2._dynamic import generate_dynamic  # noqa: E402
+from nav_msgs.msg import Odometry  # noqa: E402
+from websockets.exceptions import ConnectionClosed  # noqa: E402
+
+from hexrotor_control.bag import schema_text  # noqa: E402
+from hexrotor_control.nodes.common import LOCKSTEP_QOS, make_executor, odometry_bytes  # noqa: E402
+
+SUBPROTOCOL = "foxglove.sdk.v1"  # foxglove-sdk 0.30 speaks the Foxglove WebSocket protocol under this name (foxglove.websocket.v1 before)
+
+
+class Client:
+    """A plain Foxglove WebSocket client (the protocol's JSON control messages, binary message data)."""
+
+    def __init__(self, url):
+        self.ws = websockets_sync.connect(url, subprotocols=[SUBPROTOCOL], open_timeout=10)
+        self.channels = {}  # topic -> advertised channel
+        self.subscribed = {}  # subscription id -> topic
+        self.messages = []  # (topic, log time ns, payload, wall receive time)
+        self.time_ns = None
+        self.closed = False
+
+    def poll(self, timeout=0.01):
+        if self.closed:
+            return
+        try:
+            frame = self.ws.recv(timeout=timeout)
+        except TimeoutError:
+            return
+        except ConnectionClosed:  # the server stopped (the flight is over)
+            self.closed = True
+            return
+        if isinstance(frame, str):
+            msg = json.loads(frame)
+            if msg["op"] == "advertise":
+                self.channels.update({c["topic"]: c for c in msg["channels"]})
+        elif frame[0] == 1:  # message data: subscription id, log time, payload
+            sub, log_time = struct.unpack_from("<IQ", frame, 1)
+            self.messages.append((self.subscribed[sub], log_time, frame[13:], time.monotonic()))
+        elif frame[0] == 2:  # time
+            self.time_ns = struct.unpack_from("<Q", frame, 1)[0]
+
+    def subscribe(self, topic):
+        sid = len(self.subscribed) + 1
+        self.subscribed[sid] = topic
+        self.ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": sid, "channelId": self.channels[topic]["id"]}]}))
+
+    def close(self):
+        self.ws.close()
+
+
+def decode(channel, payload):
+    """A message decoded with the advertised schema only (mcap-ros2-support's dynamic decoder)."""
+    assert channel["encoding"] == "cdr" and channel["schemaEncoding"] == "ros2msg"
+    return generate_dynamic(channel["schemaName"], channel["schema"])[channel["schemaName"].replace("/msg/", "/")](payload)
+
+
+def test_foxglove_node_serves_odometry_with_the_bags_schema_and_sim_time(ros_context):
+    from rclpy.node import Node
+
+    from hexrotor_control.nodes.foxglove_node import FoxgloveNode
+
+    fox = FoxgloveNode(context=ros_context, cli_args=["--ros-args", "-p", "port:=0"])
+    probe = Node("probe", context=ros_context)
+    odom = probe.create_publisher(Odometry, "odometry", LOCKSTEP_QOS)  # as the lockstep sim publishes it
+    ex = make_executor("single", ros_context)
+    ex.add_node(fox)
+    ex.add_node(probe)
+    client = None
+    try:
+        assert fox.port > 0 and fox.url == f"ws://localhost:{fox.port}"
+        client = Client(fox.url)
+        end = time.monotonic() + 20
+        while "/odometry" not in client.channels and time.monotonic() < end:
+            ex.spin_once(timeout_sec=0.02)
+            client.poll()
+        ch = client.channels["/odometry"]
+        assert ch["schema"] == schema_text("nav_msgs/msg/Odometry")  # exactly the bag's schema
+        assert ch["schemaName"] == "nav_msgs/msg/Odometry"
+        client.subscribe("/odometry")
+        end = time.monotonic() + 20
+        sent = []
+        k = 0
+        while len(client.messages) < 5 and time.monotonic() < end:
+            data = odometry_bytes(k * 4_000_000, [1.0, 2.0, 3.0 + k], [0.0] * 3, [0.0, 0.0, 0.0, 1.0], [0.0] * 3)
+            odom.publish(data)
+            sent.append(data)
+            k += 1
+            for _ in range(3):
+                ex.spin_once(timeout_sec=0.01)
+                client.poll()
+        assert len(client.messages) >= 5
+        topic, log_time, payload, _ = client.messages[-1]
+        assert topic == "/odometry" and payload in sent  # the publisher's CDR bytes as published
+        msg = decode(ch, payload)
+        i = sent.index(payload)
+        assert log_time == i * 4_000_000  # log time = header stamp (sim time)
+        assert (msg.header.stamp.sec * 10**9 + msg.header.stamp.nanosec) == log_time
+        assert msg.pose.pose.position.z == pytest.approx(3.0 + i) and msg.child_frame_id == "base_link"
+        assert "/tf" in client.channels  # made from odometry, as in the bag
+    finally:
+        if client is not None:
+            client.close()
+        ex.shutdown()
+        fox.destroy_node()
+        probe.destroy_node()
+
+
+def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, tmp_path):
+    """``hexrotor-bringup --real-time --foxglove PORT``: a client sees the flight's odometry, every tick, as it flies."""
+    import re
+    import subprocess
+    import sys
+    import threading
+
+    from hexrotor_control.bench import scenario_file
+
+    path = scenario_file(tmp_path, 3.0)
+    cmd = [sys.executable, "-m", "hexrotor_control.bringup", "--scenario", path, "--real-time", "--foxglove", "0", "--domain-id", str(domain_id)]
+    cmd.append("--no-pin-cpus")  # a test beside others: leave the CPUs to the scheduler
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    url = []
+    lines = []
+
+    def read_err():
+        for line in p.stderr:
+            lines.append(line)
+            m = re.search(r"serving every topic live on (ws://\S+)", line)
+            if m:
+                url.append(m.group(1))
+
+    reader = threading.Thread(target=read_err, daemon=True)
+    reader.start()
+    client = None
+    try:
+        end = time.monotonic() + 120
+        while not url and time.monotonic() < end and p.poll() is None:
+            time.sleep(0.05)
+        assert url, "".join(lines)
+        client = Client(url[0])
+        while "/odometry" not in client.channels and time.monotonic() < end:
+            client.poll(0.05)
+        client.subscribe("/odometry")
+        again = time.monotonic() + 1.0
+        while p.poll() is None and time.monotonic() < end:
+            client.poll(0.05)
+            if not client.messages and time.monotonic() > again:  # a channel just advertised can refuse a subscription (foxglove-sdk 0.30: unknown channel)
+                client.subscribe("/odometry")
+                again = time.monotonic() + 1.0
+        for _ in range(50):  # what is still on its way
+            client.poll(0.02)
+    finally:
+        if client is not None:
+            client.close()
+        out, _ = p.communicate(timeout=60)
+    assert p.returncode == 0, "".join(lines)
+    assert "wall clock" in out
+    odo = [m for m in client.messages if m[0] == "/odometry"]
+    stamps = sorted({m[1] for m in odo})
+    assert stamps, "".join(lines)
+    # a viewer joins a flight under way (the graph never waits for it): from the first sample it
+    # got to the end, it has the 250 Hz stream (best effort: a sample may be missed under load)
+    expected = (stamps[-1] - stamps[0]) // 4_000_000 + 1
+    assert len(stamps) >= 0.95 * expected and expected >= 0.5 * 750, (len(stamps), expected)
+    assert all(s % 4_000_000 == 0 for s in stamps) and stamps[-1] >= 2.9e9  # sim-time stamps on the 4 ms grid
+    first = {}
+    for m in odo:
+        if m[1] > 0:  # tick 0 is re-sent until the graph answers it; real time runs from there
+            first.setdefault(m[1], m[3])
+    arrivals = sorted(first.values())
+    span = arrivals[-1] - arrivals[0]
+    rate = (len(arrivals) - 1) / span
+    print(f"odometry over the WebSocket: {len(arrivals)} ticks in {span:.2f} s of wall time, {rate:.0f} Hz")
+    assert 150 < rate < 400  # real time: ~250 Hz, not a burst at the end
+    msg = decode(client.channels["/odometry"], odo[-1][2])
+    assert msg.header.frame_id == "world" and abs(msg.pose.pose.position.z) > 0.1
