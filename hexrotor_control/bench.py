@@ -669,6 +669,67 @@ def report(m: dict) -> str:
     return "\n".join(lines)
 
 
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: int = 3) -> dict:
+    """The lockstep graph (one process per node) with a live Foxglove viewer against without, in turns: the ratio.
+
+    Each pair of runs flies the same ``duration`` s helix; with ``--foxglove`` a
+    :class:`~hexrotor_control.foxglove_client.FoxgloveClient` subscribes to every channel, as
+    a user watching. The figure is the sim's flight time (tick 0 to the last tick, start-up
+    left out), best of ``repeats`` each; ``ratio`` = with / without (the issue's bound: 1.10).
+    """
+    import threading
+
+    from hexrotor_control.bringup import GraphSpec, run_multiprocess
+    from hexrotor_control.foxglove_client import FoxgloveClient
+
+    path = scenario_file(folder, duration)
+    times: dict[str, list[float]] = {"without": [], "with": []}
+    received: list[int] = []
+    for _ in range(repeats):
+        for kind in ("without", "with"):
+            port = _free_port() if kind == "with" else None
+            spec = GraphSpec(path, foxglove=port)
+            stop = threading.Event()
+            counts: list[int] = []
+
+            def viewer(port: int = port, stop: threading.Event = stop, counts: list[int] = counts) -> None:
+                end = time.monotonic() + 600
+                while not stop.is_set() and time.monotonic() < end:
+                    try:
+                        client = FoxgloveClient(f"ws://127.0.0.1:{port}", keep_payloads=False, open_timeout=2)
+                    except OSError:
+                        time.sleep(0.2)  # the node is not serving yet
+                        continue
+                    while not stop.is_set() and not client.closed:
+                        client.watch_all(time.monotonic() + 0.5)
+                    counts.append(len(client.messages))
+                    client.close()
+                    return
+
+            thread = threading.Thread(target=viewer, daemon=True) if port else None
+            if thread:
+                thread.start()
+            code, result, stats = run_multiprocess(spec, domain, timeout=1800)  # one run at a time: one domain
+            stop.set()
+            if thread:
+                thread.join(timeout=10)
+                received += counts
+            if code != 0 or result is None or not result.ok:
+                raise RuntimeError(f"foxglove benchmark: the {kind} run failed ({code}, {result.status if result else 'no result'})")
+            times[kind].append(float(_sim_timing(stats)["wall_s"]))
+    best = {k: min(v) for k, v in times.items()}
+    ratio = best["with"] / best["without"]
+    return {"duration": duration, "without_s": best["without"], "with_s": best["with"], "ratio": ratio, "runs": times, "viewer_messages": received}
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point ``hexrotor-bench``."""
     ap = argparse.ArgumentParser(prog="hexrotor-bench", description=__doc__.split("\n\n")[0])
@@ -678,8 +739,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="short scaling runs (10/60 s) and a 10 s wall-clock run: a smoke test, not the report")
     ap.add_argument("--notes", help="markdown file appended to the report (what changed and why)")
     ap.add_argument("--memory-probe", type=float, help=argparse.SUPPRESS)
+    ap.add_argument(
+        "--foxglove", action="store_true", help="only: the lockstep graph with a live Foxglove viewer against without (bench_foxglove), the ratio"
+    )
     a = ap.parse_args(argv)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    if a.foxglove:
+        with tempfile.TemporaryDirectory() as tmp:
+            fx = bench_foxglove(a.domain_id, Path(tmp), 5.0 if a.quick else 10.0)
+        print(json.dumps(fx, indent=1))
+        print(f"lockstep flight with a live Foxglove viewer / without: {fx['with_s']:.2f} s / {fx['without_s']:.2f} s = {fx['ratio']:.3f}")
+        return 0
     if a.memory_probe:
         print(json.dumps(memory_probe(a.memory_probe, a.domain_id)))
         return 0

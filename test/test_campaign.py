@@ -141,3 +141,17 @@ def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_reader
     assert dict(seen) == meta.counts
     decoded = collections.Counter(m.channel.topic for m in read_ros2_messages(str(next(bag.glob("*.mcap")))))
     assert dict(decoded) == meta.counts and decoded["/odometry"] >= n
+
+
+@pytest.mark.ray
+def test_campaign_on_a_local_ray_cluster_equals_the_local_pool(small, tmp_path):
+    """``--backend ray`` on a local cluster (``ray.init``: random ports) gives the local pool's rows, and its samples.csv byte for byte."""
+    pytest.importorskip("ray")
+    camp = cp.load_campaign(small)
+    pooled = cp.run(small, workers=2, progress=False)
+    on_ray = cp.run(small, workers=2, backend="ray", progress=False)
+    assert on_ray == pooled
+    cp.write(camp, pooled, tmp_path / "local", k=1)
+    cp.write(camp, on_ray, tmp_path / "ray", k=1)
+    assert (tmp_path / "ray" / "samples.csv").read_bytes() == (tmp_path / "local" / "samples.csv").read_bytes()
+    assert (tmp_path / "ray" / "summary.md").read_text() == (tmp_path / "local" / "summary.md").read_text()

@@ -1,62 +1,18 @@
 """Live Foxglove: foxglove_node serves the graph's topics over the Foxglove WebSocket protocol (issue 19, item 3)."""
 
-import json
-import struct
 import time
 
 import pytest
 
 pytest.importorskip("rclpy")
 pytest.importorskip("foxglove")
-websockets_sync = pytest.importorskip("websockets.sync.client")
+pytest.importorskip("websockets")
 from mcap_ros2._dynamic import generate_dynamic  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
-from websockets.exceptions import ConnectionClosed  # noqa: E402
 
 from hexrotor_control.bag import schema_text  # noqa: E402
+from hexrotor_control.foxglove_client import FoxgloveClient as Client  # noqa: E402
 from hexrotor_control.nodes.common import LOCKSTEP_QOS, make_executor, odometry_bytes  # noqa: E402
-
-SUBPROTOCOL = "foxglove.sdk.v1"  # foxglove-sdk 0.30 speaks the Foxglove WebSocket protocol under this name (foxglove.websocket.v1 before)
-
-
-class Client:
-    """A plain Foxglove WebSocket client (the protocol's JSON control messages, binary message data)."""
-
-    def __init__(self, url):
-        self.ws = websockets_sync.connect(url, subprotocols=[SUBPROTOCOL], open_timeout=10)
-        self.channels = {}  # topic -> advertised channel
-        self.subscribed = {}  # subscription id -> topic
-        self.messages = []  # (topic, log time ns, payload, wall receive time)
-        self.time_ns = None
-        self.closed = False
-
-    def poll(self, timeout=0.01):
-        if self.closed:
-            return
-        try:
-            frame = self.ws.recv(timeout=timeout)
-        except TimeoutError:
-            return
-        except ConnectionClosed:  # the server stopped (the flight is over)
-            self.closed = True
-            return
-        if isinstance(frame, str):
-            msg = json.loads(frame)
-            if msg["op"] == "advertise":
-                self.channels.update({c["topic"]: c for c in msg["channels"]})
-        elif frame[0] == 1:  # message data: subscription id, log time, payload
-            sub, log_time = struct.unpack_from("<IQ", frame, 1)
-            self.messages.append((self.subscribed[sub], log_time, frame[13:], time.monotonic()))
-        elif frame[0] == 2:  # time
-            self.time_ns = struct.unpack_from("<Q", frame, 1)[0]
-
-    def subscribe(self, topic):
-        sid = len(self.subscribed) + 1
-        self.subscribed[sid] = topic
-        self.ws.send(json.dumps({"op": "subscribe", "subscriptions": [{"id": sid, "channelId": self.channels[topic]["id"]}]}))
-
-    def close(self):
-        self.ws.close()
 
 
 def decode(channel, payload):
