@@ -10,9 +10,11 @@ pytest.importorskip("websockets")
 from mcap_ros2._dynamic import generate_dynamic  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
 
-from hexrotor_control.bag import schema_text  # noqa: E402
-from hexrotor_control.foxglove_client import FoxgloveClient as Client  # noqa: E402
-from hexrotor_control.nodes.common import LOCKSTEP_QOS, make_executor, odometry_bytes  # noqa: E402
+from hexrotor_control.graph.bag import schema_text  # noqa: E402
+from hexrotor_control.graph.messages import odometry_bytes  # noqa: E402
+from hexrotor_control.graph.node import make_executor  # noqa: E402
+from hexrotor_control.graph.qos import LOCKSTEP_QOS  # noqa: E402
+from hexrotor_control.tools.foxglove_client import FoxgloveClient as Client  # noqa: E402
 
 
 def decode(channel, payload):
@@ -24,7 +26,7 @@ def decode(channel, payload):
 def test_foxglove_node_serves_odometry_with_the_bags_schema_and_sim_time(ros_context):
     from rclpy.node import Node
 
-    from hexrotor_control.nodes.foxglove_node import FoxgloveNode
+    from hexrotor_control.graph.nodes.foxglove_node import FoxgloveNode
 
     fox = FoxgloveNode(context=ros_context, cli_args=["--ros-args", "-p", "port:=0"])
     probe = Node("probe", context=ros_context)
@@ -79,10 +81,10 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
     import sys
     import threading
 
-    from hexrotor_control.bench import scenario_file
+    from hexrotor_control.tools.bench_measure import scenario_file
 
     path = scenario_file(tmp_path, 3.0)
-    cmd = [sys.executable, "-m", "hexrotor_control.bringup", "--scenario", path, "--real-time", "--foxglove", "0", "--domain-id", str(domain_id)]
+    cmd = [sys.executable, "-m", "hexrotor_control.tools.bringup", "--scenario", path, "--real-time", "--foxglove", "0", "--domain-id", str(domain_id)]
     cmd.append("--no-pin-cpus")  # a test beside others: leave the CPUs to the scheduler
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     url = []

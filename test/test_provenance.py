@@ -8,12 +8,12 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hexrotor_control import analysis
-from hexrotor_control.bag import BagWriter, bag_records, readable_records, recover
-from hexrotor_control.bag import main as bag_main
-from hexrotor_control.bench import scenario_file
-from hexrotor_control.provenance import provenance, read_origin, reflight
-from hexrotor_sim import run as runner
+from hexrotor_control.graph.bag import BagWriter, bag_records, readable_records, recover
+from hexrotor_control.graph.provenance import provenance, read_origin, reflight
+from hexrotor_control.tools import analysis
+from hexrotor_control.tools import run as runner
+from hexrotor_control.tools.bag import main as bag_main
+from hexrotor_control.tools.bench_measure import scenario_file
 
 
 def _table(text):
@@ -30,7 +30,7 @@ def test_provenance_names_versions_commit_command_and_machine(tmp_path):
     assert p["numpy_version"] != "unknown" and p["numba_version"] != "unknown"
     assert len(p["git_commit"].split("+")[0]) == 40  # this test runs in a git checkout
     assert p["host"] and p["cpus"] and p["python"]
-    from hexrotor_control.provenance import git_commit
+    from hexrotor_control.graph.provenance import git_commit
 
     assert git_commit(tmp_path) == "unknown"  # not a checkout
 
@@ -65,7 +65,7 @@ def test_user_scenario_file_flown_recorded_then_analysed_alone_elsewhere(tmp_pat
     mine = tmp_path / "mine"
     mine.mkdir()
     path = Path(scenario_file(mine, 3.0))
-    cmd = [sys.executable, "-m", "hexrotor_control.bringup", "--scenario", str(path), "--record", str(tmp_path / "bags"), "--domain-id", str(domain_id)]
+    cmd = [sys.executable, "-m", "hexrotor_control.tools.bringup", "--scenario", str(path), "--record", str(tmp_path / "bags"), "--domain-id", str(domain_id)]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=400)
     assert p.returncode == 0, p.stderr
     printed = _table(p.stdout)
@@ -124,9 +124,9 @@ def test_a_bag_with_another_pair_is_flown_again_with_its_pair(tmp_path, capsys):
 
 def test_bringup_takes_a_bag_as_scenario_with_its_parameters(tmp_path):
     pytest.importorskip("rclpy")
-    from hexrotor_control.bringup import GraphSpec
-    from hexrotor_control.loops import LoopConfig
-    from hexrotor_control.provenance import scenario_argument
+    from hexrotor_control.graph.provenance import scenario_argument
+    from hexrotor_control.laws.loops import LoopConfig
+    from hexrotor_control.tools.launch import GraphSpec
 
     w = BagWriter(tmp_path, "b", min_free_bytes=0)
     w.add_attachment("scenario/hover.yaml", b"name: hover_1s\nduration: 1.0\nreference: {kind: position, position: [0, 0, 1]}\n")

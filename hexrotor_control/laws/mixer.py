@@ -1,0 +1,283 @@
+"""Control allocation: collective thrust and body torques -> six rotor speeds (eq. 37).
+
+``w^2 = M^+ [T, tau]`` with ``M`` from :attr:`hexrotor_sim.plant.airframe.Airframe.allocation_matrix`
+(the one definition of the geometry). Rotor squared speeds are bounded to
+``[w_min^2, w_max^2]``; when the request does not fit, allocation is *thrust first*: the
+torque part is scaled by the largest ``alpha in [0, 1]`` for which every rotor stays in
+range (attitude authority is traded before lift), and ``saturated`` is reported.
+
+With a known rotor efficiency vector (a failed rotor has efficiency 0) and
+``reallocate = True`` the pseudo-inverse is taken of ``M diag(eta)`` over the rotors that
+still work, so the remaining five carry thrust and torque: the hexarotor's redundancy.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from hexrotor_sim._jit import njit
+from hexrotor_sim.plant.airframe import Airframe
+
+_WEIGHTS = np.array([1e4, 1e2, 1e2, 1.0])
+_TIKHONOV = 1e-1  # weight of the pull towards the pseudo-inverse solution (unknowns scaled to ~1)
+
+
+@njit
+def _mat_vec(m, v):  # noqa: ANN001, ANN202
+    """``m @ v`` for a small matrix, in loops (no BLAS call)."""
+    out = np.zeros(m.shape[0])
+    for i in range(m.shape[0]):
+        acc = 0.0
+        for j in range(m.shape[1]):
+            acc += m[i, j] * v[j]
+        out[i] = acc
+    return out
+
+
+@njit
+def _mat_t_mat(a, b):  # noqa: ANN001, ANN202
+    """``a.T @ b`` for small matrices, in loops."""
+    out = np.zeros((a.shape[1], b.shape[1]))
+    for i in range(a.shape[1]):
+        for j in range(b.shape[1]):
+            acc = 0.0
+            for r in range(a.shape[0]):
+                acc += a[r, i] * b[r, j]
+            out[i, j] = acc
+    return out
+
+
+@njit
+def _spd_solve(h, r):  # noqa: ANN001, ANN202
+    """``h^-1 r`` for a small symmetric positive definite ``h`` (Cholesky; no LAPACK call, whose overhead is microseconds)."""
+    n = h.shape[0]
+    c = np.zeros((n, n))
+    for j in range(n):
+        d = h[j, j]
+        for p in range(j):
+            d -= c[j, p] * c[j, p]
+        c[j, j] = math.sqrt(d)
+        for i in range(j + 1, n):
+            v = h[i, j]
+            for p in range(j):
+                v -= c[i, p] * c[j, p]
+            c[i, j] = v / c[j, j]
+    y = np.empty(n)
+    for i in range(n):
+        v = r[i]
+        for p in range(i):
+            v -= c[i, p] * y[p]
+        y[i] = v / c[i, i]
+    for i in range(n - 1, -1, -1):
+        v = y[i]
+        for p in range(i + 1, n):
+            v -= c[p, i] * y[p]
+        y[i] = v / c[i, i]
+    return y
+
+
+@njit
+def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """``argmin ||a x - b||`` subject to ``lo <= x <= hi`` (``a`` with full column rank: a strictly convex problem).
+
+    Primal active-set method on the normal equations (a few unknowns: the working rotors),
+    from the clipped unconstrained solution: free variables are solved for with the bound ones
+    fixed; a step that leaves the box stops at the first bound and fixes it; at the
+    free optimum, the bound variable whose gradient most wants it back inside is released.
+    The solution is unique, so this gives the same answer as any exact solver (scipy's BVLS
+    in ``test_controllers``), in microseconds instead of a millisecond.
+    """
+    k = a.shape[1]
+    h = _mat_t_mat(a, a)  # small: plain loops beat a BLAS call's overhead
+    g = _mat_vec(a.T, b)
+    x = _spd_solve(h, g)
+    state = np.zeros(k, dtype=np.int64)  # 0 free, -1 at lo, +1 at hi
+    for i in range(k):
+        if x[i] <= lo:
+            x[i], state[i] = lo, -1
+        elif x[i] >= hi:
+            x[i], state[i] = hi, 1
+    for _ in range(10 * k + 10):
+        free = np.flatnonzero(state == 0)
+        if free.size:
+            nf = free.size
+            hf = np.empty((nf, nf))
+            rhs = np.empty(nf)
+            for p in range(nf):
+                v = g[free[p]]
+                for j in range(k):
+                    if state[j] != 0:
+                        v -= h[free[p], j] * x[j]
+                rhs[p] = v
+                for q in range(nf):
+                    hf[p, q] = h[free[p], free[q]]
+            target = _spd_solve(hf, rhs)
+            step = 1.0
+            block = -1
+            for j in range(free.size):
+                i = free[j]
+                d = target[j] - x[i]
+                if target[j] < lo and d < 0.0:
+                    t = (lo - x[i]) / d
+                    if t < step:
+                        step, block = t, j
+                elif target[j] > hi and d > 0.0:
+                    t = (hi - x[i]) / d
+                    if t < step:
+                        step, block = t, j
+            for j in range(free.size):
+                x[free[j]] += step * (target[j] - x[free[j]])
+            if block >= 0:
+                i = free[block]
+                if target[block] < lo:
+                    x[i], state[i] = lo, -1
+                else:
+                    x[i], state[i] = hi, 1
+                continue
+        grad = _mat_vec(h, x) - g  # KKT: at lo the gradient must be >= 0, at hi <= 0
+        worst, release = 0.0, -1
+        for i in range(k):
+            v = -grad[i] if state[i] == -1 else (grad[i] if state[i] == 1 else 0.0)
+            if v > worst:
+                worst, release = v, i
+        if release < 0 or worst <= 1e-14 * (1.0 + np.abs(g).max()):
+            return x
+        state[release] = 0
+    return x
+
+
+@njit
+def _allocate(pinv, thrust, torque, lo, hi, w2):  # noqa: ANN001, ANN201
+    """Write ``w2 = pinv [T, tau]`` for a batch (thrust (B,), torque (B, 3), w2 (B, 6)); True per vehicle out of [lo, hi].
+
+    ``pinv`` is (1, 6, 4) (shared) or (B, 6, 4) (one per vehicle).
+    """
+    nb = thrust.shape[0]
+    out = np.zeros(nb, dtype=np.bool_)
+    for b in range(nb):
+        m = pinv[b if pinv.shape[0] > 1 else 0]
+        t, tx, ty, tz = thrust[b], torque[b, 0], torque[b, 1], torque[b, 2]
+        for i in range(6):
+            x = m[i, 0] * t + m[i, 1] * tx + m[i, 2] * ty + m[i, 3] * tz
+            w2[b, i] = x
+            if x < lo or x > hi:
+                out[b] = True
+    return out
+
+
+class Mixer:
+    """Pseudo-inverse allocation with thrust-first saturation handling.
+
+    Parameters
+    ----------
+    airframe : Airframe
+        Nominal airframe (geometry, coefficients, rotor speed range).
+    reallocate : bool
+        Recompute the allocation over working rotors when efficiencies change.
+    batch : int, optional
+        Allocate for this many vehicles at once (each may have its own rotor efficiencies).
+    """
+
+    def __init__(self, airframe: Airframe, reallocate: bool = True, batch: int | None = None) -> None:
+        self.airframe = airframe
+        self.reallocate = reallocate
+        self.batch = batch
+        self.m = airframe.allocation_matrix
+        self.w2_min = airframe.rotor_speed_min**2
+        self.w2_max = airframe.rotor_speed_max**2
+        self.efficiency = np.ones(6) if batch is None else np.ones((batch, 6))
+        self._pinv = np.ascontiguousarray(np.linalg.pinv(self.m))[None]  # (1, 6, 4) shared, (B, 6, 4) once rows differ
+        self.saturated: bool | np.ndarray = False if batch is None else np.zeros(batch, dtype=bool)
+
+    def set_efficiency(self, efficiency: Sequence[float], row: int | None = None) -> None:
+        """Tell the mixer each rotor's thrust efficiency (0 = failed); ``row``: of that vehicle of a batch."""
+        eff = np.clip(np.asarray(efficiency, dtype=float), 0.0, 1.0)
+        if self.batch is None:
+            self.efficiency = eff
+        else:
+            self.efficiency[row] = eff
+        if self.reallocate:
+            working = eff > 1e-3
+            mm = self.m * eff
+            pinv = np.zeros((6, 4))
+            pinv[working] = np.linalg.pinv(mm[:, working])
+            if self.batch is None:
+                self._pinv = np.ascontiguousarray(pinv)[None]
+            else:
+                if self._pinv.shape[0] == 1:
+                    self._pinv = np.repeat(self._pinv, self.batch, axis=0)
+                self._pinv[row] = pinv
+
+    def mix(self, thrust: float | np.ndarray, torque: np.ndarray) -> np.ndarray:
+        """Rotor speeds (rad/s) for collective thrust (N) and body torque (N m); (B,) and (B, 3) for a batch."""
+        torque = np.asarray(torque, dtype=float)
+        if self.batch is None:
+            w2 = np.empty(6)
+            if _allocate(self._pinv, np.array([float(thrust)]), torque.reshape(1, 3), self.w2_min, self.w2_max, w2.reshape(1, 6))[0]:
+                w2, met = self._bounded_lsq(thrust, torque)
+                self.saturated = not met.all()
+            else:
+                self.saturated = False
+            return np.sqrt(w2)
+        thrust = np.asarray(thrust, dtype=float)
+        w2 = np.empty((self.batch, 6))
+        out = _allocate(self._pinv, thrust, torque, self.w2_min, self.w2_max, w2)
+        self.saturated = _bounded_rows(self.m, self.efficiency, self._pinv, thrust, torque, out, self.w2_min, self.w2_max, w2)
+        return np.sqrt(w2)
+
+    def _bounded_lsq(self, thrust: float, torque: np.ndarray, row: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Best squared speeds within range, and which of thrust/roll/pitch/yaw they meet (see :func:`_bounded`)."""
+        eff = self.efficiency if row is None else self.efficiency[row]
+        pinv = self._pinv[0 if row is None or self._pinv.shape[0] == 1 else row]
+        return _bounded(self.m, eff, pinv, float(thrust), np.asarray(torque, dtype=float), self.w2_min, self.w2_max)
+
+
+@njit
+def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max):  # noqa: ANN001, ANN202
+    """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit, and which of T/roll/pitch/yaw are met.
+
+    Weighted least squares (thrust first: weights 1e4, 1e2, 1e2, 1) over the working rotors.
+    The redundant rotors make the bounded problem's solution set a segment or polygon; a
+    small Tikhonov term towards the (unbounded) pseudo-inverse solution makes it strictly
+    convex, so the answer is unique and continuous in the request (no jumps between equally
+    good allocations, which would be rotor chatter).
+    """
+    want = np.array([thrust, torque[0], torque[1], torque[2]])
+    working = np.flatnonzero(eff > 1e-3)
+    k = working.size
+    scale = 1.0 / w2_max  # condition the problem: unknowns in units of w_max^2
+    me = m * eff  # (4, 6) effective allocation
+    a = np.zeros((4 + k, k))
+    rhs = np.zeros(4 + k)
+    prior = _mat_vec(pinv, want)
+    for r in range(4):
+        rhs[r] = want[r] * _WEIGHTS[r]
+        for j in range(k):
+            a[r, j] = me[r, working[j]] * _WEIGHTS[r] / scale
+    for j in range(k):
+        a[4 + j, j] = _TIKHONOV
+        rhs[4 + j] = _TIKHONOV * prior[working[j]] * scale
+    x = box_lsq(a, rhs, w2_min * scale, 1.0)
+    out = np.zeros(6)
+    for j in range(k):
+        out[working[j]] = min(max(x[j] / scale, w2_min), w2_max)
+    got = _mat_vec(me, out)
+    met = np.abs(got - want) <= 1e-6 * np.maximum(1.0, np.abs(want))
+    return out, met
+
+
+@njit
+def _bounded_rows(m, eff, pinv, thrust, torque, flagged, w2_min, w2_max, w2):  # noqa: ANN001, ANN201
+    """:func:`_bounded` for the flagged vehicles of a batch (their rows of ``w2`` replaced); saturated per vehicle."""
+    nb = thrust.shape[0]
+    saturated = np.zeros(nb, dtype=np.bool_)
+    for b in range(nb):
+        if not flagged[b] or not (np.isfinite(thrust[b]) and np.isfinite(torque[b]).all()):  # a dead vehicle's NaNs stay NaN
+            continue
+        out, met = _bounded(m, eff[b], pinv[b if pinv.shape[0] > 1 else 0], thrust[b], torque[b], w2_min, w2_max)
+        w2[b] = out
+        saturated[b] = not met.all()
+    return saturated
