@@ -82,6 +82,7 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
     import threading
 
     from hexrotor_control.tools.bench_measure import scenario_file
+    from hexrotor_control.tools.foxglove import layout, plotted_paths
 
     path = scenario_file(tmp_path, 3.0)
     cmd = [sys.executable, "-m", "hexrotor_control.tools.bringup", "--scenario", path, "--real-time", "--foxglove", "0", "--domain-id", str(domain_id)]
@@ -106,15 +107,7 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
             time.sleep(0.05)
         assert url, "".join(lines)
         client = Client(url[0])
-        while "/odometry" not in client.channels and time.monotonic() < end:
-            client.poll(0.05)
-        client.subscribe("/odometry")
-        again = time.monotonic() + 1.0
-        while p.poll() is None and time.monotonic() < end:
-            client.poll(0.05)
-            if not client.messages and time.monotonic() > again:  # a channel just advertised can refuse a subscription (foxglove-sdk 0.30: unknown channel)
-                client.subscribe("/odometry")
-                again = time.monotonic() + 1.0
+        client.watch_all(end)  # every channel, as Foxglove with the layout open subscribes to what it shows
         for _ in range(50):  # what is still on its way
             client.poll(0.02)
     finally:
@@ -142,3 +135,18 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
     assert 150 < rate < 400  # real time: ~250 Hz, not a burst at the end
     msg = decode(client.channels["/odometry"], odo[-1][2])
     assert msg.header.frame_id == "world" and abs(msg.pose.pose.position.z) > 0.1
+    # the shipped layout works on the live connection as on a bag: every path it plots resolves
+    first = {}
+    for topic, _, payload, _ in client.messages:
+        if topic not in first:
+            first[topic] = decode(client.channels[topic], payload)
+    assert "/tf" in first and "/reference_path" in first  # what the 3D panel shows
+    for path_ in plotted_paths(layout()):
+        topic, _, fields = path_.partition(".")
+        value = first[topic]
+        for part in fields.split("."):
+            name, idx = re.fullmatch(r"(\w+)(?:\[(\d+)\])?", part).groups()
+            value = getattr(value, name)
+            if idx is not None:
+                value = value[int(idx)]
+        assert isinstance(value, float), path_

@@ -14,7 +14,9 @@ on the live connection, because the channels are what a bag holds:
 * ``/tf`` (``world`` -> ``base_link``) made from each odometry sample, as the recorder does
   (:func:`hexrotor_control.graph.nodes.recorder_node.tf_message`);
 * every message's log time is its header stamp, i.e. sim time (a message without a header:
-  the latest stamp seen), and the server's time (Foxglove's clock) follows ``/clock``.
+  the latest stamp seen), and the server's time (Foxglove's clock) follows ``/clock``;
+* a latched topic's last message (``reference_path``) is sent again to a client that
+  subscribes later, as a transient-local topic is in ROS.
 
 It is a viewer, never part of the flight: not an observer the sim waits for, and its
 subscriptions are best effort (but latched topics, to get ``reference_path``), so a slow
@@ -64,6 +66,17 @@ def first_field_is_stamp(definition: str) -> bool:
     return False
 
 
+class _Listener:
+    """foxglove-sdk server listener: notes subscriptions (the server's thread), the node re-sends latched messages."""
+
+    def __init__(self, pending: set[str]) -> None:
+        self.pending = pending
+
+    def on_subscribe(self, client, channel) -> None:  # noqa: ANN001
+        """A client subscribed to ``channel``."""
+        self.pending.add(channel.topic)
+
+
 class FoxgloveNode(Node):
     """Foxglove WebSocket server of the graph's topics (see module docstring)."""
 
@@ -79,9 +92,16 @@ class FoxgloveNode(Node):
             raise StartupError(f"parameter 'include_regex'/'exclude_regex': {exc}") from None
         self._fox = foxglove
         self.fox_context = foxglove.Context()  # its own: several servers in one process do not share channels
+        self.latched: dict[str, tuple[bytes, int]] = {}  # topic -> its last message, for clients that subscribe later
+        self._resend: set[str] = set()  # latched topics a client subscribed to since the last discovery tick
         try:
             self.server = foxglove.start_server(
-                name="hexrotor", host=p["host"], port=p["port"], capabilities=[foxglove.Capability.Time], context=self.fox_context
+                name="hexrotor",
+                host=p["host"],
+                port=p["port"],
+                capabilities=[foxglove.Capability.Time],
+                server_listener=_Listener(self._resend),
+                context=self.fox_context,
             )
         except Exception as exc:  # noqa: BLE001 - the SDK raises its own error types (port in use, bad host)
             raise StartupError(f"parameter 'port'/'host': cannot serve on {p['host']}:{p['port']}: {exc}") from None
@@ -107,6 +127,10 @@ class FoxgloveNode(Node):
         return ch
 
     def _discover(self) -> None:
+        while self._resend:  # a latched topic (reference_path): its last message again for the client that just subscribed
+            topic = self._resend.pop()
+            if topic in self.latched:
+                self.channels[topic].log(self.latched[topic][0], log_time=self.latched[topic][1])
         for topic, types in self.get_topic_names_and_types():
             if topic in self.subs or not types or not self.include.search(topic) or (self.exclude and self.exclude.search(topic)):
                 continue
@@ -132,9 +156,10 @@ class FoxgloveNode(Node):
         stamped = first_field_is_stamp(definition)
         tf = self.record_tf and type_name == ODOMETRY_TYPE
         clock = type_name == "rosgraph_msgs/msg/Clock"
-        self.subs[topic] = self.create_subscription(cls, topic, self._make_callback(topic, ch, stamped, tf, clock), qos, raw=True)
+        cb = self._make_callback(topic, ch, stamped, tf, clock, latched)
+        self.subs[topic] = self.create_subscription(cls, topic, cb, qos, raw=True)
 
-    def _make_callback(self, topic: str, ch, stamped: bool, tf: bool, clock: bool):  # noqa: ANN001, ANN202
+    def _make_callback(self, topic: str, ch, stamped: bool, tf: bool, clock: bool, latched: bool):  # noqa: ANN001, ANN202
         def cb(data: bytes) -> None:
             ns = self.last_ns
             if stamped:
@@ -146,6 +171,8 @@ class FoxgloveNode(Node):
                     self.last_ns = ns
             ch.log(data, log_time=ns)
             self.forwarded[topic] += 1
+            if latched:
+                self.latched[topic] = (data, ns)
             if clock:
                 self.server.broadcast_time(ns)
             if tf:
