@@ -24,7 +24,7 @@ setup(
         ("share/" + package_name + "/scenarios/robustness", glob("hexrotor_sim/scenarios/robustness/*.yaml")),
     ],
     install_requires=["setuptools", "numpy", "scipy", "numba", "tqdm", "PyYAML", "sympy", "pydantic"],
-    extras_require={"dask": ["dask[distributed]"], "ray": ["ray"]},
+    extras_require={"dask": ["dask[distributed]"], "ray": ["ray"], "foxglove": ["foxglove-sdk"]},
     zip_safe=True,
     maintainer="hexrotor developers",
     maintainer_email="maintainers@hexrotor.dev",

@@ -150,3 +150,23 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
             if idx is not None:
                 value = value[int(idx)]
         assert isinstance(value, float), path_
+
+
+def test_lockstep_graph_with_foxglove_records_every_message_and_serves_them(ros_context, tmp_path):
+    """A viewer beside the recorder: the bag still holds every published message (the writers wait for both readers)."""
+    from hexrotor_control.tools.bench_measure import scenario_file
+    from hexrotor_control.tools.bringup import traffic
+    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
+
+    spec = GraphSpec(scenario_file(tmp_path, 2.0), record=str(tmp_path / "bags"), bag_name="b", foxglove=0)
+    assert spec.nodes()[-1] == "foxglove_node" and spec.overrides("position_node")["viewers"] == 1
+    graph = InProcessGraph([spec], ros_context)
+    try:
+        assert graph.spin_until_done(timeout=300)
+        stats = graph.stats()
+        fox = next(n for n in graph.nodes if n.get_name() == "foxglove_node")
+        assert fox.forwarded["/odometry"] > 0 and fox.forwarded["/tf"] > 0
+    finally:
+        graph.close()
+    text, same, _ = traffic(stats)
+    assert same, text

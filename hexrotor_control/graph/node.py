@@ -72,6 +72,14 @@ class GraphNode(Node):
             integer_range=[IntegerRange(from_value=0, to_value=1000, step=1)],
         )
         self.observers = self.declare_parameter("observers", 0, desc).value
+        desc = ParameterDescriptor(
+            description="viewers (foxglove_node) besides the observers: every publisher waits for their readers too, the sim for no announcement from them",
+            type=ParameterType.PARAMETER_INTEGER,
+            integer_range=[IntegerRange(from_value=0, to_value=1000, step=1)],
+        )
+        # a viewer's reader counts in a writer's matched readers: without this, it could stand in
+        # for an observer not yet matched, and the samples sent in that gap would be lost to it
+        self.viewers = self.declare_parameter("viewers", 0, desc).value
         self._matched = False  # observers_matched() latches it (with no observers, once the extra readers it is asked for have matched)
         self._counted: list[_CountedPublisher] = []
         self.limits: dict[str, Any] = {}
@@ -181,7 +189,7 @@ class GraphNode(Node):
         if self._diag_last is not None or self.diag_pub is None:  # the ticks publish diagnostics now
             self._status_timer.cancel()
             return
-        if self.diag_pub.get_subscription_count() < self.observers:
+        if self.diag_pub.get_subscription_count() < self.observers + self.viewers:
             return  # not every observer would get it (the bag would miss a published message)
         ns = self.now_ns()
         if ns is None:
@@ -204,7 +212,7 @@ class GraphNode(Node):
         """
         if not self._matched:
             extra = extra or {}
-            self._matched = all(p.get_subscription_count() >= self.observers + extra.get(p.topic_name, 0) for p in self._counted)
+            self._matched = all(p.get_subscription_count() >= self.observers + self.viewers + extra.get(p.topic_name, 0) for p in self._counted)
         return self._matched
 
     def with_diagnostics(self, out: Iterable[tuple[object, object]], ns: int, mode: str, level: bytes = DiagnosticStatus.OK) -> Iterator[tuple[object, object]]:

@@ -246,19 +246,21 @@ def reflight(bag: str | Path, folder: str | Path | None = None) -> Reflight:
 
 
 def scenario_argument(scenario: str, params: str | None) -> tuple[str, str, str]:
-    """``--scenario`` and ``--params`` as the graph takes them: ``(scenario, params, preset label)``.
+    """``--scenario`` and ``--params`` as the graph and the runner take them: ``(scenario, params, preset label)``.
 
-    What every command that takes ``--scenario`` does with it. A bag as ``--scenario`` is flown again: its attached scenario file and, unless ``params``
-    is given, its nodes' recorded parameters (:func:`hexrotor_control.reflight`).
+    What every command that takes ``--scenario`` does with it. A bag is flown again: its
+    attached scenario file and, unless ``params`` is given, its nodes' recorded parameters
+    (:func:`reflight`; the files live until the process exits). A name or a file is passed
+    on as it is; ``params`` defaults to the default preset.
     """
-    if is_bag(scenario):
-        re = reflight(scenario)
-        atexit.register(shutil.rmtree, re.folder, ignore_errors=True)
-        if params is None and re.params is not None:
-            label = re.origin.summary.get("params", "")
-            return re.scenario, re.params, f"{label} (the parameters of {Path(scenario).name})" if label else f"the parameters of {Path(scenario).name}"
-        return re.scenario, params or DEFAULT_PRESET, ""
-    return scenario, params or DEFAULT_PRESET, ""
+    if not is_bag(scenario):
+        return scenario, params or DEFAULT_PRESET, ""
+    flight = reflight(scenario)
+    atexit.register(shutil.rmtree, flight.folder, ignore_errors=True)
+    if params is not None or flight.params is None:
+        return flight.scenario, params or DEFAULT_PRESET, ""
+    label = flight.origin.summary.get("params", "")
+    return flight.scenario, flight.params, f"{label} (the parameters of {Path(scenario).name})" if label else f"the parameters of {Path(scenario).name}"
 
 
 def describe(origin: BagOrigin) -> str:

@@ -130,11 +130,11 @@ class GraphSpec:
         """Parameters the bringup sets for one node on top of the preset's files."""
         if node == FOXGLOVE:  # a viewer, not an observer: the graph never waits for it
             return {"port": int(self.foxglove or 0), **self.parameters.get(node, {})}
-        sets: dict[str, object] = {"stats_file": str(self.stats_file(node)), "observers": self.observers}
+        sets: dict[str, object] = {"stats_file": str(self.stats_file(node)), "observers": self.observers, "viewers": int(self.foxglove is not None)}
         if node == RECORDER:
             from hexrotor_control.graph.nodes.monitor import expected_topics
 
-            sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0)
+            sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0, viewers=0)
             sc = load(self.scenario)
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
             cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)

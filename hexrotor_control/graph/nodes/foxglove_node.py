@@ -82,8 +82,10 @@ class FoxgloveNode(Node):
 
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
         super().__init__("foxglove_node", **kwargs)
-        import foxglove
-
+        try:
+            import foxglove
+        except ImportError:
+            raise StartupError("the foxglove-sdk package is not installed (pip install foxglove-sdk; it is in requirements.txt)") from None
         p = declare(self, PARAMS)
         try:
             self.include = re.compile(p["include_regex"])
