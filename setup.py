@@ -31,7 +31,7 @@ setup(
         ("share/" + package_name + "/scenarios/validate", glob("hexrotor_sim/scenarios/validate/*.yaml")),
     ],
     install_requires=["setuptools", "numpy", "scipy", "numba", "tqdm", "PyYAML", "sympy", "pydantic"],
-    extras_require={"dask": ["dask[distributed]"], "ray": ["ray"], "tune": ["optuna>=4.0"]},
+    extras_require={"dask": ["dask[distributed]"], "ray": ["ray"], "foxglove": ["foxglove-sdk"], "tune": ["optuna>=4.0"]},
     zip_safe=True,
     maintainer="hexrotor developers",
     maintainer_email="maintainers@hexrotor.dev",
@@ -46,6 +46,7 @@ setup(
             "position_node = hexrotor_control.graph.nodes.position_node:main",
             "attitude_node = hexrotor_control.graph.nodes.attitude_node:main",
             "recorder_node = hexrotor_control.graph.nodes.recorder_node:main",
+            "foxglove_node = hexrotor_control.graph.nodes.foxglove_node:main",
             # tools
             "hexrotor-bringup = hexrotor_control.tools.bringup:main",
             "hexrotor-run = hexrotor_control.tools.run:main",

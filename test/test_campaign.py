@@ -220,3 +220,16 @@ def test_shipped_train_and_validate_campaigns_cover_different_references():
     assert refs(train).isdisjoint(refs(val))
     assert 20 <= train.spec.samples <= 60 and all(train.scenario(f).duration <= 10 for _, f, _, _, _ in train.bases)
     assert val.spec.samples >= 200
+
+@pytest.mark.ray
+def test_campaign_on_a_local_ray_cluster_equals_the_local_pool(small, tmp_path):
+    """``--backend ray`` on a local cluster (``ray.init``: random ports) gives the local pool's rows, and its samples.csv byte for byte."""
+    pytest.importorskip("ray")
+    camp = cp.load_campaign(small)
+    pooled = cp.run(small, workers=2, progress=False)
+    on_ray = cp.run(small, workers=2, backend="ray", progress=False)
+    assert on_ray == pooled
+    cp.write(camp, pooled, tmp_path / "local", k=1)
+    cp.write(camp, on_ray, tmp_path / "ray", k=1)
+    assert (tmp_path / "ray" / "samples.csv").read_bytes() == (tmp_path / "local" / "samples.csv").read_bytes()
+    assert (tmp_path / "ray" / "summary.md").read_text() == (tmp_path / "local" / "summary.md").read_text()

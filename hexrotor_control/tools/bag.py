@@ -5,6 +5,7 @@ from __future__ import annotations
 import sys
 
 from hexrotor_control.graph.bag import BagError, read_metadata, recover
+from hexrotor_control.graph.provenance import describe, read_origin
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -13,7 +14,7 @@ def main(argv: list[str] | None = None) -> int:
 
     ap = argparse.ArgumentParser(prog="hexrotor-bag", description="Inspect or recover a rosbag2 MCAP bag without ROS.")
     sub = ap.add_subparsers(dest="cmd", required=True)
-    sub.add_parser("info", help="counts per topic from metadata.yaml").add_argument("bag")
+    sub.add_parser("info", help="counts per topic from metadata.yaml, and what made the bag (MCAP metadata and attachments)").add_argument("bag")
     sub.add_parser("recover", help="rebuild a complete bag from what a killed recorder left").add_argument("bag")
     a = ap.parse_args(argv)
     try:
@@ -24,6 +25,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"  {topic:45s} {n}")
             for k, v in s.custom.items():
                 print(f"  custom_data {k}: {v}")
+            print(describe(read_origin(a.bag)))  # what made the bag: MCAP metadata records and attachments
         else:
             print(f"recovered bag: {recover(a.bag)}")
     except (BagError, OSError, KeyError) as exc:

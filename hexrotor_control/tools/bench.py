@@ -27,7 +27,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from hexrotor_control.tools.bench_graph import bench_lockstep, bench_scaling, bench_wall_clock, memory_probe
+from hexrotor_control.tools.bench_graph import bench_foxglove, bench_lockstep, bench_scaling, bench_wall_clock, memory_probe
 from hexrotor_control.tools.bench_measure import bench_batch, bench_core, machine
 from hexrotor_sim.scenarios.schema import ScenarioError
 
@@ -251,8 +251,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="short scaling runs (10/60 s) and a 10 s wall-clock run: a smoke test, not the report")
     ap.add_argument("--notes", help="markdown file appended to the report (what changed and why)")
     ap.add_argument("--memory-probe", type=float, help=argparse.SUPPRESS)
+    ap.add_argument(
+        "--foxglove", action="store_true", help="only: the lockstep graph with a live Foxglove viewer against without (bench_foxglove), the ratio"
+    )
     a = ap.parse_args(argv)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    if a.foxglove:
+        with tempfile.TemporaryDirectory() as tmp:
+            fx = bench_foxglove(a.domain_id, Path(tmp), 5.0 if a.quick else 10.0)
+        print(json.dumps(fx, indent=1))
+        print(f"lockstep flight with a live Foxglove viewer / without: {fx['with_s']:.2f} s / {fx['without_s']:.2f} s = {fx['ratio']:.3f}")
+        return 0
     if a.memory_probe:
         print(json.dumps(memory_probe(a.memory_probe, a.domain_id)))
         return 0

@@ -280,3 +280,65 @@ def bench_scaling(domain: int, lengths: tuple[float, ...], memory_lengths: tuple
         memory.append(json.loads(out.stdout.strip().splitlines()[-1]))
         print(f"  graph  {d:6.0f} s: {memory[-1]['rss_after_mb']:.1f} MB after, {memory[-1]['wall_s']:.1f} s wall", flush=True)
     return {"runner": runner, "memory": memory}
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: int = 3) -> dict:
+    """The lockstep graph (one process per node) with a live Foxglove viewer against without, in turns: the ratio.
+
+    Each pair of runs flies the same ``duration`` s helix; with ``--foxglove`` a
+    :class:`~hexrotor_control.tools.foxglove_client.FoxgloveClient` subscribes to every channel, as
+    a user watching. The figure is the sim's flight time (tick 0 to the last tick, start-up
+    left out), best of ``repeats`` each; ``ratio`` = with / without (the issue's bound: 1.10).
+    """
+    import threading
+
+    from hexrotor_control.tools.bringup import run_multiprocess
+    from hexrotor_control.tools.foxglove_client import FoxgloveClient
+    from hexrotor_control.tools.launch import GraphSpec
+
+    path = scenario_file(folder, duration)
+    times: dict[str, list[float]] = {"without": [], "with": []}
+    received: list[int] = []
+    for _ in range(repeats):
+        for kind in ("without", "with"):
+            port = _free_port() if kind == "with" else None
+            spec = GraphSpec(path, foxglove=port)
+            stop = threading.Event()
+            counts: list[int] = []
+
+            def viewer(port: int = port, stop: threading.Event = stop, counts: list[int] = counts) -> None:
+                end = time.monotonic() + 600
+                while not stop.is_set() and time.monotonic() < end:
+                    try:
+                        client = FoxgloveClient(f"ws://127.0.0.1:{port}", keep_payloads=False, open_timeout=2)
+                    except OSError:
+                        time.sleep(0.2)  # the node is not serving yet
+                        continue
+                    while not stop.is_set() and not client.closed:
+                        client.watch_all(time.monotonic() + 0.5)
+                    counts.append(len(client.messages))
+                    client.close()
+                    return
+
+            thread = threading.Thread(target=viewer, daemon=True) if port else None
+            if thread:
+                thread.start()
+            code, result, stats = run_multiprocess(spec, domain, timeout=1800)  # one run at a time: one domain
+            stop.set()
+            if thread:
+                thread.join(timeout=10)
+                received += counts
+            if code != 0 or result is None or not result.ok:
+                raise RuntimeError(f"foxglove benchmark: the {kind} run failed ({code}, {result.status if result else 'no result'})")
+            times[kind].append(float(_sim_timing(stats)["wall_s"]))
+    best = {k: min(v) for k, v in times.items()}
+    ratio = best["with"] / best["without"]
+    return {"duration": duration, "without_s": best["without"], "with_s": best["with"], "ratio": ratio, "runs": times, "viewer_messages": received}

@@ -39,7 +39,7 @@ from hexrotor_control.graph.qos import BODY_FRAME, WORLD_FRAME, qos
 from hexrotor_control.graph.series import from_msg_time, odometry_value_arrays, setpoint_from_msgs
 from hexrotor_control.laws.failsafe import NOMINAL, AttitudeFailsafe
 from hexrotor_control.laws.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups, warm_up
-from hexrotor_control.laws.params import ParameterError, ParamSpec
+from hexrotor_control.laws.params import ParameterError, ParamSpec, flatten, matching_preset
 from hexrotor_sim.plant.vehicle import known_efficiency, nominal_airframe
 from hexrotor_sim.scenarios.schema import ScenarioError, load
 
@@ -101,6 +101,12 @@ class AttitudeNode(ControllerNode):
         self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)
         self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
         self.start_ticks(cfg.attitude_rate)
+        law = cfg.attitude["controller"]
+        preset = matching_preset("attitude_node", flatten({**own, **groups}))
+        self.announce(
+            f"attitude law {law} ({preset} preset), {cfg.attitude_rate:g} Hz, setpoints at {cfg.attitude['position_rate']:g} Hz, {self.time_mode()};"
+            f" scenario {scenario or '(none)'}"
+        )
 
     # --------------------------------------------------------------- inputs
     def tick_ready(self, ns: int) -> bool:
