@@ -97,25 +97,53 @@ def resolve(specs: Sequence[ParamSpec], values: Mapping[str, Any] | None, where:
 
 
 #: Shipped parameter sets: a name -> the files layered in order (later files win, as with
-#: several ``--params-file`` arguments to a ROS node).
+#: several ``--params-file`` arguments to a ROS node). ``{position}`` and ``{attitude}`` in a
+#: file name make the preset depend on the law pair: ``tuned`` is the preset the pairs were
+#: tuned on (:data:`TUNED_BASE`) with each pair's own overlay from ``hexrotor-tune``
+#: (``config/tuned/<position>_<attitude>.yaml``).
 PRESETS: dict[str, tuple[str, ...]] = {
     "paper": ("paper",),
     "bounded": ("paper", "bounded"),
     "settling": ("paper", "bounded", "shtessel", "governor"),
 }
+#: The preset ``hexrotor-tune`` layers its overlays on (its search space's ``preset`` must be this one).
+TUNED_BASE = "settling"
+PRESETS["tuned"] = (*PRESETS[TUNED_BASE], "tuned/{position}_{attitude}")
+#: The preset of every command when none is given.
+DEFAULT_PRESET = "bounded"
 
 
-def preset_paths(name_or_path: str) -> list[Path]:
-    """Files of a shipped preset name, or ``[path]`` for a path to a parameter YAML.
+def preset_paths(name_or_path: str, position: str | None = None, attitude: str | None = None) -> list[Path]:
+    """Files of a shipped preset name for a law pair, or ``[path]`` for a path to a parameter YAML.
 
     ``a+b+...`` layers several, left to right: each part a preset, the name of a file in
     ``hexrotor_control/config`` (an overlay such as ``governor``) or a path
     (``bounded+governor`` = the ``bounded`` preset with the governor overlay on top).
+    A preset that depends on the pair (``tuned``) takes the laws not given from its fixed
+    layers (the ``controller`` entries of ``paper.yaml``), and refuses a pair it has no
+    overlay for, naming the file and the pairs it has.
     """
     if "+" in name_or_path and not Path(name_or_path).exists():
-        return [p for part in name_or_path.split("+") for p in preset_paths(part)]
+        return [p for part in name_or_path.split("+") for p in preset_paths(part, position, attitude)]
     if name_or_path in PRESETS:
-        return [config_path(n) for n in PRESETS[name_or_path]]
+        layers = PRESETS[name_or_path]
+        fixed = [config_path(n) for n in layers if "{" not in n]
+        if len(fixed) == len(layers):
+            return fixed
+        position = position or load_ros_params(fixed, "position_node").get("controller")
+        attitude = attitude or load_ros_params(fixed, "attitude_node").get("controller")
+        out = []
+        for n in layers:
+            name = n.format(position=position, attitude=attitude)
+            try:
+                out.append(config_path(name))
+            except FileNotFoundError:
+                have = sorted(str(q.relative_to(config_dir()).with_suffix("")) for q in config_dir().glob(n.format(position="*", attitude="*") + ".yaml"))
+                raise FileNotFoundError(
+                    f"preset {name_or_path!r} has no overlay for the pair {position} + {attitude}: {config_dir() / name}.yaml does not exist"
+                    f" (it has: {', '.join(have) or 'none'}); make it with hexrotor-tune --pair {position},{attitude}"
+                ) from None
+        return out
     p = Path(name_or_path)
     if not p.exists():
         shipped = Path(str(resources.files("hexrotor_control") / "config" / f"{name_or_path}.yaml"))
@@ -125,9 +153,14 @@ def preset_paths(name_or_path: str) -> list[Path]:
     return [p]
 
 
+def config_dir() -> Path:
+    """Folder of the parameter files shipped in ``hexrotor_control/config``."""
+    return Path(str(resources.files("hexrotor_control") / "config"))
+
+
 def config_path(name: str) -> Path:
     """Path of a parameter file shipped in ``hexrotor_control/config`` (``name`` without .yaml)."""
-    p = Path(str(resources.files("hexrotor_control") / "config" / f"{name}.yaml"))
+    p = config_dir() / f"{name}.yaml"
     if not p.exists():
         raise FileNotFoundError(f"no parameter file {p}")
     return p
@@ -174,3 +207,49 @@ def flatten(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
         else:
             out[name] = v
     return out
+
+
+def nest(flat: dict[str, object]) -> dict[str, object]:
+    """``{"a.b": 1}`` -> ``{"a": {"b": 1}}``.
+
+    rcl's YAML parser does not treat a dotted key like the nested form: a flat
+    ``ta_smrc.singularity_eps`` in a later file lost against a nested ``ta_smrc:
+    singularity_eps`` of an earlier one (found by the ablation, whose override had no effect).
+    """
+    out: dict[str, object] = {}
+    for key, value in flat.items():
+        *groups, leaf = key.split(".")
+        d = out
+        for g in groups:
+            d = d.setdefault(g, {})  # type: ignore[assignment]
+        d[leaf] = value  # type: ignore[index]
+    return out
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, (list, tuple)) or isinstance(b, (list, tuple)):
+        return isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)) and len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, bool) or isinstance(b, bool):
+        return a is b
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        return float(a) == float(b)
+    return a == b
+
+
+def matching_preset(node: str, values: Mapping[str, Any]) -> str:
+    """The shipped preset a node's parameter values are (``custom`` when none).
+
+    ``values`` are the node's parameters by ROS name (``ta_smrc.c1``). A preset matches when
+    every entry its files hold for ``node`` has that value; of several, the one with the most
+    entries (``bounded`` is ``paper`` and an overlay); presets with the same entries for the
+    node are all named (``paper = bounded`` for the attitude node). What a node says it flies
+    (its start-up line) without knowing which files it was given.
+    """
+    best: list[str] = []
+    size = -1
+    for name in PRESETS:
+        tree = flatten(load_ros_params(preset_paths(name), node))
+        if len(tree) >= size and all(k in values and _same(values[k], v) for k, v in tree.items()):
+            best = [*best, name] if len(tree) == size else [name]
+            size = len(tree)
+    return " = ".join(best) or "custom"

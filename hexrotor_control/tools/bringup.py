@@ -20,6 +20,7 @@ import argparse
 import json
 import math
 import os
+import shlex
 import signal
 import subprocess
 import sys
@@ -32,9 +33,10 @@ from rclpy.context import Context
 
 from hexrotor_control.graph.bag import BagError, check_output
 from hexrotor_control.graph.node import make_executor
+from hexrotor_control.graph.provenance import scenario_argument
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.runner.run import RunResult, format_table, score_series
-from hexrotor_control.tools.launch import GraphSpec, InProcessGraph, awake_command, drain, namespace_args, start_process, stop
+from hexrotor_control.tools.launch import FOXGLOVE_PORT, GraphSpec, InProcessGraph, awake_command, drain, namespace_args, start_process, stop
 from hexrotor_sim.scenarios.schema import ScenarioError, load
 
 
@@ -154,7 +156,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
                 print(f"error: scenario did not finish within {timeout} s", file=sys.stderr)
                 code = 1
                 break
-        expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params).attitude_rate
+        expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller).attitude_rate
         if code == 0:
             drain(ex, [mon], [round(expected) if spec.lockstep else None])
     except KeyboardInterrupt:
@@ -234,10 +236,10 @@ def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: 
 def main(argv: list[str] | None = None) -> int:
     """Entry point ``hexrotor-bringup``."""
     ap = argparse.ArgumentParser(prog="hexrotor-bringup", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--scenario", default="helix", help="shipped scenario name or path to a scenario YAML")
+    ap.add_argument("--scenario", default="helix", help="shipped scenario name, path to a scenario YAML, or a bag (its scenario and parameters flown again)")
     ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
     ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
-    ap.add_argument("--params", default="bounded", help="parameter preset (bounded, paper) or a ROS params YAML path")
+    ap.add_argument("--params", help="preset (bounded, paper, settling, tuned: the pair's overlay) or a params YAML (default: bounded, or a bag's own)")
     ap.add_argument("--namespace", default="", help="namespace of every node and topic, e.g. uav1")
     ap.add_argument("--single-process", action="store_true", help="all nodes in this process, one executor")
     ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor for --single-process")
@@ -255,9 +257,22 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-figures", action="store_true", help="with --record: no figures from the bag")
     ap.add_argument("--failsafe-grace", type=float, default=3.0, help="when a node dies, keep the rest up this long (s) before stopping")
     ap.add_argument("--record", metavar="DIR", help="record a rosbag2 MCAP bag of every topic into DIR")
+    ap.add_argument(
+        "--foxglove",
+        nargs="?",
+        type=int,
+        const=FOXGLOVE_PORT,
+        metavar="PORT",
+        help="serve every topic live over the Foxglove WebSocket protocol on PORT (default 8765): open ws://localhost:PORT in Foxglove",
+    )
     ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
     a = ap.parse_args(argv)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    try:
+        a.scenario, a.params, preset = scenario_argument(a.scenario, a.params)
+    except (BagError, ScenarioError, OSError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
     spec = GraphSpec(
         a.scenario,
         a.position_controller,
@@ -268,6 +283,9 @@ def main(argv: list[str] | None = None) -> int:
         record=a.record,
         pin_cpus=not a.no_pin_cpus,
         keep_awake=not a.no_keep_cpu_awake,
+        command_line=shlex.join(["hexrotor-bringup", *(sys.argv[1:] if argv is None else argv)]),
+        preset=preset,
+        foxglove=a.foxglove,
     )
     try:
         spec.nodes()
@@ -288,7 +306,8 @@ def main(argv: list[str] | None = None) -> int:
     wall = time.monotonic() - t0
     if result is not None:
         print(format_table([result]))
-        sim_s = result.series["t"][-1] + 1.0 / LoopConfig.from_file(a.params).attitude_rate if len(result.series["t"]) else 0.0
+        rate = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller).attitude_rate
+        sim_s = result.series["t"][-1] + 1.0 / rate if len(result.series["t"]) else 0.0
         mode = "single process" if a.single_process else "multi-process"
         flight = sim_timing(stats).get("wall_s", math.nan)  # the sim's own: tick 0 out to the last tick
         kind = f"{mode}, {'wall clock' if a.real_time else 'lockstep'}"
