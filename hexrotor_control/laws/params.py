@@ -248,7 +248,11 @@ def matching_preset(node: str, values: Mapping[str, Any]) -> str:
     best: list[str] = []
     size = -1
     for name in PRESETS:
-        tree = flatten(load_ros_params(preset_paths(name), node))
+        try:
+            paths = preset_paths(name)
+        except FileNotFoundError:  # a per-pair preset (tuned) without the default pair's overlay: not this node's preset
+            continue
+        tree = flatten(load_ros_params(paths, node))
         if len(tree) >= size and all(k in values and _same(values[k], v) for k, v in tree.items()):
             best = [*best, name] if len(tree) == size else [name]
             size = len(tree)
