@@ -70,5 +70,5 @@ def test_a_cell_read_from_a_diverged_run_says_so_and_never_counts_as_reproducing
     status = {"need_tilt80__position__ta_smrc_ga_stsmc": "diverged at t=2.924 s: vehicle upside down"}
     header, rows = pc.needs_table(res, status)
     r = _row(header, rows, "§4.2 box-plot maximum error x / y / z (m), TA-SMRC")
-    assert r["(1)"].endswith("(ta: diverged at t=2.924 s: partial run)")
+    assert r["(1)"].endswith("(TA-SMRC+GA-STSMC diverged at t=2.924 s: partial run)")
     assert r["smallest change that reproduces it"] == "(2)"

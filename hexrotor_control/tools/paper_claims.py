@@ -25,6 +25,7 @@ Getter = Callable[[str], "Metrics | None"]
 
 PROP, SMC, PID = "ta_smrc_ga_stsmc", "smc_smc", "pid_pid"
 PAIRS = ((PROP, "ta_smrc", "ga_stsmc"), (SMC, "smc", "smc"), (PID, "pid", "pid"))
+PAIR_NAMES = {PROP: "TA-SMRC+GA-STSMC", SMC: "SMC+SMC", PID: "PID+PID"}
 XYZ, RPY = ("x", "y", "z"), ("roll", "pitch", "yaw")
 #: |median| at or below this is "near zero" (m); the paper gives no threshold
 MEDIAN_NEAR_ZERO = 0.02
@@ -392,7 +393,7 @@ def _reading(results: Mapping[str, Metrics], status: Mapping[str, str], names: C
         name = names(pair)
         st = status.get(name, "ok")
         if st != "ok" and name in results:
-            bad.append(f"{pair.split('_')[0]}: {st.split(':')[0]}")
+            bad.append(f"{PAIR_NAMES.get(pair, pair)} {st.split(':')[0]}")
         return results.get(name)
 
     return g, bad
