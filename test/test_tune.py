@@ -51,10 +51,14 @@ def tiny(tmp_path):
 
 
 def test_the_shipped_space_lies_within_every_declared_range_and_covers_every_pair():
+    from hexrotor_control.laws.loops import ATTITUDE_CONTROLLERS, POSITION_CONTROLLERS
+    from hexrotor_control.laws.params import TUNED_BASE
+
     for pair in tune.PAIRS:
         space = tune.load_space(pair)
-        assert space.dims and space.preset == "bounded" and space.campaign == "train"
-        assert {d.group for d in space.dims} <= {pair[0], pair[1]}
+        assert space.dims and space.preset == TUNED_BASE and space.campaign == "train"
+        laws = {d.group for d in space.dims} & (set(POSITION_CONTROLLERS) | set(ATTITUDE_CONTROLLERS))
+        assert laws == {pair[0], pair[1]}  # the pair's own laws, no other's (plus the groups of every pair: governor, command_filter)
 
 
 @pytest.mark.parametrize(
@@ -157,13 +161,14 @@ def test_tuned_preset_takes_the_pair_and_names_a_missing_overlay(tmp_path, monke
     import hexrotor_control.laws.params as params
 
     monkeypatch.setattr(params, "config_dir", lambda: tmp_path)
-    for name in ("paper", "bounded"):
-        (tmp_path / f"{name}.yaml").write_text((config_dir() / f"{name}.yaml").read_text())
+    for f in config_dir().glob("*.yaml"):
+        (tmp_path / f.name).write_text(f.read_text())
     (tmp_path / "tuned").mkdir()
     (tmp_path / "tuned" / "pid_pid.yaml").write_text(
         yaml.safe_dump({"/**/position_node": {"ros__parameters": {"controller": "pid", "pid": {"kp": [1.0, 2.0, 3.0]}}}})
     )
-    assert [p.name for p in preset_paths("tuned", "pid", "pid")] == ["paper.yaml", "bounded.yaml", "pid_pid.yaml"]
+    base = [f"{n}.yaml" for n in params.PRESETS[params.TUNED_BASE]]
+    assert [p.name for p in preset_paths("tuned", "pid", "pid")] == [*base, "pid_pid.yaml"]
     assert LoopConfig.from_file("tuned", "pid", "pid").position_groups["pid"]["kp"] == (1.0, 2.0, 3.0)
     with pytest.raises(FileNotFoundError, match=r"no overlay for the pair smc \+ pid.*it has: tuned/pid_pid.*hexrotor-tune --pair smc,pid"):
         LoopConfig.from_file("tuned", "smc", "pid")
