@@ -248,8 +248,22 @@ def matching_preset(node: str, values: Mapping[str, Any]) -> str:
     best: list[str] = []
     size = -1
     for name in PRESETS:
-        tree = flatten(load_ros_params(preset_paths(name), node))
-        if len(tree) >= size and all(k in values and _same(values[k], v) for k, v in tree.items()):
-            best = [*best, name] if len(tree) == size else [name]
-            size = len(tree)
+        for paths in _variants(name):
+            tree = flatten(load_ros_params(paths, node))
+            if len(tree) >= size and all(k in values and _same(values[k], v) for k, v in tree.items()):
+                best = [*best, name] if len(tree) == size else [name]
+                size = len(tree)
+                break
     return " = ".join(best) or "custom"
+
+
+def _variants(name: str) -> list[list[Path]]:
+    """The file lists of a shipped preset: one, or one per pair that has an overlay (``tuned``)."""
+    layers = PRESETS[name]
+    pattern = next((n for n in layers if "{" in n), None)
+    if pattern is None:
+        return [preset_paths(name)]
+    out = []
+    for f in sorted(config_dir().glob(pattern.format(position="*", attitude="*") + ".yaml")):
+        out.append([config_path(n) for n in layers if "{" not in n] + [f])
+    return out
