@@ -24,14 +24,49 @@ from pathlib import Path
 from hexrotor_control.tools.reproduce_report import PAIRS, ROBUSTNESS, SCENARIOS, Job, Outcome, report
 
 
+def preset_resolves(preset: str, position_controller: str | None, attitude_controller: str) -> bool:
+    """True when the shipped preset exists for this law pair (``tuned`` has one overlay per pair, where tuned)."""
+    from hexrotor_control.laws.params import preset_paths
+
+    try:
+        try:
+            preset_paths(preset, position_controller, attitude_controller)  # a per-pair preset (tuned)
+        except TypeError:  # a preset_paths without pairs: only whole presets
+            preset_paths(preset)
+    except FileNotFoundError:
+        return False
+    return True
+
+
+#: the paper's section models (``docs/scenarios.md``), flown with Table 3: job prefix, scenario, position-node overrides
+SECTION_JOBS = (
+    ("section", "position", "position_point_mass", {"position_node": {"limits.enabled": False}}),
+    ("section_limits", "position", "position_point_mass", {}),
+    ("section", "attitude", "attitude_rotational_only", {}),
+)
+
+
 def jobs() -> list[Job]:
     """Every run of the report, in a fixed order."""
     out: list[Job] = []
-    for preset in ("paper", "bounded"):
+    for preset in ("paper", "bounded", "tuned"):
         for sc in SCENARIOS:
             for pc, ac in PAIRS:
                 pcs = None if sc == "attitude" else pc
-                out.append(Job(f"{preset}__{sc}__{pc}_{ac}", f"claims_{preset}", sc, preset, pcs, ac, label=f"{pc}+{ac}"))
+                if preset_resolves(preset, pcs, ac):
+                    out.append(Job(f"{preset}__{sc}__{pc}_{ac}", f"claims_{preset}", sc, preset, pcs, ac, label=f"{pc}+{ac}"))
+    # the paper's section models, and the model changes between them and the truthful plant (paper_claims.NEEDS)
+    for prefix, sc, scenario, params in SECTION_JOBS:
+        for pc, ac in PAIRS:
+            pcs = None if sc == "attitude" else pc
+            out.append(Job(f"{prefix}__{sc}__{pc}_{ac}", prefix, scenario, "paper", pcs, ac, params, f"{pc}+{ac}"))
+    # the attitude node refuses setpoints steeper than its failsafe.setpoint_tilt_max_deg (60): raised with the limit
+    tilt = {"position_node": {"limits.tilt_max_deg": 80.0, "limits.thrust_max_ratio": 1.0}, "attitude_node": {"failsafe.setpoint_tilt_max_deg": 89.0}}
+    for pc, ac in PAIRS:
+        out.append(Job(f"need_tilt80__position__{pc}_{ac}", "needs", "position", "paper", pc, ac, tilt, f"{pc}+{ac}"))
+    for scenario in ("attitude", "attitude_rotational_only"):
+        e = {"attitude_node": {"ga_stsmc.k1_switch": "e"}}
+        out.append(Job(f"need_eswitch__{scenario}__ta_smrc_ga_stsmc", "needs", scenario, "paper", None, "ga_stsmc", e, "ga_stsmc, k1 switch on e"))
     ab = "bounded"
     abl = [
         ("adaptation on (bounded preset)", {}),
@@ -89,9 +124,13 @@ def jobs() -> list[Job]:
     return out
 
 
-def _worker_init(domain_base: int) -> None:
+def _worker_init(domain_base: int, counter) -> None:  # noqa: ANN001
+    """Worker ``i`` (in start order, from a shared counter) flies in ROS domain ``domain_base + i``."""
+    with counter.get_lock():
+        i = counter.value
+        counter.value += 1
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
-    os.environ["HEXROTOR_DOMAIN"] = str(domain_base + os.getpid() % 50)
+    os.environ["HEXROTOR_DOMAIN"] = str(domain_base + i)
 
 
 def run_job(job: Job, bags: str) -> Outcome:
@@ -134,7 +173,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="hexrotor-reproduce", description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default="docs/results", help="report is <out>.md, figures in <out>/")
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--domain-base", type=int, default=120, help="ROS domain ids used: base .. base+49")
+    ap.add_argument("--domain-base", type=int, default=120, help="ROS domain ids used: base .. base + workers - 1 (one per worker)")
     ap.add_argument("--only", help="run only jobs whose name contains this (no report; for checks)")
     a = ap.parse_args(argv)
     from hexrotor_control.tools.analysis import figures, read_bag, write_tables
@@ -152,7 +191,8 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.monotonic()
     outcomes: list[Outcome] = []
     # spawn, never fork: a forked child of a process with live DDS threads can deadlock
-    with ProcessPoolExecutor(max_workers=a.workers, initializer=_worker_init, initargs=(a.domain_base,), mp_context=get_context("spawn")) as ex:
+    ctx = get_context("spawn")
+    with ProcessPoolExecutor(max_workers=a.workers, initializer=_worker_init, initargs=(a.domain_base, ctx.Value("i", 0)), mp_context=ctx) as ex:
         futures = [ex.submit(run_job, j, str(bags)) for j in todo]
         for i, f in enumerate(futures, 1):
             o = f.result()
@@ -170,6 +210,10 @@ def main(argv: list[str] | None = None) -> int:
         ("position", "bounded", "position"),
         ("attitude", "bounded", "attitude"),
         ("helix_table3_as_printed", "paper", "helix"),
+        ("position_table3_as_printed", "paper", "position"),
+        ("attitude_table3_as_printed", "paper", "attitude"),
+        ("position_section_model", "section", "position"),
+        ("attitude_section_model", "section", "attitude"),
     ):
         d = out / group
         d.mkdir(exist_ok=True)
