@@ -683,6 +683,27 @@ def plot_history(space: Space, study, trials: int, out: Path) -> Path:  # noqa: 
     return path
 
 
+def gains_table(space: Space, values: Mapping[str, Any]) -> list[str]:
+    """Markdown rows: every tuned parameter, its value in the base preset (and in ``paper``) and the tuned value."""
+    from hexrotor_control.laws.params import load_ros_params, preset_paths, resolve
+
+    specs = _specs()
+    trees = base_trees(space)
+    paper = {node: load_ros_params(preset_paths("paper"), node) for node in NODES}
+    tuned = _round(overrides(space, values, trees))
+    fmt = lambda v: "[" + ", ".join(f"{x:.4g}" for x in v) + "]" if isinstance(v, (list, tuple)) else (f"{v:.4g}" if isinstance(v, float) else str(v))  # noqa: E731
+    out = [f"| node | parameter | paper.yaml (or the default) | {space.preset} | tuned | unit |", "|---|---|---|---|---|---|"]
+    for node, groups in tuned.items():
+        for group, entries in groups.items():
+            decl = tuple(specs[node][group].values())
+            base = resolve(decl, trees[node].get(group) or {}, group)
+            printed = resolve(decl, paper[node].get(group) or {}, group)
+            for name, v in entries.items():
+                unit = specs[node][group][name].unit
+                out.append(f"| {node} | {group}.{name} | {fmt(printed[name])} | {fmt(base[name])} | {fmt(v)} | {unit} |")
+    return out
+
+
 def _pairs(text: str) -> list[tuple[str, str]]:
     out = []
     for item in text.split("|") if "|" in text else [text]:
@@ -755,6 +776,8 @@ def main(argv: list[str] | None = None) -> int:
             terms = " | ".join(f"{u.get(k, math.nan):.3f}" for k in TERMS)
             head = f"| {s.pair[0]} | {s.pair[1]} | {start:.3f} | {best.value:.3f} | {terms}"
             lines.append(f"{head} | {u.get('success', math.nan):.1%} | {best.number} | `{path.name}` |")
+        for s, best, _, _ in rows:
+            lines += ["", f"## {s.pair[0]} + {s.pair[1]}: tuned values against the {s.preset} preset's", "", *gains_table(s, best.params)]
         summary.parent.mkdir(parents=True, exist_ok=True)
         summary.write_text("\n".join(lines) + "\n", encoding="utf-8")
         print(f"written: {summary}")
