@@ -130,15 +130,20 @@ def tilt_limit_fraction(setpoint: np.ndarray, mask: np.ndarray | slice, tilt_max
 def dominant_oscillation(t: np.ndarray, x: np.ndarray, band: tuple[float, float] = LIMIT_CYCLE_BAND_HZ) -> tuple[np.ndarray, np.ndarray]:
     """Amplitude and frequency (Hz) of the strongest periodic component of ``x`` (..., n) inside ``band``.
 
-    The mean is removed; the amplitude is that of a sinusoid with the power of the spectrum
-    within a factor 1.25 of the peak frequency (``sqrt(2 P)``), so broadband noise of the same
-    RMS gives a much smaller figure than a limit cycle does.
+    The least-squares line is removed (a step or a drift is not an oscillation) and only
+    frequencies with at least two periods in the window count; the amplitude is that of a
+    sinusoid with the power of the spectrum within a factor 1.25 of the peak frequency
+    (``sqrt(2 P)``), so broadband noise of the same RMS gives a much smaller figure than a
+    limit cycle does.
     """
     n = x.shape[-1]
     if n < 8:
         return np.full(x.shape[:-1], np.nan), np.full(x.shape[:-1], np.nan)
     dt = (t[-1] - t[0]) / (n - 1)
+    band = (max(band[0], 2.0 / (n * dt)), band[1])
+    u = np.linspace(-1.0, 1.0, n)
     y = x - x.mean(axis=-1, keepdims=True)
+    y = y - u * (y @ u / (u @ u))[..., None]
     spec = np.fft.rfft(y, axis=-1)
     f = np.fft.rfftfreq(n, dt)
     power = 2.0 * np.abs(spec) ** 2 / n**2  # one-sided: a sinusoid of amplitude A gives A^2 / 2 in its bin

@@ -188,7 +188,7 @@ def load_campaign(path: str | Path) -> Campaign:
 # ---------------------------------------------------------------------------- running
 #: Metrics kept per sample (the rest of a run's metrics are not needed for the table).
 KEPT = ("pos_max_x", "pos_max_y", "pos_max_z", "pos_rms_x", "pos_rms_y", "pos_rms_z")
-KEPT += ("att_max_roll_deg", "att_max_pitch_deg", "att_max_yaw_deg", "rotor_saturated_frac")
+KEPT += ("att_max_roll_deg", "att_max_pitch_deg", "att_max_yaw_deg", "rotor_saturated_frac", "limit_cycle")
 
 
 def run_chunk(path: str, indices: list[int], batched: bool = True) -> list[dict]:
