@@ -50,7 +50,7 @@ PARAMETERS_RECORD_PREFIX = "parameters "
 YAML_MEDIA_TYPE = "application/yaml"
 #: Parameters a bringup sets per run (wiring, not the flight): not carried into a re-flight.
 WIRING_PARAMETERS = frozenset(
-    {"scenario", "lockstep", "stats_file", "observers", "min_subscribers", "exit_at_end", "use_sim_time", "start_type_description_service"}
+    {"scenario", "lockstep", "stats_file", "observers", "viewers", "min_subscribers", "exit_at_end", "use_sim_time", "start_type_description_service"}
 )
 #: Libraries whose versions a bag records.
 LIBRARIES = ("numpy", "numba", "scipy", "rclpy", "mcap", "pydantic")
