@@ -156,7 +156,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
                 print(f"error: scenario did not finish within {timeout} s", file=sys.stderr)
                 code = 1
                 break
-        expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params).attitude_rate
+        expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller).attitude_rate
         if code == 0:
             drain(ex, [mon], [round(expected) if spec.lockstep else None])
     except KeyboardInterrupt:
@@ -239,7 +239,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scenario", default="helix", help="shipped scenario name, path to a scenario YAML, or a bag (its scenario and parameters flown again)")
     ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
     ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
-    ap.add_argument("--params", help="parameter preset (bounded, paper) or a ROS params YAML path (default: bounded, or a --scenario bag's own)")
+    ap.add_argument("--params", help="preset (bounded, paper, settling, tuned: the pair's overlay) or a params YAML (default: bounded, or a bag's own)")
     ap.add_argument("--namespace", default="", help="namespace of every node and topic, e.g. uav1")
     ap.add_argument("--single-process", action="store_true", help="all nodes in this process, one executor")
     ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor for --single-process")
@@ -306,7 +306,8 @@ def main(argv: list[str] | None = None) -> int:
     wall = time.monotonic() - t0
     if result is not None:
         print(format_table([result]))
-        sim_s = result.series["t"][-1] + 1.0 / LoopConfig.from_file(a.params).attitude_rate if len(result.series["t"]) else 0.0
+        rate = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller).attitude_rate
+        sim_s = result.series["t"][-1] + 1.0 / rate if len(result.series["t"]) else 0.0
         mode = "single process" if a.single_process else "multi-process"
         flight = sim_timing(stats).get("wall_s", math.nan)  # the sim's own: tick 0 out to the last tick
         kind = f"{mode}, {'wall clock' if a.real_time else 'lockstep'}"

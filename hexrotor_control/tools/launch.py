@@ -169,7 +169,7 @@ class GraphSpec:
         would silently lose against the preset (e.g. ``controller``).
         """
         args = namespace_args(self.namespace) or ["--ros-args"]
-        for f in preset_paths(self.params):
+        for f in preset_paths(self.params, self.position_controller, self.attitude_controller):
             args += ["--params-file", str(f)]
         args += ["--params-file", str(self._overrides_file(node))]
         return args
