@@ -248,7 +248,10 @@ def matching_preset(node: str, values: Mapping[str, Any]) -> str:
     best: list[str] = []
     size = -1
     for name in PRESETS:
-        tree = flatten(load_ros_params(preset_paths(name), node))
+        try:
+            tree = flatten(load_ros_params(preset_paths(name), node))
+        except FileNotFoundError:  # a pair-dependent preset (tuned) without an overlay for the default pair
+            continue
         if len(tree) >= size and all(k in values and _same(values[k], v) for k, v in tree.items()):
             best = [*best, name] if len(tree) == size else [name]
             size = len(tree)

@@ -18,10 +18,12 @@ on the live connection, because the channels are what a bag holds:
 * a latched topic's last message (``reference_path``) is sent again to a client that
   subscribes later, as a transient-local topic is in ROS.
 
-It is a viewer, never part of the flight: not an observer the sim waits for, and its
-subscriptions are best effort (but latched topics, to get ``reference_path``), so a slow
-viewer or a stalled browser cannot slow or stall a lockstep graph; it may miss samples
-instead. With no client subscribed to a channel, a message costs a callback and nothing more.
+It is a viewer, never part of the flight: not an observer the sim waits for (the writers
+wait for its reader to match, so that it cannot stand in for an observer: ``viewers``), and
+in lockstep its subscriptions are best effort (latched topics excepted, to get
+``reference_path``), so a slow viewer or a stalled browser cannot slow or stall a lockstep
+graph (KEEP_ALL writers); it may miss samples instead. On the wall clock the writers keep
+their last samples and never wait (KEEP_LAST), so it reads them reliably. With no client subscribed to a channel, a message costs a callback and nothing more.
 """
 
 from __future__ import annotations
@@ -40,8 +42,11 @@ from hexrotor_control.graph.node import run_node
 from hexrotor_control.graph.nodes.recorder_node import PARAMS as RECORDER_PARAMS
 from hexrotor_control.graph.nodes.recorder_node import TF_TYPE, tf_encoder, tf_message
 from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.qos import CONTROL_WRITER_DEPTH
 from hexrotor_control.laws.params import ParamSpec
 
+#: Messages the server holds per client before it drops the oldest: a second of every topic (the SDK's default, 1024, is a third).
+BACKLOG = 4096
 DEFAULT_PORT = 8765  # Foxglove's default for a WebSocket connection (hexrotor-bringup --foxglove too)
 _FROM_RECORDER = {s.name: s for s in RECORDER_PARAMS}
 PARAMS: tuple[ParamSpec, ...] = (
@@ -103,6 +108,7 @@ class FoxgloveNode(Node):
                 port=p["port"],
                 capabilities=[foxglove.Capability.Time],
                 server_listener=_Listener(self._resend),
+                message_backlog_size=BACKLOG,
                 context=self.fox_context,
             )
         except Exception as exc:  # noqa: BLE001 - the SDK raises its own error types (port in use, bad host)
@@ -150,10 +156,13 @@ class FoxgloveNode(Node):
             self.subs[topic] = None
             return
         latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos)
+        keep_all = any(i.qos_profile.history == HistoryPolicy.KEEP_ALL for i in infos)
         if latched:  # reference_path: reliable and transient-local, or the one message is never seen
             qos = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        else:  # a viewer: never a reader a reliable writer has to wait for
+        elif keep_all:  # lockstep: a reliable reader of a KEEP_ALL writer can hold the writer back; a viewer never does
             qos = QoSProfile(depth=50, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT)
+        else:  # wall clock: the writer keeps its last samples and never waits (KEEP_LAST), so reliable costs the flight nothing
+            qos = QoSProfile(depth=CONTROL_WRITER_DEPTH, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
         ch = self._channel(topic, type_name, definition)
         stamped = first_field_is_stamp(definition)
         tf = self.record_tf and type_name == ODOMETRY_TYPE
