@@ -26,8 +26,9 @@ import numpy as np
 
 from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
 from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
+from hexrotor_control.laws.types import AttitudeSetpoint
 from hexrotor_sim import metrics as mt
-from hexrotor_sim.plant.rotation import quat_to_euler, quat_to_euler_batch
+from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler, quat_to_euler_batch
 from hexrotor_sim.plant.vehicle import SimulatedVehicle, nominal_airframe
 from hexrotor_sim.scenarios.schema import Scenario, ScenarioError
 
@@ -55,6 +56,11 @@ class RunResult:
         names, values = np.array(list(self.metrics)), np.array(list(self.metrics.values()))
         np.savez_compressed(path, **self.series, metric_names=names, metric_values=values)
         return path
+
+
+def attitude_command(sp: AttitudeSetpoint) -> tuple[tuple[float, float, float, float], float]:
+    """The setpoint as the sim node receives it (``command/attitude`` quaternion, ``command/thrust``): what an ideal-attitude plant holds."""
+    return euler_to_quat(float(sp.roll), float(sp.pitch), float(sp.yaw)), float(sp.thrust)
 
 
 def score_series(series: dict[str, np.ndarray], sc: Scenario) -> dict[str, float]:
@@ -145,7 +151,7 @@ def simulate(
                 efficiency = eff
             cmd = att_loop.step(eta, w)
             rec.add(k, t, veh.plant.state, ref, pos_loop, att_loop, cmd)
-            veh.apply(cmd)
+            veh.apply(cmd, attitude_command(att_loop.setpoint) if veh.uses_attitude_command else None)
         except (FloatingPointError, ValueError) as exc:
             status = f"diverged at t={t:.3f} s: {exc}"
             break
