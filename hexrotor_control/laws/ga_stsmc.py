@@ -6,7 +6,7 @@ paper's simplification ``d(eta)/dt = omega`` (R ~ I; the plant does not simplify
     s   = c3 e + de                                                  (eq. 33)
     tau = I (-c3 de - f - k1 sig(s)^(1/2) - k2 z),  z = int sgn(s) dt  (eq. 35)
     f   = -I^-1 (omega x I omega) - eta_dd_d                         (eq. 31, R ~ I)
-    dk1/dt = gamma1 if |s| > delta else 0                            (eq. 36, read)
+    dk1/dt = gamma1 if |s| > delta else 0                            (eq. 36, read; k1_switch "e": |e| as printed)
     dk2/dt = gamma2 |s|,   k2 > k1^2 / 4 kept                        (eq. 36)
 
 Gains are per axis. ``integral_form = "paper"`` multiplies the running integral by the
@@ -81,6 +81,7 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("noise_gain", 0.0, 0.0, 100.0, "", "dead band mu = delta + noise_gain * sigma_s, sigma_s the online noise estimate of s (0 = off: mu = delta)"),
     ParamSpec("noise_window", 1.0, 1e-3, 1e3, "s", "time constant of the online estimate sigma_s"),
     ParamSpec("linear_gain", 0.0, 0.0, 1e4, "1/s", "k3 of the linear correction term -k3 s in the torque (Moreno & Osorio 2008; 0 = paper)"),
+    ParamSpec("k1_switch", "s", unit="", description="eq. 36's k1 switch: 's' |s| > delta (our reading), 'e' |e| > delta (as printed)", choices=("s", "e")),
 )
 
 
@@ -114,7 +115,7 @@ def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1
     """Eq. 35 and the gain law for a batch: arrays (B, 3), ``frozen`` (B,); gains, integral and ``noise`` updated in place.
 
     ``gains`` = (gamma1, gamma2, delta, k1_max, k2_max, k2_margin, standard_integral,
-    shtessel, shtessel_rate, epsilon, k1_min, eta, noise_gain, noise_window, linear_gain).
+    shtessel, shtessel_rate, epsilon, k1_min, eta, noise_gain, noise_window, linear_gain, switch_on_e).
     ``noise`` (B, 6): previous ``s`` (NaN before the first step) and the running mean of
     ``(s_k - s_(k-1))^2``. Returns the torque and the sliding surface, (B, 3) each.
     """
@@ -122,6 +123,7 @@ def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1
     shtessel, rate, epsilon, k1_min, grow_min, noise_gain, window = gains[7], gains[8], gains[9], gains[10], gains[11], gains[12], gains[13]
     alpha = min(1.0, dt / window)
     k3 = gains[14]
+    on_e = gains[15] != 0.0  # k1_switch 'e': the paper adaptation switches on |e| (eq. 36 as printed)
     nb = eta.shape[0]
     tau = np.empty((nb, 3))
     surface = np.empty((nb, 3))
@@ -158,7 +160,7 @@ def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1
                     k1[b, i] = k1n
                     k2[b, i] = min(max(2.0 * epsilon * k1n, margin * k1n * k1n / 4.0), k2_max)
                 else:
-                    k1n = k1[b, i] + gamma1 * dt if abs_s > mu else k1[b, i]
+                    k1n = k1[b, i] + gamma1 * dt if (abs(e) if on_e else abs_s) > mu else k1[b, i]
                     k1n = min(k1n, k1_max)
                     k1[b, i] = k1n
                     k2[b, i] = min(max(k2[b, i] + gamma2 * dt * abs_s, margin * k1n * k1n / 4.0), k2_max)
@@ -194,9 +196,11 @@ class GaStsmc:
         if shtessel and not self.standard_integral:
             raise ValueError("parameter 'ga_stsmc.adaptation' = 'shtessel2012' needs 'ga_stsmc.integral_form' = 'standard' (dv/dt = -k2 sgn(s))")
         self.inertia = np.asarray(inertia, dtype=float)
+        self.switch_on_e = p["k1_switch"] == "e"
         self._gains = (
             *(float(x) for x in (self.gamma1, self.gamma2, self.delta, self.k1_max, self.k2_max, self.k2_margin, self.standard_integral, shtessel)),
             *(float(p[k]) for k in ("shtessel_rate", "shtessel_epsilon", "k1_min", "shtessel_eta", "noise_gain", "noise_window", "linear_gain")),
+            float(self.switch_on_e),
         )
         self.reset()
 

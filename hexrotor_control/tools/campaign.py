@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from hexrotor_control.runner.campaign import Campaign, load_campaign, run, table, worst
+from hexrotor_control.runner.campaign import Campaign, groups, load_campaign, rows_of, run, table, worst
 from hexrotor_sim.scenarios.schema import ScenarioError
 
 
@@ -30,8 +30,8 @@ def write(camp: Campaign, rows: list[dict], out: Path, k: int = 3) -> list[Path]
         w.writerows(rows)
     written.append(out / "samples.csv")
     written += plots(camp, rows, out)
-    for pair, idx in worst(camp, rows, k).items():
-        folder = out / "worst" / f"{pair[0]}_{pair[1]}"
+    for key, idx in worst(camp, rows, k).items():
+        folder = out / "worst" / "/".join((*(Path(x).stem for x in key[:-2]), f"{key[-2]}_{key[-1]}"))
         folder.mkdir(parents=True, exist_ok=True)
         for i in idx:
             p = folder / f"{camp.spec.name}_{i:05d}.yaml"
@@ -41,19 +41,25 @@ def write(camp: Campaign, rows: list[dict], out: Path, k: int = 3) -> list[Path]
 
 
 def plots(camp: Campaign, rows: list[dict], out: Path) -> list[Path]:
-    """Distribution plots per pair: empirical CDFs of the max position and attitude errors."""
+    """Distribution plots per pair (and preset): empirical CDFs of the max position and attitude errors."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    for pair in camp.spec.pairs:
-        mine = [r for r in rows if (r["position"], r["attitude"]) == tuple(pair) and r["status"] == "ok"]
+    styles = ("-", "--", ":", "-.")
+    presets = list(dict.fromkeys(r.get("params") for r in rows))
+    for preset, pair in groups(camp, rows):
+        everyone = rows_of(rows, preset, pair)
+        mine = [r for r in everyone if r["status"] == "ok"]
+        label = f"{pair[0]} + {pair[1]}" + ("" if preset is None else f" ({preset})")
+        color = f"C{camp.spec.pairs.index(pair) if pair in camp.spec.pairs else 0}"
+        ls = styles[presets.index(preset) % len(styles)]
         for ax, key in zip(axes, ("pos_max", "att_max_deg")):
             x = np.sort([r[key] for r in mine])
             if len(x):
-                ax.step(x, np.arange(1, len(x) + 1) / len(rows) * len(camp.spec.pairs), where="post", label=f"{pair[0]} + {pair[1]}")
+                ax.step(x, np.arange(1, len(x) + 1) / len(everyone), where="post", label=label, color=color, ls=ls)
     s = camp.spec.success
     for ax, label, lim in zip(axes, ("max position error (m)", "max attitude error (deg)"), (s.pos_max, s.att_max_deg)):
         ax.axvline(lim, color="k", ls=":", lw=1, label="success bound")
@@ -83,20 +89,22 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--address", help="an existing Dask scheduler or Ray cluster to use instead of a local one")
     ap.add_argument("--out", help="write summary.md, samples.csv, plots and the worst samples' scenario files here")
     ap.add_argument("--worst", type=int, default=3, help="worst samples per pair written as scenario files")
+    ap.add_argument("--params", help="comma-separated presets (or parameter files) flown side by side, e.g. paper,bounded,tuned (default: the campaign's)")
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
     try:
         camp = load_campaign(a.campaign)
+        params = [p.strip() for p in a.params.split(",") if p.strip()] if a.params else None
         t0 = time.monotonic()
-        rows = run(a.campaign, a.workers, a.backend, not a.no_progress, a.address)
+        rows = run(a.campaign, a.workers, a.backend, not a.no_progress, a.address, params)
         wall = time.monotonic() - t0
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     print(table(camp, rows))
     n = len(rows)
-    dur = camp.scenario(0).duration
-    print(f"\n{n} runs ({n * dur:.0f} vehicle-seconds) in {wall:.1f} s wall with {a.workers} {a.backend} worker(s): {n * dur / wall:.0f} vehicle-s/s")
+    vs = sum(camp.scenario(first).duration * count for _, first, count, _, _ in camp.bases) * n / camp.spec.samples
+    print(f"\n{n} runs ({vs:.0f} vehicle-seconds) in {wall:.1f} s wall with {a.workers} {a.backend} worker(s): {vs / wall:.0f} vehicle-s/s")
     if a.out:
         for p in write(camp, rows, Path(a.out), a.worst):
             print(f"written: {p}")

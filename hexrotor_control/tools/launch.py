@@ -20,13 +20,15 @@ from rclpy.context import Context
 
 from hexrotor_control.graph.node import freeze_heap, make_executor
 from hexrotor_control.laws.loops import LoopConfig
-from hexrotor_control.laws.params import preset_paths
+from hexrotor_control.laws.params import nest, preset_paths  # noqa: F401 (nest: re-exported, the layout map names it here)
 from hexrotor_sim.scenarios.schema import load
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
+FOXGLOVE = "foxglove_node"
+FOXGLOVE_PORT = 8765  # Foxglove's default for a WebSocket connection (foxglove_node's ``port``)
 #: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
-SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10}
+SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10, FOXGLOVE: 10}
 #: The 250 Hz chain: on the wall clock it gets a CPU of its own (:meth:`GraphSpec.cpus`).
 FAST_NODES = ("sim_node", "attitude_node")
 
@@ -48,7 +50,19 @@ class GraphSpec:
     pin_cpus: bool = True  # wall clock: the 250 Hz chain on a CPU of its own (see cpus())
     keep_awake: bool = True  # wall clock, pinned: that CPU kept out of idle (see awake_cpus())
     parameters: dict[str, dict[str, object]] = field(default_factory=dict)  # more per-node settings
+    command_line: str = ""  # stored in the bag (empty: the recorder's own)
+    preset: str = ""  # the preset's name for the bag's summary (empty: ``params``)
+    foxglove: int | None = None  # port of a live Foxglove WebSocket server (foxglove_node; 0: any free port), None = none
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
+
+    @property
+    def preset_label(self) -> str:
+        """The preset as the bag's summary names it."""
+        return self.preset or self.params
+
+    def scenario_param(self) -> str:
+        """The nodes' ``scenario`` parameter: a shipped name as is, a file as an absolute path (the nodes may run elsewhere)."""
+        return str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
 
     def control_nodes(self) -> list[str]:
         """Nodes of the control graph (no position node when the position loop is off)."""
@@ -57,7 +71,7 @@ class GraphSpec:
 
     def nodes(self) -> list[str]:
         """Every node to start: the control graph and, when recording, the recorder."""
-        return self.control_nodes() + ([RECORDER] if self.record else [])
+        return self.control_nodes() + ([RECORDER] if self.record else []) + ([FOXGLOVE] if self.foxglove is not None else [])
 
     @property
     def observers(self) -> int:
@@ -114,21 +128,25 @@ class GraphSpec:
 
     def overrides(self, node: str) -> dict[str, object]:
         """Parameters the bringup sets for one node on top of the preset's files."""
-        sets: dict[str, object] = {"stats_file": str(self.stats_file(node)), "observers": self.observers}
+        if node == FOXGLOVE:  # a viewer, not an observer: the graph never waits for it
+            return {"port": int(self.foxglove or 0), **self.parameters.get(node, {})}
+        sets: dict[str, object] = {"stats_file": str(self.stats_file(node)), "observers": self.observers, "viewers": int(self.foxglove is not None)}
         if node == RECORDER:
             from hexrotor_control.graph.nodes.monitor import expected_topics
 
-            sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0)
+            sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0, viewers=0)
             sc = load(self.scenario)
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
             cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)
             pc = "-" if sc.is_attitude_only else cfg.position["controller"]
-            info = {"scenario": self.scenario, "position_controller": pc, "attitude_controller": cfg.attitude["controller"], "params": self.params}
+            info = {"scenario": sc.name, "position_controller": pc, "attitude_controller": cfg.attitude["controller"], "params": self.preset_label}
             sets["run_info"] = ",".join(f"{k}={v}" for k, v in info.items())
+            sets["scenario"] = self.scenario_param()
+            sets["command_line"] = self.command_line
             return {**sets, **self.parameters.get(node, {})}
         sets["lockstep"] = self.lockstep
         if node in ("sim_node", "trajectory_node", "position_node", "attitude_node"):
-            sets["scenario"] = str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
+            sets["scenario"] = self.scenario_param()
         if node == "sim_node":
             sets["publish_clock"] = self.publish_clock
             # every other node subscribes to odometry; observers (monitor, recorder) announce
@@ -151,7 +169,7 @@ class GraphSpec:
         would silently lose against the preset (e.g. ``controller``).
         """
         args = namespace_args(self.namespace) or ["--ros-args"]
-        for f in preset_paths(self.params):
+        for f in preset_paths(self.params, self.position_controller, self.attitude_controller):
             args += ["--params-file", str(f)]
         args += ["--params-file", str(self._overrides_file(node))]
         return args
@@ -160,23 +178,6 @@ class GraphSpec:
         path = self._dir() / f"{node}.yaml"
         path.write_text(yaml.safe_dump({f"/**/{node}": {"ros__parameters": nest(self.overrides(node))}}), encoding="utf-8")
         return path
-
-
-def nest(flat: dict[str, object]) -> dict[str, object]:
-    """``{"a.b": 1}`` -> ``{"a": {"b": 1}}``.
-
-    rcl's YAML parser does not treat a dotted key like the nested form: a flat
-    ``ta_smrc.singularity_eps`` in a later file lost against a nested ``ta_smrc:
-    singularity_eps`` of an earlier one (found by the ablation, whose override had no effect).
-    """
-    out: dict[str, object] = {}
-    for key, value in flat.items():
-        *groups, leaf = key.split(".")
-        d = out
-        for g in groups:
-            d = d.setdefault(g, {})  # type: ignore[assignment]
-        d[leaf] = value  # type: ignore[index]
-    return out
 
 
 def namespace_args(namespace: str) -> list[str]:
@@ -213,6 +214,10 @@ def node_class(name: str):  # noqa: ANN201
     """The node class of a node module (for in-process graphs)."""
     from hexrotor_control.graph.nodes import attitude_node, position_node, recorder_node, sim_node, trajectory_node
 
+    if name == FOXGLOVE:
+        from hexrotor_control.graph.nodes.foxglove_node import FoxgloveNode
+
+        return FoxgloveNode
     return {
         RECORDER: recorder_node.RecorderNode,
         "sim_node": sim_node.SimNode,

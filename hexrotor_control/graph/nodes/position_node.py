@@ -38,7 +38,7 @@ from hexrotor_control.graph.qos import WORLD_FRAME, qos
 from hexrotor_control.graph.series import from_msg_time, odometry_value_arrays, trajectory_reference
 from hexrotor_control.laws.failsafe import NOMINAL, PositionFailsafe
 from hexrotor_control.laws.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups, warm_up
-from hexrotor_control.laws.params import ParameterError, ParamSpec
+from hexrotor_control.laws.params import ParameterError, ParamSpec, flatten, matching_preset
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.plant.vehicle import nominal_airframe
 from hexrotor_sim.scenarios.schema import ScenarioError, load
@@ -102,6 +102,9 @@ class PositionNode(ControllerNode):
         self.create_subscription(MultiDOFJointTrajectory, "command/trajectory", self._on_reference, q)
         self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
         self.start_ticks(cfg.position_rate)
+        law = cfg.position["controller"]
+        preset = matching_preset("position_node", flatten({**own, **groups}))
+        self.announce(f"position law {law} ({preset} preset), {cfg.position_rate:g} Hz, {self.time_mode()}; scenario {scenario or '(none)'}")
 
     # --------------------------------------------------------------- inputs
     def tick_ready(self, ns: int) -> bool:
