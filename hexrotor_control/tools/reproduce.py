@@ -52,7 +52,8 @@ def jobs() -> list[Job]:
     for preset in ("paper", "bounded", "tuned"):
         for sc in SCENARIOS:
             for pc, ac in PAIRS:
-                pcs = None if sc == "attitude" else pc
+                # the position law of an attitude-only run is not flown; a per-pair preset (tuned) still picks its overlay by it
+                pcs = None if sc == "attitude" and preset != "tuned" else pc
                 if preset_resolves(preset, pcs, ac):
                     out.append(Job(f"{preset}__{sc}__{pc}_{ac}", f"claims_{preset}", sc, preset, pcs, ac, label=f"{pc}+{ac}"))
     # the paper's section models, and the model changes between them and the truthful plant (paper_claims.NEEDS)
