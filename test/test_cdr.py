@@ -169,3 +169,28 @@ def test_writers_send_what_fast_dds_sends_for_the_message(ros_context) -> None:
     finally:
         ex.shutdown()
         node.destroy_node()
+
+
+def test_tf_from_odometry_is_the_dynamic_encoders_tfmessage():
+    """The recorder's and foxglove_node's /tf (hand-packed CDR) equals mcap-ros2-support's encoding of the same TFMessage."""
+    from mcap_ros2._dynamic import serialize_dynamic
+
+    from hexrotor_control.graph.bag import schema_text
+    from hexrotor_control.graph.nodes.recorder_node import TF_TYPE, OdometryTf
+
+    encode = serialize_dynamic(TF_TYPE, schema_text(TF_TYPE))[TF_TYPE]
+    tf = OdometryTf()
+    q = [0.1, 0.2, 0.3, math.sqrt(1 - 0.14)]
+    for topic, child in (("/odometry", "base_link"), ("/uav1/odometry", "uav1/base_link"), ("/a/b/odometry", "a/b/base_link")):
+        odo = odometry_msg(NS, [1.0, -2.0, 3.5], [0.1, 0.2, -0.3], q, [0.01, -0.02, 0.03])
+        p = odo.pose.pose.position
+        msg = {
+            "transforms": [
+                {
+                    "header": {"stamp": {"sec": odo.header.stamp.sec, "nanosec": odo.header.stamp.nanosec}, "frame_id": "world"},
+                    "child_frame_id": child,
+                    "transform": {"translation": {"x": p.x, "y": p.y, "z": p.z}, "rotation": dict(zip("xyzw", q))},
+                }
+            ]
+        }
+        assert tf(topic, serialize_message(odo)) == encode(msg), topic

@@ -165,7 +165,7 @@ def test_lockstep_graph_with_foxglove_records_every_message_and_serves_them(ros_
         assert graph.spin_until_done(timeout=300)
         stats = graph.stats()
         fox = next(n for n in graph.nodes if n.get_name() == "foxglove_node")
-        assert fox.forwarded["/odometry"] > 0 and fox.forwarded["/tf"] > 0
+        assert {"/odometry", "/tf", "/command/motor_speed"} <= set(fox.channels)  # it served them (no client: nothing forwarded)
     finally:
         graph.close()
     text, same, _ = traffic(stats)

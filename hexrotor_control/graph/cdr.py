@@ -239,3 +239,23 @@ class JointStateWriter:
         if len(velocity) != self._n:
             raise ValueError(f"{len(velocity)} velocities for {self._n} joints")
         return self._t.pack(ns, [float(x) for x in velocity])
+
+
+class TFMessageWriter:
+    """tf2_msgs/TFMessage with one transform between fixed frames: the ``/tf`` made from odometry (recorder, foxglove_node)."""
+
+    def __init__(self, frame_id: str, child_frame_id: str) -> None:
+        prefix = bytearray(_LE_HEADER + struct.pack("<I", 1) + bytes(8) + _string(frame_id))  # one transform; its header's stamp at 8
+        _pad(prefix, 4)
+        prefix += _string(child_frame_id)
+        _pad(prefix, 8)
+        self.at = len(prefix)
+        self.buf = prefix + bytes(8 * 7)
+        _pad(self.buf, 4)
+
+    def pack(self, ns: int, translation: Sequence[float], rotation: Sequence[float]) -> bytes:
+        """The sample: the transform stamped ``ns``, translation (x, y, z) and rotation (x, y, z, w)."""
+        buf = bytearray(self.buf)
+        _STAMP.pack_into(buf, 8, ns // NS_PER_S, ns % NS_PER_S)
+        _POSE.pack_into(buf, self.at, *translation, *rotation)
+        return bytes(buf)

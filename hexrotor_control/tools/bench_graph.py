@@ -293,15 +293,12 @@ def _free_port() -> int:
 def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: int = 3) -> dict:
     """The lockstep graph (one process per node) with a live Foxglove viewer against without, in turns: the ratio.
 
-    Each pair of runs flies the same ``duration`` s helix; with ``--foxglove`` a
-    :class:`~hexrotor_control.tools.foxglove_client.FoxgloveClient` subscribes to every channel, as
-    a user watching. The figure is the sim's flight time (tick 0 to the last tick, start-up
-    left out), best of ``repeats`` each; ``ratio`` = with / without (the issue's bound: 1.10).
+    Each pair of runs flies the same ``duration`` s helix; with ``--foxglove`` a viewer process
+    (``python -m hexrotor_control.tools.foxglove_client``) subscribes to every channel, as a user
+    watching. The figure is the sim's flight time (tick 0 to the last tick, start-up left out),
+    best of ``repeats`` each; ``ratio`` = with / without (the issue's bound: 1.10).
     """
-    import threading
-
     from hexrotor_control.tools.bringup import run_multiprocess
-    from hexrotor_control.tools.foxglove_client import FoxgloveClient
     from hexrotor_control.tools.launch import GraphSpec
 
     path = scenario_file(folder, duration)
@@ -310,32 +307,20 @@ def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: in
     for _ in range(repeats):
         for kind in ("without", "with"):
             port = _free_port() if kind == "with" else None
-            spec = GraphSpec(path, foxglove=port)
-            stop = threading.Event()
-            counts: list[int] = []
-
-            def viewer(port: int = port, stop: threading.Event = stop, counts: list[int] = counts) -> None:
-                end = time.monotonic() + 600
-                while not stop.is_set() and time.monotonic() < end:
+            viewer = None
+            if port:
+                cmd = [sys.executable, "-m", "hexrotor_control.tools.foxglove_client", f"ws://127.0.0.1:{port}"]
+                viewer = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True)
+            try:
+                code, result, stats = run_multiprocess(GraphSpec(path, foxglove=port), domain, timeout=1800)  # one run at a time: one domain
+            finally:
+                if viewer is not None:
                     try:
-                        client = FoxgloveClient(f"ws://127.0.0.1:{port}", keep_payloads=False, open_timeout=2)
-                    except OSError:
-                        time.sleep(0.2)  # the node is not serving yet
-                        continue
-                    while not stop.is_set() and not client.closed:
-                        client.watch_all(time.monotonic() + 0.5)
-                    counts.append(len(client.messages))
-                    client.close()
-                    return
-
-            thread = threading.Thread(target=viewer, daemon=True) if port else None
-            if thread:
-                thread.start()
-            code, result, stats = run_multiprocess(spec, domain, timeout=1800)  # one run at a time: one domain
-            stop.set()
-            if thread:
-                thread.join(timeout=10)
-                received += counts
+                        out, _ = viewer.communicate(timeout=30)  # the server stopped with the graph: the viewer reports and exits
+                        received.append(json.loads(out.strip().splitlines()[-1])["messages"])
+                    except (subprocess.TimeoutExpired, ValueError, IndexError):
+                        viewer.kill()
+                        viewer.wait()
             if code != 0 or result is None or not result.ok:
                 raise RuntimeError(f"foxglove benchmark: the {kind} run failed ({code}, {result.status if result else 'no result'})")
             times[kind].append(float(_sim_timing(stats)["wall_s"]))

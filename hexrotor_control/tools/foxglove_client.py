@@ -7,8 +7,11 @@ the ``websockets`` package (a dev requirement). Nothing here imports ROS.
 
 from __future__ import annotations
 
+import argparse
+import collections
 import json
 import struct
+import sys
 import time
 
 #: The subprotocol foxglove-sdk 0.30 serves the Foxglove WebSocket protocol under (``foxglove.websocket.v1`` before).
@@ -82,3 +85,33 @@ class FoxgloveClient:
     def close(self) -> None:
         """Close the connection."""
         self.ws.close()
+
+
+def connect_when_up(url: str, timeout: float = 120.0, keep_payloads: bool = False) -> FoxgloveClient:
+    """A client of ``url`` once a server answers there (tried again until ``timeout`` s)."""
+    end = time.monotonic() + timeout
+    while True:
+        try:
+            return FoxgloveClient(url, keep_payloads=keep_payloads, open_timeout=2.0)
+        except OSError:
+            if time.monotonic() > end:
+                raise
+            time.sleep(0.2)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m hexrotor_control.tools.foxglove_client URL``: watch every channel until the server stops; print the counts (JSON)."""
+    ap = argparse.ArgumentParser(prog="python -m hexrotor_control.tools.foxglove_client", description=main.__doc__)
+    ap.add_argument("url")
+    ap.add_argument("--timeout", type=float, default=1800.0, help="give up after this many seconds")
+    a = ap.parse_args(argv)
+    end = time.monotonic() + a.timeout
+    client = connect_when_up(a.url, a.timeout)
+    client.watch_all(end)
+    client.close()
+    print(json.dumps({"messages": len(client.messages), "by_topic": collections.Counter(m[0] for m in client.messages)}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -12,7 +12,7 @@ on the live connection, because the channels are what a bag holds:
   (:func:`hexrotor_control.graph.bag.schema_text`) and the publishers' ``cdr`` bytes unchanged
   (raw subscriptions);
 * ``/tf`` (``world`` -> ``base_link``) made from each odometry sample, as the recorder does
-  (:func:`hexrotor_control.graph.nodes.recorder_node.tf_message`);
+  (:class:`hexrotor_control.graph.nodes.recorder_node.OdometryTf`);
 * every message's log time is its header stamp, i.e. sim time (a message without a header:
   the latest stamp seen), and the server's time (Foxglove's clock) follows ``/clock``;
 * a latched topic's last message (``reference_path``) is sent again to a client that
@@ -23,7 +23,9 @@ wait for its reader to match, so that it cannot stand in for an observer: ``view
 in lockstep its subscriptions are best effort (latched topics excepted, to get
 ``reference_path``), so a slow viewer or a stalled browser cannot slow or stall a lockstep
 graph (KEEP_ALL writers); it may miss samples instead. On the wall clock the writers keep
-their last samples and never wait (KEEP_LAST), so it reads them reliably. With no client subscribed to a channel, a message costs a callback and nothing more.
+their last samples and never wait (KEEP_LAST), so it reads them reliably. With no client
+subscribed to a channel, a message costs a callback and nothing more (``forwarded`` counts
+what went to clients).
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ from hexrotor_control.graph.cdr import DecodeError, stamp_ns
 from hexrotor_control.graph.messages import message_class
 from hexrotor_control.graph.node import run_node
 from hexrotor_control.graph.nodes.recorder_node import PARAMS as RECORDER_PARAMS
-from hexrotor_control.graph.nodes.recorder_node import TF_TYPE, tf_encoder, tf_message
+from hexrotor_control.graph.nodes.recorder_node import TF_TYPE, OdometryTf
 from hexrotor_control.graph.parameters import StartupError, declare
 from hexrotor_control.graph.qos import CONTROL_WRITER_DEPTH
 from hexrotor_control.laws.params import ParamSpec
@@ -121,7 +123,7 @@ class FoxgloveNode(Node):
         self.forwarded: dict[str, int] = {}
         self.last_ns = 0
         self._tf = None
-        self._tf_encode = None
+        self._tf_encode = OdometryTf()
         self.create_timer(p["discovery_period"], self._discover, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f"serving every topic live on {self.url} (Foxglove: Open connection -> Foxglove WebSocket)")
         self._discover()
@@ -180,12 +182,13 @@ class FoxgloveNode(Node):
                     pass
                 if ns > self.last_ns:
                     self.last_ns = ns
-            ch.log(data, log_time=ns)
-            self.forwarded[topic] += 1
             if latched:
                 self.latched[topic] = (data, ns)
             if clock:
                 self.server.broadcast_time(ns)
+            if ch.has_sinks():  # a client subscribed: otherwise nothing to send
+                ch.log(data, log_time=ns)
+                self.forwarded[topic] += 1
             if tf:
                 self._log_tf(topic, data, ns)
 
@@ -194,9 +197,9 @@ class FoxgloveNode(Node):
     def _log_tf(self, topic: str, data: bytes, ns: int) -> None:
         if self._tf is None:
             self._tf = self._channel("/tf", TF_TYPE, schema_text(TF_TYPE))
-            self._tf_encode = tf_encoder()
-        self._tf.log(self._tf_encode(tf_message(topic, data)), log_time=ns)
-        self.forwarded["/tf"] += 1
+        if self._tf.has_sinks():
+            self._tf.log(self._tf_encode(topic, data), log_time=ns)
+            self.forwarded["/tf"] += 1
 
     def destroy_node(self) -> None:
         """Stop the server before the node goes."""

@@ -30,16 +30,13 @@ import sys
 import time
 from dataclasses import dataclass
 
-from mcap_ros2._dynamic import serialize_dynamic
-from nav_msgs.msg import Odometry
 from rcl_interfaces.srv import GetParameters, ListParameters
 from rclpy.clock import Clock, ClockType
 from rclpy.parameter import parameter_value_to_python
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.serialization import deserialize_message
 from std_msgs.msg import Header
 
-from hexrotor_control.graph import provenance
+from hexrotor_control.graph import cdr, provenance
 from hexrotor_control.graph.bag import BagError, BagWriter, qos_dict, schema_text
 from hexrotor_control.graph.messages import message_class
 from hexrotor_control.graph.node import GraphNode, run_node
@@ -83,27 +80,25 @@ class _ParameterQuery:
     state: str = "waiting"  # waiting -> listing -> getting -> done (or failed)
 
 
-def tf_encoder():  # noqa: ANN201
-    """The CDR encoder of tf2_msgs/TFMessage (no Python wheel of tf2_msgs: from its schema text)."""
-    return serialize_dynamic(TF_TYPE, schema_text(TF_TYPE))[TF_TYPE]
+class OdometryTf:
+    """``/tf`` (``world`` -> ``base_link``, the child under the odometry topic's namespace) from odometry samples, as CDR bytes.
 
+    Read and written with :mod:`hexrotor_control.graph.cdr` (a few microseconds a sample: it
+    runs for every odometry sample of the recorder and of foxglove_node).
+    """
 
-def tf_message(topic: str, data: bytes) -> dict:
-    """The ``/tf`` message (``world`` -> ``base_link``, the child under the topic's namespace) of one odometry sample's CDR."""
-    odo = deserialize_message(data, Odometry)
-    ns = topic.rsplit("/", 1)[0].strip("/")
-    child = f"{ns}/{odo.child_frame_id}" if ns else odo.child_frame_id
-    p, q = odo.pose.pose.position, odo.pose.pose.orientation
-    st = odo.header.stamp
-    return {
-        "transforms": [
-            {
-                "header": {"stamp": {"sec": st.sec, "nanosec": st.nanosec}, "frame_id": odo.header.frame_id},
-                "child_frame_id": child,
-                "transform": {"translation": {"x": p.x, "y": p.y, "z": p.z}, "rotation": {"x": q.x, "y": q.y, "z": q.z, "w": q.w}},
-            }
-        ]
-    }
+    def __init__(self) -> None:
+        self._writers: dict[tuple[str, str], cdr.TFMessageWriter] = {}
+
+    def __call__(self, topic: str, data: bytes) -> bytes:
+        """The TFMessage of one odometry sample published on ``topic``."""
+        ns, frame, child, values = cdr.read_odometry_values(data)
+        space = topic.rsplit("/", 1)[0].strip("/")
+        key = (frame, f"{space}/{child}" if space else child)
+        writer = self._writers.get(key)
+        if writer is None:
+            writer = self._writers[key] = cdr.TFMessageWriter(*key)
+        return writer.pack(ns, values[0:3], values[3:7])
 
 
 class RecorderNode(GraphNode):
@@ -276,9 +271,9 @@ class RecorderNode(GraphNode):
     def _write_tf(self, topic: str, data: bytes, now: int) -> None:
         if self._tf_topic is None:
             self._tf_topic = self.bag.add_topic("/tf", TF_TYPE, [qos_dict("keep_last", 100, "reliable", "volatile")], "", schema_text(TF_TYPE))
-            self._tf_encode = tf_encoder()
+            self._tf_encode = OdometryTf()
             self.recorded["/tf"] = 0
-        self.bag.write(self._tf_topic, self._tf_encode(tf_message(topic, data)), now)
+        self.bag.write(self._tf_topic, self._tf_encode(topic, data), now)
         self.recorded["/tf"] += 1
 
     def stats(self) -> dict:
