@@ -28,7 +28,7 @@ RECORDER = "recorder_node"
 FOXGLOVE = "foxglove_node"
 FOXGLOVE_PORT = 8765  # Foxglove's default for a WebSocket connection (foxglove_node's ``port``)
 #: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
-SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10, FOXGLOVE: 10}
+SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10, FOXGLOVE: 19}  # the viewer yields to every node of the flight
 #: The 250 Hz chain: on the wall clock it gets a CPU of its own (:meth:`GraphSpec.cpus`).
 FAST_NODES = ("sim_node", "attitude_node")
 

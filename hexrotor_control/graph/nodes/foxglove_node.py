@@ -19,11 +19,11 @@ on the live connection, because the channels are what a bag holds:
   subscribes later, as a transient-local topic is in ROS.
 
 It is a viewer, never part of the flight: not an observer the sim waits for (the writers
-wait for its reader to match, so that it cannot stand in for an observer: ``viewers``), and
-in lockstep its subscriptions are best effort (latched topics excepted, to get
-``reference_path``), so a slow viewer or a stalled browser cannot slow or stall a lockstep
-graph (KEEP_ALL writers); it may miss samples instead. On the wall clock the writers keep
-their last samples and never wait (KEEP_LAST), so it reads them reliably. With no client
+wait for its reader to match, so that it cannot stand in for an observer: ``viewers``), its
+subscriptions are best effort (latched topics excepted, to get ``reference_path``), so a
+slow viewer or a stalled browser cannot slow a lockstep graph (KEEP_ALL writers) or make a
+wall-clock writer re-send to it; it may miss samples instead. The bringup starts it at
+niceness 19 on the wall clock: it yields to every node of the flight. With no client
 subscribed to a channel, a message costs a callback and nothing more (``forwarded`` counts
 what went to clients).
 """
@@ -73,15 +73,15 @@ def first_field_is_stamp(definition: str) -> bool:
     return False
 
 
-class _Listener:
-    """foxglove-sdk server listener: notes subscriptions (the server's thread), the node re-sends latched messages."""
+def _listener(pending: set[str]):  # noqa: ANN202
+    """A foxglove-sdk server listener that notes subscriptions in ``pending`` (the server's thread): the node re-sends latched messages."""
+    from foxglove.websocket import ServerListener  # its other callbacks: the protocol's no-op defaults
 
-    def __init__(self, pending: set[str]) -> None:
-        self.pending = pending
+    class Listener(ServerListener):
+        def on_subscribe(self, client, channel) -> None:  # noqa: ANN001
+            pending.add(channel.topic)
 
-    def on_subscribe(self, client, channel) -> None:  # noqa: ANN001
-        """A client subscribed to ``channel``."""
-        self.pending.add(channel.topic)
+    return Listener()
 
 
 class FoxgloveNode(Node):
@@ -109,7 +109,7 @@ class FoxgloveNode(Node):
                 host=p["host"],
                 port=p["port"],
                 capabilities=[foxglove.Capability.Time],
-                server_listener=_Listener(self._resend),
+                server_listener=_listener(self._resend),
                 message_backlog_size=BACKLOG,
                 context=self.fox_context,
             )
@@ -158,13 +158,10 @@ class FoxgloveNode(Node):
             self.subs[topic] = None
             return
         latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos)
-        keep_all = any(i.qos_profile.history == HistoryPolicy.KEEP_ALL for i in infos)
         if latched:  # reference_path: reliable and transient-local, or the one message is never seen
             qos = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        elif keep_all:  # lockstep: a reliable reader of a KEEP_ALL writer can hold the writer back; a viewer never does
-            qos = QoSProfile(depth=50, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT)
-        else:  # wall clock: the writer keeps its last samples and never waits (KEEP_LAST), so reliable costs the flight nothing
-            qos = QoSProfile(depth=CONTROL_WRITER_DEPTH, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
+        else:  # a viewer: never a reader a reliable writer has to wait for or re-send to
+            qos = QoSProfile(depth=CONTROL_WRITER_DEPTH, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT)
         ch = self._channel(topic, type_name, definition)
         stamped = first_field_is_stamp(definition)
         tf = self.record_tf and type_name == ODOMETRY_TYPE
