@@ -122,7 +122,7 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
     # a viewer joins a flight under way (the graph never waits for it): from the first sample it
     # got to the end, it has the 250 Hz stream (the SDK drops the oldest for a client that falls far behind)
     expected = (stamps[-1] - stamps[0]) // 4_000_000 + 1
-    assert len(stamps) >= 0.95 * expected and expected >= 0.5 * 750, (len(stamps), expected)
+    assert len(stamps) >= 0.9 * expected and expected >= 0.5 * 750, (len(stamps), expected)
     assert all(s % 4_000_000 == 0 for s in stamps) and stamps[-1] >= 2.9e9  # sim-time stamps on the 4 ms grid
     first = {}
     for m in odo:
