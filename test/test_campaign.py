@@ -229,7 +229,7 @@ def test_campaign_on_a_local_ray_cluster_equals_the_local_pool(small, tmp_path):
     pooled = cp.run(small, workers=2, progress=False)
     on_ray = cp.run(small, workers=2, backend="ray", progress=False)
     assert on_ray == pooled
-    cp.write(camp, pooled, tmp_path / "local", k=1)
-    cp.write(camp, on_ray, tmp_path / "ray", k=1)
+    cli.write(camp, pooled, tmp_path / "local", k=1)
+    cli.write(camp, on_ray, tmp_path / "ray", k=1)
     assert (tmp_path / "ray" / "samples.csv").read_bytes() == (tmp_path / "local" / "samples.csv").read_bytes()
     assert (tmp_path / "ray" / "summary.md").read_text() == (tmp_path / "local" / "summary.md").read_text()
