@@ -133,3 +133,20 @@ def test_presets_layer_with_plus():
     assert LoopConfig.from_file("paper").position_groups["governor"]["enabled"] is False  # the paper as read
     with pytest.raises(FileNotFoundError):
         preset_paths("bounded+nothing_of_that_name")
+
+
+def test_linear_gain_and_acceleration_feedforward_act_as_stated():
+    from hexrotor_control.laws.command_filter import CommandFilter
+
+    eta, omega, eta_d, rate_d, acc_d = (RNG.normal(scale=0.2, size=3) for _ in range(5))
+    plain, linear = GaStsmc(), GaStsmc({"linear_gain": 7.0})
+    tau0 = plain.update(DT, eta, omega, eta_d, rate_d, acc_d)
+    tau1 = linear.update(DT, eta, omega, eta_d, rate_d, acc_d)
+    np.testing.assert_allclose(tau1 - tau0, -linear.inertia * 7.0 * linear.sliding_surface, rtol=1e-12, atol=1e-15)
+    full, half = CommandFilter(DT), CommandFilter(DT, {"acceleration_feedforward": 0.5})
+    for r in (np.zeros(3), np.full(3, 0.3), np.full(3, 0.3)):
+        a, b = full.update(r), half.update(r)
+        np.testing.assert_array_equal(a[0], b[0])
+        np.testing.assert_array_equal(a[1], b[1])
+        np.testing.assert_allclose(b[2], 0.5 * a[2], rtol=1e-15)
+    assert np.abs(a[2]).max() > 0  # the step moved the filter
