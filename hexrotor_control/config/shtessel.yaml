@@ -8,5 +8,3 @@
       integral_form: standard    # dv/dt = -k2 sgn(s), as Shtessel et al. write it (needed when k2 falls)
       noise_gain: 3.0            # mu = delta + 3 sigma_s, sigma_s estimated online from the increments of s
       noise_window: 1.0          # s
-      shtessel_rate: 20.0        # k1 per second up or down: fast enough to catch a rotor losing half its thrust
-      k1_min: 4.0                # the gain the loop sits at in calm flight (Table 3 k1(0) = 2 is too slow for that)

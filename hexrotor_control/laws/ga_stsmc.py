@@ -30,8 +30,8 @@ Gain law (``adaptation``), beyond the paper and selectable; ``paper`` is eq. 36 
       k2     = 2 epsilon k1                                              (``shtessel_epsilon``)
 
   so ``k1`` rises while the sliding variable is outside the dead band and *falls* once it is
-  inside: the gains settle where ``|s|`` sits around ``mu`` instead of growing. The law starts
-  at ``k1(0) = max(k1_init, k1_min)`` and ``k2`` follows ``k1`` (``k2_init`` is not used). Their
+  inside: the gains settle where ``|s|`` sits around ``mu`` instead of growing. A ``k1_init``
+  below ``k1_min`` starts at ``k1_min`` (``k2`` raised to match) instead of climbing at ``eta``. Their
   super-twisting integral is ``dv/dt = -beta sgn(s)``, the ``standard`` integral form here
   (required: the ``paper`` form would rescale the stored disturbance estimate each time
   ``k2`` falls). ``k2 >= k2_margin k1^2 / 4`` is kept as with the paper law.
@@ -209,9 +209,9 @@ class GaStsmc:
         """Gains back to their initial values, integral to zero."""
         shape = (3,) if self.batch is None else (self.batch, 3)
         k1, k2 = float(self._k_init[0]), float(self._k_init[1])
-        if self._gains[7]:  # shtessel2012 starts inside its own law: k1(0) >= k1_min, k2 = max(2 eps k1, margin k1^2 / 4)
-            k1 = max(k1, self._gains[10])
-            k2 = max(2.0 * self._gains[9] * k1, self.k2_margin * k1 * k1 / 4.0)
+        if self._gains[7] and k1 < self._gains[10]:  # shtessel2012 from below its floor: start at k1_min (eta would take seconds)
+            k1 = self._gains[10]
+            k2 = max(k2, 2.0 * self._gains[9] * k1, self.k2_margin * k1 * k1 / 4.0)
         self.k1 = np.full(shape, k1)
         self.k2 = np.full(shape, k2)
         self.integral = np.zeros(shape)
