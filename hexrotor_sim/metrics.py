@@ -110,7 +110,8 @@ def gain_growth_pct(k: np.ndarray, mask: np.ndarray | slice) -> np.ndarray:
 #: transient when ANY of these holds over the samples after the transient.
 LIMIT_CYCLE_RULE = {
     "tilt_limit_frac": 0.05,  # the commanded tilt sits within 0.5 deg of the tilt limit > 5 % of the time (position runs)
-    "rotor_sat_after_frac": 0.20,  # the mixer cuts the request > 20 % of the time
+    "rotor_sat_after_frac": 0.20,  # the mixer cuts the request > 20 % of the time ...
+    "rotor_sat_onsets_per_s": 0.2,  # ... in bouts that start again and again (>= 0.2 a second; a lost rotor saturates for good)
     "att_osc_amp_deg": 3.0,  # roll or pitch error has a sustained oscillation of amplitude > 3 deg (both halves) ...
 }
 #: ... at a dominant frequency inside this band, Hz (below: drift, above: the loops' own chatter)
@@ -179,12 +180,25 @@ def sustained_oscillation(t: np.ndarray, e: np.ndarray, mask: np.ndarray | slice
     return np.minimum(a1, a2), np.where(a2 <= a1, f2, f1)
 
 
-def limit_cycle(tilt_limit_frac: np.ndarray, rotor_sat_after_frac: np.ndarray, att_osc_amp_deg: np.ndarray) -> np.ndarray:
+def onsets_per_second(t: np.ndarray, flag: np.ndarray, mask: np.ndarray | slice) -> np.ndarray:
+    """How often ``flag`` (..., n) switches on over the selected samples, per second (a flag that stays on has none)."""
+    ts, x = t[mask], np.asarray(flag[..., mask], dtype=bool)
+    if ts.shape[0] < 2:
+        return np.full(flag.shape[:-1], np.nan)
+    return np.sum(x[..., 1:] & ~x[..., :-1], axis=-1) / (ts[-1] - ts[0])
+
+
+def limit_cycle(
+    tilt_limit_frac: np.ndarray, rotor_sat_after_frac: np.ndarray, att_osc_amp_deg: np.ndarray, rotor_sat_onsets_per_s: np.ndarray | float = np.inf
+) -> np.ndarray:
     """True where a run limit-cycles by :data:`LIMIT_CYCLE_RULE` (NaN components, e.g. no tilt for an attitude-only run, do not count)."""
-    out = np.zeros(np.shape(att_osc_amp_deg), dtype=bool)
-    for v, key in ((tilt_limit_frac, "tilt_limit_frac"), (rotor_sat_after_frac, "rotor_sat_after_frac"), (att_osc_amp_deg, "att_osc_amp_deg")):
-        out |= np.nan_to_num(np.asarray(v, dtype=float), nan=-np.inf) > LIMIT_CYCLE_RULE[key]
-    return out
+    r = LIMIT_CYCLE_RULE
+
+    def over(v: np.ndarray | float, key: str) -> np.ndarray:
+        return np.nan_to_num(np.asarray(v, dtype=float), nan=-np.inf) > r[key]
+
+    sat = over(rotor_sat_after_frac, "rotor_sat_after_frac") & (np.asarray(rotor_sat_onsets_per_s, dtype=float) >= r["rotor_sat_onsets_per_s"])
+    return over(tilt_limit_frac, "tilt_limit_frac") | sat | over(att_osc_amp_deg, "att_osc_amp_deg")
 
 
 def score(
@@ -255,7 +269,10 @@ def score_batch(
         tail = series["rotor_saturated"][..., mask]
         sat_after = np.mean(tail, axis=-1) if tail.shape[-1] else nan
         m["rotor_sat_after_frac"] = sat_after
-    m["limit_cycle"] = limit_cycle(m["tilt_limit_frac"], sat_after, m["att_osc_amp_deg"]).astype(float)
+        onsets = m["rotor_sat_onsets_per_s"] = onsets_per_second(t, series["rotor_saturated"], mask)
+    else:
+        onsets = nan
+    m["limit_cycle"] = limit_cycle(m["tilt_limit_frac"], sat_after, m["att_osc_amp_deg"], onsets).astype(float)
     if "k1" in series:
         stop = last_growth_time(t, series["k1"])
         for j, name in enumerate(AXES_A):

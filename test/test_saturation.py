@@ -115,6 +115,11 @@ def test_dominant_oscillation_tells_a_cycle_from_noise():
     decaying = np.stack([cycle * np.exp(-t), np.zeros_like(t), np.zeros_like(t)], axis=-1)
     assert mt.sustained_oscillation(t, decaying, slice(None))[0] < 0.5  # gone in the second half
     assert mt.limit_cycle(np.nan, np.nan, 3.5) and not mt.limit_cycle(0.0, 0.1, 2.0)
+    for_good = np.r_[np.zeros(100), np.ones(t.size - 100)]  # a rotor lost: saturated from then on
+    bouts = (np.sin(2 * np.pi * 1.0 * t) > 0.3).astype(float)  # saturated in every period of a 1 Hz cycle
+    rates = [mt.onsets_per_second(t, x, slice(None)) for x in (for_good, bouts)]
+    assert rates[0] < 0.2 and rates[1] == pytest.approx(1.0, abs=0.15)
+    assert not mt.limit_cycle(0.0, 0.9, 0.1, rates[0]) and mt.limit_cycle(0.0, 0.3, 0.1, rates[1])
 
 
 def test_governor_and_shtessel_law_same_in_the_node_graph(ros_context, tmp_path):
