@@ -22,8 +22,8 @@ Gain law (``adaptation``), beyond the paper and selectable; ``paper`` is eq. 36 
   makes the gains grow without end (``docs/controllers.md``).
 * ``shtessel2012``: the adaptive-gain super-twisting law of Shtessel, Taleb & Plestan,
   "A novel adaptive-gain supertwisting sliding mode controller: methodology and
-  application", Automatica 48(5):759-769, 2012 (the ``alpha``, ``beta`` adaptation of their
-  section 3, as read)::
+  application", Automatica 48(5):759-769, 2012 (their ``alpha``, ``beta`` adaptation in its
+  usually cited form; the paper's own text was not at hand here, only its abstract)::
 
       dk1/dt = omega1 sqrt(gamma1/2) sgn(|s| - mu)   if k1 > k1_min     (``shtessel_rate``)
              = eta                                    if k1 <= k1_min    (``shtessel_eta``)
