@@ -22,15 +22,16 @@ Gain law (``adaptation``), beyond the paper and selectable; ``paper`` is eq. 36 
   makes the gains grow without end (``docs/controllers.md``).
 * ``shtessel2012``: the adaptive-gain super-twisting law of Shtessel, Taleb & Plestan,
   "A novel adaptive-gain supertwisting sliding mode controller: methodology and
-  application", Automatica 48(5):759-769, 2012 (the ``alpha``, ``beta`` adaptation of their
-  section 3, as read)::
+  application", Automatica 48(5):759-769, 2012 (their ``alpha``, ``beta`` adaptation in its
+  usually cited form; the paper's own text was not at hand here, only its abstract)::
 
       dk1/dt = omega1 sqrt(gamma1/2) sgn(|s| - mu)   if k1 > k1_min     (``shtessel_rate``)
              = eta                                    if k1 <= k1_min    (``shtessel_eta``)
       k2     = 2 epsilon k1                                              (``shtessel_epsilon``)
 
   so ``k1`` rises while the sliding variable is outside the dead band and *falls* once it is
-  inside: the gains settle where ``|s|`` sits around ``mu`` instead of growing. Their
+  inside: the gains settle where ``|s|`` sits around ``mu`` instead of growing. A ``k1_init``
+  below ``k1_min`` starts at ``k1_min`` (``k2`` raised to match) instead of climbing at ``eta``. Their
   super-twisting integral is ``dv/dt = -beta sgn(s)``, the ``standard`` integral form here
   (required: the ``paper`` form would rescale the stored disturbance estimate each time
   ``k2`` falls). ``k2 >= k2_margin k1^2 / 4`` is kept as with the paper law.
@@ -207,8 +208,12 @@ class GaStsmc:
     def reset(self) -> None:
         """Gains back to their initial values, integral to zero."""
         shape = (3,) if self.batch is None else (self.batch, 3)
-        self.k1 = np.full(shape, float(self._k_init[0]))
-        self.k2 = np.full(shape, float(self._k_init[1]))
+        k1, k2 = float(self._k_init[0]), float(self._k_init[1])
+        if self._gains[7] and k1 < self._gains[10]:  # shtessel2012 from below its floor: start at k1_min (eta would take seconds)
+            k1 = self._gains[10]
+            k2 = max(k2, 2.0 * self._gains[9] * k1, self.k2_margin * k1 * k1 / 4.0)
+        self.k1 = np.full(shape, k1)
+        self.k2 = np.full(shape, k2)
         self.integral = np.zeros(shape)
         self.noise = np.full((1 if self.batch is None else self.batch, 6), np.nan)
         self.noise[:, 3:] = 0.0
