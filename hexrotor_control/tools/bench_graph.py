@@ -295,7 +295,7 @@ def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: in
 
     Each pair of runs flies the same ``duration`` s helix; with ``--foxglove`` a viewer process
     (``python -m hexrotor_control.tools.foxglove_client``) subscribes to every channel, as a user
-    watching. The figure is the sim's flight time (tick 0 to the last tick, start-up left out),
+    watching (at niceness 19, as foxglove_node runs). The figure is the sim's flight time (tick 0 to the last tick, start-up left out),
     best of ``repeats`` each; ``ratio`` = with / without (the issue's bound: 1.10).
     """
     from hexrotor_control.tools.bringup import run_multiprocess
@@ -310,7 +310,7 @@ def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: in
             viewer = None
             if port:
                 cmd = [sys.executable, "-m", "hexrotor_control.tools.foxglove_client", f"ws://127.0.0.1:{port}"]
-                viewer = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True)
+                viewer = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, preexec_fn=lambda: os.nice(19))  # a viewer yields, as foxglove_node does
             try:
                 code, result, stats = run_multiprocess(GraphSpec(path, foxglove=port), domain, timeout=1800)  # one run at a time: one domain
             finally:

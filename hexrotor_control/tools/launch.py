@@ -84,7 +84,10 @@ class GraphSpec:
         On the wall clock the 250 Hz loop (sim and attitude node) has a 4 ms deadline and the
         50 Hz nodes 20 ms; on a machine with fewer cores than nodes, the slower nodes yield to
         it (an unprivileged process can only lower its own priority). Lockstep has no deadlines.
+        The live viewer (foxglove_node) yields to every node of the flight in both modes.
         """
+        if node == FOXGLOVE:
+            return SLOW_NODE_NICENESS[FOXGLOVE]
         return 0 if self.lockstep else SLOW_NODE_NICENESS.get(node, 0)
 
     def cpus(self, node: str) -> set[int] | None:

@@ -23,7 +23,7 @@ wait for its reader to match, so that it cannot stand in for an observer: ``view
 subscriptions are best effort (latched topics excepted, to get ``reference_path``), so a
 slow viewer or a stalled browser cannot slow a lockstep graph (KEEP_ALL writers) or make a
 wall-clock writer re-send to it; it may miss samples instead. The bringup starts it at
-niceness 19 on the wall clock: it yields to every node of the flight. With no client
+niceness 19 in both time modes: it yields to every node of the flight. With no client
 subscribed to a channel, a message costs a callback and nothing more (``forwarded`` counts
 what went to clients).
 """
