@@ -12,18 +12,20 @@ on the live connection, because the channels are what a bag holds:
   (:func:`hexrotor_control.graph.bag.schema_text`) and the publishers' ``cdr`` bytes unchanged
   (raw subscriptions);
 * ``/tf`` (``world`` -> ``base_link``) made from each odometry sample, as the recorder does
-  (:func:`hexrotor_control.graph.nodes.recorder_node.tf_message`);
+  (:class:`hexrotor_control.graph.nodes.recorder_node.OdometryTf`);
 * every message's log time is its header stamp, i.e. sim time (a message without a header:
   the latest stamp seen), and the server's time (Foxglove's clock) follows ``/clock``;
 * a latched topic's last message (``reference_path``) is sent again to a client that
   subscribes later, as a transient-local topic is in ROS.
 
 It is a viewer, never part of the flight: not an observer the sim waits for (the writers
-wait for its reader to match, so that it cannot stand in for an observer: ``viewers``), and
-in lockstep its subscriptions are best effort (latched topics excepted, to get
-``reference_path``), so a slow viewer or a stalled browser cannot slow or stall a lockstep
-graph (KEEP_ALL writers); it may miss samples instead. On the wall clock the writers keep
-their last samples and never wait (KEEP_LAST), so it reads them reliably. With no client subscribed to a channel, a message costs a callback and nothing more.
+wait for its reader to match, so that it cannot stand in for an observer: ``viewers``), its
+subscriptions are best effort (latched topics excepted, to get ``reference_path``), so a
+slow viewer or a stalled browser cannot slow a lockstep graph (KEEP_ALL writers) or make a
+wall-clock writer re-send to it; it may miss samples instead. The bringup starts it at
+niceness 19 in both time modes: it yields to every node of the flight. With no client
+subscribed to a channel, a message costs a callback and nothing more (``forwarded`` counts
+what went to clients).
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ from hexrotor_control.graph.cdr import DecodeError, stamp_ns
 from hexrotor_control.graph.messages import message_class
 from hexrotor_control.graph.node import run_node
 from hexrotor_control.graph.nodes.recorder_node import PARAMS as RECORDER_PARAMS
-from hexrotor_control.graph.nodes.recorder_node import TF_TYPE, tf_encoder, tf_message
+from hexrotor_control.graph.nodes.recorder_node import TF_TYPE, OdometryTf
 from hexrotor_control.graph.parameters import StartupError, declare
 from hexrotor_control.graph.qos import CONTROL_WRITER_DEPTH
 from hexrotor_control.laws.params import ParamSpec
@@ -71,15 +73,15 @@ def first_field_is_stamp(definition: str) -> bool:
     return False
 
 
-class _Listener:
-    """foxglove-sdk server listener: notes subscriptions (the server's thread), the node re-sends latched messages."""
+def _listener(pending: set[str]):  # noqa: ANN202
+    """A foxglove-sdk server listener that notes subscriptions in ``pending`` (the server's thread): the node re-sends latched messages."""
+    from foxglove.websocket import ServerListener  # its other callbacks: the protocol's no-op defaults
 
-    def __init__(self, pending: set[str]) -> None:
-        self.pending = pending
+    class Listener(ServerListener):
+        def on_subscribe(self, client, channel) -> None:  # noqa: ANN001
+            pending.add(channel.topic)
 
-    def on_subscribe(self, client, channel) -> None:  # noqa: ANN001
-        """A client subscribed to ``channel``."""
-        self.pending.add(channel.topic)
+    return Listener()
 
 
 class FoxgloveNode(Node):
@@ -107,7 +109,7 @@ class FoxgloveNode(Node):
                 host=p["host"],
                 port=p["port"],
                 capabilities=[foxglove.Capability.Time],
-                server_listener=_Listener(self._resend),
+                server_listener=_listener(self._resend),
                 message_backlog_size=BACKLOG,
                 context=self.fox_context,
             )
@@ -121,7 +123,7 @@ class FoxgloveNode(Node):
         self.forwarded: dict[str, int] = {}
         self.last_ns = 0
         self._tf = None
-        self._tf_encode = None
+        self._tf_encode = OdometryTf()
         self.create_timer(p["discovery_period"], self._discover, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(f"serving every topic live on {self.url} (Foxglove: Open connection -> Foxglove WebSocket)")
         self._discover()
@@ -156,13 +158,10 @@ class FoxgloveNode(Node):
             self.subs[topic] = None
             return
         latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos)
-        keep_all = any(i.qos_profile.history == HistoryPolicy.KEEP_ALL for i in infos)
         if latched:  # reference_path: reliable and transient-local, or the one message is never seen
             qos = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        elif keep_all:  # lockstep: a reliable reader of a KEEP_ALL writer can hold the writer back; a viewer never does
-            qos = QoSProfile(depth=50, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT)
-        else:  # wall clock: the writer keeps its last samples and never waits (KEEP_LAST), so reliable costs the flight nothing
-            qos = QoSProfile(depth=CONTROL_WRITER_DEPTH, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE)
+        else:  # a viewer: never a reader a reliable writer has to wait for or re-send to
+            qos = QoSProfile(depth=CONTROL_WRITER_DEPTH, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.BEST_EFFORT)
         ch = self._channel(topic, type_name, definition)
         stamped = first_field_is_stamp(definition)
         tf = self.record_tf and type_name == ODOMETRY_TYPE
@@ -180,12 +179,13 @@ class FoxgloveNode(Node):
                     pass
                 if ns > self.last_ns:
                     self.last_ns = ns
-            ch.log(data, log_time=ns)
-            self.forwarded[topic] += 1
             if latched:
                 self.latched[topic] = (data, ns)
             if clock:
                 self.server.broadcast_time(ns)
+            if ch.has_sinks():  # a client subscribed: otherwise nothing to send
+                ch.log(data, log_time=ns)
+                self.forwarded[topic] += 1
             if tf:
                 self._log_tf(topic, data, ns)
 
@@ -194,9 +194,9 @@ class FoxgloveNode(Node):
     def _log_tf(self, topic: str, data: bytes, ns: int) -> None:
         if self._tf is None:
             self._tf = self._channel("/tf", TF_TYPE, schema_text(TF_TYPE))
-            self._tf_encode = tf_encoder()
-        self._tf.log(self._tf_encode(tf_message(topic, data)), log_time=ns)
-        self.forwarded["/tf"] += 1
+        if self._tf.has_sinks():
+            self._tf.log(self._tf_encode(topic, data), log_time=ns)
+            self.forwarded["/tf"] += 1
 
     def destroy_node(self) -> None:
         """Stop the server before the node goes."""
