@@ -229,6 +229,8 @@ def test_the_graph_flies_with_tuned_as_the_runner_does(ros_context, tmp_path):
         graph.close()
     runner = simulate(load(path), LoopConfig.from_file("tuned", "ta_smrc", "ga_stsmc"))
     assert res.ok and runner.ok and len(res.series["t"]) == len(runner.series["t"]) == 625
-    np.testing.assert_allclose(res.series["position"], runner.series["position"], atol=1e-9)
+    # Not 1e-9 as with bounded (test_graph): the graph's body-frame velocity round trip (1e-16) is amplified by settling's
+    # switching laws (sgn(s) in the adaptation and the noise estimate of s) to 2e-7 m over 2.5 s here: the same flight.
+    np.testing.assert_allclose(res.series["position"], runner.series["position"], atol=1e-6)
     bounded = simulate(load(path), LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc"))
     assert np.abs(bounded.series["rotor_cmd"] - runner.series["rotor_cmd"]).max() > 1.0  # the overlay's gains are flown, not bounded's
