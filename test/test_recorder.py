@@ -191,6 +191,31 @@ sys.exit(run_node(Probe, [sys.argv[0]]))
 """
 
 
+SIGINT_IN_CONSTRUCTOR_PROBE = """
+import os, signal, sys
+from rclpy.node import Node
+from hexrotor_control.graph.node import run_node
+
+class Probe(Node):
+    def __init__(self):
+        super().__init__("sigint_probe")
+        os.kill(os.getpid(), signal.SIGINT)  # a user's Ctrl-C while the node is still starting
+        sum(range(200_000))
+        self.create_timer(0.01, lambda: None)  # fails: the context is shut down
+        print("constructed", flush=True)
+
+sys.exit(run_node(Probe, [sys.argv[0]]))
+"""
+
+
+def test_sigint_during_start_up_is_a_clean_stop(domain_id):
+    """SIGINT while a node is still being built (ros2 run, then Ctrl-C at once) exits 0 without a traceback."""
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    r = subprocess.run([sys.executable, "-c", SIGINT_IN_CONSTRUCTOR_PROBE], env=env, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "constructed" not in r.stdout and "Traceback" not in r.stderr, r.stdout + r.stderr
+
+
 def test_sigint_ends_a_node_between_callbacks_never_inside_one(domain_id):
     """A node process takes SIGINT through rclpy's shutdown: the callback it lands in runs to its end (the recorder's write and count)."""
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
