@@ -8,41 +8,42 @@ import pytest
 import yaml
 
 from hexrotor_control.runner import campaign as cp
+from hexrotor_control.runner import campaign_spec as cs
 from hexrotor_control.tools import campaign as cli
 from hexrotor_sim.scenarios.schema import ScenarioError, load
+from test.campaign_files import SHORT, VEHICLE, write_campaign
 
-SMALL = """
-name: small
-base: helix
-samples: 6
-seed: 3
-batch_size: 3
-pairs: [[ta_smrc, ga_stsmc], [pid, pid]]
-success: {pos_max: 0.1, att_max_deg: 5.0}
-set:
-  constants: {r: 1.0, w: 0.5, h: 0.2, kv: 1.0}
-  disturbance.acceleration: [kv*0.5*sin(0.5*t), kv*0.5*cos(0.3*t + pi/4), kv*0.2]
-  wind.drag_coefficient: 0.2
-vary:
-  vehicle.mass_scale: {uniform: [0.8, 1.2]}
-  vehicle.inertia_scale: {uniform: [0.7, 1.3], size: 3}
-  constants.kv: {uniform: [0.0, 4.0]}
-  wind.velocity: {normal: [0.0, 0.5], size: 3}
-  odometry_noise.position: {uniform: [0.0, 0.002]}
-  faults: {choice: [[], [{rotor: 1, time: 5.0, efficiency: 0.0}]]}
-"""
+SMALL = {
+    "name": "small",
+    "base": "helix",
+    "samples": 6,
+    "seed": 3,
+    "batch_size": 3,
+    "pairs": [["ta_smrc", "ga_stsmc"], ["pid", "pid"]],
+    "success": {"pos_max": 0.1, "att_max_deg": 5.0},
+    "set": {
+        "constants": {"r": 1.0, "w": 0.5, "h": 0.2, "kv": 1.0},
+        "disturbance.acceleration": ["kv*0.5*sin(0.5*t)", "kv*0.5*cos(0.3*t + pi/4)", "kv*0.2"],
+        "wind.drag_coefficient": 0.2,
+    },
+    "vary": {
+        **VEHICLE,
+        "constants.kv": {"uniform": [0.0, 4.0]},
+        "wind.velocity": {"normal": [0.0, 0.5], "size": 3},
+        "odometry_noise.position": {"uniform": [0.0, 0.002]},
+        "faults": {"choice": [[], [{"rotor": 1, "time": 5.0, "efficiency": 0.0}]]},
+    },
+}
 
 
 @pytest.fixture
 def small(tmp_path):
-    path = tmp_path / "small.yaml"
-    path.write_text(SMALL)
-    return path
+    return write_campaign(tmp_path / "small.yaml", SMALL)
 
 
 def test_samples_are_reproducible_valid_scenarios(small, tmp_path):
-    camp = cp.load_campaign(small)
-    a, b = camp.sample_dict(4), cp.load_campaign(small).sample_dict(4)
+    camp = cs.load_campaign(small)
+    a, b = camp.sample_dict(4), cs.load_campaign(small).sample_dict(4)
     assert a == b and a != camp.sample_dict(5)
     assert 0.8 <= a["vehicle"]["mass_scale"] <= 1.2 and len(a["vehicle"]["inertia_scale"]) == 3
     assert a["odometry_noise"]["seed"] != camp.sample_dict(5)["odometry_noise"]["seed"]
@@ -66,16 +67,13 @@ def test_samples_are_reproducible_valid_scenarios(small, tmp_path):
     ],
 )
 def test_bad_campaigns_are_refused_naming_the_field(tmp_path, key, value, message):
-    data = yaml.safe_load(SMALL)
-    data[key] = value
-    path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(data))
+    path = write_campaign(tmp_path / "bad.yaml", {**SMALL, key: value})
     with pytest.raises(ScenarioError, match=message):
-        cp.load_campaign(path)
+        cs.load_campaign(path)
 
 
 def test_campaign_batched_equals_one_at_a_time_and_workers_and_dask(small, tmp_path):
-    camp = cp.load_campaign(small)
+    camp = cs.load_campaign(small)
     one_by_one = cp.run_chunk(str(small), list(range(6)), batched=False)
     serial = cp.run(small, workers=1, progress=False)
     assert len(serial) == 12
@@ -112,7 +110,7 @@ def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_reader
     from hexrotor_control.tools.bringup import score
     from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
 
-    camp = cp.load_campaign(small)
+    camp = cs.load_campaign(small)
     rows = cp.run_chunk(str(small), list(range(6)))
     mine = [r for r in rows if r["position"] == "ta_smrc"]
     worst = cp.worst(camp, mine, 1)[("ta_smrc", "ga_stsmc")][0]
@@ -145,29 +143,20 @@ def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_reader
     assert dict(decoded) == meta.counts and decoded["/odometry"] >= n
 
 
-MULTI = """
-name: multi
-bases:
-  - {scenario: helix, samples: 3, set: {constants.r: 0.8}}
-  - {scenario: train/figure8, samples: 2}
-seed: 9
-batch_size: 2
-pairs: [[ta_smrc, ga_stsmc], [pid, pid]]
-set:
-  duration: 3.0
-  metrics.transient: 1.0
-vary:
-  vehicle.mass_scale: {uniform: [0.8, 1.2]}
-  vehicle.inertia_scale: {uniform: [0.7, 1.3], size: 3}
-  odometry_noise.angular_velocity: {uniform: [0.0, 0.01]}
-  initial_state.velocity: {normal: [0.0, 0.2], size: 3}
-"""
+MULTI = {
+    "name": "multi",
+    "bases": [{"scenario": "helix", "samples": 3, "set": {"constants.r": 0.8}}, {"scenario": "train/figure8", "samples": 2}],
+    "seed": 9,
+    "batch_size": 2,
+    "pairs": [["ta_smrc", "ga_stsmc"], ["pid", "pid"]],
+    "set": SHORT,
+    "vary": {**VEHICLE, "odometry_noise.angular_velocity": {"uniform": [0.0, 0.01]}, "initial_state.velocity": {"normal": [0.0, 0.2], "size": 3}},
+}
 
 
 def test_multi_base_campaign_batches_by_base_and_equals_one_at_a_time(tmp_path):
-    path = tmp_path / "multi.yaml"
-    path.write_text(MULTI)
-    camp = cp.load_campaign(path)
+    path = write_campaign(tmp_path / "multi.yaml", MULTI)
+    camp = cs.load_campaign(path)
     assert camp.spec.samples == 5 and [camp.base_of(i) for i in range(5)] == ["helix"] * 3 + ["train/figure8"] * 2
     assert cp.tasks(camp) == [[0, 1], [2], [3, 4]]  # a batch never mixes two references
     assert camp.sample_dict(1)["constants"]["r"] == 0.8 and "r" not in camp.sample_dict(3).get("constants", {})  # the base's own set
@@ -206,15 +195,13 @@ def test_multi_base_campaign_batches_by_base_and_equals_one_at_a_time(tmp_path):
     ],
 )
 def test_bad_multi_base_campaigns_are_refused(tmp_path, change, message):
-    data = {**yaml.safe_load(MULTI), **change}
-    path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(data))
+    path = write_campaign(tmp_path / "bad.yaml", {**MULTI, **change})
     with pytest.raises(ScenarioError, match=message):
-        cp.load_campaign(path)
+        cs.load_campaign(path)
 
 
 def test_shipped_train_and_validate_campaigns_cover_different_references():
-    train, val = cp.load_campaign("train"), cp.load_campaign("validate")
+    train, val = cs.load_campaign("train"), cs.load_campaign("validate")
     assert train.spec.seed != val.spec.seed and {b[0] for b in train.bases}.isdisjoint({b[0] for b in val.bases})
     refs = lambda c: {str(c.scenario(first).reference) for _, first, _, _, _ in c.bases}  # noqa: E731
     assert refs(train).isdisjoint(refs(val))
@@ -225,7 +212,7 @@ def test_shipped_train_and_validate_campaigns_cover_different_references():
 def test_campaign_on_a_local_ray_cluster_equals_the_local_pool(small, tmp_path):
     """``--backend ray`` on a local cluster (``ray.init``: random ports) gives the local pool's rows, and its samples.csv byte for byte."""
     pytest.importorskip("ray")
-    camp = cp.load_campaign(small)
+    camp = cs.load_campaign(small)
     pooled = cp.run(small, workers=2, progress=False)
     on_ray = cp.run(small, workers=2, backend="ray", progress=False)
     assert on_ray == pooled

@@ -5,24 +5,22 @@ import yaml
 
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.laws.params import config_dir, load_ros_params, preset_paths
-from hexrotor_control.tools import tune
+from hexrotor_control.tools import tune, tune_objective, tune_space
+from test.campaign_files import SHORT, write_campaign
 
 optuna = pytest.importorskip("optuna")
 
-TINY = """
-name: tiny
-bases:
-  - {scenario: train/figure8, samples: 2}
-  - {scenario: train/climb_yaw, samples: 1, set: {disturbance.acceleration: [0.3, 0.0, 0.2]}}
-seed: 5
-pairs: [[ta_smrc, ga_stsmc]]
-set:
-  duration: 3.0
-  metrics.transient: 1.0
-vary:
-  vehicle.mass_scale: {uniform: [0.9, 1.1]}
-  initial_state.velocity: {normal: [0.0, 0.1], size: 3}
-"""
+TINY = {
+    "name": "tiny",
+    "bases": [
+        {"scenario": "train/figure8", "samples": 2},
+        {"scenario": "train/climb_yaw", "samples": 1, "set": {"disturbance.acceleration": [0.3, 0.0, 0.2]}},
+    ],
+    "seed": 5,
+    "pairs": [["ta_smrc", "ga_stsmc"]],
+    "set": SHORT,
+    "vary": {"vehicle.mass_scale": {"uniform": [0.9, 1.1]}, "initial_state.velocity": {"normal": [0.0, 0.1], "size": 3}},
+}
 
 SPACE = """
 preset: bounded
@@ -43,8 +41,7 @@ SHIPPED = sorted(config_dir().glob("tuned/*.yaml"))
 
 @pytest.fixture
 def tiny(tmp_path):
-    camp = tmp_path / "tiny.yaml"
-    camp.write_text(TINY)
+    camp = write_campaign(tmp_path / "tiny.yaml", TINY)
     space = tmp_path / "space.yaml"
     space.write_text(SPACE.format(campaign=camp))
     return space
@@ -55,7 +52,7 @@ def test_the_shipped_space_lies_within_every_declared_range_and_covers_every_pai
     from hexrotor_control.laws.params import TUNED_BASE
 
     for pair in tune.PAIRS:
-        space = tune.load_space(pair)
+        space = tune_space.load_space(pair)
         assert space.dims and space.preset == TUNED_BASE and space.campaign == "train"
         laws = {d.group for d in space.dims} & (set(POSITION_CONTROLLERS) | set(ATTITUDE_CONTROLLERS))
         assert laws == {pair[0], pair[1]}  # the pair's own laws, no other's (plus the groups of every pair: governor, command_filter)
@@ -75,8 +72,8 @@ def test_the_shipped_space_lies_within_every_declared_range_and_covers_every_pai
 def test_a_bad_space_is_refused_naming_the_entry(tmp_path, entry, message):
     path = tmp_path / "bad.yaml"
     path.write_text(f"attitude_node:\n  smc:\n    {entry}\n")
-    with pytest.raises(tune.SpaceError, match=message):
-        tune.load_space(("smc", "smc"), path)
+    with pytest.raises(tune_space.SpaceError, match=message):
+        tune_space.load_space(("smc", "smc"), path)
 
 
 def test_constraints_make_a_combination_infeasible_instead_of_crashing(tmp_path):
@@ -84,13 +81,13 @@ def test_constraints_make_a_combination_infeasible_instead_of_crashing(tmp_path)
     path.write_text(
         "campaign: train\nattitude_node:\n  ga_stsmc:\n    k1_init: {range: [0.1, 30.0]}\nconstraints:\n  attitude_node.ga_stsmc: ['k2_init > k1_init**2/4']\n"
     )
-    space = tune.load_space(("ta_smrc", "ga_stsmc"), path)
-    out = tune.evaluate(space, {"attitude.ga_stsmc.k1_init": 20.0})  # k2_init 5 < 100: refused before flying
-    assert out["objective"] == tune.INFEASIBLE and "k2_init > k1_init**2/4" in out["infeasible"]
-    assert tune.holds("k2_init > k1_init**2/4", {"k1_init": 2.0, "k2_init": 5.0})
-    with pytest.raises(tune.SpaceError, match="names 'k3'"):
+    space = tune_space.load_space(("ta_smrc", "ga_stsmc"), path)
+    out = tune_objective.evaluate(space, {"attitude.ga_stsmc.k1_init": 20.0})  # k2_init 5 < 100: refused before flying
+    assert out["objective"] == tune_objective.INFEASIBLE and "k2_init > k1_init**2/4" in out["infeasible"]
+    assert tune_space.holds("k2_init > k1_init**2/4", {"k1_init": 2.0, "k2_init": 5.0})
+    with pytest.raises(tune_space.SpaceError, match="names 'k3'"):
         path.write_text("constraints:\n  attitude_node.ga_stsmc: ['k3 > 1']\nattitude_node: {ga_stsmc: {delta: {range: [0.001, 0.1]}}}\n")
-        tune.load_space(("ta_smrc", "ga_stsmc"), path)
+        tune_space.load_space(("ta_smrc", "ga_stsmc"), path)
 
 
 def test_objective_counts_divergence_and_caps_each_sample():
@@ -103,18 +100,18 @@ def test_objective_counts_divergence_and_caps_each_sample():
         "saturated": np.zeros(10),
         "diverged": np.zeros(10, bool),
     }
-    j = tune.objective(calm)
-    assert j["position"] == pytest.approx(0.5) and j["attitude"] == pytest.approx(0.5) and j["chatter"] == pytest.approx(tune.TV_WEIGHT)
+    j = tune_objective.objective(calm)
+    assert j["position"] == pytest.approx(0.5) and j["attitude"] == pytest.approx(0.5) and j["chatter"] == pytest.approx(tune_objective.TV_WEIGHT)
     lost = {k: v.copy() for k, v in calm.items()}
     lost["diverged"][:2] = True
     lost["pos_max"][:2] = np.inf
-    bad = tune.objective(lost)
-    assert bad["position"] == pytest.approx(tune.CAP) and bad["divergence"] == pytest.approx(0.2 * tune.DIV_WEIGHT)
+    bad = tune_objective.objective(lost)
+    assert bad["position"] == pytest.approx(tune_objective.CAP) and bad["divergence"] == pytest.approx(0.2 * tune_objective.DIV_WEIGHT)
     assert np.isfinite(bad["objective"])
 
 
 def test_tuner_on_a_small_budget_improves_on_the_preset_and_a_rerun_resumes(tiny, tmp_path):
-    space = tune.load_space(("ta_smrc", "ga_stsmc"), tiny)
+    space = tune_space.load_space(("ta_smrc", "ga_stsmc"), tiny)
     assert [d.name for d in space.dims] == [
         "position.ta_smrc.c1_xy",
         "position.ta_smrc.c1_z",
@@ -125,7 +122,7 @@ def test_tuner_on_a_small_budget_improves_on_the_preset_and_a_rerun_resumes(tiny
     url = f"sqlite:///{tmp_path / 'study.db'}"
     study = tune.run_study(space, url, "s", seed=3, trials=6, progress=False)
     first = tune.budget_trials(study, 6)
-    assert len(first) == 6 and first[0].params == tune.start_values(space)  # trial 0: the preset's gains, as near as the space gets
+    assert len(first) == 6 and first[0].params == tune_space.start_values(space)  # trial 0: the preset's gains, as near as the space gets
     assert first[0].params["position.ta_smrc.a_xy"] == pytest.approx(4.5)  # a = (6, 3, 2): the mean of x and y
     preset = study.user_attrs["preset_objective"]["objective"]
     best = tune.best_trial(study, 6)
@@ -137,7 +134,7 @@ def test_tuner_on_a_small_budget_improves_on_the_preset_and_a_rerun_resumes(tiny
     # one worker and a seed: the same trials again in a fresh study
     other = tune.run_study(space, f"sqlite:///{tmp_path / 'other.db'}", "s", seed=3, trials=6, progress=False)
     assert [t.params for t in tune.budget_trials(other, 6)] == [t.params for t in first]
-    with pytest.raises(tune.SpaceError, match="seed"):
+    with pytest.raises(tune_space.SpaceError, match="seed"):
         tune.open_study(space, url, "s", seed=4)
     # the overlay: both nodes' sections, the pair's laws, the tuned values over the preset
     path, info = tune.write_overlay(space, again, 8, 3, "hexrotor-tune --test", tmp_path / "tuned")

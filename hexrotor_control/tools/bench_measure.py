@@ -130,7 +130,7 @@ def bench_batch(samples: int = 1000, single: int = 40, batch_size: int = 250, pa
     ``passes`` passes, batch by batch.
     """
     from hexrotor_control.runner.batch import simulate_batch
-    from hexrotor_control.runner.campaign import load_campaign
+    from hexrotor_control.runner.campaign_spec import load_campaign
     from hexrotor_control.runner.run import simulate
 
     camp = load_campaign("helix_uncertainty")

@@ -1,4 +1,4 @@
-"""hexrotor-campaign: run a campaign file (:mod:`hexrotor_control.runner.campaign`), print its table, write its files.
+"""hexrotor-campaign: run a campaign file (:mod:`hexrotor_control.runner.campaign_spec`), print its table, write its files.
 
 Under ``--out``: ``summary.md`` (the table), ``samples.csv`` (one row per sample and pair),
 ``error_cdf.png`` and the worst samples as scenario files (``worst/<pair>/``).
@@ -11,7 +11,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from hexrotor_control.runner.campaign import Campaign, groups, load_campaign, rows_of, run, table, worst
+from hexrotor_control.runner.campaign import groups, rows_of, run, table, worst
+from hexrotor_control.runner.campaign_spec import Campaign, load_campaign
 from hexrotor_sim.scenarios.schema import ScenarioError
 
 
