@@ -58,6 +58,36 @@ PHYS_COLUMNS = ("mass", "gravity", "ixx", "iyy", "izz", "drag_per_mass", "motor_
 
 
 @njit
+def rotor_wrench_step(b, rotor, command, efficiency, alloc, tau_m, e_half, e_full, sq, u):  # noqa: ANN001, ANN201
+    """One step of vehicle ``b``'s rotors: ``u`` (3, 4) = ``[T, tau]`` at the step's start, middle and end.
+
+    Squared speeds at the three instants (with the exact first-order lag inside the step when
+    ``tau_m > 0``; ``e_half``, ``e_full`` its decay over half and a whole step), times each
+    rotor's efficiency, through the allocation matrix. ``rotor[b]`` is advanced to the step's
+    end; ``sq`` (3, 6) is scratch. Shared by every plant model that has rotors.
+    """
+    for i in range(6):
+        c = command[b, i]
+        if tau_m > 0.0:
+            w0 = rotor[b, i]
+            wh = c + (w0 - c) * e_half
+            wf = c + (w0 - c) * e_full
+        else:
+            w0 = wh = wf = c
+        ei = efficiency[b, i]
+        sq[0, i] = ei * w0 * w0
+        sq[1, i] = ei * wh * wh
+        sq[2, i] = ei * wf * wf
+        rotor[b, i] = wf
+    for j in range(3):
+        for r in range(4):
+            acc = 0.0
+            for i in range(6):
+                acc += alloc[b, r, i] * sq[j, i]
+            u[j, r] = acc
+
+
+@njit
 def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # noqa: ANN001, ANN201
     """Advance every vehicle of a batch ``n`` RK4 steps of ``h`` with its command held.
 
@@ -92,26 +122,7 @@ def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # 
         e_half = math.exp(-0.5 * h / tau_m) if tau_m > 0.0 else 0.0
         e_full = math.exp(-h / tau_m) if tau_m > 0.0 else 0.0
         for step in range(n):
-            # squared speeds at the step's start, middle and end (exact first-order lag inside the step)
-            for i in range(6):
-                c = command[b, i]
-                if tau_m > 0.0:
-                    w0 = rotor[b, i]
-                    wh = c + (w0 - c) * e_half
-                    wf = c + (w0 - c) * e_full
-                else:
-                    w0 = wh = wf = c
-                ei = efficiency[b, i]
-                sq[0, i] = ei * w0 * w0
-                sq[1, i] = ei * wh * wh
-                sq[2, i] = ei * wf * wf
-                rotor[b, i] = wf
-            for j in range(3):
-                for r in range(4):
-                    acc = 0.0
-                    for i in range(6):
-                        acc += alloc[b, r, i] * sq[j, i]
-                    u[j, r] = acc
+            rotor_wrench_step(b, rotor, command, efficiency, alloc, tau_m, e_half, e_full, sq, u)
             for stage in range(4):
                 # stage input: k1 at s, k2 at s + h/2 k1, k3 at s + h/2 k2, k4 at s + h k3
                 if stage == 0:

@@ -39,7 +39,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from hexrotor_sim._jit import njit
-from hexrotor_sim.plant.dynamics import Plant
+from hexrotor_sim.plant.dynamics import Plant, rotor_wrench_step
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
 
 RIGID_BODY = "rigid_body"
@@ -108,25 +108,7 @@ def rotational_advance(state, eta, rotor, command, efficiency, alloc, phys, dist
         e_half = math.exp(-0.5 * h / tau_m) if tau_m > 0.0 else 0.0
         e_full = math.exp(-h / tau_m) if tau_m > 0.0 else 0.0
         for step in range(n):
-            for i in range(6):
-                c = command[b, i]
-                if tau_m > 0.0:
-                    w0 = rotor[b, i]
-                    wh = c + (w0 - c) * e_half
-                    wf = c + (w0 - c) * e_full
-                else:
-                    w0 = wh = wf = c
-                ei = efficiency[b, i]
-                sq[0, i] = ei * w0 * w0
-                sq[1, i] = ei * wh * wh
-                sq[2, i] = ei * wf * wf
-                rotor[b, i] = wf
-            for j in range(3):
-                for r in range(4):
-                    acc = 0.0
-                    for i in range(6):
-                        acc += alloc[b, r, i] * sq[j, i]
-                    u[j, r] = acc
+            rotor_wrench_step(b, rotor, command, efficiency, alloc, tau_m, e_half, e_full, sq, u)
             for stage in range(4):
                 if stage == 0:
                     for i in range(3):
