@@ -106,7 +106,7 @@ def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_reader
     from rosbags.highlevel import AnyReader
     from rosbags.typesys import Stores, get_typestore
 
-    from hexrotor_control.graph.bag import read_metadata
+    from hexrotor_control.graph.bag_read import read_metadata
     from hexrotor_control.laws.loops import LoopConfig
     from hexrotor_control.runner.run import simulate
     from hexrotor_control.tools.bringup import score

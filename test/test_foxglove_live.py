@@ -12,9 +12,11 @@ from nav_msgs.msg import Odometry  # noqa: E402
 
 from hexrotor_control.graph.bag import schema_text  # noqa: E402
 from hexrotor_control.graph.messages import odometry_bytes  # noqa: E402
-from hexrotor_control.graph.node import make_executor  # noqa: E402
+from hexrotor_control.graph.process import make_executor  # noqa: E402
 from hexrotor_control.graph.qos import LOCKSTEP_QOS  # noqa: E402
 from hexrotor_control.tools.foxglove_client import FoxgloveClient as Client  # noqa: E402
+
+from .layout_paths import plotted_value  # noqa: E402
 
 
 def decode(channel, payload):
@@ -142,14 +144,7 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
             first[topic] = decode(client.channels[topic], payload)
     assert "/tf" in first and "/reference_path" in first  # what the 3D panel shows
     for path_ in plotted_paths(layout()):
-        topic, _, fields = path_.partition(".")
-        value = first[topic]
-        for part in fields.split("."):
-            name, idx = re.fullmatch(r"(\w+)(?:\[(\d+)\])?", part).groups()
-            value = getattr(value, name)
-            if idx is not None:
-                value = value[int(idx)]
-        assert isinstance(value, float), path_
+        assert isinstance(plotted_value(first, path_), float), path_
 
 
 def test_lockstep_graph_with_foxglove_records_every_message_and_serves_them(ros_context, tmp_path):

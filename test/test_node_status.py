@@ -10,7 +10,7 @@ from diagnostic_msgs.msg import DiagnosticArray  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
 
 from hexrotor_control.graph.messages import odometry_bytes  # noqa: E402
-from hexrotor_control.graph.node import make_executor  # noqa: E402
+from hexrotor_control.graph.process import make_executor  # noqa: E402
 from hexrotor_control.graph.qos import LOCKSTEP_QOS  # noqa: E402
 from hexrotor_control.tools.launch import GraphSpec  # noqa: E402
 

@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hexrotor_control.graph.bag import BagWriter, bag_records, readable_records, recover
+from hexrotor_control.graph.bag import BagWriter
+from hexrotor_control.graph.bag_read import bag_records, readable_records, recover
 from hexrotor_control.graph.provenance import provenance, read_origin, reflight
 from hexrotor_control.tools import analysis
 from hexrotor_control.tools import run as runner

@@ -14,7 +14,7 @@ import yaml
 
 pytest.importorskip("rclpy")
 
-from hexrotor_control.graph.bag import read_metadata, readable_messages, recover  # noqa: E402
+from hexrotor_control.graph.bag_read import read_metadata, readable_messages, recover  # noqa: E402
 from hexrotor_control.graph.provenance import read_origin  # noqa: E402
 from hexrotor_control.tools import analysis  # noqa: E402
 from hexrotor_control.tools.bringup import traffic  # noqa: E402
@@ -22,6 +22,7 @@ from hexrotor_control.tools.launch import GraphSpec, InProcessGraph  # noqa: E40
 from hexrotor_sim import metrics as mt  # noqa: E402
 from hexrotor_sim.scenarios.schema import scenario_dir  # noqa: E402
 
+from .layout_paths import plotted_value  # noqa: E402
 from .test_bringup import alive, bringup, wait_for_pids  # noqa: E402
 
 
@@ -175,7 +176,7 @@ def test_recorder_stopped_mid_run(sig, domain_id, tmp_path):
 SIGINT_PROBE = """
 import os, signal, sys
 from rclpy.node import Node
-from hexrotor_control.graph.node import run_node
+from hexrotor_control.graph.process import run_node
 
 class Probe(Node):
     def __init__(self):
@@ -194,7 +195,7 @@ sys.exit(run_node(Probe, [sys.argv[0]]))
 SIGINT_IN_CONSTRUCTOR_PROBE = """
 import os, signal, sys
 from rclpy.node import Node
-from hexrotor_control.graph.node import run_node
+from hexrotor_control.graph.process import run_node
 
 class Probe(Node):
     def __init__(self):
@@ -274,8 +275,6 @@ def test_bad_output_is_a_clear_error_at_start(setup, message, tmp_path, domain_i
 
 
 def test_foxglove_layout_paths_resolve_on_a_bag(helix_bag):
-    import re
-
     from mcap_ros2.reader import read_ros2_messages
 
     from hexrotor_control.tools.foxglove import layout, plotted_paths
@@ -287,12 +286,4 @@ def test_foxglove_layout_paths_resolve_on_a_bag(helix_bag):
     doc = layout()
     assert "/tf" in first and "/reference_path" in first  # what the 3D panel shows
     for path in plotted_paths(doc):
-        topic, _, fields = path.partition(".")
-        assert topic in first, path
-        value = first[topic]
-        for part in fields.split("."):
-            name, idx = re.fullmatch(r"(\w+)(?:\[(\d+)\])?", part).groups()
-            value = getattr(value, name)
-            if idx is not None:
-                value = value[int(idx)]
-        assert isinstance(value, float), path
+        assert isinstance(plotted_value(first, path), float), path

@@ -1,4 +1,4 @@
-"""rosbag2-compatible MCAP bags without rosbag2: schemas, writer, metadata.yaml, recovery.
+"""rosbag2-compatible MCAP bags without rosbag2: schemas, writer, metadata.yaml (reading and recovery: :mod:`hexrotor_control.graph.bag_read`).
 
 Layout of a bag directory (what ``ros2 bag info`` and Foxglove expect)::
 
@@ -16,7 +16,7 @@ Layout of a bag directory (what ``ros2 bag info`` and Foxglove expect)::
   start); the ``hexrotor`` metadata record is the summary that ``metadata.yaml``'s
   ``custom_data`` repeats.
 * The file is written unbuffered and every chunk goes to the OS as soon as it is full, so
-  after a SIGKILL every chunk written before the kill is on disk; :func:`recover` rebuilds a
+  after a SIGKILL every chunk written before the kill is on disk; :func:`~hexrotor_control.graph.bag_read.recover` rebuilds a
   complete bag (summary, index, metadata.yaml) from them.
 
 Nothing here imports ROS.
@@ -30,12 +30,10 @@ import shutil
 import sys
 import tempfile
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import yaml
-from mcap.records import Attachment, Channel, Chunk, Message, Metadata, Schema
-from mcap.stream_reader import StreamReader
 from mcap.writer import CompressionType, IndexType, Writer
 
 SEPARATOR = "=" * 80
@@ -327,125 +325,3 @@ def write_metadata(bag: Path, meta: dict) -> None:
     tmp = bag / "metadata.yaml.tmp"
     tmp.write_text(yaml.safe_dump(meta, default_flow_style=False, sort_keys=False), encoding="utf-8")
     tmp.replace(bag / "metadata.yaml")
-
-
-# ----------------------------------------------------------------- recovery
-@dataclass
-class Readable:
-    """What can be read from the start of a possibly truncated MCAP file."""
-
-    schemas: dict[int, Schema] = field(default_factory=dict)
-    channels: dict[int, Channel] = field(default_factory=dict)
-    messages: list[Message] = field(default_factory=list)
-    metadata: list[Metadata] = field(default_factory=list)
-    attachments: list[Attachment] = field(default_factory=list)
-
-
-def readable_records(mcap_file: Path, messages: bool = True) -> Readable:
-    """Every record that can be read from the start of a possibly truncated MCAP file (messages too unless ``messages=False``)."""
-    out = Readable()
-    with open(mcap_file, "rb") as f:
-        reader = StreamReader(f, skip_magic=False, emit_chunks=not messages)
-        try:
-            for rec in reader.records:
-                if isinstance(rec, Schema):
-                    out.schemas[rec.id] = rec
-                elif isinstance(rec, Channel):
-                    out.channels[rec.id] = rec
-                elif isinstance(rec, Message):
-                    out.messages.append(rec)
-                elif isinstance(rec, Metadata):
-                    out.metadata.append(rec)
-                elif isinstance(rec, Attachment):
-                    out.attachments.append(rec)
-                elif isinstance(rec, Chunk):  # messages=False: chunks are skipped undecoded
-                    pass
-        except Exception:  # noqa: BLE001 - a truncated tail ends the readable part, by design
-            pass
-    return out
-
-
-def readable_messages(mcap_file: Path) -> tuple[dict[int, Schema], dict[int, Channel], list[Message]]:
-    """Schemas, channels and messages that can be read from a possibly truncated MCAP file."""
-    r = readable_records(mcap_file)
-    return r.schemas, r.channels, r.messages
-
-
-def bag_records(bag: str | Path) -> tuple[list[tuple[str, dict[str, str]]], list[tuple[str, str, bytes]]]:
-    """The MCAP metadata records ``(name, map)`` and attachments ``(name, media type, data)`` of a bag, in file order.
-
-    A finished file is read through its summary (indexes); a file a killed recorder left
-    (no summary) is scanned from its start, chunks skipped.
-    """
-    from mcap.reader import make_reader
-
-    bag = Path(bag)
-    files = sorted(bag.glob("*.mcap")) if bag.is_dir() else [bag]
-    if not files:
-        raise BagError(f"no .mcap file in {bag}")
-    metas: list[tuple[str, dict[str, str]]] = []
-    atts: list[tuple[str, str, bytes]] = []
-    for path in files:
-        try:
-            with open(path, "rb") as f:
-                reader = make_reader(f)
-                if reader.get_summary() is None:
-                    raise ValueError("no summary")
-                metas += [(m.name, dict(m.metadata)) for m in reader.iter_metadata()]
-                atts += [(a.name, a.media_type, bytes(a.data)) for a in reader.iter_attachments()]
-        except Exception:  # noqa: BLE001 - no summary or index (killed recorder): scan what is there
-            r = readable_records(path, messages=False)
-            metas += [(m.name, dict(m.metadata)) for m in r.metadata]
-            atts += [(a.name, a.media_type, bytes(a.data)) for a in r.attachments]
-    return metas, atts
-
-
-def recover(bag: str | Path) -> Path:
-    """Rebuild a complete bag from what a killed recorder left: returns the new bag's path.
-
-    The new bag is ``<bag>_recovered`` beside the original, which is left untouched.
-    """
-    bag = Path(bag)
-    files = sorted(bag.glob("*.mcap"))
-    if not files:
-        raise BagError(f"no .mcap file in {bag}")
-    r = readable_records(files[0])
-    schemas, channels, messages = r.schemas, r.channels, r.messages
-    out = BagWriter(bag.parent, f"{bag.name}_recovered", min_free_bytes=0)
-    meta_file = bag / "metadata.yaml"
-    if meta_file.exists():  # a killed recorder leaves none; a recovered copy of a closed bag keeps it
-        out.custom_data.update(yaml.safe_load(meta_file.read_text())["rosbag2_bagfile_information"].get("custom_data") or {})
-    for m in r.metadata:  # written at the start, outside the chunks: what made the bag survives the kill
-        if m.name == SUMMARY_RECORD:
-            out.custom_data.update(m.metadata)
-        elif m.name != "rosbag2":
-            out.add_metadata(m.name, dict(m.metadata))
-    for a in r.attachments:
-        out.add_attachment(a.name, bytes(a.data), a.media_type, a.log_time)
-    by_channel: dict[int, Topic] = {}
-    for cid, ch in sorted(channels.items()):
-        sc = schemas[ch.schema_id]
-        qos = yaml.safe_load(ch.metadata.get("offered_qos_profiles", "[]")) or []
-        by_channel[cid] = out.add_topic(ch.topic, sc.name, qos, ch.metadata.get("topic_type_hash", ""), definition=sc.data.decode())
-    for m in messages:
-        out.write(by_channel[m.channel_id], m.data, m.log_time)
-    return out.close()
-
-
-@dataclass
-class BagSummary:
-    """Counts of a bag directory as its metadata.yaml states them."""
-
-    path: Path
-    counts: dict[str, int] = field(default_factory=dict)
-    start_ns: int = 0
-    duration_ns: int = 0
-    custom: dict[str, str] = field(default_factory=dict)
-
-
-def read_metadata(bag: str | Path) -> BagSummary:
-    """Parse a bag's metadata.yaml."""
-    bag = Path(bag)
-    info = yaml.safe_load((bag / "metadata.yaml").read_text(encoding="utf-8"))["rosbag2_bagfile_information"]
-    counts = {t["topic_metadata"]["name"]: t["message_count"] for t in info["topics_with_message_count"]}
-    return BagSummary(bag, counts, info["starting_time"]["nanoseconds_since_epoch"], info["duration"]["nanoseconds"], info.get("custom_data") or {})

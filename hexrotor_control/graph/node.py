@@ -1,27 +1,20 @@
-"""Node base classes and process running: :class:`GraphNode`, :class:`ControllerNode`, executors, :func:`run_node`.
+"""Node base classes: :class:`GraphNode`, :class:`ControllerNode` (process running: :mod:`hexrotor_control.graph.process`).
 
 Nothing here computes control; it turns messages into arrays and back.
 """
 
 from __future__ import annotations
 
-import gc
 import json
 import os
-import signal
-import sys
-import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
 from typing import Any
 
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import IntegerRange, ParameterDescriptor, ParameterType
 from rclpy.clock import Clock, ClockType
-from rclpy.context import Context
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 
@@ -29,7 +22,7 @@ from hexrotor_control.graph import cdr
 from hexrotor_control.graph.checks import odometry_values_problem, stamp_problem
 from hexrotor_control.graph.lockstep import TickCache
 from hexrotor_control.graph.messages import NS_PER_S, to_msg_time
-from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.parameters import declare
 from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_PERIOD_NS, DIAGNOSTICS_TOPIC, WORLD_FRAME, writer_qos
 from hexrotor_control.graph.series import from_msg_time, odometry_values
 from hexrotor_control.graph.timing import PeriodMonitor
@@ -363,112 +356,3 @@ class ControllerNode(GraphNode):
             self.get_logger().info(text)
         else:
             self.get_logger().error(text)
-
-
-# ------------------------------------------------------------------------ main
-def freeze_heap() -> None:
-    """Move every object alive now out of the cyclic garbage collector's reach (``gc.freeze``).
-
-    What a node builds at start-up (sympy, pydantic, the node) lives for the whole run; frozen,
-    a full collection no longer walks it mid-flight (a pause of several ms otherwise). Called
-    once the nodes are built: by a node process (:func:`spin_process`) and by an in-process
-    graph (:class:`hexrotor_control.tools.launch.InProcessGraph`).
-    """
-    gc.collect()
-    gc.freeze()
-
-
-def make_executor(kind: str, context: Context | None = None):  # noqa: ANN201
-    """``events`` (rclpy.experimental.EventsExecutor) or ``single`` (SingleThreadedExecutor)."""
-    if kind == "events":
-        from rclpy.experimental import EventsExecutor
-
-        return EventsExecutor(context=context)
-    if kind == "single":
-        return SingleThreadedExecutor(context=context)
-    raise ValueError(f"unknown executor {kind!r} (events, single)")
-
-
-#: Executor of a node process: the EventsExecutor, unless ``HEXROTOR_EXECUTOR=single``.
-NODE_EXECUTOR_ENV = "HEXROTOR_EXECUTOR"
-
-
-def process_executor():  # noqa: ANN201
-    """The executor a node process spins on (see :data:`NODE_EXECUTOR_ENV`)."""
-    return make_executor(os.environ.get(NODE_EXECUTOR_ENV, "events"))
-
-
-def spin_process(node: Node, done: Callable[[], bool] | None = None) -> None:
-    """Spin ``node`` alone in this process until shutdown (or ``done()``): the process executor, heap frozen first.
-
-    ``EventsExecutor.spin()`` busy-waits in Jazzy (a core per node); ``spin_once`` sleeps.
-    """
-    executor = process_executor()
-    executor.add_node(node)
-    freeze_heap()
-    while rclpy.ok() and not (done is not None and done()):
-        executor.spin_once(timeout_sec=0.5)
-
-
-def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
-    """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
-    args = sys.argv if argv is None else argv
-    previous = _sigint_through_rclpy()
-    try:
-        rclpy.init(args=args)
-    except Exception as exc:  # RCLError: an unreadable or malformed --params-file, a bad --ros-args
-        print(f"[ERROR] cannot start: {str(exc).removeprefix('failed to initialize rcl: ')}", file=sys.stderr)
-        _restore_sigint(previous)
-        return 2
-    files = [args[i + 1] for i, a in enumerate(args[:-1]) if a == "--params-file"]
-    node = None
-    code = 0
-    try:
-        node = factory()
-        spin_process(node, lambda: getattr(node, "exit_code", None) is not None)  # a node ends its own run (the sim at the end)
-        code = int(getattr(node, "exit_code", None) or 0)
-    except StartupError as exc:
-        where = f" (parameter files: {', '.join(files)})" if files and "parameter '" in str(exc) else ""
-        print(f"[ERROR] {exc}{where}", file=sys.stderr)
-        code = 2
-    except (KeyboardInterrupt, ExternalShutdownException):
-        code = 0
-    except Exception:
-        if rclpy.ok():
-            raise
-        # SIGINT/SIGTERM during start-up: rclpy's handler shut the context down under the
-        # constructor (its next create_timer or create_publisher fails); that is a stop, not a crash
-        code = 0
-    finally:
-        if node is not None:
-            if hasattr(node, "write_stats"):
-                node.write_stats()
-            node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-        _restore_sigint(previous)
-    return code
-
-
-def _sigint_through_rclpy() -> object:
-    """Let SIGINT end a node through rclpy's handler only, never as a ``KeyboardInterrupt``.
-
-    rclpy's handler (installed by ``rclpy.init``, which chains to the Python one set here)
-    shuts the context down, so the spin loop ends between callbacks. Python's default
-    handler would also raise ``KeyboardInterrupt`` at whatever line is running: between the
-    recorder's write of a message and its count, that left a bag whose ``metadata.yaml``
-    counted one message less than its MCAP held. Returns the previous handler (None off the
-    main thread, where nothing is changed).
-    """
-    if threading.current_thread() is not threading.main_thread():
-        return None
-    return signal.signal(signal.SIGINT, _sigint_noted)
-
-
-def _sigint_noted(signum: int, frame: object) -> None:
-    """The Python side of SIGINT in a node process: nothing; rclpy's handler has shut the context down."""
-
-
-def _restore_sigint(previous: object) -> None:
-    if previous is not None and threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGINT, previous)

@@ -39,7 +39,8 @@ from pathlib import Path
 
 import yaml
 
-from hexrotor_control.graph.bag import SUMMARY_RECORD, BagError, bag_records
+from hexrotor_control.graph.bag import SUMMARY_RECORD, BagError
+from hexrotor_control.graph.bag_read import bag_records
 from hexrotor_control.laws.params import DEFAULT_PRESET, flatten, nest
 from hexrotor_sim.scenarios.schema import Scenario, ScenarioError, from_dict, load
 
@@ -199,7 +200,7 @@ def read_origin(bag: str | Path) -> BagOrigin:
             values = next(iter(tree.values()), {}).get("ros__parameters", {}) if tree else {}
             out.parameters[node] = flatten(values)
     if not out.summary and (bag / "metadata.yaml").exists():  # bags recorded before the summary record
-        from hexrotor_control.graph.bag import read_metadata
+        from hexrotor_control.graph.bag_read import read_metadata
 
         out.summary.update(read_metadata(bag).custom)
     return out

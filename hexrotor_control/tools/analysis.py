@@ -35,7 +35,8 @@ from pathlib import Path
 
 import numpy as np
 
-from hexrotor_control.graph.bag import BagError, read_metadata
+from hexrotor_control.graph.bag import BagError
+from hexrotor_control.graph.bag_read import read_metadata
 from hexrotor_control.graph.provenance import BagOrigin, read_origin
 from hexrotor_control.graph.series import SERIES_TOPICS, build_series, from_msg_time
 from hexrotor_control.laws.loops import LoopConfig

@@ -1,10 +1,11 @@
-"""hexrotor-bag: ``info BAG`` (a ROS-free ``ros2 bag info``) and ``recover BAG`` (:func:`hexrotor_control.graph.bag.recover`)."""
+"""hexrotor-bag: ``info BAG`` (a ROS-free ``ros2 bag info``) and ``recover BAG`` (:func:`hexrotor_control.graph.bag_read.recover`)."""
 
 from __future__ import annotations
 
 import sys
 
-from hexrotor_control.graph.bag import BagError, read_metadata, recover
+from hexrotor_control.graph.bag import BagError
+from hexrotor_control.graph.bag_read import read_metadata, recover
 from hexrotor_control.graph.provenance import describe, read_origin
 
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hexrotor_control.graph.node import freeze_heap
+from hexrotor_control.graph.process import freeze_heap
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.tools.bench_measure import START_UP_MESSAGES, best_of, rss_mb, scenario_file
 from hexrotor_sim.scenarios.schema import load

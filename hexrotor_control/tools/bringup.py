@@ -32,7 +32,7 @@ import rclpy
 from rclpy.context import Context
 
 from hexrotor_control.graph.bag import BagError, check_output
-from hexrotor_control.graph.node import make_executor
+from hexrotor_control.graph.process import make_executor
 from hexrotor_control.graph.provenance import scenario_argument
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.runner.run import RunResult, format_table, score_series

@@ -38,7 +38,7 @@ from trajectory_msgs.msg import MultiDOFJointTrajectory
 from hexrotor_control.graph.cdr import stamp_ns
 from hexrotor_control.graph.lockstep import TickCache
 from hexrotor_control.graph.messages import NS_PER_S, motor_bytes, odometry_bytes, setpoint_bytes, to_msg_time, trajectory_msg, vector_bytes
-from hexrotor_control.graph.node import make_executor, spin_process
+from hexrotor_control.graph.process import make_executor, spin_process
 from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_TOPIC, WORLD_FRAME, qos
 from hexrotor_control.graph.series import from_msg_time
 from hexrotor_control.graph.timing import Histogram

@@ -18,7 +18,7 @@ from pathlib import Path
 import yaml
 from rclpy.context import Context
 
-from hexrotor_control.graph.node import freeze_heap, make_executor
+from hexrotor_control.graph.process import freeze_heap, make_executor
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.laws.params import nest, preset_paths  # noqa: F401 (nest: re-exported, the layout map names it here)
 from hexrotor_sim.scenarios.schema import load

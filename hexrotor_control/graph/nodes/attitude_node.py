@@ -33,8 +33,9 @@ from sensor_msgs.msg import JointState
 from hexrotor_control.graph.checks import Link, attitude_setpoint_problem, safe_rotor_command, thrust_problem
 from hexrotor_control.graph.lockstep import InputWait, TickCache
 from hexrotor_control.graph.messages import NS_PER_S, motor_bytes, vector_bytes
-from hexrotor_control.graph.node import ControllerNode, run_node
+from hexrotor_control.graph.node import ControllerNode
 from hexrotor_control.graph.parameters import StartupError, declare, declare_groups
+from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import BODY_FRAME, WORLD_FRAME, qos
 from hexrotor_control.graph.series import from_msg_time, odometry_value_arrays, setpoint_from_msgs
 from hexrotor_control.laws.failsafe import NOMINAL, AttitudeFailsafe

@@ -30,20 +30,18 @@ what went to clients).
 
 from __future__ import annotations
 
-import re
 import sys
 
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
-from hexrotor_control.graph.bag import BagError, schema_text
+from hexrotor_control.graph.bag import schema_text
 from hexrotor_control.graph.cdr import DecodeError, stamp_ns
-from hexrotor_control.graph.messages import message_class
-from hexrotor_control.graph.node import run_node
 from hexrotor_control.graph.nodes.recorder_node import PARAMS as RECORDER_PARAMS
-from hexrotor_control.graph.nodes.recorder_node import TF_TYPE, OdometryTf
+from hexrotor_control.graph.nodes.recorder_node import TF_TYPE, OdometryTf, new_topics, topic_filters
 from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import CONTROL_WRITER_DEPTH
 from hexrotor_control.laws.params import ParamSpec
 
@@ -94,11 +92,7 @@ class FoxgloveNode(Node):
         except ImportError:
             raise StartupError("the foxglove-sdk package is not installed (pip install foxglove-sdk; it is in requirements.txt)") from None
         p = declare(self, PARAMS)
-        try:
-            self.include = re.compile(p["include_regex"])
-            self.exclude = re.compile(p["exclude_regex"]) if p["exclude_regex"] else None
-        except re.error as exc:
-            raise StartupError(f"parameter 'include_regex'/'exclude_regex': {exc}") from None
+        self.include, self.exclude = topic_filters(p)
         self._fox = foxglove
         self.fox_context = foxglove.Context()  # its own: several servers in one process do not share channels
         self.latched: dict[str, tuple[bytes, int]] = {}  # topic -> its last message, for clients that subscribe later
@@ -141,22 +135,10 @@ class FoxgloveNode(Node):
             topic = self._resend.pop()
             if topic in self.latched:
                 self.channels[topic].log(self.latched[topic][0], log_time=self.latched[topic][1])
-        for topic, types in self.get_topic_names_and_types():
-            if topic in self.subs or not types or not self.include.search(topic) or (self.exclude and self.exclude.search(topic)):
-                continue
-            infos = self.get_publishers_info_by_topic(topic)
-            if not infos:
-                continue
-            self._subscribe(topic, types[0], infos)
+        for found in new_topics(self, self.subs, self.include, self.exclude, "serving"):
+            self._subscribe(*found)
 
-    def _subscribe(self, topic: str, type_name: str, infos: list) -> None:  # noqa: ANN001
-        try:
-            cls = message_class(type_name)
-            definition = schema_text(type_name)
-        except (ImportError, AttributeError, BagError) as exc:
-            self.get_logger().warning(f"not serving {topic} ({type_name}): {exc}")
-            self.subs[topic] = None
-            return
+    def _subscribe(self, topic: str, type_name: str, infos: list, cls: type, definition: str) -> None:  # noqa: ANN001
         latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in infos)
         if latched:  # reference_path: reliable and transient-local, or the one message is never seen
             qos = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)

@@ -32,8 +32,9 @@ from trajectory_msgs.msg import MultiDOFJointTrajectory
 from hexrotor_control.graph.checks import Link, trajectory_problem
 from hexrotor_control.graph.lockstep import InputWait, TickCache
 from hexrotor_control.graph.messages import NS_PER_S, setpoint_bytes, vector_bytes
-from hexrotor_control.graph.node import ControllerNode, run_node
+from hexrotor_control.graph.node import ControllerNode
 from hexrotor_control.graph.parameters import StartupError, declare, declare_groups
+from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import WORLD_FRAME, qos
 from hexrotor_control.graph.series import from_msg_time, odometry_value_arrays, trajectory_reference
 from hexrotor_control.laws.failsafe import NOMINAL, PositionFailsafe

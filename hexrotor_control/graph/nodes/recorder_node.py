@@ -28,10 +28,12 @@ import re
 import signal
 import sys
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 from rcl_interfaces.srv import GetParameters, ListParameters
 from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
 from rclpy.parameter import parameter_value_to_python
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Header
@@ -39,8 +41,9 @@ from std_msgs.msg import Header
 from hexrotor_control.graph import cdr, provenance
 from hexrotor_control.graph.bag import BagError, BagWriter, qos_dict, schema_text
 from hexrotor_control.graph.messages import message_class
-from hexrotor_control.graph.node import GraphNode, run_node
+from hexrotor_control.graph.node import GraphNode
 from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import LATCHED_QOS, READY_TOPIC
 from hexrotor_control.laws.params import ParamSpec
 from hexrotor_sim.scenarios.schema import ScenarioError
@@ -67,6 +70,38 @@ TF_TYPE = "tf2_msgs/msg/TFMessage"
 
 def _policy(p) -> str:  # noqa: ANN001
     return p.name.lower()
+
+
+def topic_filters(p: dict) -> tuple[re.Pattern, re.Pattern | None]:
+    """The ``include_regex`` and ``exclude_regex`` parameters compiled (None: no exclusion); a bad one is a :class:`StartupError`."""
+    try:
+        return re.compile(p["include_regex"]), (re.compile(p["exclude_regex"]) if p["exclude_regex"] else None)
+    except re.error as exc:
+        raise StartupError(f"parameter 'include_regex'/'exclude_regex': {exc}") from None
+
+
+def new_topics(node: Node, known: dict[str, object], include: re.Pattern, exclude: re.Pattern | None, what: str) -> Iterator[tuple[str, str, list, type, str]]:
+    """Topics ``node`` sees that are not in ``known``, match ``include`` and not ``exclude``, and have a publisher.
+
+    Yields ``(topic, type name, publishers' info, message class, ros2msg schema)`` (the recorder's
+    and foxglove_node's discovery). A topic whose type has no message class or definition here is
+    logged (``not <what> <topic>``) and set to None in ``known``, so it is not tried again.
+    """
+    for topic, types in node.get_topic_names_and_types():
+        if topic in known or not types or not include.search(topic) or (exclude and exclude.search(topic)):
+            continue
+        infos = node.get_publishers_info_by_topic(topic)
+        if not infos:
+            continue  # only subscribers so far: wait for a publisher to learn its QoS
+        type_name = types[0]
+        try:
+            cls = message_class(type_name)
+            definition = schema_text(type_name)
+        except (ImportError, AttributeError, BagError) as exc:
+            node.get_logger().warning(f"not {what} {topic} ({type_name}): {exc}")
+            known[topic] = None
+            continue
+        yield topic, type_name, infos, cls, definition
 
 
 @dataclass
@@ -107,11 +142,7 @@ class RecorderNode(GraphNode):
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
         super().__init__("recorder_node", **kwargs)
         p = declare(self, PARAMS)
-        try:
-            self.include = re.compile(p["include_regex"])
-            self.exclude = re.compile(p["exclude_regex"]) if p["exclude_regex"] else None
-        except re.error as exc:
-            raise StartupError(f"parameter 'include_regex'/'exclude_regex': {exc}") from None
+        self.include, self.exclude = topic_filters(p)
         name = p["bag_name"] or time.strftime("hexrotor_%Y%m%d_%H%M%S")
         try:
             self.bag = BagWriter(p["output_dir"], name, p["chunk_size"], int(p["min_free_mb"] * 2**20), p["compression"])
@@ -204,13 +235,8 @@ class RecorderNode(GraphNode):
 
     # ------------------------------------------------------------ discovery
     def _discover(self) -> None:
-        for topic, types in self.get_topic_names_and_types():
-            if topic in self.subs or not types or not self.include.search(topic) or (self.exclude and self.exclude.search(topic)):
-                continue
-            infos = self.get_publishers_info_by_topic(topic)
-            if not infos:
-                continue  # only subscribers so far: wait for a publisher to learn its QoS
-            self._subscribe(topic, types[0], infos)
+        for found in new_topics(self, self.subs, self.include, self.exclude, "recording"):
+            self._subscribe(*found)
         self._query_parameters()
         if self.ready or not all(t in self.subs and self.subs[t].get_publisher_count() >= 1 for t in self.expect):
             return
@@ -225,14 +251,7 @@ class RecorderNode(GraphNode):
         params = sum(q.state == "done" for q in self.queries.values())
         self.get_logger().info(f"ready: {len(self.subs)} topics matched, parameters of {params} of {len(self.queries)} nodes in the bag")
 
-    def _subscribe(self, topic: str, type_name: str, infos: list) -> None:  # noqa: ANN001
-        try:
-            cls = message_class(type_name)
-            definition = schema_text(type_name)
-        except (ImportError, AttributeError, BagError) as exc:
-            self.get_logger().warning(f"not recording {topic} ({type_name}): {exc}")
-            self.subs[topic] = None
-            return
+    def _subscribe(self, topic: str, type_name: str, infos: list, cls: type, definition: str) -> None:  # noqa: ANN001
         offered = [
             qos_dict(
                 _policy(i.qos_profile.history),

@@ -38,8 +38,9 @@ from std_msgs.msg import Header
 from hexrotor_control.graph.cdr import read_joint_velocity
 from hexrotor_control.graph.checks import Link, rotor_speeds_problem
 from hexrotor_control.graph.messages import odometry_bytes, to_msg_time
-from hexrotor_control.graph.node import GraphNode, run_node
+from hexrotor_control.graph.node import GraphNode
 from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import LATCHED_QOS, READY_TOPIC, qos
 from hexrotor_control.graph.series import from_msg_time
 from hexrotor_control.graph.timing import Histogram

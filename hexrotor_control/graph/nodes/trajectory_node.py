@@ -22,8 +22,9 @@ from hexrotor_control.graph.cdr import stamp_ns
 from hexrotor_control.graph.checks import pose_problem
 from hexrotor_control.graph.lockstep import TickCache
 from hexrotor_control.graph.messages import NS_PER_S, setpoint_bytes, to_msg_time, trajectory_msg
-from hexrotor_control.graph.node import GraphNode, run_node
+from hexrotor_control.graph.node import GraphNode
 from hexrotor_control.graph.parameters import StartupError, declare
+from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import LATCHED_QOS, WORLD_FRAME, qos
 from hexrotor_control.graph.series import from_msg_time
 from hexrotor_control.laws.loops import RATE_PARAMS
