@@ -26,6 +26,7 @@ alone, and ``--scenario BAG`` re-fly it (:func:`reflight`). Nothing here imports
 from __future__ import annotations
 
 import atexit
+import functools
 import os
 import platform
 import shlex
@@ -58,12 +59,18 @@ LIBRARIES = ("numpy", "numba", "scipy", "rclpy", "mcap", "pydantic")
 
 
 # ----------------------------------------------------------------- recording
+@functools.lru_cache(maxsize=1)
+def _distributions() -> dict[str, list[str]]:
+    """Top-level module -> the distributions that provide it, read once: it scans every installed package (about 0.1 s)."""
+    try:
+        return importlib_metadata.packages_distributions()
+    except Exception:  # noqa: BLE001 - broken metadata of some other package
+        return {}
+
+
 def version_of(module: str) -> str:
     """Installed version of the distribution that provides ``module`` ("unknown" when none says)."""
-    try:
-        dists = importlib_metadata.packages_distributions().get(module) or [module]
-    except Exception:  # noqa: BLE001 - broken metadata of some other package
-        dists = [module]
+    dists = _distributions().get(module) or [module]
     for d in dists:
         try:
             return importlib_metadata.version(d)
