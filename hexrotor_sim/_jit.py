@@ -7,8 +7,11 @@ exactly, about two orders of magnitude slower.
 
 from __future__ import annotations
 
+import hashlib
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from types import ModuleType
 
 try:
     from numba import njit as _njit
@@ -31,3 +34,21 @@ def njit(fn: Callable) -> Callable:
         _warned = True
     fn.py_func = fn
     return fn
+
+
+def cache_depends_on(kernels: Iterable[Callable], modules: Iterable[ModuleType]) -> None:
+    """Key the disk cache of ``kernels`` on the source of ``modules`` too.
+
+    numba keys a cached kernel on its own source file only, but the kernels it calls from
+    other files are compiled into it: after an edit there, it would load a stale version
+    (numba issue 6845). A kernel that calls across files (the compiled closed loop) names the
+    modules it calls into here; their source joins its stamp, so an edit recompiles it.
+    """
+    if not HAVE_NUMBA:
+        return
+    digest = hashlib.sha256(b"".join(Path(m.__file__).read_bytes() for m in modules)).hexdigest()
+    for k in kernels:
+        index = getattr(getattr(k, "_cache", None), "_cache_file", None)  # numba's IndexDataCacheFile
+        if index is None or not hasattr(index, "_source_stamp"):
+            raise RuntimeError(f"numba's cache layout changed: cannot key {k} on its dependencies")
+        index._source_stamp = (index._source_stamp, digest)

@@ -16,20 +16,103 @@ attitude + setpoint -> torque), so the graph swaps them by name. Gains are state
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
-from hexrotor_control.laws.ga_stsmc import attitude_error, gyroscopic, hold
 from hexrotor_control.laws.params import ParamSpec, resolve
 from hexrotor_control.laws.types import PositionReference
+from hexrotor_sim._jit import njit
 
 V3 = (1.0, 1.0, 1.0)
+_TWO_PI = 2.0 * math.pi
 
 
-def _sat(x: np.ndarray) -> np.ndarray:
-    return np.minimum(np.maximum(x, -1.0), 1.0)
+@njit
+def _sat(x):  # noqa: ANN001, ANN202
+    """``x`` clipped to [-1, 1] element-wise, NaN staying NaN (``np.minimum(np.maximum(x, -1), 1)``)."""
+    out = np.empty(x.shape)
+    for b in range(x.shape[0]):
+        for i in range(3):
+            v = x[b, i]
+            out[b, i] = 1.0 if v > 1.0 else (-1.0 if v < -1.0 else v)
+    return out
+
+
+@njit
+def _errors(x, x_d, v, v_d, wrap):  # noqa: ANN001, ANN202
+    """``e = x - x_d`` (wrapped to [-pi, pi) for angles) and ``de = v - v_d``, (B, 3) each."""
+    e, de = np.empty(x.shape), np.empty(x.shape)
+    for b in range(x.shape[0]):
+        for i in range(3):
+            d = x[b, i] - x_d[b, i]
+            e[b, i] = (d + math.pi) % _TWO_PI - math.pi if wrap else d
+            de[b, i] = v[b, i] - v_d[b, i]
+    return e, de
+
+
+@njit
+def _integrate(dt, e, integral, frozen, imax):  # noqa: ANN001, ANN202
+    """``integral = clip(integral + dt e, -imax, imax)`` in place, on the rows not ``frozen`` (anti-windup)."""
+    for b in range(e.shape[0]):
+        if not frozen[b]:
+            for i in range(3):
+                x = integral[b, i] + dt * e[b, i]
+                integral[b, i] = min(max(x, -imax), imax) if x == x else x
+
+
+@njit
+def smc_position_step(dt, position, velocity, ref_p, ref_v, ref_a, lam, ks, big_k, phi, g):  # noqa: ANN001, ANN201
+    """:class:`SmcPosition` for a batch (arrays (B, 3)): specific force ``u`` and surface ``S``, (B, 3) each."""
+    e, de = _errors(position, ref_p, velocity, ref_v, False)
+    s = de + lam * e
+    u = ref_a - lam * de - ks * s - big_k * _sat(s / phi)
+    u[:, 2] += g
+    return u, s
+
+
+@njit
+def pid_position_step(dt, position, velocity, ref_p, ref_v, ref_a, kp, ki, kd, imax, g, integral, frozen):  # noqa: ANN001, ANN201
+    """:class:`PidPosition` for a batch: ``u`` (B, 3) from the integral before this step; ``integral`` (B, 3) updated in place unless ``frozen`` (B,)."""
+    e, de = _errors(position, ref_p, velocity, ref_v, False)
+    u = ref_a - kp * e - ki * integral - kd * de
+    u[:, 2] += g
+    _integrate(dt, e, integral, frozen, imax)
+    return u
+
+
+@njit
+def smc_attitude_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c, ks, big_k, phi, inertia):  # noqa: ANN001, ANN201
+    """:class:`SmcAttitude` for a batch (arrays (B, 3)): torque and surface, (B, 3) each."""
+    e, de = _errors(eta, eta_d, omega, eta_d_dot, True)
+    s = c * e + de
+    ix, iy, iz = inertia[0], inertia[1], inertia[2]
+    gyro = np.empty(omega.shape)  # omega x I omega
+    gyro[:, 0] = (iz - iy) * omega[:, 1] * omega[:, 2]
+    gyro[:, 1] = (ix - iz) * omega[:, 2] * omega[:, 0]
+    gyro[:, 2] = (iy - ix) * omega[:, 0] * omega[:, 1]
+    return inertia * (-c * de + eta_d_ddot - ks * s - big_k * _sat(s / phi)) + gyro, s
+
+
+@njit
+def pid_attitude_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, kp, ki, kd, imax, inertia, integral, frozen):  # noqa: ANN001, ANN201
+    """:class:`PidAttitude` for a batch: torque (B, 3) from the integral before this step; ``integral`` updated in place unless ``frozen``."""
+    e, de = _errors(eta, eta_d, omega, eta_d_dot, True)
+    tau = -inertia * (kp * e + ki * integral + kd * de)
+    _integrate(dt, e, integral, frozen, imax)
+    return tau
+
+
+def _v3(x: object) -> np.ndarray:
+    """A gain as three floats (one per axis)."""
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(x, dtype=float), (3,)))
+
+
+def _rows(*arrays: np.ndarray) -> list[np.ndarray]:
+    """Each array as (B, 3) float rows (a view when it already is one)."""
+    return [np.asarray(x, dtype=float).reshape(-1, 3) for x in arrays]
 
 
 class _Integrating:
@@ -40,16 +123,11 @@ class _Integrating:
     def reset(self) -> None:
         """Zero the integral."""
         self.integral = np.zeros(3 if self.batch is None else (self.batch, 3))
-        self._frozen = False
+        self._frozen = np.zeros(1 if self.batch is None else self.batch, dtype=bool)
 
     def freeze_adaptation(self, frozen: bool | np.ndarray) -> None:
         """Hold the integral while the actuators or limits are saturated (a mask per vehicle for a batch)."""
-        self._frozen = frozen
-
-    def _integrate(self, dt: float, e: np.ndarray) -> None:
-        if self._frozen is not True:
-            new = np.minimum(np.maximum(self.integral + dt * e, -self.integral_max), self.integral_max)
-            self.integral = hold(self._frozen, self.integral, new)
+        self._frozen[:] = frozen
 
 
 class SmcPosition:
@@ -66,9 +144,9 @@ class SmcPosition:
     def __init__(self, params: Mapping[str, Any] | None = None, gravity: float = 9.8, batch: int | None = None) -> None:
         p = resolve(self.PARAMS, params, self.name)
         self.batch = batch
-        self.lam, self.ks, self.K = (np.array(p[k]) for k in ("lam", "ks", "K"))
-        self.phi = p["boundary"]
-        self.g = gravity
+        self.lam, self.ks, self.K = (_v3(p[k]) for k in ("lam", "ks", "K"))
+        self.phi = float(p["boundary"])
+        self.g = float(gravity)
         self.reset()
 
     def reset(self) -> None:
@@ -79,12 +157,12 @@ class SmcPosition:
         """Nothing adapts in conventional SMC."""
 
     def update(self, dt: float, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> np.ndarray:
-        """Desired specific force (m/s^2, world)."""
-        e, de = position - ref.position, velocity - ref.velocity
-        s = de + self.lam * e
+        """Desired specific force (m/s^2, world): :func:`smc_position_step`."""
+        args = _rows(position, velocity, ref.position, ref.velocity, ref.acceleration)
+        u, s = smc_position_step(dt, *args, self.lam, self.ks, self.K, self.phi, self.g)
+        if self.batch is None:
+            u, s = u[0], s[0]
         self.sliding_surface = s
-        u = ref.acceleration - self.lam * de - self.ks * s - self.K * _sat(s / self.phi)
-        u[..., 2] += self.g
         return u
 
     def debug(self) -> dict[str, np.ndarray]:
@@ -106,18 +184,16 @@ class PidPosition(_Integrating):
     def __init__(self, params: Mapping[str, Any] | None = None, gravity: float = 9.8, batch: int | None = None) -> None:
         p = resolve(self.PARAMS, params, self.name)
         self.batch = batch
-        self.kp, self.ki, self.kd = (np.array(p[k]) for k in ("kp", "ki", "kd"))
-        self.integral_max = p["integral_max"]
-        self.g = gravity
+        self.kp, self.ki, self.kd = (_v3(p[k]) for k in ("kp", "ki", "kd"))
+        self.integral_max = float(p["integral_max"])
+        self.g = float(gravity)
         self.reset()
 
     def update(self, dt: float, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> np.ndarray:
-        """Desired specific force (m/s^2, world)."""
-        e, de = position - ref.position, velocity - ref.velocity
-        u = ref.acceleration - self.kp * e - self.ki * self.integral - self.kd * de
-        u[..., 2] += self.g
-        self._integrate(dt, e)
-        return u
+        """Desired specific force (m/s^2, world): :func:`pid_position_step`."""
+        args = _rows(position, velocity, ref.position, ref.velocity, ref.acceleration)
+        u = pid_position_step(dt, *args, self.kp, self.ki, self.kd, self.integral_max, self.g, self.integral.reshape(-1, 3), self._frozen)
+        return u[0] if self.batch is None else u
 
     def debug(self) -> dict[str, np.ndarray]:
         """Internals: integral state."""
@@ -138,9 +214,9 @@ class SmcAttitude:
     def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06), batch: int | None = None) -> None:
         p = resolve(self.PARAMS, params, self.name)
         self.batch = batch
-        self.c, self.ks, self.K = (np.array(p[k]) for k in ("c", "ks", "K"))
-        self.phi = p["boundary"]
-        self.inertia = np.asarray(inertia, dtype=float)
+        self.c, self.ks, self.K = (_v3(p[k]) for k in ("c", "ks", "K"))
+        self.phi = float(p["boundary"])
+        self.inertia = _v3(inertia)
         self.reset()
 
     def reset(self) -> None:
@@ -151,12 +227,12 @@ class SmcAttitude:
         """Nothing adapts in conventional SMC."""
 
     def update(self, dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot) -> np.ndarray:  # noqa: ANN001
-        """Body torque (N m)."""
-        e = attitude_error(eta, eta_d)
-        de = omega - eta_d_dot
-        s = self.c * e + de
+        """Body torque (N m): :func:`smc_attitude_step`."""
+        tau, s = smc_attitude_step(dt, *_rows(eta, omega, eta_d, eta_d_dot, eta_d_ddot), self.c, self.ks, self.K, self.phi, self.inertia)
+        if self.batch is None:
+            tau, s = tau[0], s[0]
         self.sliding_surface = s
-        return self.inertia * (-self.c * de + eta_d_ddot - self.ks * s - self.K * _sat(s / self.phi)) + gyroscopic(omega, self.inertia)
+        return tau
 
     def debug(self) -> dict[str, np.ndarray]:
         """Internals: sliding surface."""
@@ -177,18 +253,16 @@ class PidAttitude(_Integrating):
     def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06), batch: int | None = None) -> None:
         p = resolve(self.PARAMS, params, self.name)
         self.batch = batch
-        self.kp, self.ki, self.kd = (np.array(p[k]) for k in ("kp", "ki", "kd"))
-        self.integral_max = p["integral_max"]
-        self.inertia = np.asarray(inertia, dtype=float)
+        self.kp, self.ki, self.kd = (_v3(p[k]) for k in ("kp", "ki", "kd"))
+        self.integral_max = float(p["integral_max"])
+        self.inertia = _v3(inertia)
         self.reset()
 
     def update(self, dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot) -> np.ndarray:  # noqa: ANN001
-        """Body torque (N m)."""
-        e = attitude_error(eta, eta_d)
-        de = omega - eta_d_dot
-        tau = -self.inertia * (self.kp * e + self.ki * self.integral + self.kd * de)
-        self._integrate(dt, e)
-        return tau
+        """Body torque (N m): :func:`pid_attitude_step`."""
+        args = _rows(eta, omega, eta_d, eta_d_dot, eta_d_ddot)
+        tau = pid_attitude_step(dt, *args, self.kp, self.ki, self.kd, self.integral_max, self.inertia, self.integral.reshape(-1, 3), self._frozen)
+        return tau[0] if self.batch is None else tau
 
     def debug(self) -> dict[str, np.ndarray]:
         """Internals: integral state."""

@@ -7,6 +7,10 @@ the duration and the loop rates. The plant is the same compiled kernel
 with a leading batch axis, so sample ``b`` of a batch follows the same arithmetic as
 :func:`hexrotor_control.runner.run.simulate` on that scenario alone (``test_batch`` checks 1e-9).
 
+As the single runner, it flies the loop compiled end to end
+(:func:`hexrotor_control.runner.compiled.fly`, bit for bit the same samples) unless told
+``compiled=False``.
+
 A sample that diverges is finished at the same tick and with the same status as the single
 runner would finish it; the batch goes on with the others (the dead row keeps being computed,
 with its NaNs, and is ignored).
@@ -22,6 +26,7 @@ import numpy as np
 from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
 from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
+from hexrotor_control.runner.compiled import fly, supported
 from hexrotor_control.runner.run import Recorder, RunResult, score_series, score_series_batch
 from hexrotor_sim._jit import njit
 from hexrotor_sim.plant.disturbances import fill_many
@@ -191,7 +196,9 @@ def _same_reference(scenarios: Sequence[Scenario]) -> None:
             raise ScenarioError(f"a batch shares one reference: {sc.name!r} differs from {scenarios[0].name!r}")
 
 
-def simulate_batch(scenarios: Sequence[Scenario], config: LoopConfig, dt: float = 1e-3, divergence_error: float = 50.0) -> list[RunResult]:
+def simulate_batch(
+    scenarios: Sequence[Scenario], config: LoopConfig, dt: float = 1e-3, divergence_error: float = 50.0, compiled: bool | None = None
+) -> list[RunResult]:
     """Run many scenarios closed-loop at once; one :class:`RunResult` per scenario, as :func:`~hexrotor_control.runner.run.simulate` gives.
 
     Parameters
@@ -204,6 +211,10 @@ def simulate_batch(scenarios: Sequence[Scenario], config: LoopConfig, dt: float 
         Plant step, s.
     divergence_error : float
         Position error (m) beyond which a sample is stopped as diverged.
+    compiled : bool, optional
+        Fly the loop compiled end to end (:func:`hexrotor_control.runner.compiled.fly`, the same
+        samples) or tick by tick from Python (False). Default: compiled whenever
+        :func:`~hexrotor_control.runner.compiled.supported` says it can.
     """
     scenarios = list(scenarios)
     if not scenarios:
@@ -212,6 +223,11 @@ def simulate_batch(scenarios: Sequence[Scenario], config: LoopConfig, dt: float 
         if sc.message_faults:
             raise ScenarioError(f"scenario {sc.name!r} has message_faults: they act on the node graph's topics, which this runner does not have")
     _same_reference(scenarios)
+    if compiled is None:
+        compiled = supported(scenarios, config) is None
+    if compiled:
+        recs, rows, status = fly(scenarios, config, dt, divergence_error)
+        return _results(scenarios, config, recs, rows, status)
     sc0 = scenarios[0]
     n = len(scenarios)
     af = nominal_airframe()
@@ -273,8 +289,14 @@ def simulate_batch(scenarios: Sequence[Scenario], config: LoopConfig, dt: float 
             for b, reason in veh.health(None if ref is None else ref.position[0]).items():
                 if alive[b]:
                     finish(b, k + 1, reason, t)
+    return _results(scenarios, config, recs, list(rows), status)
+
+
+def _results(scenarios: Sequence[Scenario], config: LoopConfig, recs: Recorder, rows: Sequence[int], status: Sequence[str]) -> list[RunResult]:
+    """One :class:`RunResult` per sample from the batch's recorder: its first ``rows[b]`` ticks, scored."""
     results = []
-    full = [b for b in range(n) if rows[b] == veh.ticks]  # scored together; a sample that ended early, on its own rows
+    ticks = recs.big["state"].shape[0]
+    full = [b for b in range(len(scenarios)) if rows[b] == ticks]  # scored together; a sample that ended early, on its own rows
     with np.errstate(all="ignore"):  # rows past a finished sample's end are not read
         scored = score_series_batch(recs.derived(), scenarios, full) if full else {}
     for b, sc in enumerate(scenarios):

@@ -10,6 +10,10 @@ Timing (``docs/architecture.md`` has the same protocol for the nodes):
 * then the attitude loop computes the rotor speeds from the same sample and the latest
   setpoint; they act on ``[t_k, t_k+1)``.
 
+The loop is flown compiled end to end (:mod:`hexrotor_control.runner.compiled`: the same
+kernels, the same samples to the last bit) whenever it can be; ``compiled=False`` flies it
+tick by tick from Python, the reference ``test_compiled`` holds it to.
+
 Usage::
 
     hexrotor-run --scenario helix --position-controller ta_smrc --attitude-controller ga_stsmc
@@ -27,6 +31,7 @@ import numpy as np
 from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
 from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
 from hexrotor_control.laws.types import AttitudeSetpoint
+from hexrotor_control.runner.compiled import fly, supported
 from hexrotor_sim import metrics as mt
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler, quat_to_euler_batch
 from hexrotor_sim.plant.vehicle import SimulatedVehicle, nominal_airframe
@@ -97,6 +102,7 @@ def simulate(
     dt: float = 1e-3,
     duration: float | None = None,
     divergence_error: float = 50.0,
+    compiled: bool | None = None,
 ) -> RunResult:
     """Run one scenario closed-loop without ROS.
 
@@ -112,6 +118,10 @@ def simulate(
         Override the scenario's duration, s.
     divergence_error : float
         Position error (m) beyond which the run is stopped as diverged.
+    compiled : bool, optional
+        Fly the loop compiled end to end (:mod:`hexrotor_control.runner.compiled`, the same
+        samples) or tick by tick from Python (False). Default: compiled whenever
+        :func:`~hexrotor_control.runner.compiled.supported` says it can.
 
     Returns
     -------
@@ -122,6 +132,14 @@ def simulate(
             f"scenario {sc.name!r} has message_faults: they act on the node graph's topics, which this runner does not have;"
             f" fly it with hexrotor-bringup --scenario {sc.name}"
         )
+    if compiled is None:
+        compiled = supported([sc], config) is None
+    if compiled:
+        rec, _, (status,) = fly([sc], config, dt, divergence_error, single=True, duration=duration)
+        series = rec.series()
+        res = RunResult(sc.name, config.position["controller"], config.attitude["controller"], status, series)
+        res.metrics = score_series(series, sc)
+        return res
     af = nominal_airframe()
     veh = SimulatedVehicle(sc, config.attitude_rate, dt, divergence_error)
     if duration is not None:

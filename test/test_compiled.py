@@ -1,0 +1,90 @@
+"""The closed loop compiled end to end (runner/compiled.py) equals the Python loop it replaces, sample for sample, to the last bit."""
+
+import math
+
+import numpy as np
+import pytest
+
+from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.runner.batch import simulate_batch
+from hexrotor_control.runner.campaign_spec import load_campaign
+from hexrotor_control.runner.compiled import supported
+from hexrotor_control.runner.run import simulate
+from hexrotor_sim.scenarios.schema import from_dict, load
+
+PAIRS = [("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid")]
+
+
+def assert_same(a, b) -> None:  # noqa: ANN001
+    """Two runs: the same status, every series bit for bit (NaN where NaN) and the same metrics."""
+    assert a.status == b.status
+    assert a.series.keys() == b.series.keys()
+    for k in a.series:
+        np.testing.assert_array_equal(a.series[k], b.series[k], err_msg=k, strict=True)
+    assert a.metrics.keys() == b.metrics.keys()
+    for k, v in a.metrics.items():
+        assert v == b.metrics[k] or (math.isnan(v) and math.isnan(b.metrics[k])), k
+
+
+@pytest.fixture(scope="module")
+def campaign_samples():
+    """Samples of the shipped campaign: noise, plant errors, wind, and one with its rotor fault at 5 s."""
+    camp = load_campaign("helix_uncertainty")
+    samples = [camp.scenario(i) for i in range(20)]
+    faulty = [s for s in samples if s.faults]
+    assert faulty and all(s.odometry_noise.position > 0 for s in samples)
+    return [samples[0], samples[1], faulty[0]]
+
+
+@pytest.mark.parametrize("pair", PAIRS)
+def test_compiled_runner_equals_python_runner(pair, campaign_samples):
+    cfg = LoopConfig.from_file("bounded", *pair)
+    for sc in campaign_samples:
+        assert_same(simulate(sc, cfg, duration=6.0, compiled=True), simulate(sc, cfg, duration=6.0, compiled=False))
+
+
+@pytest.mark.parametrize(("preset", "scenario"), [("governor", "helix"), ("shtessel", "helix"), ("paper", "robustness/helix_rotor1_fail_realloc")])
+def test_compiled_runner_equals_python_runner_with_governor_adaptation_and_reallocation(preset, scenario):
+    sc = load(scenario)
+    cfg = LoopConfig.from_file(preset, "ta_smrc", "ga_stsmc")
+    assert_same(simulate(sc, cfg, duration=4.0, compiled=True), simulate(sc, cfg, duration=4.0, compiled=False))
+
+
+@pytest.mark.parametrize("pair", PAIRS)
+def test_compiled_batch_equals_python_batch(pair, campaign_samples):
+    cfg = LoopConfig.from_file("bounded", *pair)
+    short = [sc.model_copy(update={"duration": 6.0}) for sc in campaign_samples]
+    for a, b in zip(simulate_batch(short, cfg, compiled=True), simulate_batch(short, cfg, compiled=False)):
+        assert_same(a, b)
+
+
+@pytest.mark.parametrize("name", ["attitude", "position_point_mass", "attitude_rotational_only"])
+def test_compiled_equals_python_on_attitude_only_and_section_models(name):
+    sc = load(name)
+    for pair in [("ta_smrc", "ga_stsmc"), ("pid", "pid")]:
+        cfg = LoopConfig.from_file("paper", *pair)
+        assert_same(simulate(sc, cfg, duration=3.0, compiled=True), simulate(sc, cfg, duration=3.0, compiled=False))
+        short = [sc.model_copy(update={"duration": 2.0})] * 2
+        for a, b in zip(simulate_batch(short, cfg, compiled=True), simulate_batch(short, cfg, compiled=False)):
+            assert_same(a, b)
+
+
+def test_divergence_ends_the_same_tick_with_the_same_status():
+    storm = {"name": "storm", "duration": 5.0, "reference": {"kind": "position", "position": [0, 0, 0]}}
+    sc = from_dict({**storm, "disturbance": {"acceleration": ["200*sin(t)", 0, 0]}})
+    cfg = LoopConfig.from_file("bounded")
+    a, b = simulate(sc, cfg, compiled=True), simulate(sc, cfg, compiled=False)
+    assert not a.ok and a.status.startswith("diverged at t=")
+    assert_same(a, b)
+    calm = from_dict({**storm, "disturbance": {"acceleration": ["0.1*sin(t)", 0, 0]}})
+    for x, y in zip(simulate_batch([calm, sc, calm], cfg, compiled=True), simulate_batch([calm, sc, calm], cfg, compiled=False)):
+        assert_same(x, y)
+    assert [r.ok for r in simulate_batch([calm, sc], cfg)] == [True, False]
+
+
+def test_supported_is_the_rule_for_the_compiled_path():
+    sc = load("helix")
+    cfg = LoopConfig.from_file("bounded")
+    assert supported([sc], cfg) is None
+    cfg.position["controller"] = "lqr"  # a law without a kernel in the loop: the Python loop flies it
+    assert "lqr" in supported([sc], cfg)
