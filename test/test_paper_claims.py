@@ -36,7 +36,8 @@ def test_needs_names_the_smallest_change_that_reproduces():
     res = {"paper__attitude__ta_smrc_ga_stsmc": settle, "need_eswitch__attitude__ta_smrc_ga_stsmc": settle, "section__attitude__ta_smrc_ga_stsmc": fast}
     header, rows = pc.needs_table(res)
     r = _row(header, rows, "§4.3 GA-STSMC settles within 1 s")
-    assert r["smallest change that reproduces it"] == "(2)"
+    assert [k for k, _, _ in pc.NEEDS["attitude"]].index("rot") == 4
+    assert r["smallest change that reproduces it"] == "(4)"
     assert r["(0)"].startswith("1.60 (worse")
     r = _row(header, rows, "§4.3 k1 stops growing")
     assert r["smallest change that reproduces it"] == "none of those tried"
@@ -58,6 +59,8 @@ def test_reproduce_flies_the_section_models_and_the_model_changes():
         assert names[f"section_limits__position__{p}"].parameters == {}
         assert names[f"section__attitude__{p}"].scenario == "attitude_rotational_only"
         assert f"need_tilt80__position__{p}" in names
+        for j in (f"need_rotors__position__{p}", f"need_tilt80_rotors__position__{p}", f"need_rotors__attitude__{p}"):
+            assert names[j].scenario.endswith("_rotors_unbounded") and names[j].parameters["attitude_node"]["rotor_speed_max"] == 5000.0
     for variants in pc.NEEDS.values():
         for _, _, name in variants:
             for p, _, _ in pc.PAIRS:
@@ -71,4 +74,4 @@ def test_a_cell_read_from_a_diverged_run_says_so_and_never_counts_as_reproducing
     header, rows = pc.needs_table(res, status)
     r = _row(header, rows, "§4.2 box-plot maximum error x / y / z (m), TA-SMRC")
     assert r["(1)"].endswith("(TA-SMRC+GA-STSMC diverged at t=2.924 s: partial run)")
-    assert r["smallest change that reproduces it"] == "(2)"
+    assert r["smallest change that reproduces it"] == "(4)"  # (2), (3): rotor limits off, no run here

@@ -8,8 +8,9 @@ import pytest
 import yaml
 
 from hexrotor_control.laws.attitude_calculation import force_from_attitude
-from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop
 from hexrotor_control.laws.params import load_ros_params, preset_paths
+from hexrotor_control.laws.types import PositionReference
 from hexrotor_control.runner.batch import simulate_batch
 from hexrotor_control.runner.run import simulate
 from hexrotor_sim.plant.section_models import PointMassPlant, RotationalPlant
@@ -17,6 +18,11 @@ from hexrotor_sim.plant.vehicle import nominal_airframe
 from hexrotor_sim.scenarios.schema import ScenarioError, from_dict, load, scenario_dir
 
 SECTION = {"position_point_mass": ("position", "point_mass_ideal_attitude"), "attitude_rotational_only": ("attitude", "rotational_only")}
+#: the model changes of docs/results.md's "what the paper's numbers need" that are scenario files: base, the one key that differs
+VARIANTS = {
+    "position_rotors_unbounded": ("position", "vehicle", {"rotor_speed_max": 5000.0}),
+    "attitude_rotors_unbounded": ("attitude", "vehicle", {"rotor_speed_max": 5000.0}),
+}
 
 
 def _yaml(name: str) -> dict:
@@ -54,6 +60,32 @@ def test_section_scenarios_are_the_paper_scenarios_on_another_plant(name):
         d.pop(k), b.pop(k)
     assert d == b
     assert load(name).plant.model == model and load(base).plant.model == "rigid_body"
+
+
+@pytest.mark.parametrize("name", sorted(VARIANTS))
+def test_model_change_scenarios_differ_from_the_paper_scenarios_in_one_key(name):
+    base, key, value = VARIANTS[name]
+    d, b = _yaml(name), _yaml(base)
+    assert d.pop(key) == value and key not in b
+    for k in ("name", "description"):
+        d.pop(k), b.pop(k)
+    assert d == b
+
+
+def test_rotor_speed_max_parameter_lifts_the_controllers_rotor_limit():
+    """Both loops build on the airframe with the nodes' rotor_speed_max; 0 (every preset) keeps the nominal airframe."""
+    af = nominal_airframe()
+    cfg = config("paper", "ta_smrc", "ga_stsmc")
+    assert cfg.position["rotor_speed_max"] == 0.0 and AttitudeLoop(cfg, af).airframe is af
+    big = LoopConfig.from_trees({"rotor_speed_max": 5000.0}, {"rotor_speed_max": 5000.0})
+    att, pos = AttitudeLoop(big, af), PositionLoop(big, af)
+    assert att.airframe.rotor_speed_max == 5000.0 and att.mixer.w2_max == 5000.0**2
+    hover = af.mass * af.gravity
+    w = att.mixer.mix(8.0 * hover, np.zeros(3))  # beyond the nominal rotors' thrust: not clipped
+    np.testing.assert_allclose(af.thrust_coefficient * np.sum(w**2), 8.0 * hover, rtol=1e-9)
+    assert not att.mixer.saturated and np.all(w > af.rotor_speed_max)
+    sp = pos.step(np.zeros(3), np.zeros(3), PositionReference(position=np.array([0.0, 0.0, 50.0])))
+    assert sp.thrust > af.max_thrust  # the thrust limit scales with the rotors' top speed
 
 
 def test_a_section_model_refuses_the_scenarios_it_cannot_fly():

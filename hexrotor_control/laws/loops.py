@@ -13,7 +13,7 @@ passes with ``--params-file``.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -38,15 +38,32 @@ RATE_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("position_rate", 50.0, 1.0, 1000.0, "Hz", "position loop rate (trajectory and position nodes)"),
     ParamSpec("attitude_rate", 250.0, 1.0, 5000.0, "Hz", "attitude loop rate (attitude node; sim odometry rate)"),
 )
+#: The controllers' model of the rotors' top speed (both control nodes; 0 = the nominal airframe's).
+ROTOR_LIMIT_PARAM = ParamSpec(
+    "rotor_speed_max",
+    0.0,
+    0.0,
+    1e5,
+    "rad/s",
+    "rotor top speed the mixer clips at and the thrust limit scales with; 0: the nominal airframe's (a model change: docs/results.md)",
+)
 POSITION_NODE_PARAMS: tuple[ParamSpec, ...] = (
     *RATE_PARAMS,
+    ROTOR_LIMIT_PARAM,
     ParamSpec("controller", "ta_smrc", description="position law", choices=tuple(POSITION_CONTROLLERS)),
 )
 ATTITUDE_NODE_PARAMS: tuple[ParamSpec, ...] = (
     *RATE_PARAMS,
+    ROTOR_LIMIT_PARAM,
     ParamSpec("controller", "ga_stsmc", description="attitude law", choices=tuple(ATTITUDE_CONTROLLERS)),
     ParamSpec("reallocate", True, description="re-allocate over working rotors when told of a rotor fault"),
 )
+
+
+def controller_airframe(airframe: Airframe, node_params: Mapping[str, Any]) -> Airframe:
+    """The airframe a loop is built on: ``airframe`` with the node's ``rotor_speed_max`` when that is set (> 0)."""
+    w = float(node_params.get("rotor_speed_max", 0.0))
+    return airframe if w <= 0.0 or w == airframe.rotor_speed_max else replace(airframe, rotor_speed_max=w)
 
 
 def check_rates(position_rate: float, attitude_rate: float) -> int:
@@ -140,6 +157,7 @@ class PositionLoop:
     """
 
     def __init__(self, config: LoopConfig, airframe: Airframe, batch: int | None = None) -> None:
+        airframe = controller_airframe(airframe, config.position)
         name = config.position["controller"]
         self.law = POSITION_CONTROLLERS[name](config.position_groups[name], gravity=airframe.gravity, batch=batch)
         self.calc = AttitudeCalculation(airframe.mass, airframe.gravity, airframe.max_thrust, config.position_groups["limits"])
@@ -174,12 +192,15 @@ class AttitudeLoop:
     """
 
     def __init__(self, config: LoopConfig, airframe: Airframe, batch: int | None = None) -> None:
+        nominal_speed = airframe.rotor_speed_max
+        airframe = controller_airframe(airframe, config.attitude)
+        self.airframe = airframe
         name = config.attitude["controller"]
         self.law = ATTITUDE_CONTROLLERS[name](config.attitude_groups[name], inertia=airframe.inertia, batch=batch)
         self.dt = 1.0 / config.attitude["attitude_rate"]
         self.batch = batch
         self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"])
-        self.mixer = Mixer(airframe, reallocate=config.attitude["reallocate"], batch=batch)
+        self.mixer = Mixer(airframe, reallocate=config.attitude["reallocate"], batch=batch, conditioning_speed=nominal_speed)
         shape = 3 if batch is None else (batch, 3)
         hover = airframe.mass * airframe.gravity
         self.set_setpoint(AttitudeSetpoint(0.0, 0.0, 0.0, hover) if batch is None else AttitudeSetpoint(*(np.full(batch, x) for x in (0.0, 0.0, 0.0, hover))))

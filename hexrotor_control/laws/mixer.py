@@ -179,15 +179,20 @@ class Mixer:
         Recompute the allocation over working rotors when efficiencies change.
     batch : int, optional
         Allocate for this many vehicles at once (each may have its own rotor efficiencies).
+    conditioning_speed : float, optional
+        Rotor speed (rad/s) whose square is the bounded solver's unit (default the airframe's
+        top speed). It sets the Tikhonov term's weight relative to the others, so a mixer with
+        its top speed lifted far above the nominal (``rotor_speed_max``) keeps the nominal's.
     """
 
-    def __init__(self, airframe: Airframe, reallocate: bool = True, batch: int | None = None) -> None:
+    def __init__(self, airframe: Airframe, reallocate: bool = True, batch: int | None = None, conditioning_speed: float | None = None) -> None:
         self.airframe = airframe
         self.reallocate = reallocate
         self.batch = batch
         self.m = airframe.allocation_matrix
         self.w2_min = airframe.rotor_speed_min**2
         self.w2_max = airframe.rotor_speed_max**2
+        self.w2_unit = (conditioning_speed or airframe.rotor_speed_max) ** 2
         self.efficiency = np.ones(6) if batch is None else np.ones((batch, 6))
         self._pinv = np.ascontiguousarray(np.linalg.pinv(self.m))[None]  # (1, 6, 4) shared, (B, 6, 4) once rows differ
         self.saturated: bool | np.ndarray = False if batch is None else np.zeros(batch, dtype=bool)
@@ -225,18 +230,18 @@ class Mixer:
         thrust = np.asarray(thrust, dtype=float)
         w2 = np.empty((self.batch, 6))
         out = _allocate(self._pinv, thrust, torque, self.w2_min, self.w2_max, w2)
-        self.saturated = _bounded_rows(self.m, self.efficiency, self._pinv, thrust, torque, out, self.w2_min, self.w2_max, w2)
+        self.saturated = _bounded_rows(self.m, self.efficiency, self._pinv, thrust, torque, out, self.w2_min, self.w2_max, self.w2_unit, w2)
         return np.sqrt(w2)
 
     def _bounded_lsq(self, thrust: float, torque: np.ndarray, row: int | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Best squared speeds within range, and which of thrust/roll/pitch/yaw they meet (see :func:`_bounded`)."""
         eff = self.efficiency if row is None else self.efficiency[row]
         pinv = self._pinv[0 if row is None or self._pinv.shape[0] == 1 else row]
-        return _bounded(self.m, eff, pinv, float(thrust), np.asarray(torque, dtype=float), self.w2_min, self.w2_max)
+        return _bounded(self.m, eff, pinv, float(thrust), np.asarray(torque, dtype=float), self.w2_min, self.w2_max, self.w2_unit)
 
 
 @njit
-def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max):  # noqa: ANN001, ANN202
+def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max, w2_unit):  # noqa: ANN001, ANN202
     """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit, and which of T/roll/pitch/yaw are met.
 
     Weighted least squares (thrust first: weights 1e4, 1e2, 1e2, 1) over the working rotors.
@@ -248,7 +253,7 @@ def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max):  # noqa: ANN001, ANN
     want = np.array([thrust, torque[0], torque[1], torque[2]])
     working = np.flatnonzero(eff > 1e-3)
     k = working.size
-    scale = 1.0 / w2_max  # condition the problem: unknowns in units of w_max^2
+    scale = 1.0 / w2_unit  # condition the problem: unknowns in units of w_max^2 (the nominal's)
     me = m * eff  # (4, 6) effective allocation
     a = np.zeros((4 + k, k))
     rhs = np.zeros(4 + k)
@@ -260,7 +265,7 @@ def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max):  # noqa: ANN001, ANN
     for j in range(k):
         a[4 + j, j] = _TIKHONOV
         rhs[4 + j] = _TIKHONOV * prior[working[j]] * scale
-    x = box_lsq(a, rhs, w2_min * scale, 1.0)
+    x = box_lsq(a, rhs, w2_min * scale, 1.0 if w2_unit == w2_max else w2_max * scale)
     out = np.zeros(6)
     for j in range(k):
         out[working[j]] = min(max(x[j] / scale, w2_min), w2_max)
@@ -270,14 +275,14 @@ def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max):  # noqa: ANN001, ANN
 
 
 @njit
-def _bounded_rows(m, eff, pinv, thrust, torque, flagged, w2_min, w2_max, w2):  # noqa: ANN001, ANN201
+def _bounded_rows(m, eff, pinv, thrust, torque, flagged, w2_min, w2_max, w2_unit, w2):  # noqa: ANN001, ANN201
     """:func:`_bounded` for the flagged vehicles of a batch (their rows of ``w2`` replaced); saturated per vehicle."""
     nb = thrust.shape[0]
     saturated = np.zeros(nb, dtype=np.bool_)
     for b in range(nb):
         if not flagged[b] or not (np.isfinite(thrust[b]) and np.isfinite(torque[b]).all()):  # a dead vehicle's NaNs stay NaN
             continue
-        out, met = _bounded(m, eff[b], pinv[b if pinv.shape[0] > 1 else 0], thrust[b], torque[b], w2_min, w2_max)
+        out, met = _bounded(m, eff[b], pinv[b if pinv.shape[0] > 1 else 0], thrust[b], torque[b], w2_min, w2_max, w2_unit)
         w2[b] = out
         saturated[b] = not met.all()
     return saturated

@@ -349,12 +349,20 @@ NEEDS: dict[str, list[tuple[str, str, Callable[[str], str]]]] = {
     "position": [
         ("paper", "truthful, `paper`", lambda p: f"paper__position__{p}"),
         ("tilt80", "tilt limit 80 deg (the attitude node's setpoint check 89 deg), thrust to the rotors' maximum", lambda p: f"need_tilt80__position__{p}"),
+        ("rotors", "rotor limits off (5000 rad/s in the plant and the controllers), tilt limit 35 deg", lambda p: f"need_rotors__position__{p}"),
+        ("tilt80_rotors", "tilt limit 80 deg and rotor limits off", lambda p: f"need_tilt80_rotors__position__{p}"),
         ("ideal_limits", "ideal attitude (point mass), limits on", lambda p: f"section_limits__position__{p}"),
         ("ideal", "ideal attitude, no limits (the section model)", lambda p: f"section__position__{p}"),
     ],
     "attitude": [
         ("paper", "truthful, `paper`", lambda p: f"paper__attitude__{p}"),
         ("eswitch", "truthful, k1 switch on e (eq. 36 as printed)", lambda p: f"need_eswitch__attitude__{p}" if p == PROP else f"paper__attitude__{p}"),
+        ("rotors", "rotor limits off (5000 rad/s in the plant and the controllers)", lambda p: f"need_rotors__attitude__{p}"),
+        (
+            "rotors_e",
+            "rotor limits off and k1 switch on e",
+            lambda p: f"need_eswitch__attitude_rotors_unbounded__{p}" if p == PROP else f"need_rotors__attitude__{p}",
+        ),
         ("rot", "R ~ I in the plant (rotational only, the section model)", lambda p: f"section__attitude__{p}"),
         ("rot_e", "R ~ I and k1 switch on e", lambda p: f"need_eswitch__attitude_rotational_only__{p}" if p == PROP else f"section__attitude__{p}"),
     ],
@@ -363,12 +371,13 @@ NEEDS: dict[str, list[tuple[str, str, Callable[[str], str]]]] = {
 
 def needs_table(results: Mapping[str, Metrics], status: Mapping[str, str] | None = None) -> tuple[list[str], list[list[str]]]:
     """For each §4.2-4.3 claim with a figure: the claim on each model change (:data:`NEEDS`, smallest first) and the first that reproduces it."""
-    header = ["claim", "paper", "(0)", "(1)", "(2)", "(3)", "smallest change that reproduces it"]
+    width = max(len(v) for v in NEEDS.values())
+    header = ["claim", "paper", *(f"({i})" for i in range(width)), "smallest change that reproduces it"]
     rows = []
     for section in ("position", "attitude"):
         variants = NEEDS[section]
         legend = "; ".join(f"({i}) {h}" for i, (_, h, _) in enumerate(variants))
-        rows.append([f"**{section} scenario**, Table 3: {legend}", "", "", "", "", "", ""])
+        rows.append([f"**{section} scenario**, Table 3: {legend}", *([""] * (width + 2))])
         for c in claims():
             if c.section != section or c.paper == "-":
                 continue
@@ -381,5 +390,5 @@ def needs_table(results: Mapping[str, Metrics], status: Mapping[str, str] | None
                 if first is None and v and ok(v) and not bad:
                     first = i
             need = "none (truthful plant)" if first == 0 else (f"({first})" if first is not None else "none of those tried")
-            rows.append([c.claim, c.paper, *cells, need])
+            rows.append([c.claim, c.paper, *cells, *([""] * (width - len(cells))), need])
     return header, rows

@@ -65,8 +65,17 @@ def jobs() -> list[Job]:
     tilt = {"position_node": {"limits.tilt_max_deg": 80.0, "limits.thrust_max_ratio": 1.0}, "attitude_node": {"failsafe.setpoint_tilt_max_deg": 89.0}}
     for pc, ac in PAIRS:
         out.append(Job(f"need_tilt80__position__{pc}_{ac}", "needs", "position", "paper", pc, ac, tilt, f"{pc}+{ac}"))
-    for scenario in ("attitude", "attitude_rotational_only"):
+    # rotor limits off: the plant's rotors (the scenario's vehicle.rotor_speed_max) and the controllers' (rotor_speed_max) at 5000 rad/s
+    rotors = {"position_node": {"rotor_speed_max": 5000.0}, "attitude_node": {"rotor_speed_max": 5000.0}}
+    both = {node: {**tilt[node], **rotors[node]} for node in rotors}
+    for pc, ac in PAIRS:
+        out.append(Job(f"need_rotors__position__{pc}_{ac}", "needs", "position_rotors_unbounded", "paper", pc, ac, rotors, f"{pc}+{ac}"))
+        out.append(Job(f"need_tilt80_rotors__position__{pc}_{ac}", "needs", "position_rotors_unbounded", "paper", pc, ac, both, f"{pc}+{ac}"))
+        out.append(Job(f"need_rotors__attitude__{pc}_{ac}", "needs", "attitude_rotors_unbounded", "paper", None, ac, rotors, f"{pc}+{ac}"))
+    for scenario in ("attitude", "attitude_rotational_only", "attitude_rotors_unbounded"):
         e = {"attitude_node": {"ga_stsmc.k1_switch": "e"}}
+        if scenario == "attitude_rotors_unbounded":
+            e = {"position_node": dict(rotors["position_node"]), "attitude_node": {**e["attitude_node"], **rotors["attitude_node"]}}
         out.append(Job(f"need_eswitch__{scenario}__ta_smrc_ga_stsmc", "needs", scenario, "paper", None, "ga_stsmc", e, "ga_stsmc, k1 switch on e"))
     ab = "bounded"
     abl = [

@@ -73,10 +73,9 @@ class AttitudeNode(ControllerNode):
             cfg = LoopConfig.from_trees(None, {**own, **groups})
         except (ParameterError, ValueError) as exc:
             raise StartupError(str(exc)) from None
-        af = nominal_airframe()
-        self.airframe = af
-        self.loop = AttitudeLoop(cfg, af)
-        warm_up(AttitudeLoop, cfg, af)
+        self.loop = AttitudeLoop(cfg, nominal_airframe())
+        af = self.airframe = self.loop.airframe  # with the node's rotor_speed_max
+        warm_up(AttitudeLoop, cfg, nominal_airframe())
         self.failsafe = AttitudeFailsafe(groups["failsafe"], af.mass, af.gravity, af.thrust_coefficient, af.rotor_speed_max)
         self.tilt_max = np.radians(groups["failsafe"]["setpoint_tilt_max_deg"])
         faults = self.scenario.message_faults if self.scenario else []
