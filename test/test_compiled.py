@@ -69,12 +69,22 @@ def test_compiled_equals_python_on_attitude_only_and_section_models(name):
             assert_same(a, b)
 
 
+def test_compiled_equals_python_with_the_rotor_limits_lifted():
+    """The mixer and the thrust limit on the controllers' airframe with ``rotor_speed_max``, and the bounded solver's conditioning."""
+    fast = {"rotor_speed_max": 5000.0}
+    for name, pair in [("position_rotors_unbounded", ("ta_smrc", "ga_stsmc")), ("attitude_rotors_unbounded", (None, "ga_stsmc"))]:
+        cfg = LoopConfig.from_trees({**fast, "controller": pair[0] or "ta_smrc"}, {**fast, "controller": pair[1]})
+        sc = load(name)
+        assert_same(simulate(sc, cfg, duration=2.0, compiled=True), simulate(sc, cfg, duration=2.0, compiled=False))
+
+
 def test_divergence_ends_the_same_tick_with_the_same_status():
     storm = {"name": "storm", "duration": 5.0, "reference": {"kind": "position", "position": [0, 0, 0]}}
     sc = from_dict({**storm, "disturbance": {"acceleration": ["200*sin(t)", 0, 0]}})
     cfg = LoopConfig.from_file("bounded")
     a, b = simulate(sc, cfg, compiled=True), simulate(sc, cfg, compiled=False)
     assert not a.ok and a.status.startswith("diverged at t=")
+    assert a.series["rotor_saturated"].any()  # the mixer's bounded solver flew too
     assert_same(a, b)
     calm = from_dict({**storm, "disturbance": {"acceleration": ["0.1*sin(t)", 0, 0]}})
     for x, y in zip(simulate_batch([calm, sc, calm], cfg, compiled=True), simulate_batch([calm, sc, calm], cfg, compiled=False)):

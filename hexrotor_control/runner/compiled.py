@@ -127,7 +127,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
     gov_on, gov_offset, gov_started, gov_clipped, gov_gains, calc,
     att_code, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains,
     filt_on, filt_x, filt_v, filt_started, filt_coef, filt_ff,
-    mix_m, mix_eff, mix_pinv, w2_min, w2_max,
+    mix_m, mix_eff, mix_pinv, w2_min, w2_max, w2_unit,
     rec_state, rec_ref, rec_force, rec_sp, rec_filt, rec_torque, rec_cmd, rec_sat, rec_asurf, rec_psurf, rec_dhat, rec_gains, rec_flags,
     alive, end_tick, end_code, fail_vec,
 ):  # fmt: skip
@@ -243,7 +243,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
         if single and not alive[0]:
             return False
         flagged = _allocate(mix_pinv, thrust, tau, w2_min, w2_max, w2)
-        saturated = _bounded_rows(mix_m, mix_eff, mix_pinv, thrust, tau, flagged, w2_min, w2_max, w2)
+        saturated = _bounded_rows(mix_m, mix_eff, mix_pinv, thrust, tau, flagged, w2_min, w2_max, w2_unit, w2)
         for b in range(nb):
             for i in range(6):
                 cmd[b, i] = math.sqrt(w2[b, i])
@@ -500,7 +500,7 @@ class _Flight:
     def mixing(self) -> tuple:
         """The mixer's efficiencies and pseudo-inverse now (told of a fault, it has new ones) and its bounds."""
         m = self.mixer
-        return np.ascontiguousarray(m.efficiency, dtype=float).reshape(-1, 6), m._pinv, m.w2_min, m.w2_max
+        return np.ascontiguousarray(m.efficiency, dtype=float).reshape(-1, 6), m._pinv, m.w2_min, m.w2_max, m.w2_unit
 
     def block_inputs(self, k0: int, k1: int, noise: np.ndarray) -> tuple:
         """Ticks ``k0 .. k1 - 1``'s disturbances (half-step grid), odometry noise and references at their position ticks."""
