@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import ast
 import math
+import re
 from collections.abc import Callable, Mapping, Sequence
 from functools import lru_cache
 
@@ -250,8 +251,26 @@ def sample_many(fns: Sequence[VectorFunction], t: np.ndarray, out: np.ndarray, o
         out[:, j] = c
 
 
+_NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
+
+
 def vector(texts: Sequence[str | float], constants: Mapping[str, float], where: str, derivatives: int = 0) -> VectorFunction:
-    """Parse a list of expression strings into a :class:`VectorFunction`."""
+    """Parse a list of expression strings into a :class:`VectorFunction`.
+
+    The same texts with the same values of the constants they name give the same function
+    (parsed once: a campaign's samples share their unvaried expressions, the reference's
+    symbolic derivatives among them).
+    """
+    names = {n for x in texts if isinstance(x, str) for n in _NAME.findall(x)}
+    used = tuple(sorted((k, float(v).hex()) for k, v in constants.items() if k in names))  # hex: -0.0 is not 0.0
+    return _vector(tuple((type(x).__name__, x) for x in texts), used, where, derivatives)
+
+
+@lru_cache(maxsize=4096)
+def _vector(texts: tuple[tuple[str, str | float], ...], constants: tuple[tuple[str, str], ...], where: str, derivatives: int) -> VectorFunction:
+    """:func:`vector` of typed texts (``True`` is not ``1``) and the constants they name (values as ``float.hex``)."""
+    constants = {k: float.fromhex(v) for k, v in constants}
+    texts = [x for _, x in texts]
     exprs = [parse(x, constants, f"{where}[{i}]") for i, x in enumerate(texts)]
     try:
         return VectorFunction(exprs, derivatives)
