@@ -11,6 +11,7 @@ The yaw input is unwrapped against the filter state so a +-pi crossing does not 
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 from scipy.linalg import expm
@@ -49,6 +50,17 @@ PARAMS: tuple[ParamSpec, ...] = (
 )
 
 
+@lru_cache(maxsize=64)
+def _zoh(dt: float, wn: float, zeta: float) -> tuple[float, ...]:
+    """The exact-ZOH step's coefficients (:func:`_filter_step`'s ``coef``) for period ``dt``: one ``expm`` per filter setting, not per filter."""
+    a = np.array([[0.0, 1.0], [-(wn**2), -2 * zeta * wn]])
+    b = np.array([[0.0], [wn**2]])
+    m = np.zeros((3, 3))
+    m[:2, :2], m[:2, 2:] = a * dt, b * dt
+    e = expm(m)
+    return (*(float(x) for x in e[0]), *(float(x) for x in e[1]), wn**2, 2 * zeta * wn)
+
+
 class CommandFilter:
     """Exact-ZOH second-order filter over three axes.
 
@@ -68,12 +80,7 @@ class CommandFilter:
         self.acceleration_feedforward = p["acceleration_feedforward"]
         self.enabled = self.wn > 0
         if self.enabled:
-            a = np.array([[0.0, 1.0], [-(self.wn**2), -2 * self.zeta * self.wn]])
-            b = np.array([[0.0], [self.wn**2]])
-            m = np.zeros((3, 3))
-            m[:2, :2], m[:2, 2:] = a * dt, b * dt
-            e = expm(m)
-            self._coef = np.array([*e[0], *e[1], self.wn**2, 2 * self.zeta * self.wn])
+            self._coef = np.array(_zoh(float(dt), float(self.wn), float(self.zeta)))
         self.reset(None)
 
     def reset(self, value: np.ndarray | None) -> None:

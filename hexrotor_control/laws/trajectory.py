@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -23,6 +24,11 @@ class ScenarioReference:
         """Reference at time ``t`` (s)."""
         p = self._p
         return PositionReference(np.array(p(t, 0)), np.array(p(t, 1)), np.array(p(t, 2)), self._yaw(t, 0)[0], self._yaw(t, 1)[0])
+
+    def rows(self, times: Sequence[float]) -> np.ndarray:
+        """The reference at each of ``times``: (n, 11) rows of position, velocity, acceleration, yaw, yaw rate, as :meth:`__call__` gives them."""
+        p, y = self._p, self._yaw
+        return np.array([[*p(t, 0), *p(t, 1), *p(t, 2), y(t, 0)[0], y(t, 1)[0]] for t in times], dtype=float).reshape(-1, 11)
 
 
 class MinimumJerk:

@@ -26,14 +26,15 @@ KEPT = ("pos_max_x", "pos_max_y", "pos_max_z", "pos_rms_x", "pos_rms_y", "pos_rm
 KEPT += ("att_max_roll_deg", "att_max_pitch_deg", "att_max_yaw_deg", "rotor_saturated_frac", "limit_cycle")
 
 
-def run_chunk(path: str, indices: list[int], batched: bool = True, params: Sequence[str] | None = None) -> list[dict]:
+def run_chunk(path: str, indices: list[int], batched: bool = True, params: Sequence[str] | None = None, compiled: bool | None = None) -> list[dict]:
     """Fly samples ``indices`` of the campaign file ``path`` with every law pair; one row per sample, pair (and preset).
 
     The scenarios are built once for all pairs. Module-level and taking only plain arguments,
     so a process pool, Dask or Ray can call it; ``batched=False`` flies them one at a time
     with :func:`~hexrotor_control.runner.run.simulate` (the reference the batch is checked against).
     ``params``: fly each of these presets (or parameter files) instead of the campaign's
-    ``params``; each row then says which (a ``params`` column).
+    ``params``; each row then says which (a ``params`` column). ``compiled``: the runners' loop
+    (:func:`~hexrotor_control.runner.batch.simulate_batch`; False: the Python loop, the same rows).
     """
     from hexrotor_control.laws.loops import LoopConfig
 
@@ -43,17 +44,17 @@ def run_chunk(path: str, indices: list[int], batched: bool = True, params: Seque
     for preset in params or [camp.spec.params]:
         for pair in camp.spec.pairs:
             cfg = LoopConfig.from_file(preset, *pair)
-            for i, res in zip(indices, fly(scenarios, cfg, batched)):
+            for i, res in zip(indices, fly(scenarios, cfg, batched, compiled)):
                 rows.append(_row(camp, i, pair, res, preset if params else None))
     return rows
 
 
-def fly(scenarios: Sequence[Scenario], config: LoopConfig, batched: bool = True) -> list[RunResult]:
+def fly(scenarios: Sequence[Scenario], config: LoopConfig, batched: bool = True, compiled: bool | None = None) -> list[RunResult]:
     """Fly samples of one base with one configuration: as one batch, or one at a time (``batched=False``)."""
     from hexrotor_control.runner.batch import simulate_batch
     from hexrotor_control.runner.run import simulate
 
-    return simulate_batch(scenarios, config) if batched else [simulate(sc, config) for sc in scenarios]
+    return simulate_batch(scenarios, config, compiled=compiled) if batched else [simulate(sc, config, compiled=compiled) for sc in scenarios]
 
 
 def _row(camp: Campaign, i: int, pair: tuple[str, str], res: RunResult, preset: str | None = None) -> dict:
@@ -84,6 +85,7 @@ def run(
     progress: bool = True,
     address: str | None = None,
     params: Sequence[str] | None = None,
+    compiled: bool | None = None,
 ) -> list[dict]:
     """Every sample of the campaign with every pair; rows sorted by preset, pair and sample.
 
@@ -91,6 +93,7 @@ def run(
     LocalCluster of ``workers``, or the scheduler at ``address``) or ``ray`` (``ray.init``
     with ``workers`` CPUs, or the cluster at ``address``). ``params``: presets to fly side
     by side instead of the campaign's ``params`` (rows then carry a ``params`` column).
+    ``compiled``: as :func:`run_chunk`'s.
     """
     camp = load_campaign(path)
     path = str(camp.path)
@@ -103,14 +106,14 @@ def run(
     rows: list[dict] = []
     if backend == "local" and workers <= 1:
         for idx in jobs:
-            out = run_chunk(path, idx, True, params)
+            out = run_chunk(path, idx, True, params, compiled)
             rows += out
             bar.update(len(out))
     elif backend == "local":
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
         with ProcessPoolExecutor(max_workers=workers) as pool:
-            futures = [pool.submit(run_chunk, path, idx, True, params) for idx in jobs]
+            futures = [pool.submit(run_chunk, path, idx, True, params, compiled) for idx in jobs]
             for f in as_completed(futures):
                 out = f.result()
                 rows += out
@@ -121,7 +124,7 @@ def run(
         cluster = None if address else LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
         try:
             with Client(address or cluster) as client:
-                futures = [client.submit(run_chunk, path, idx, True, params, pure=False) for idx in jobs]
+                futures = [client.submit(run_chunk, path, idx, True, params, compiled, pure=False) for idx in jobs]
                 for f in as_completed(futures):
                     out = f.result()
                     rows += out
@@ -135,7 +138,7 @@ def run(
         ray.init(address=address, num_cpus=None if address else workers, include_dashboard=False, ignore_reinit_error=True)
         try:
             remote = ray.remote(run_chunk)
-            pending = [remote.remote(path, idx, True, params) for idx in jobs]
+            pending = [remote.remote(path, idx, True, params, compiled) for idx in jobs]
             while pending:
                 done, pending = ray.wait(pending, num_returns=1)
                 out = ray.get(done[0])

@@ -514,10 +514,10 @@ class _Flight:
         first = -(-k0 // every)  # the stretch's first position tick, counted in position ticks
         times = [p * every * veh.period for p in range(first, (k1 - 1) // every + 1)]  # as the Python loop's tick * period
         if self.ref_fn is not None:
-            rows = [_ref_row(self.ref_fn(t)) for t in times]
+            refs = self.ref_fn.rows(times)
         else:
-            rows = [_setpoint_row(attitude_setpoint(self.sc0, t, self.af.mass, self.af.gravity)) for t in times]
-        return (dist, j0, *self.faulting, noise, np.ascontiguousarray(veh._std, dtype=float), np.array(rows).reshape(-1, 11), first, *self.held)
+            refs = np.array([_setpoint_row(attitude_setpoint(self.sc0, t, self.af.mass, self.af.gravity)) for t in times]).reshape(-1, 11)
+        return (dist, j0, *self.faulting, noise, np.ascontiguousarray(veh._std, dtype=float), refs, first, *self.held)
 
 
 def _status(code: int, rows: int, vec: np.ndarray, period: float, divergence_error: float, single: bool) -> str:
@@ -537,10 +537,6 @@ def _status(code: int, rows: int, vec: np.ndarray, period: float, divergence_err
             UPSIDE_DOWN: "vehicle upside down",
         }[code]
     return f"diverged at t={k * period:.3f} s: {why}"
-
-
-def _ref_row(r: object) -> list[float]:
-    return [*r.position, *r.velocity, *r.acceleration, r.yaw, r.yaw_rate]
 
 
 def _setpoint_row(sp: object) -> list[float]:

@@ -28,7 +28,7 @@ import time
 from pathlib import Path
 
 from hexrotor_control.tools.bench_graph import bench_foxglove, bench_lockstep, bench_scaling, bench_wall_clock, memory_probe
-from hexrotor_control.tools.bench_measure import bench_batch, bench_core, machine
+from hexrotor_control.tools.bench_measure import bench_batch, bench_campaign, bench_core, bench_whole_run, machine
 from hexrotor_sim.scenarios.schema import ScenarioError
 
 TARGETS = {
@@ -39,6 +39,9 @@ TARGETS = {
     "jitter_p99_us": 1000.0,
     "memory_growth": 0.10,
     "batch_ratio": 20.0,
+    "runner_warm_rtf": 300.0,
+    "run_600_rtf": 150.0,
+    "campaign_vs": 3000.0,
 }
 
 
@@ -100,6 +103,11 @@ def report(m: dict) -> str:
     summary = [
         ("ROS-free helix, proposed pair, 1 ms plant step: >= 50x real time", f"{core['runner_rtf']:.0f}x", core["runner_rtf"] >= TARGETS["runner_rtf"]),
         (
+            "the same in a warm process, the loop compiled end to end: >= 300x real time (issue 20)",
+            f"{core['runner_rtf']:.0f}x ({core['runner_rtf'] / core['runner_python_rtf']:.1f}x the Python loop's {core['runner_python_rtf']:.0f}x)",
+            core["runner_rtf"] >= TARGETS["runner_warm_rtf"],
+        ),
+        (
             "lockstep, one process: >= 50 % of the floor's step rate",
             f"{by['events']['share']:.0%} (EventsExecutor), {by['single']['share']:.0%} (SingleThreadedExecutor)",
             min(by["events"]["share"], by["single"]["share"]) >= TARGETS["single_floor_share"],
@@ -121,6 +129,26 @@ def report(m: dict) -> str:
             abs(growth) <= TARGETS["memory_growth"],
         ),
     ]
+    if "whole_run" in m:
+        wr = m["whole_run"]
+        summary.append(
+            (
+                f"`hexrotor-run` on a {wr['duration']:.0f} s helix, whole process: >= 150x real time (issue 20)",
+                f"{wr['compiled_rtf']:.0f}x ({wr['compiled_rtf'] / wr['python_rtf']:.1f}x `--loop python`'s {wr['python_rtf']:.0f}x)",
+                wr["compiled_rtf"] >= TARGETS["run_600_rtf"],
+            )
+        )
+    if "campaign" in m:
+        cm = m["campaign"]
+        summary.append(
+            (
+                f"shipped campaign on {cm['workers']} workers, scenarios built included: >= 3,000 vehicle-s per wall s (issue 20)",
+                f"{cm['compiled_vs']:,.0f} ({cm['compiled_vs'] / cm['python_vs']:.1f}x the Python loop's {cm['python_vs']:,.0f}; same rows: "
+                + ("yes" if cm["same_rows"] else "**no**")
+                + ")",
+                cm["compiled_vs"] >= TARGETS["campaign_vs"] and cm["same_rows"],
+            )
+        )
     if "batch" in m:
         bt = m["batch"]
         summary.append(
@@ -142,11 +170,14 @@ def report(m: dict) -> str:
         "",
         "| what | wall (s) | plant steps/s | real-time factor |",
         "|---|---|---|---|",
-        f"| runner, closed loop | {core['runner_s']:.3f} | {core['runner_steps_per_s']:,.0f} | {core['runner_rtf']:.0f}x |",
+        f"| runner, closed loop (compiled end to end) | {core['runner_s']:.3f} | {core['runner_steps_per_s']:,.0f} | {core['runner_rtf']:.0f}x |",
+        f"| runner, the Python loop (`compiled=False`) | {core['runner_python_s']:.3f} | {core['runner_python_steps_per_s']:,.0f} | "
+        f"{core['runner_python_rtf']:.0f}x |",
         f"| plant alone | {core['plant_s']:.3f} | {core['plant_steps_per_s']:,.0f} | {core['plant_rtf']:.0f}x |",
         "",
         f"(max x error of that run: {core['pos_max_x']:.4f} m, as in the results.)",
         "",
+        *_whole_run_lines(m),
         "## b, c. Node graph in lockstep, against the floor",
         "",
         "The 10 s helix through sim, trajectory, position and attitude nodes, lockstep. Step rate counts the ticks after the first "
@@ -238,8 +269,45 @@ def report(m: dict) -> str:
             f"| one at a time | {bt['single_vs']:.0f} |",
             f"| batched | {bt['batched_vs']:.0f} ({bt['ratio']:.1f}x) |",
         ]
+    lines += _campaign_lines(m)
     lines += ["", m.get("notes", "").strip(), ""]
     return "\n".join(lines)
+
+
+def _whole_run_lines(m: dict) -> list[str]:
+    """Section a's whole-process runs (:func:`~hexrotor_control.tools.bench_measure.bench_whole_run`)."""
+    if "whole_run" not in m:
+        return []
+    wr = m["whole_run"]
+    return [
+        f"`hexrotor-run --scenario helix --duration {wr['duration']:.0f}` as a whole process (start, imports, the compiled kernels loaded from "
+        "the warm disk cache, the flight, scoring, the table), the compiled loop and `--loop python` alternating, best of 3 and of 2:",
+        "",
+        "| loop | wall (s) | real-time factor |",
+        "|---|---|---|",
+        f"| compiled end to end | {wr['compiled_s']:.2f} | {wr['compiled_rtf']:.0f}x |",
+        f"| Python (`--loop python`) | {wr['python_s']:.2f} | {wr['python_rtf']:.0f}x |",
+        "",
+    ]
+
+
+def _campaign_lines(m: dict) -> list[str]:
+    """Section f's campaign on a process pool (:func:`~hexrotor_control.tools.bench_measure.bench_campaign`)."""
+    if "campaign" not in m:
+        return []
+    cm = m["campaign"]
+    return [
+        "",
+        f"The whole campaign as `hexrotor-campaign helix_uncertainty --workers {cm['workers']}` runs it ({cm['vehicle_s']:,.0f} vehicle-seconds: "
+        "every sample with every pair; the scenarios built in the workers, once for the three pairs): the compiled loop, the Python loop "
+        "(`--loop python`), the compiled loop again (the better of the two). The rows of the three runs are "
+        + ("the same." if cm["same_rows"] else "**not the same**."),
+        "",
+        "| loop | wall (s) | vehicle-seconds per wall second |",
+        "|---|---|---|",
+        f"| compiled end to end | {cm['compiled_s']:.1f} | {cm['compiled_vs']:,.0f} |",
+        f"| Python (`--loop python`) | {cm['python_s']:.1f} | {cm['python_vs']:,.0f} |",
+    ]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -280,6 +348,10 @@ def main(argv: list[str] | None = None) -> int:
         print("f. campaigns", flush=True)
         m["batch"] = bench_batch(200 if a.quick else 1000)
         print(f"  batched {m['batch']['batched_vs']:.0f} vehicle-s/s, one at a time {m['batch']['single_vs']:.0f} ({m['batch']['ratio']:.1f}x)", flush=True)
+        m["campaign"] = bench_campaign(2)
+        print(f"  on 2 workers {m['campaign']['compiled_vs']:.0f} vehicle-s/s, the Python loop {m['campaign']['python_vs']:.0f}", flush=True)
+        m["whole_run"] = bench_whole_run(60.0 if a.quick else 600.0)
+        print(f"  hexrotor-run whole process {m['whole_run']['compiled_rtf']:.0f}x real time, --loop python {m['whole_run']['python_rtf']:.0f}x", flush=True)
         print("e. scaling", flush=True)
         m["scaling"] = bench_scaling(a.domain_id + 20, (10.0, 60.0) if a.quick else (10.0, 60.0, 600.0), (10.0, 60.0) if a.quick else (60.0, 600.0))
     except (RuntimeError, ScenarioError) as exc:

@@ -5,6 +5,8 @@ from __future__ import annotations
 import os
 import platform
 import resource
+import subprocess
+import sys
 import time
 from importlib import metadata
 from pathlib import Path
@@ -95,7 +97,14 @@ def bench_core(repeats: int = 5) -> dict[str, float]:
     res = simulate(sc, cfg)  # warm-up: compiles the kernels (cached on disk after the first run)
     if not res.ok:
         raise RuntimeError(f"helix run failed: {res.status}")
-    runner = best_of(repeats, lambda: simulate(sc, cfg))
+    simulate(sc, cfg, compiled=False)
+    # the compiled loop and the Python loop (compiled=False) alternate, so a slow spell falls on both
+    fast, slow = [], []
+    for i in range(repeats):
+        fast.append(best_of(1, lambda: simulate(sc, cfg)))
+        if i < 3:
+            slow.append(best_of(1, lambda: simulate(sc, cfg, compiled=False)))
+    runner, python = min(fast), min(slow)
 
     def plant_only() -> None:
         veh = SimulatedVehicle(sc, cfg.attitude_rate)
@@ -112,10 +121,68 @@ def bench_core(repeats: int = 5) -> dict[str, float]:
         "runner_rtf": sc.duration / runner,
         "runner_steps_per_s": steps / runner,
         "runner_ticks_per_s": sc.duration * cfg.attitude_rate / runner,
+        "runner_python_s": python,
+        "runner_python_rtf": sc.duration / python,
+        "runner_python_steps_per_s": steps / python,
         "plant_s": plant,
         "plant_rtf": sc.duration / plant,
         "plant_steps_per_s": steps / plant,
         "pos_max_x": res.metrics["pos_max_x"],
+    }
+
+
+def bench_whole_run(duration: float = 600.0, repeats: int = 3) -> dict:
+    """``hexrotor-run`` on the helix flown ``duration`` s, as whole processes (imports, loading the compiled kernels from the disk cache, scoring).
+
+    The compiled loop and the Python one (``--loop python``) alternate; best of ``repeats``
+    (of 2 for the Python loop); a first run warms the disk cache.
+    """
+    exe = str(Path(sys.executable).parent / "hexrotor-run")
+    cmd = [exe, "--scenario", "helix", "--duration", f"{duration:g}"]
+
+    def wall(*extra: str) -> float:
+        t = time.perf_counter()
+        subprocess.run([*cmd, *extra], check=True, capture_output=True)
+        return time.perf_counter() - t
+
+    wall()
+    fast, slow = [], []
+    for i in range(repeats):
+        fast.append(wall())
+        if i < 2:
+            slow.append(wall("--loop", "python"))
+    return {"duration": duration, "compiled_s": min(fast), "python_s": min(slow), "compiled_rtf": duration / min(fast), "python_rtf": duration / min(slow)}
+
+
+def bench_campaign(workers: int = 2) -> dict:
+    """The shipped campaign as ``hexrotor-campaign helix_uncertainty --workers 2`` runs it (:func:`hexrotor_control.runner.campaign.run`).
+
+    Every sample with every pair on a process pool of ``workers``, building the scenarios
+    included; vehicle-seconds per wall second. The compiled loop, the Python loop, the compiled
+    loop again (the best of the two compiled runs); their rows compared (equal: the same results).
+    """
+    from hexrotor_control.runner import campaign as cp
+    from hexrotor_control.runner.campaign_spec import load_campaign
+
+    camp = load_campaign("helix_uncertainty")
+    vs = camp.spec.samples * len(camp.spec.pairs) * camp.scenario(0).duration
+
+    def timed(compiled: bool) -> tuple[float, list[str]]:
+        t = time.perf_counter()
+        rows = cp.run(str(camp.path), workers, "local", False, None, None, compiled)
+        return time.perf_counter() - t, [repr(r) for r in rows]
+
+    a, rows_a = timed(True)
+    p, rows_p = timed(False)
+    b, rows_b = timed(True)
+    return {
+        "workers": workers,
+        "vehicle_s": vs,
+        "compiled_s": min(a, b),
+        "python_s": p,
+        "compiled_vs": vs / min(a, b),
+        "python_vs": vs / p,
+        "same_rows": rows_a == rows_p == rows_b,
     }
 
 

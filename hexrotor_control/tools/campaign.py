@@ -92,12 +92,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--worst", type=int, default=3, help="worst samples per pair written as scenario files")
     ap.add_argument("--params", help="comma-separated presets (or parameter files) flown side by side, e.g. paper,bounded,tuned (default: the campaign's)")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--loop", choices=("compiled", "python"), default="compiled", help="the runners' loop: compiled (default) or from Python (same rows)")
     a = ap.parse_args(argv)
     try:
         camp = load_campaign(a.campaign)
         params = [p.strip() for p in a.params.split(",") if p.strip()] if a.params else None
         t0 = time.monotonic()
-        rows = run(a.campaign, a.workers, a.backend, not a.no_progress, a.address, params)
+        rows = run(a.campaign, a.workers, a.backend, not a.no_progress, a.address, params, a.loop == "compiled")
         wall = time.monotonic() - t0
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -33,6 +33,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument("--dt", type=float, default=1e-3, help="plant step, s (default 1 ms)")
     ap.add_argument("--duration", type=float, help="fly this long instead of the scenario's duration, s (its references and disturbances go on)")
+    ap.add_argument("--loop", choices=("compiled", "python"), default="compiled", help="the loop compiled end to end (default) or from Python (same samples)")
     ap.add_argument("--out", help="write the time series here (.npz)")
     ap.add_argument("--all-metrics", action="store_true", help="print every metric, not the summary")
     a = ap.parse_args(argv)
@@ -40,7 +41,7 @@ def main(argv: list[str] | None = None) -> int:
         scenario, params, _ = scenario_argument(a.scenario, a.params)
         sc = load(scenario)
         cfg = LoopConfig.from_file(params, a.position_controller, a.attitude_controller)
-        res = simulate(sc, cfg, dt=a.dt, duration=a.duration)
+        res = simulate(sc, cfg, dt=a.dt, duration=a.duration, compiled=a.loop == "compiled")
     except (ScenarioError, ValueError, OSError, BagError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
