@@ -110,6 +110,13 @@ def _plant(model, state, rotor, command, efficiency, alloc, phys, dist, h, n, au
 
 
 @njit
+def _put(rec, k, b, row, at):  # noqa: ANN001, ANN202
+    """``rec[k, b, at : at + len(row)] = row``, element by element (a recorder field of tick ``k``, sample ``b``)."""
+    for i in range(row.shape[0]):
+        rec[k, b, at + i] = row[i]
+
+
+@njit
 def _end(b, k, code, alive, end_tick, end_code):  # noqa: ANN001, ANN202
     alive[b] = False
     end_tick[b] = k
@@ -161,6 +168,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
     w2 = np.empty((nb, 6))
     cmd = np.empty((nb, 6))
     pos_surface = np.full((nb, 3), np.nan)
+    zero3 = np.zeros(3)
     attitude_only = pos_code < 0
     rec_ref_on, rec_asurf_on, rec_psurf_on, rec_dhat_on, rec_gains_on = rec_flags[0], rec_flags[1], rec_flags[2], rec_flags[3], rec_flags[4]
     for k in range(k0, k1):
@@ -251,27 +259,27 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                 a_frozen[b] = saturated[b]
         # 4. the recorder's fields
         for b in range(nb):
-            rec_state[k, b] = state[b]
-            rec_sp[k, b] = setpoint[b]
-            rec_filt[k, b] = ed[b]
-            rec_torque[k, b] = tau[b]
-            rec_cmd[k, b] = cmd[b]
+            _put(rec_state, k, b, state[b], 0)
+            _put(rec_sp, k, b, setpoint[b], 0)
+            _put(rec_filt, k, b, ed[b], 0)
+            _put(rec_torque, k, b, tau[b], 0)
+            _put(rec_cmd, k, b, cmd[b], 0)
             rec_sat[k, b] = 1.0 if saturated[b] else 0.0
             if attitude_only:
-                rec_force[k, b] = 0.0
+                _put(rec_force, k, b, zero3, 0)
             else:
-                rec_force[k, b] = force[b]
+                _put(rec_force, k, b, force[b], 0)
                 if rec_ref_on:
-                    rec_ref[k, b] = cur_ref[0:6]
+                    _put(rec_ref, k, b, cur_ref[0:6], 0)
             if rec_asurf_on:
-                rec_asurf[k, b] = att_surface[b]
+                _put(rec_asurf, k, b, att_surface[b], 0)
             if rec_psurf_on:
-                rec_psurf[k, b] = pos_surface[b]
+                _put(rec_psurf, k, b, pos_surface[b], 0)
             if rec_dhat_on:
-                rec_dhat[k, b] = p_state[b]
+                _put(rec_dhat, k, b, p_state[b], 0)
             if rec_gains_on:
-                rec_gains[k, b, 0:3] = a_k1[b]
-                rec_gains[k, b, 3:6] = a_k2[b]
+                _put(rec_gains, k, b, a_k1[b], 0)
+                _put(rec_gains, k, b, a_k2[b], 3)
         # 5. the plant over the tick, then the health check
         for b in range(nb):
             if model == 1:  # the ideal-attitude point mass holds the setpoint
@@ -330,7 +338,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
 
 #: every module whose kernels are compiled into the loop: an edit in one recompiles it
 cache_depends_on(
-    (_position_law, _attitude_law, _plant, _end, fly_block),
+    (_position_law, _attitude_law, _plant, _put, _end, fly_block),
     (attitude_calculation, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc, dynamics, rotation, section_models),
 )
 
