@@ -263,6 +263,10 @@ def score_batch(
     m["tilt_limit_frac"] = nan if no_tilt else tilt_limit_fraction(series["setpoint"], mask)
     m["tilt_limit_all_frac"] = nan if no_tilt else tilt_limit_fraction(series["setpoint"], slice(None))
     m["att_osc_amp_deg"], m["att_osc_freq_hz"] = sustained_oscillation(t, ea, mask)
+    if "setpoint_filtered" in series and "setpoint" in series:  # the runner records the command filter's output; a graph's bag does not
+        lag = np.degrees((series["setpoint_filtered"] - series["setpoint"] + np.pi) % (2 * np.pi) - np.pi)
+        for j, v in enumerate(max_abs(lag, mask).T):
+            m[f"att_lag_max_{AXES_A[j]}_deg"] = v
     sat_after = nan
     if "rotor_saturated" in series:  # the runner knows; a recorded graph does not publish it
         m["rotor_saturated_frac"] = np.mean(series["rotor_saturated"], axis=-1)

@@ -69,6 +69,19 @@ def test_batch_equals_single_runner_sample_by_sample(pair):
         assert statuses == [True, True, True, True, False, True]  # the blind rotor failure flips, as in docs/results.md
 
 
+def test_batch_equals_single_runner_with_the_yaw_rate_feedforward():
+    """``command_filter.rate_feedforward`` (its rate estimate is per sample) on a reference with a yaw step, nominal and noisy."""
+    base = yaml.safe_load((scenario_dir() / "validate" / "hover_steps.yaml").read_text())
+    noisy = {**copy.deepcopy(base), "name": "noisy", "odometry_noise": {"attitude": 0.003, "angular_velocity": 0.01, "seed": 3}}
+    scenarios = [from_dict({**base, "name": "nominal"}), from_dict(noisy)]
+    cfg = LoopConfig.from_file("bounded", "pid", "pid")
+    cfg.attitude_groups["command_filter"]["rate_feedforward"] = (0.0, 0.0, 1.0)
+    for sc, b in zip(scenarios, simulate_batch(scenarios, cfg)):
+        single = simulate(sc, cfg)
+        _compare(single, b)
+        assert single.metrics["att_lag_max_yaw_deg"] < 1.0  # the plain filter lags the 0.8 rad step by about 4 deg
+
+
 def test_batch_of_one_and_attitude_scenario():
     sc = from_dict(yaml.safe_load((scenario_dir() / "attitude.yaml").read_text()))
     cfg = LoopConfig.from_file("bounded")

@@ -170,6 +170,38 @@ def test_command_filter_tracks_and_unwraps_yaw():
     assert abs(v).max() < 1e-6
 
 
+def test_command_filter_rate_feedforward_removes_the_ramp_lag_on_its_axes_only():
+    """A yaw ramp at 0.5 rad/s, a setpoint every 20 ms (5 filter ticks): the plain filter lags by 2 zeta / wn x rate,
+    with ``rate_feedforward`` on yaw the error against the held setpoint is within half a setpoint step; roll and
+    pitch (0) are the plain filter's bit for bit, and the setpoints before the filter starts are not a rate."""
+    wn, rate, period = 30.0, 0.5, 0.02
+    plain = CommandFilter(0.004, {"natural_frequency": wn}, input_period=period)
+    ff = CommandFilter(0.004, {"natural_frequency": wn, "rate_feedforward": [0.0, 0.0, 1.0]}, input_period=period)
+    ff.new_input(np.zeros(3))  # a loop's default setpoint before the first real one: no rate from it
+    lag_plain, lag_ff, rate_ff, acc_plain, acc_ff = [], [], [], [], []
+    for k in range(200):  # 4 s
+        r = np.array([0.1 * np.sin(k * period), -0.2, 0.4 + rate * k * period])
+        ff.new_input(r)
+        for _ in range(5):
+            xp, vp, ap = plain.update(r)
+            xf, vf, af = ff.update(r)
+            if k == 0:
+                np.testing.assert_array_equal(xf, xp)  # the first setpoint: no rate yet
+            np.testing.assert_array_equal(xf[:2], xp[:2])
+            np.testing.assert_array_equal(vf[:2], vp[:2])
+            np.testing.assert_array_equal(af[:2], ap[:2])
+            if k > 50:
+                lag_plain.append(r[2] - xp[2])
+                lag_ff.append(r[2] - xf[2])
+                rate_ff.append(vf[2])
+                acc_plain.append(ap[2])
+                acc_ff.append(af[2])
+    assert abs(np.mean(lag_plain) - 2.0 / wn * rate) < 0.05 * 2.0 / wn * rate  # the plain filter's ramp lag, 2 zeta/wn x rate
+    assert np.abs(lag_ff).max() <= 0.5 * rate * period * 1.05  # within half a setpoint step of the held setpoint
+    assert abs(np.mean(rate_ff) - rate) < 0.01 * rate  # its rate output is the ramp's
+    np.testing.assert_allclose(acc_ff, acc_plain, atol=1e-6)  # on a ramp, once settled, the same acceleration (the staircase's ripple): only the lag differs
+
+
 def test_parameters_refused_with_their_name():
     with pytest.raises(ParameterError, match="ta_smrc.c1"):
         TaSmrc({"c1": [-1.0, 4.0, 5.0]})

@@ -31,6 +31,8 @@ position_node:
 attitude_node:
   command_filter:        # not a law's group: tuned for every pair
     natural_frequency: {range: [10.0, 40.0]}
+    damping: {range: [0.5, 1.0]}                     # below 1 the filter lags less (2 zeta / wn on a ramp) for the same roll-off
+    rate_feedforward: {value: [0.0, 0.0, 1.0]}       # yaw's setpoint is the trajectory's own: its rate fed forward, no lag (docs/controllers.md)
   ga_stsmc:              # settling's adaptation (shtessel2012, docs/controllers.md): k1_min, not k1_init, is the gain in calm flight
     c3: {range: [3.0, 40.0], log: true}
     k1_min: {range: [0.5, 30.0], log: true}

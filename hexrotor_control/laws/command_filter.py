@@ -6,6 +6,16 @@ linear system ``x'' = wn^2 (r - x) - 2 zeta wn x'`` per axis, discretised exactl
 attitude period with the input held (zero-order hold), so it is stable for any step.
 The yaw input is unwrapped against the filter state so a +-pi crossing does not kick it.
 ``natural_frequency = 0`` turns the filter off: the raw setpoint with zero derivatives.
+
+Beyond the paper, ``rate_feedforward`` (per axis, 0-1, default 0 = the filter above) feeds
+the input's rate forward through the damping term, ``x'' = wn^2 (r - x) + 2 zeta wn (f r_dot - x')``
+(a type-2 filter for ``f = 1``: no steady lag on a ramp, where the filter above lags by
+``2 zeta / wn`` times the rate). ``r_dot`` is estimated from consecutive setpoints,
+``(r_k - r_(k-1)) / T`` with ``T`` the setpoint period (:meth:`CommandFilter.new_input`; the
+yaw difference wrapped), held with ``r`` until the next one. Meant for yaw, whose setpoint is
+the trajectory's own (smooth) yaw: the filter's lag on it is pure error
+(``docs/controllers.md``, "The command filter's lag"); roll and pitch setpoints carry the
+position loop's response to odometry noise, which a rate estimate amplifies.
 """
 
 from __future__ import annotations
@@ -22,22 +32,25 @@ _TWO_PI = 2.0 * np.pi
 
 
 @njit
-def _filter_step(r, x, v, coef, out, rate, acc):  # noqa: ANN001, ANN201
+def _filter_step(r, rd, x, v, coef, out, rate, acc):  # noqa: ANN001, ANN201
     """One exact-ZOH step for a batch: ``x``, ``v`` (B, 3) updated in place; outputs written to out/rate/acc.
 
-    ``coef`` = (a00, a01, b0, a10, a11, b1, wn^2, 2 zeta wn). Yaw (column 2) is unwrapped against
-    the state on input and wrapped to [-pi, pi) on output.
+    ``r``, ``rd`` (B, 3): the held input and its fed-forward rate (``f r_dot``; zero: the plain
+    filter, bit for bit). ``coef`` = (a00, a01, b0, a10, a11, b1, wn^2, 2 zeta wn, c0, c1), ``c``
+    the rate input's column. Yaw (column 2) is unwrapped against the state on input and
+    wrapped to [-pi, pi) on output.
     """
     a00, a01, b0, a10, a11, b1, wn2, damp = coef[0], coef[1], coef[2], coef[3], coef[4], coef[5], coef[6], coef[7]
+    c0, c1 = coef[8], coef[9]
     for b in range(r.shape[0]):
         for i in range(3):
-            x0, v0, ri = x[b, i], v[b, i], r[b, i]
+            x0, v0, ri, di = x[b, i], v[b, i], r[b, i], rd[b, i]
             if i == 2:
                 ri = x0 + (ri - x0 + math.pi) % _TWO_PI - math.pi
-            xn = a00 * x0 + a01 * v0 + b0 * ri
-            vn = a10 * x0 + a11 * v0 + b1 * ri
+            xn = a00 * x0 + a01 * v0 + b0 * ri + c0 * di
+            vn = a10 * x0 + a11 * v0 + b1 * ri + c1 * di
             x[b, i], v[b, i] = xn, vn
-            acc[b, i] = wn2 * (ri - xn) - damp * vn
+            acc[b, i] = wn2 * (ri - xn) - damp * vn + damp * di
             rate[b, i] = vn
             out[b, i] = (xn + math.pi) % _TWO_PI - math.pi if i == 2 else xn
 
@@ -46,6 +59,14 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("natural_frequency", 30.0, 0.0, 1e4, "rad/s", "command filter bandwidth wn (0 = off)"),
     ParamSpec("damping", 1.0, 0.1, 10.0, "", "command filter damping ratio zeta"),
     ParamSpec("acceleration_feedforward", 1.0, 0.0, 1.0, "", "fraction of the filter's dd eta_d handed to the law (1 = eq. 31's f as read)"),
+    ParamSpec(
+        "rate_feedforward",
+        (0.0, 0.0, 0.0),
+        0.0,
+        1.0,
+        "",
+        "per axis (roll, pitch, yaw): fraction of the setpoint's rate (from consecutive setpoints) fed forward; 0 = the paper's filter, 1 = no ramp lag",
+    ),
 )
 
 
@@ -58,14 +79,18 @@ class CommandFilter:
         Update period, s.
     params : mapping, optional
         Values for :data:`PARAMS`.
+    input_period : float, optional
+        Period of the setpoints (s), for the ``rate_feedforward`` estimate; default ``dt``.
     """
 
     PARAMS = PARAMS
 
-    def __init__(self, dt: float, params: dict | None = None) -> None:
+    def __init__(self, dt: float, params: dict | None = None, input_period: float | None = None) -> None:
         p = resolve(PARAMS, params, "command_filter")
         self.wn, self.zeta = p["natural_frequency"], p["damping"]
         self.acceleration_feedforward = p["acceleration_feedforward"]
+        self.rate_feedforward = np.array(p["rate_feedforward"], dtype=float)
+        self.input_period = dt if input_period is None else float(input_period)
         self.enabled = self.wn > 0
         if self.enabled:
             a = np.array([[0.0, 1.0], [-(self.wn**2), -2 * self.zeta * self.wn]])
@@ -73,23 +98,47 @@ class CommandFilter:
             m = np.zeros((3, 3))
             m[:2, :2], m[:2, 2:] = a * dt, b * dt
             e = expm(m)
-            self._coef = np.array([*e[0], *e[1], self.wn**2, 2 * self.zeta * self.wn])
+            m[:2, 2:] = np.array([[0.0], [2 * self.zeta * self.wn]]) * dt  # the rate input's column, apart: the plain filter's coefficients stay as they were
+            c = expm(m)[:2, 2]
+            self._coef = np.array([*e[0], *e[1], self.wn**2, 2 * self.zeta * self.wn, *c])
         self.reset(None)
 
     def reset(self, value: np.ndarray | None) -> None:
         """Start at rest at ``value`` (or uninitialised: the first input is taken as is)."""
         self._x = None if value is None else np.array(value, dtype=float)
         self._v = None if value is None else np.zeros_like(self._x)
+        self._last = None
+        self._rd = None
+
+    def new_input(self, r: np.ndarray) -> None:
+        """A new setpoint ``r`` arrived (once per setpoint period): update the fed-forward rate estimate.
+
+        ``f (r - r_previous) / input_period`` per axis (the yaw difference wrapped to [-pi, pi));
+        zero until the filter has started (the setpoints before its first :meth:`update`, such
+        as a loop's default, are not a rate) and where ``rate_feedforward`` is 0.
+        """
+        if not self.rate_feedforward.any():
+            return
+        r = np.array(r, dtype=float)
+        if self._x is None or self._last is None or self._last.shape != r.shape:
+            d = np.zeros_like(r)
+        else:
+            d = r - self._last
+            d[..., 2] = (d[..., 2] + np.pi) % _TWO_PI - np.pi
+        self._last = r
+        self._rd = self.rate_feedforward * d / self.input_period
 
     def update(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Advance one period with input ``r`` (``(3,)`` or ``(B, 3)``); return value, rate and acceleration."""
         r = np.array(r, dtype=float)
         if not self.enabled:
             return r, np.zeros_like(r), np.zeros_like(r)
-        if self._x is None:
-            self.reset(r)
+        if self._x is None:  # start at rest at the first input (the rate estimate starts with the next setpoint)
+            self._x, self._v = r.copy(), np.zeros_like(r)
+        rd = self._rd if self._rd is not None and self._rd.shape == r.shape else np.zeros_like(r)
         out, rate, acc = np.empty_like(r), np.empty_like(r), np.empty_like(r)
-        _filter_step(r.reshape(-1, 3), self._x.reshape(-1, 3), self._v.reshape(-1, 3), self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
+        rows = (r, rd, self._x, self._v)
+        _filter_step(*(a.reshape(-1, 3) for a in rows), self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
         if self.acceleration_feedforward != 1.0:
             acc *= self.acceleration_feedforward
         return out, rate, acc

@@ -178,7 +178,7 @@ class AttitudeLoop:
         self.law = ATTITUDE_CONTROLLERS[name](config.attitude_groups[name], inertia=airframe.inertia, batch=batch)
         self.dt = 1.0 / config.attitude["attitude_rate"]
         self.batch = batch
-        self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"])
+        self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"], input_period=1.0 / config.attitude["position_rate"])
         self.mixer = Mixer(airframe, reallocate=config.attitude["reallocate"], batch=batch)
         shape = 3 if batch is None else (batch, 3)
         hover = airframe.mass * airframe.gravity
@@ -191,6 +191,7 @@ class AttitudeLoop:
         """Latest setpoint from the position loop (held until the next)."""
         self.setpoint = sp
         self._angles = np.array([sp.roll, sp.pitch, sp.yaw]) if self.batch is None else np.stack([sp.roll, sp.pitch, sp.yaw], axis=-1)
+        self.filter.new_input(self._angles)
 
     def step(self, eta: np.ndarray, omega: np.ndarray) -> np.ndarray:
         """One attitude period: six rotor speeds (rad/s), (6,) or (B, 6)."""

@@ -1,6 +1,8 @@
 # Training campaign of hexrotor-tune (docs/tuning.md): what users fly, small enough to fly
-# once per trial. Four references of 8 s (a helix, a figure-eight with a heading swing, a
-# climb with a yaw rate, hover with steps in x, y, z and yaw), 8 samples each, each with its own draws of: start mismatch in
+# once per trial. Five references of 8 s (a helix, a figure-eight with a heading swing, a
+# climb with a yaw rate, hover with steps in x, y, z and yaw, hover with 1 rad yaw steps and a
+# diagonal step), 12 samples each (widened from four references of 8 samples after a first
+# validation: docs/tuning.md), each with its own draws of: start mismatch in
 # position, velocity and attitude; persistent, step and sinusoidal disturbances of up to
 # 2 m/s^2 per axis; the paper's d_w (the helix's or the position scenario's, scaled);
 # mass +-20 %, inertia +-30 % per axis, Ct and Cm +-5 %; odometry noise up to the level of
@@ -10,15 +12,17 @@
 # Run: hexrotor-campaign train --params bounded     (or: hexrotor-tune --all)
 name: train
 description: >-
-  Training campaign of hexrotor-tune: four 8 s references (helix, figure-eight with heading swing,
-  climb with yaw rate, hover with steps in x, y, z and yaw), start mismatch, persistent, step and
+  Training campaign of hexrotor-tune: five 8 s references (helix, figure-eight with heading swing,
+  climb with yaw rate, hover with steps in x, y, z and yaw, hover with 1 rad yaw steps and a diagonal step), 12 samples each,
+  start mismatch, persistent, step and
   sinusoidal disturbances up to 2 m/s^2 per axis, the paper's d_w, mass +-20 %, inertia +-30 %,
   odometry noise, a partial rotor loss in one sample out of three.
 bases:
-  - {scenario: train/helix_fast, samples: 8}
-  - {scenario: train/figure8, samples: 8}
-  - {scenario: train/climb_yaw, samples: 8}
-  - {scenario: train/hover_steps, samples: 8}
+  - {scenario: train/helix_fast, samples: 12}
+  - {scenario: train/figure8, samples: 12}
+  - {scenario: train/climb_yaw, samples: 12}
+  - {scenario: train/hover_steps, samples: 12}
+  - {scenario: train/hover_yaw, samples: 12}
 seed: 1701
 params: bounded
 pairs:
