@@ -102,11 +102,14 @@ def test_objective_counts_divergence_and_caps_each_sample():
     }
     j = tune_objective.objective(calm)
     assert j["position"] == pytest.approx(0.5) and j["attitude"] == pytest.approx(0.5) and j["chatter"] == pytest.approx(tune_objective.TV_WEIGHT)
+    assert j["failures"] == 0.0
     lost = {k: v.copy() for k, v in calm.items()}
     lost["diverged"][:2] = True
     lost["pos_max"][:2] = np.inf
+    lost["att_max_deg"][2] = 5.5  # beyond the success rule's 5 deg: a failure, not a divergence
     bad = tune_objective.objective(lost)
     assert bad["position"] == pytest.approx(tune_objective.CAP) and bad["divergence"] == pytest.approx(0.2 * tune_objective.DIV_WEIGHT)
+    assert bad["failures"] == pytest.approx(0.3 * tune_objective.FAIL_WEIGHT)
     assert np.isfinite(bad["objective"])
 
 

@@ -27,8 +27,10 @@ TV_WEIGHT, TV_SCALE, TV_CAP = 0.25, 2000.0, 50.0
 SAT_WEIGHT = 2.0
 #: Weight of the fraction of samples that diverged.
 DIV_WEIGHT = 5.0
+#: Weight of the fraction of samples that fail the success rule (diverged, or beyond POS_SCALE or ATT_SCALE, the rule's bounds).
+FAIL_WEIGHT = 5.0
 #: The objective's terms, in the order of the docs.
-TERMS = ("position", "attitude", "chatter", "saturation", "divergence")
+TERMS = ("position", "attitude", "chatter", "saturation", "divergence", "failures")
 #: Value of a parameter combination that is not allowed (a constraint, a law that refuses it).
 INFEASIBLE = 1000.0
 
@@ -51,10 +53,11 @@ def objective(errors: Mapping[str, np.ndarray]) -> dict[str, float]:
     """The one objective of every pair (lower is better), with its terms; ``docs/tuning.md`` states it.
 
     ``J = q90(min(e_p / 0.1 m, 20)) + q90(min(e_a / 5 deg, 20)) + 0.25 mean(min(TV / 2000, 50))
-    + 2 mean(saturated) + 5 diverged``, where per sample e_p and e_a are the largest per-axis
+    + 2 mean(saturated) + 5 diverged + 5 failed``, where per sample e_p and e_a are the largest per-axis
     max position and attitude errors after the transient, TV the rotor commands' total
     variation rate and saturated the fraction of the time a rotor is at a limit; a diverged
-    sample counts 20 in both error terms, its TV as the cap (50), saturated 1.
+    sample counts 20 in both error terms, its TV as the cap (50), saturated 1; ``failed`` is the
+    fraction of samples that fail the success rule (diverged, e_p > 0.1 m or e_a > 5 deg).
     """
     div = np.asarray(errors["diverged"], dtype=bool)
     ep = np.where(div, CAP, np.minimum(np.nan_to_num(errors["pos_max"] / POS_SCALE, nan=CAP), CAP))
@@ -66,6 +69,7 @@ def objective(errors: Mapping[str, np.ndarray]) -> dict[str, float]:
         "chatter": TV_WEIGHT * float(np.mean(tv)),
         "saturation": SAT_WEIGHT * float(np.mean(np.nan_to_num(errors["saturated"], nan=1.0))),
         "divergence": DIV_WEIGHT * float(np.mean(div)),
+        "failures": FAIL_WEIGHT * float(np.mean(div | (ep > 1.0) | (ea > 1.0))),  # e / bound > 1: the success rule fails
     }
     return {"objective": sum(terms.values()), **terms}
 
