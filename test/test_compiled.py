@@ -69,6 +69,19 @@ def test_compiled_equals_python_on_attitude_only_and_section_models(name):
             assert_same(a, b)
 
 
+def test_compiled_equals_python_with_the_yaw_rate_feedforward():
+    """``command_filter.rate_feedforward`` (the yaw_feedforward overlay) on a reference that yaws: single and batched, with noise."""
+    cfg = LoopConfig.from_file("settling+yaw_feedforward", "ta_smrc", "ga_stsmc")
+    assert tuple(cfg.attitude_groups["command_filter"]["rate_feedforward"]) == (0.0, 0.0, 1.0)
+    sc = load("validate/hover_steps").model_copy(update={"duration": 6.5})
+    assert_same(simulate(sc, cfg, compiled=True), simulate(sc, cfg, compiled=False))
+    camp = load_campaign("train")
+    first = next(f for name, f, *_ in camp.bases if name == "train/hover_yaw")
+    short = [camp.scenario(first + i).model_copy(update={"duration": 6.5}) for i in range(2)]
+    for a, b in zip(simulate_batch(short, cfg, compiled=True), simulate_batch(short, cfg, compiled=False)):
+        assert_same(a, b)
+
+
 def test_compiled_equals_python_with_the_rotor_limits_lifted():
     """The mixer and the thrust limit on the controllers' airframe with ``rotor_speed_max``, and the bounded solver's conditioning."""
     fast = {"rotor_speed_max": 5000.0}

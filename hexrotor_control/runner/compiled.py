@@ -126,7 +126,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
     pos_code, pf, p_state, p_frozen, ta_gains,
     gov_on, gov_offset, gov_started, gov_clipped, gov_gains, calc,
     att_code, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains,
-    filt_on, filt_x, filt_v, filt_started, filt_coef, filt_ff,
+    filt_on, filt_x, filt_v, filt_started, filt_coef, filt_ff, filt_rff_on, filt_rff, filt_period, filt_last, filt_rd,
     mix_m, mix_eff, mix_pinv, w2_min, w2_max, w2_unit,
     rec_state, rec_ref, rec_force, rec_sp, rec_filt, rec_torque, rec_cmd, rec_sat, rec_asurf, rec_psurf, rec_dhat, rec_gains, rec_flags,
     alive, end_tick, end_code, fail_vec,
@@ -217,6 +217,16 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                     gov_clipped[b] = sat
                 if single and not alive[0]:
                     return False
+            if filt_rff_on:  # a new setpoint: the fed-forward rate estimate (CommandFilter.new_input)
+                for b in range(nb):
+                    for i in range(3):
+                        d = 0.0
+                        if filt_started[0]:
+                            d = setpoint[b, i] - filt_last[b, i]
+                            if i == 2:
+                                d = (d + math.pi) % (2.0 * math.pi) - math.pi
+                        filt_last[b, i] = setpoint[b, i]
+                        filt_rd[b, i] = filt_rff[i] * d / filt_period
         # 3. attitude loop
         for b in range(nb):
             angles[b, 0], angles[b, 1], angles[b, 2] = setpoint[b, 0], setpoint[b, 1], setpoint[b, 2]
@@ -226,7 +236,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                 filt_x[:] = angles
                 filt_v[:] = 0.0
                 filt_started[0] = True
-            _filter_step(angles, filt_x, filt_v, filt_coef, ed, edd, eddd)
+            _filter_step(angles, filt_rd, filt_x, filt_v, filt_coef, ed, edd, eddd)
             if filt_ff != 1.0:
                 for b in range(nb):
                     for i in range(3):
@@ -478,7 +488,9 @@ class _Flight:
         filt = att_loop.filter
         self.attitude = (ATTITUDE_CODES[att_loop.law.name], *(law[k] for k in ("af", "inertia", "a_k1", "a_k2", "a_int", "a_noise", "a_frozen", "ga_gains")))
         filter_state = (np.zeros((n, 3)), np.zeros((n, 3)), np.zeros(1, dtype=bool))  # x, v, started (the first input is taken as is)
-        self.attitude += (bool(filt.enabled), *filter_state, filt._coef if filt.enabled else np.zeros(8), float(filt.acceleration_feedforward))
+        self.attitude += (bool(filt.enabled), *filter_state, filt._coef if filt.enabled else np.zeros(10), float(filt.acceleration_feedforward))
+        rff = np.ascontiguousarray(filt.rate_feedforward, dtype=float)
+        self.attitude += (bool(rff.any()), rff, float(filt.input_period), np.zeros((n, 3)), np.zeros((n, 3)))  # the rate feed-forward: last setpoint, rate
         self.attitude += (np.ascontiguousarray(self.mixer.m, dtype=float),)
         big, live = self.rec.big, set(self.rec.live)
         fields = ("state", "ref", "force", "setpoint", "filtered", "torque", "rotor_cmd", "saturated", "att_surface", "pos_surface", "d_hat")
