@@ -58,6 +58,19 @@ def test_compiled_batch_equals_python_batch(pair, campaign_samples):
         assert_same(a, b)
 
 
+def test_inputs_shared_between_configurations_give_the_same_batches(campaign_samples):
+    """A campaign's pairs fly the same scenarios: the second reuses the first's disturbances, noise and references."""
+    short = [sc.model_copy(update={"duration": 3.0}) for sc in campaign_samples]
+    shared: dict = {}
+    kept = []
+    for pair in PAIRS[:2]:
+        cfg = LoopConfig.from_file("bounded", *pair)
+        for a, b in zip(simulate_batch(short, cfg, shared=shared), simulate_batch(short, cfg)):
+            assert_same(a, b)
+        kept.append(len(shared))
+    assert kept[0] == kept[1] > 1  # the second pair flew the first's stretches
+
+
 @pytest.mark.parametrize("name", ["attitude", "position_point_mass", "attitude_rotational_only"])
 def test_compiled_equals_python_on_attitude_only_and_section_models(name):
     sc = load(name)

@@ -197,7 +197,12 @@ def _same_reference(scenarios: Sequence[Scenario]) -> None:
 
 
 def simulate_batch(
-    scenarios: Sequence[Scenario], config: LoopConfig, dt: float = 1e-3, divergence_error: float = 50.0, compiled: bool | None = None
+    scenarios: Sequence[Scenario],
+    config: LoopConfig,
+    dt: float = 1e-3,
+    divergence_error: float = 50.0,
+    compiled: bool | None = None,
+    shared: dict | None = None,
 ) -> list[RunResult]:
     """Run many scenarios closed-loop at once; one :class:`RunResult` per scenario, as :func:`~hexrotor_control.runner.run.simulate` gives.
 
@@ -215,6 +220,9 @@ def simulate_batch(
         Fly the loop compiled end to end (:func:`hexrotor_control.runner.compiled.fly`, the same
         samples) or tick by tick from Python (False). Default: compiled whenever
         :func:`~hexrotor_control.runner.compiled.supported` says it can.
+    shared : dict, optional
+        The compiled loop's inputs kept for the next configuration flown on the same
+        scenarios (the same list; :func:`~hexrotor_control.runner.compiled.fly`).
     """
     scenarios = list(scenarios)
     if not scenarios:
@@ -226,7 +234,7 @@ def simulate_batch(
     if compiled is None:
         compiled = supported(scenarios, config) is None
     if compiled:
-        recs, rows, status = fly(scenarios, config, dt, divergence_error)
+        recs, rows, status = fly(scenarios, config, dt, divergence_error, shared=shared)
         return _results(scenarios, config, recs, rows, status)
     sc0 = scenarios[0]
     n = len(scenarios)

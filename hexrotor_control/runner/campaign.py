@@ -40,21 +40,25 @@ def run_chunk(path: str, indices: list[int], batched: bool = True, params: Seque
 
     camp = load_campaign(path)
     scenarios = [camp.scenario(i) for i in indices]
+    shared: dict = {}  # the compiled loop's disturbances, noise and references, computed for the first pair, flown by all
     rows = []
     for preset in params or [camp.spec.params]:
         for pair in camp.spec.pairs:
             cfg = LoopConfig.from_file(preset, *pair)
-            for i, res in zip(indices, fly(scenarios, cfg, batched, compiled)):
+            for i, res in zip(indices, fly(scenarios, cfg, batched, compiled, shared)):
                 rows.append(_row(camp, i, pair, res, preset if params else None))
     return rows
 
 
-def fly(scenarios: Sequence[Scenario], config: LoopConfig, batched: bool = True, compiled: bool | None = None) -> list[RunResult]:
-    """Fly samples of one base with one configuration: as one batch, or one at a time (``batched=False``)."""
+def fly(scenarios: Sequence[Scenario], config: LoopConfig, batched: bool = True, compiled: bool | None = None, shared: dict | None = None) -> list[RunResult]:
+    """Fly samples of one base with one configuration: as one batch, or one at a time (``batched=False``).
+
+    ``shared``: :func:`~hexrotor_control.runner.batch.simulate_batch`'s (the inputs kept for the next pair).
+    """
     from hexrotor_control.runner.batch import simulate_batch
     from hexrotor_control.runner.run import simulate
 
-    return simulate_batch(scenarios, config, compiled=compiled) if batched else [simulate(sc, config, compiled=compiled) for sc in scenarios]
+    return simulate_batch(scenarios, config, compiled=compiled, shared=shared) if batched else [simulate(sc, config, compiled=compiled) for sc in scenarios]
 
 
 def _row(camp: Campaign, i: int, pair: tuple[str, str], res: RunResult, preset: str | None = None) -> dict:

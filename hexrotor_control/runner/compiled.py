@@ -56,6 +56,9 @@ POSITION_CODES = {None: -1, "ta_smrc": 0, "smc": 1, "pid": 2}
 ATTITUDE_CODES = {"ga_stsmc": 0, "smc": 1, "pid": 2}
 MODEL_CODES = {RIGID_BODY: 0, POINT_MASS: 1, ROTATIONAL: 2}
 
+#: most bytes of inputs a flight keeps for the next configuration (:meth:`_Flight.block_inputs`): a 10 s batch of 250 takes 0.4 GB
+SHARED_BYTES = 1 << 29
+
 #: why a row of the batch ended early (:data:`END_REASONS`); 0 while it flies
 POSITION_LAW, ATTITUDE_LAW, ROTOR_COMMAND, NOT_FINITE, TOO_FAR, UPSIDE_DOWN = 1, 2, 3, 4, 5, 6
 
@@ -417,12 +420,15 @@ def fly(
     single: bool = False,
     duration: float | None = None,
     block_bytes: int = 1 << 24,
+    shared: dict | None = None,
 ) -> tuple[object, list[int], list[str]]:
     """Fly scenarios of one reference and duration with :func:`fly_block`: the recorder, the ticks each sample flew and its status.
 
     ``single``: the single runner's semantics and messages (one scenario, recorder without a
     batch axis); otherwise the batched runner's. ``block_bytes`` bounds the disturbance
-    samples held at once (a stretch of ticks is at most that many bytes of them).
+    samples held at once (a stretch of ticks is at most that many bytes of them). ``shared``: a
+    dict that keeps each stretch's inputs (disturbances, noise, references) for the next
+    flight of the same scenarios with another configuration (:meth:`_Flight.block_inputs`).
     """
     f = _Flight(list(scenarios), config, dt, divergence_error, single, duration)
     span = max(1, min(4096, block_bytes // (f.n * 9 * 8 * 2 * f.veh.sub)))
@@ -432,7 +438,7 @@ def fly(
         while k0 < f.ticks:
             f.tell_mixer(k0)
             k1 = min(f.ticks, k0 + span, *(f.eff_ticks[:1] or [f.ticks]))
-            going = fly_block(k0, k1, *f.head, *f.block_inputs(k0, k1, noise), *f.position, *f.attitude, *f.mixing(), *f.recording)
+            going = fly_block(k0, k1, *f.head, *f.block_inputs(k0, k1, noise, shared), *f.position, *f.attitude, *f.mixing(), *f.recording)
             k0 = k1
             if not going:
                 break
@@ -467,6 +473,7 @@ class _Flight:
         self.eff_ticks = _efficiency_ticks(scenarios, veh.period)
         self._known: list[list[float] | None] = [None] * n
         self._dists = [(b, d) for b, d in enumerate(veh._dist) if d is not None]
+        self._key = (tuple(map(id, scenarios)), dt, veh.sub, every, self.ticks)  # what the inputs of a stretch depend on
         # the outputs: which rows fly on, where each ended and why
         self.alive = np.ones(n, dtype=bool)
         self.end_tick = np.full(n, self.ticks, dtype=np.int64)
@@ -522,21 +529,33 @@ class _Flight:
         m = self.mixer
         return np.ascontiguousarray(m.efficiency, dtype=float).reshape(-1, 6), m._pinv, m.w2_min, m.w2_max, m.w2_unit
 
-    def block_inputs(self, k0: int, k1: int, noise: np.ndarray) -> tuple:
-        """Ticks ``k0 .. k1 - 1``'s disturbances (half-step grid), odometry noise and references at their position ticks."""
+    def block_inputs(self, k0: int, k1: int, noise: np.ndarray, shared: dict | None = None) -> tuple:
+        """Ticks ``k0 .. k1 - 1``'s disturbances (half-step grid), odometry noise and references at their position ticks.
+
+        ``shared``: these inputs of the same scenarios flown before with the same rates and
+        plant step (another configuration: a campaign's next pair), kept there by stretch.
+        """
         veh, every, n = self.veh, self.every, self.n
         j0 = 2 * k0 * veh.sub
-        dist = np.zeros((n, 9, 2 * (k1 - k0) * veh.sub + 1))  # a sample without disturbances keeps its zeros
-        if self._dists:
-            fill_many([d for _, d in self._dists], j0, dist, [b for b, _ in self._dists])
-        for b in veh._noisy:  # each sample's generator, in its order
-            veh.vehicles[b]._rng.standard_normal(out=noise[b, : k1 - k0])
         first = -(-k0 // every)  # the stretch's first position tick, counted in position ticks
-        times = [p * every * veh.period for p in range(first, (k1 - 1) // every + 1)]  # as the Python loop's tick * period
-        if self.ref_fn is not None:
-            refs = self.ref_fn.rows(times)
+        key = (self._key, k0, k1)
+        if shared is not None and key in shared:
+            dist, noise, refs = shared[key]
         else:
-            refs = np.array([_setpoint_row(attitude_setpoint(self.sc0, t, self.af.mass, self.af.gravity)) for t in times]).reshape(-1, 11)
+            dist = np.zeros((n, 9, 2 * (k1 - k0) * veh.sub + 1))  # a sample without disturbances keeps its zeros
+            if self._dists:
+                fill_many([d for _, d in self._dists], j0, dist, [b for b, _ in self._dists])
+            for b in veh._noisy:  # each sample's generator, in its order
+                veh.vehicles[b]._rng.standard_normal(out=noise[b, : k1 - k0])
+            times = [p * every * veh.period for p in range(first, (k1 - 1) // every + 1)]  # as the Python loop's tick * period
+            if self.ref_fn is not None:
+                refs = self.ref_fn.rows(times)
+            else:
+                refs = np.array([_setpoint_row(attitude_setpoint(self.sc0, t, self.af.mass, self.af.gravity)) for t in times]).reshape(-1, 11)
+            size = dist.nbytes + noise[:, : k1 - k0].nbytes + refs.nbytes
+            if shared is not None and shared.get("bytes", 0) + size <= SHARED_BYTES:
+                shared[key] = (dist, noise[:, : k1 - k0].copy(), refs)
+                shared["bytes"] = shared.get("bytes", 0) + size
         return (dist, j0, *self.faulting, noise, np.ascontiguousarray(veh._std, dtype=float), refs, first, *self.held)
 
 
