@@ -7,6 +7,7 @@ bag. Axis order is x, y, z for position and roll, pitch, yaw for attitude.
 from __future__ import annotations
 
 import math
+from collections.abc import Collection
 
 import numpy as np
 
@@ -209,20 +210,36 @@ def score(
 
 
 def score_batch(
-    series: dict[str, np.ndarray], transient: float, attitude_only: bool, gravity: float = 9.8, inertia: tuple = (0.035, 0.035, 0.06)
+    series: dict[str, np.ndarray],
+    transient: float,
+    attitude_only: bool,
+    gravity: float = 9.8,
+    inertia: tuple = (0.035, 0.035, 0.06),
+    only: Collection[str] | None = None,
 ) -> dict[str, np.ndarray]:
-    """:func:`score` of runs of one time base: ``series["t"]`` is (n,), the others (..., n, ...); each metric an array of the leading shape."""
+    """:func:`score` of runs of one time base: ``series["t"]`` is (n,), the others (..., n, ...); each metric an array of the leading shape.
+
+    ``only``: the metrics wanted (a campaign's few); the groups none of them is in are not
+    computed (the maximum errors and the rotor saturation always are). The same values either way.
+    """
+
+    def want(*keys: str) -> bool:
+        return only is None or any(k in only for k in keys)
+
     t = series["t"]
     m: dict[str, np.ndarray] = {}
     mask = _selection(after(t, transient))
     ea = np.degrees(series["att_error"])
     for j, v in enumerate(max_abs(ea, mask).T):
         m[f"att_max_{AXES_A[j]}_deg"] = v
-    for j, v in enumerate(rms(ea, mask).T):
-        m[f"att_rms_{AXES_A[j]}_deg"] = v
+    if want(*(f"att_rms_{a}_deg" for a in AXES_A)):
+        for j, v in enumerate(rms(ea, mask).T):
+            m[f"att_rms_{AXES_A[j]}_deg"] = v
     r, p = m["att_max_roll_deg"], m["att_max_pitch_deg"]
     m["att_max_deg"] = np.where(p > r, p, r)  # max(roll, pitch) as Python's max orders them
-    if attitude_only:
+    if attitude_only and not want(*(f"att_{k}_{a}_{u}" for k, u in (("rise", "s"), ("settle", "s"), ("overshoot", "pct")) for a in AXES_A)):
+        pass
+    elif attitude_only:
         for j, name in enumerate(AXES_A):
             step = ea[..., j]
             m[f"att_rise_{name}_s"] = rise_time(t, step)
@@ -234,6 +251,8 @@ def score_batch(
             m[f"pos_max_{AXES_P[j]}"] = v
         for j, v in enumerate(rms(ep, mask).T):
             m[f"pos_rms_{AXES_P[j]}"] = v
+    if not attitude_only and want("pos_max_norm", "pos_max_all_norm", *(f"pos_{k}_{a}" for k in ("max_all", "overshoot") for a in AXES_P)):
+        ep = series["pos_error"]
         tail = ep[..., mask, :]
         m["pos_max_norm"] = np.linalg.norm(tail, axis=-1).max(axis=-1) if tail.shape[-2] else np.full(ep.shape[:-2], np.nan)
         for j, v in enumerate(np.abs(ep).max(axis=-2).T):
@@ -244,26 +263,32 @@ def score_batch(
             past = (-np.sign(e0)[..., None, :] * ep).max(axis=-2)  # how far the error went past zero, against its start
         for j, v in enumerate(np.where(np.abs(e0) > 1e-6, np.maximum(past, 0.0), np.nan).T):
             m[f"pos_overshoot_{AXES_P[j]}"] = v
+    if not attitude_only and want(*(f"pos_{k}_{a}_s" for k in ("rise", "settle") for a in AXES_P)):
+        ep = series["pos_error"]
         for j, name in enumerate(AXES_P):
             m[f"pos_rise_{name}_s"] = rise_time(t, ep[..., j])
             m[f"pos_settle_{name}_s"] = settling_time(t, ep[..., j], 0.05)
+    if not attitude_only and want(*(f"pos_input_peak_{a}{s}" for a in AXES_P for s in ("", "_t"))):
         acc = series["force"] - np.array([0.0, 0.0, gravity])
         pk, tp = peak(t, acc)
         for j, name in enumerate(AXES_P):
             m[f"pos_input_peak_{name}"] = pk[..., j]
             m[f"pos_input_peak_{name}_t"] = tp[..., j]
-    ang = series["torque"] / np.asarray(inertia)
-    pk, tp = peak(t, ang)
-    for j, name in enumerate(AXES_A):
-        m[f"att_input_peak_{name}"] = pk[..., j]
-        m[f"att_input_peak_{name}_t"] = tp[..., j]
-    m["rotor_tv_rate"] = total_variation_rate(t, series["rotor_cmd"])
+    if want(*(f"att_input_peak_{a}{s}" for a in AXES_A for s in ("", "_t"))):
+        ang = series["torque"] / np.asarray(inertia)
+        pk, tp = peak(t, ang)
+        for j, name in enumerate(AXES_A):
+            m[f"att_input_peak_{name}"] = pk[..., j]
+            m[f"att_input_peak_{name}_t"] = tp[..., j]
+    if want("rotor_tv_rate"):
+        m["rotor_tv_rate"] = total_variation_rate(t, series["rotor_cmd"])
     nan = np.full(ea.shape[:-2], np.nan)
     no_tilt = attitude_only or "setpoint" not in series
     m["tilt_limit_frac"] = nan if no_tilt else tilt_limit_fraction(series["setpoint"], mask)
-    m["tilt_limit_all_frac"] = nan if no_tilt else tilt_limit_fraction(series["setpoint"], slice(None))
+    if want("tilt_limit_all_frac"):
+        m["tilt_limit_all_frac"] = nan if no_tilt else tilt_limit_fraction(series["setpoint"], slice(None))
     m["att_osc_amp_deg"], m["att_osc_freq_hz"] = sustained_oscillation(t, ea, mask)
-    if "setpoint_filtered" in series and "setpoint" in series:  # the runner records the command filter's output; a graph's bag does not
+    if "setpoint_filtered" in series and "setpoint" in series and want(*(f"att_lag_max_{a}_deg" for a in AXES_A)):  # a graph's bag has no filter output
         lag = np.degrees((series["setpoint_filtered"] - series["setpoint"] + np.pi) % (2 * np.pi) - np.pi)
         for j, v in enumerate(max_abs(lag, mask).T):
             m[f"att_lag_max_{AXES_A[j]}_deg"] = v
@@ -277,7 +302,7 @@ def score_batch(
     else:
         onsets = nan
     m["limit_cycle"] = limit_cycle(m["tilt_limit_frac"], sat_after, m["att_osc_amp_deg"], onsets).astype(float)
-    if "k1" in series:
+    if "k1" in series and want(*(f"k{i}_final_{a}" for i in (1, 2) for a in AXES_A), *(f"k1_stop_{a}_s" for a in AXES_A), "k_growth_pct"):
         stop = last_growth_time(t, series["k1"])
         for j, name in enumerate(AXES_A):
             m[f"k1_final_{name}"] = series["k1"][..., -1, j]

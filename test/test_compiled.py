@@ -71,6 +71,17 @@ def test_inputs_shared_between_configurations_give_the_same_batches(campaign_sam
     assert kept[0] == kept[1] > 1  # the second pair flew the first's stretches
 
 
+def test_a_campaigns_few_metrics_are_the_full_scorings():
+    from hexrotor_control.runner.campaign import KEPT
+
+    sc = load("helix").model_copy(update={"duration": 3.0})
+    for pair in PAIRS:
+        cfg = LoopConfig.from_file("bounded", *pair)
+        few, every = simulate_batch([sc, sc], cfg, metrics=KEPT)[0].metrics, simulate_batch([sc, sc], cfg)[0].metrics
+        assert set(KEPT) <= set(few) < set(every)
+        assert all(few[k] == every[k] or (math.isnan(few[k]) and math.isnan(every[k])) for k in few)
+
+
 @pytest.mark.parametrize("name", ["attitude", "position_point_mass", "attitude_rotational_only"])
 def test_compiled_equals_python_on_attitude_only_and_section_models(name):
     sc = load(name)

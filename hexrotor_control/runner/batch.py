@@ -19,7 +19,7 @@ with its NaNs, and is ignored).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 
 import numpy as np
 
@@ -203,6 +203,7 @@ def simulate_batch(
     divergence_error: float = 50.0,
     compiled: bool | None = None,
     shared: dict | None = None,
+    metrics: Collection[str] | None = None,
 ) -> list[RunResult]:
     """Run many scenarios closed-loop at once; one :class:`RunResult` per scenario, as :func:`~hexrotor_control.runner.run.simulate` gives.
 
@@ -223,6 +224,8 @@ def simulate_batch(
     shared : dict, optional
         The compiled loop's inputs kept for the next configuration flown on the same
         scenarios (the same list; :func:`~hexrotor_control.runner.compiled.fly`).
+    metrics : collection of str, optional
+        The metrics wanted (a campaign's): the others may be left out of each result's (all by default).
     """
     scenarios = list(scenarios)
     if not scenarios:
@@ -235,7 +238,7 @@ def simulate_batch(
         compiled = supported(scenarios, config) is None
     if compiled:
         recs, rows, status = fly(scenarios, config, dt, divergence_error, shared=shared)
-        return _results(scenarios, config, recs, rows, status)
+        return _results(scenarios, config, recs, rows, status, metrics)
     sc0 = scenarios[0]
     n = len(scenarios)
     af = nominal_airframe()
@@ -297,19 +300,21 @@ def simulate_batch(
             for b, reason in veh.health(None if ref is None else ref.position[0]).items():
                 if alive[b]:
                     finish(b, k + 1, reason, t)
-    return _results(scenarios, config, recs, list(rows), status)
+    return _results(scenarios, config, recs, list(rows), status, metrics)
 
 
-def _results(scenarios: Sequence[Scenario], config: LoopConfig, recs: Recorder, rows: Sequence[int], status: Sequence[str]) -> list[RunResult]:
+def _results(
+    scenarios: Sequence[Scenario], config: LoopConfig, recs: Recorder, rows: Sequence[int], status: Sequence[str], only: Collection[str] | None = None
+) -> list[RunResult]:
     """One :class:`RunResult` per sample from the batch's recorder: its first ``rows[b]`` ticks, scored."""
     results = []
     ticks = recs.big["state"].shape[0]
     full = [b for b in range(len(scenarios)) if rows[b] == ticks]  # scored together; a sample that ended early, on its own rows
     with np.errstate(all="ignore"):  # rows past a finished sample's end are not read
-        scored = score_series_batch(recs.derived(), scenarios, full) if full else {}
+        scored = score_series_batch(recs.derived(), scenarios, full, only) if full else {}
     for b, sc in enumerate(scenarios):
         series = recs.series(b, rows[b])
         res = RunResult(sc.name, config.position["controller"], config.attitude["controller"], status[b], series)
-        res.metrics = scored[b] if b in scored else score_series(series, sc)
+        res.metrics = scored[b] if b in scored else score_series(series, sc, only)
         results.append(res)
     return results

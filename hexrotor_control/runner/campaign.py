@@ -45,20 +45,30 @@ def run_chunk(path: str, indices: list[int], batched: bool = True, params: Seque
     for preset in params or [camp.spec.params]:
         for pair in camp.spec.pairs:
             cfg = LoopConfig.from_file(preset, *pair)
-            for i, res in zip(indices, fly(scenarios, cfg, batched, compiled, shared)):
+            for i, res in zip(indices, fly(scenarios, cfg, batched, compiled, shared, KEPT)):  # a row keeps KEPT only
                 rows.append(_row(camp, i, pair, res, preset if params else None))
     return rows
 
 
-def fly(scenarios: Sequence[Scenario], config: LoopConfig, batched: bool = True, compiled: bool | None = None, shared: dict | None = None) -> list[RunResult]:
+def fly(
+    scenarios: Sequence[Scenario],
+    config: LoopConfig,
+    batched: bool = True,
+    compiled: bool | None = None,
+    shared: dict | None = None,
+    metrics: Sequence[str] | None = None,
+) -> list[RunResult]:
     """Fly samples of one base with one configuration: as one batch, or one at a time (``batched=False``).
 
-    ``shared``: :func:`~hexrotor_control.runner.batch.simulate_batch`'s (the inputs kept for the next pair).
+    ``shared``, ``metrics``: :func:`~hexrotor_control.runner.batch.simulate_batch`'s (the inputs kept for the next
+    pair; the metrics wanted, all by default).
     """
     from hexrotor_control.runner.batch import simulate_batch
     from hexrotor_control.runner.run import simulate
 
-    return simulate_batch(scenarios, config, compiled=compiled, shared=shared) if batched else [simulate(sc, config, compiled=compiled) for sc in scenarios]
+    if batched:
+        return simulate_batch(scenarios, config, compiled=compiled, shared=shared, metrics=metrics)
+    return [simulate(sc, config, compiled=compiled) for sc in scenarios]
 
 
 def _row(camp: Campaign, i: int, pair: tuple[str, str], res: RunResult, preset: str | None = None) -> dict:

@@ -22,7 +22,7 @@ Usage::
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -68,16 +68,22 @@ def attitude_command(sp: AttitudeSetpoint) -> tuple[tuple[float, float, float, f
     return euler_to_quat(float(sp.roll), float(sp.pitch), float(sp.yaw)), float(sp.thrust)
 
 
-def score_series(series: dict[str, np.ndarray], sc: Scenario) -> dict[str, float]:
-    """Metrics of a run's series under its scenario's settings, with the nominal airframe (empty if too short)."""
-    return score_series_batch({k: (v if k == "t" else v[None]) for k, v in series.items()}, [sc])[0]
+def score_series(series: dict[str, np.ndarray], sc: Scenario, only: Collection[str] | None = None) -> dict[str, float]:
+    """Metrics of a run's series under its scenario's settings, with the nominal airframe (empty if too short).
+
+    ``only``: the metrics wanted (:func:`~hexrotor_sim.metrics.score_batch`; all by default).
+    """
+    return score_series_batch({k: (v if k == "t" else v[None]) for k, v in series.items()}, [sc], only=only)[0]
 
 
-def score_series_batch(series: dict[str, np.ndarray], scenarios: Sequence[Scenario], samples: Sequence[int] | None = None) -> dict[int, dict[str, float]]:
+def score_series_batch(
+    series: dict[str, np.ndarray], scenarios: Sequence[Scenario], samples: Sequence[int] | None = None, only: Collection[str] | None = None
+) -> dict[int, dict[str, float]]:
     """:func:`score_series` of runs of one time base at once: ``series["t"]`` is (n,), the others (B, n, ...).
 
     Scores the batch rows ``samples`` (all by default), row ``b`` under ``scenarios[b]``;
     returns their metrics by row. Rows with the same metric settings are scored together.
+    ``only``: the metrics wanted (:func:`~hexrotor_sim.metrics.score_batch`; all by default).
     """
     samples = list(range(len(scenarios))) if samples is None else list(samples)
     if len(series["t"]) < 2:
@@ -90,7 +96,7 @@ def score_series_batch(series: dict[str, np.ndarray], scenarios: Sequence[Scenar
     for (transient, attitude_only), rows in groups.items():
         everyone = rows == list(range(series["att_error"].shape[0]))  # every row, in order
         part = series if everyone else {k: (v if k == "t" else v[rows]) for k, v in series.items()}  # a copy of those rows
-        m = mt.score_batch(part, transient, attitude_only, af.gravity, af.inertia)
+        m = mt.score_batch(part, transient, attitude_only, af.gravity, af.inertia, only)
         for i, b in enumerate(rows):
             out[b] = {k: float(v[i]) for k, v in m.items()}
     return out
