@@ -61,3 +61,18 @@ def test_floor_sends_the_graphs_messages_per_tick(ros_context, domain_id):
     ff, gf = bench.step_figures(floor, 250.0), bench.step_figures(graph, 250.0)
     assert ff["ticks"] == 300 and gf["ticks"] == 2500
     assert 0 < gf["p50_us"] <= gf["p99_us"] <= gf["max_us"] and ff["steps_per_s"] > 0
+
+
+def test_the_runner_rows_of_the_report_state_the_targets_and_the_ratios():
+    from hexrotor_control.tools.bench import _campaign_lines, _whole_run_lines, runner_summary
+
+    m = {
+        "core": {"runner_rtf": 600.0, "runner_python_rtf": 100.0},
+        "whole_run": {"duration": 600.0, "compiled_s": 3.0, "python_s": 9.0, "compiled_rtf": 200.0, "python_rtf": 66.7},
+        "campaign": {"workers": 2, "vehicle_s": 30000.0, "compiled_s": 15.0, "python_s": 30.0, "compiled_vs": 2000.0, "python_vs": 1000.0, "same_rows": True},
+    }
+    rows = runner_summary(m)
+    assert [ok for _, _, ok in rows] == [True, True, False]  # 600x >= 300x, 200x >= 150x, 2,000 < 3,000
+    assert "6.0x the Python loop's 100x" in rows[0][1] and "same rows: yes" in rows[2][1]
+    assert "| compiled end to end | 3.00 | 200x |" in _whole_run_lines(m)
+    assert "| Python (`--loop python`) | 30.0 | 1,000 |" in _campaign_lines(m)

@@ -103,11 +103,6 @@ def report(m: dict) -> str:
     summary = [
         ("ROS-free helix, proposed pair, 1 ms plant step: >= 50x real time", f"{core['runner_rtf']:.0f}x", core["runner_rtf"] >= TARGETS["runner_rtf"]),
         (
-            "the same in a warm process, the loop compiled end to end: >= 300x real time (issue 20)",
-            f"{core['runner_rtf']:.0f}x ({core['runner_rtf'] / core['runner_python_rtf']:.1f}x the Python loop's {core['runner_python_rtf']:.0f}x)",
-            core["runner_rtf"] >= TARGETS["runner_warm_rtf"],
-        ),
-        (
             "lockstep, one process: >= 50 % of the floor's step rate",
             f"{by['events']['share']:.0%} (EventsExecutor), {by['single']['share']:.0%} (SingleThreadedExecutor)",
             min(by["events"]["share"], by["single"]["share"]) >= TARGETS["single_floor_share"],
@@ -129,26 +124,7 @@ def report(m: dict) -> str:
             abs(growth) <= TARGETS["memory_growth"],
         ),
     ]
-    if "whole_run" in m:
-        wr = m["whole_run"]
-        summary.append(
-            (
-                f"`hexrotor-run` on a {wr['duration']:.0f} s helix, whole process: >= 150x real time (issue 20)",
-                f"{wr['compiled_rtf']:.0f}x ({wr['compiled_rtf'] / wr['python_rtf']:.1f}x `--loop python`'s {wr['python_rtf']:.0f}x)",
-                wr["compiled_rtf"] >= TARGETS["run_600_rtf"],
-            )
-        )
-    if "campaign" in m:
-        cm = m["campaign"]
-        summary.append(
-            (
-                f"shipped campaign on {cm['workers']} workers, scenarios built included: >= 3,000 vehicle-s per wall s (issue 20)",
-                f"{cm['compiled_vs']:,.0f} ({cm['compiled_vs'] / cm['python_vs']:.1f}x the Python loop's {cm['python_vs']:,.0f}; same rows: "
-                + ("yes" if cm["same_rows"] else "**no**")
-                + ")",
-                cm["compiled_vs"] >= TARGETS["campaign_vs"] and cm["same_rows"],
-            )
-        )
+    summary[1:1] = runner_summary(m)
     if "batch" in m:
         bt = m["batch"]
         summary.append(
@@ -272,6 +248,38 @@ def report(m: dict) -> str:
     lines += _campaign_lines(m)
     lines += ["", m.get("notes", "").strip(), ""]
     return "\n".join(lines)
+
+
+def runner_summary(m: dict) -> list[tuple[str, str, bool]]:
+    """Issue 20's rows of the summary: the compiled loop against the Python loop, warm, as a whole ``hexrotor-run`` and a campaign on 2 workers."""
+    core = m["core"]
+    rows = [
+        (
+            "the same in a warm process, the loop compiled end to end: >= 300x real time (issue 20)",
+            f"{core['runner_rtf']:.0f}x ({core['runner_rtf'] / core['runner_python_rtf']:.1f}x the Python loop's {core['runner_python_rtf']:.0f}x)",
+            core["runner_rtf"] >= TARGETS["runner_warm_rtf"],
+        )
+    ]
+    if "whole_run" in m:
+        wr = m["whole_run"]
+        rows.append(
+            (
+                f"`hexrotor-run` on a {wr['duration']:.0f} s helix, whole process: >= 150x real time (issue 20)",
+                f"{wr['compiled_rtf']:.0f}x ({wr['compiled_rtf'] / wr['python_rtf']:.1f}x `--loop python`'s {wr['python_rtf']:.0f}x)",
+                wr["compiled_rtf"] >= TARGETS["run_600_rtf"],
+            )
+        )
+    if "campaign" in m:
+        cm = m["campaign"]
+        same = "yes" if cm["same_rows"] else "**no**"
+        rows.append(
+            (
+                f"shipped campaign on {cm['workers']} workers, scenarios built included: >= 3,000 vehicle-s per wall s (issue 20)",
+                f"{cm['compiled_vs']:,.0f} ({cm['compiled_vs'] / cm['python_vs']:.1f}x the Python loop's {cm['python_vs']:,.0f}; same rows: {same})",
+                cm["compiled_vs"] >= TARGETS["campaign_vs"] and cm["same_rows"],
+            )
+        )
+    return rows
 
 
 def _whole_run_lines(m: dict) -> list[str]:
