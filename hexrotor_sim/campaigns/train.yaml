@@ -7,7 +7,7 @@
 # 2 m/s^2 per axis; the paper's d_w (the helix's or the position scenario's, scaled);
 # mass +-20 %, inertia +-30 % per axis, Ct and Cm +-5 %; odometry noise up to the level of
 # robustness/helix_noise; a partial loss of one rotor (not told to the mixer) in one sample
-# out of three. The validation campaign (validate.yaml) has other references and another
+# out of three; a rotor lag of 0-30 ms. The validation campaign (validate.yaml) has other references and another
 # seed, and is never flown by the tuner.
 # Run: hexrotor-campaign train --params bounded     (or: hexrotor-tune --all)
 name: train
@@ -16,7 +16,7 @@ description: >-
   climb with yaw rate, hover with steps in x, y, z and yaw, hover with 1 rad yaw steps and a diagonal step), 12 samples each,
   start mismatch, persistent, step and
   sinusoidal disturbances up to 2 m/s^2 per axis, the paper's d_w, mass +-20 %, inertia +-30 %,
-  odometry noise, a partial rotor loss in one sample out of three.
+  odometry noise, a partial rotor loss in one sample out of three, a rotor lag of 0-30 ms.
 bases:
   - {scenario: train/helix_fast, samples: 12}
   - {scenario: train/figure8, samples: 12}
@@ -77,4 +77,6 @@ vary:
   odometry_noise.attitude: {uniform: [0.0, 0.0035]}
   odometry_noise.angular_velocity: {uniform: [0.0, 0.01]}
   faults: {choice: [[], [], [], [], [{rotor: 1, time: 4.0, efficiency: 0.6}], [{rotor: 4, time: 5.0, efficiency: 0.7}]]}
+  # rotor lag (s; the nominal airframe's rotors have none): only here, not in validate.yaml (added with the widening, docs/tuning.md)
+  vehicle.motor_time_constant: {uniform: [0.0, 0.03]}
 batch_size: 250

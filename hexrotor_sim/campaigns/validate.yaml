@@ -20,7 +20,7 @@ pairs:
   - [smc, smc]
   - [pid, pid]
 success: {pos_max: 0.1, att_max_deg: 5.0}
-# the training campaign's uncertainty, word for word (another seed draws other samples)
+# the training campaign's uncertainty, word for word but for the training's rotor lag (another seed draws other samples)
 set:
   # d_v (m/s^2, world): persistent (d*) + a step at ts (s*) + the paper's helix sinusoids scaled by kv; <= 2 m/s^2 per axis
   constants.kv: 1.0

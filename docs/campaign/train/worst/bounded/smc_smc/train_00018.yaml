@@ -1,9 +1,9 @@
 name: train_00018
-description: sample 18 of campaign train (seed 1701), base train/climb_yaw
+description: sample 18 of campaign train (seed 1701), base train/figure8
 duration: 8.0
 constants:
-  vz: 0.6
-  wy: 0.4
+  A: 1.5
+  w: 0.6
   kv: 1.1878859026825295
   fv: 0.8734857818453556
   kw: 0.7020199076096122
@@ -18,10 +18,10 @@ constants:
 reference:
   kind: position
   position:
-  - 0.5*(1 - cos(0.5*t))
+  - A*sin(w*t)
+  - A*sin(2*w*t)/2
   - 0
-  - vz*t
-  yaw: wy*t
+  yaw: 0.6*sin(w*t)
 metrics:
   transient: 2.0
 disturbance:
@@ -54,10 +54,11 @@ vehicle:
   - 1.1258756400129672
   thrust_coefficient_scale: 1.0413619367036218
   moment_coefficient_scale: 1.0372365858729549
+  motor_time_constant: 0.0026036521615035967
 odometry_noise:
   position: 0.008107896377683768
   velocity: 0.015757586135631003
   attitude: 0.0006084665510070343
   angular_velocity: 0.008766134204462938
-  seed: 1704935004
+  seed: 1554656202
 faults: []

@@ -55,10 +55,11 @@ vehicle:
   - 1.2090538594645586
   thrust_coefficient_scale: 1.0436052016027815
   moment_coefficient_scale: 1.027001846099416
+  motor_time_constant: 0.017604084050479488
 odometry_noise:
   position: 0.0021833047936097596
   velocity: 0.019520729463840755
   attitude: 0.0015401460967063543
   angular_velocity: 0.00813727083754704
-  seed: 919453941
+  seed: 1712115785
 faults: []

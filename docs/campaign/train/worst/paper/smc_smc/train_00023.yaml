@@ -1,9 +1,9 @@
 name: train_00023
-description: sample 23 of campaign train (seed 1701), base train/climb_yaw
+description: sample 23 of campaign train (seed 1701), base train/figure8
 duration: 8.0
 constants:
-  vz: 0.6
-  wy: 0.4
+  A: 1.5
+  w: 0.6
   kv: 1.1719809531935186
   fv: 1.0315699710662172
   kw: 1.0130315993294565
@@ -18,10 +18,10 @@ constants:
 reference:
   kind: position
   position:
-  - 0.5*(1 - cos(0.5*t))
+  - A*sin(w*t)
+  - A*sin(2*w*t)/2
   - 0
-  - vz*t
-  yaw: wy*t
+  yaw: 0.6*sin(w*t)
 metrics:
   transient: 2.0
 disturbance:
@@ -54,12 +54,13 @@ vehicle:
   - 1.2297352294199113
   thrust_coefficient_scale: 1.013092518571654
   moment_coefficient_scale: 0.992197610904795
+  motor_time_constant: 0.01752654088102421
 odometry_noise:
   position: 0.0013819560457442493
   velocity: 0.0141176392085323
   attitude: 0.0033108145757092767
   angular_velocity: 0.0057125430260383326
-  seed: 1861583809
+  seed: 1230986056
 faults:
 - rotor: 4
   time: 5.0

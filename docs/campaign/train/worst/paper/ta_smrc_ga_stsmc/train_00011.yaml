@@ -1,9 +1,10 @@
 name: train_00011
-description: sample 11 of campaign train (seed 1701), base train/figure8
+description: sample 11 of campaign train (seed 1701), base train/helix_fast
 duration: 8.0
 constants:
-  A: 1.5
-  w: 0.6
+  r: 1.5
+  w: 0.7
+  h: 0.3
   kv: 0.9339887376716912
   fv: 1.0255202386630171
   kw: 0.10835578405785999
@@ -18,10 +19,10 @@ constants:
 reference:
   kind: position
   position:
-  - A*sin(w*t)
-  - A*sin(2*w*t)/2
-  - 0
-  yaw: 0.6*sin(w*t)
+  - r*sin(w*t)
+  - r*(1 - cos(w*t))
+  - h*t
+  yaw: 0
 metrics:
   transient: 2.0
 disturbance:
@@ -54,12 +55,13 @@ vehicle:
   - 1.1385911809226792
   thrust_coefficient_scale: 0.9540817670283949
   moment_coefficient_scale: 0.9821716022086223
+  motor_time_constant: 0.011310963499900937
 odometry_noise:
   position: 0.0037840017849327468
   velocity: 0.011278868136338499
   attitude: 0.0031820573366939478
   angular_velocity: 0.009258893425571442
-  seed: 1311699101
+  seed: 1909979593
 faults:
 - rotor: 1
   time: 4.0

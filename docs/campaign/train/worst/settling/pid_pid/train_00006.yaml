@@ -55,12 +55,13 @@ vehicle:
   - 1.2687276623324883
   thrust_coefficient_scale: 1.0408980827394674
   moment_coefficient_scale: 0.9569276523448669
+  motor_time_constant: 0.023113066285694685
 odometry_noise:
   position: 0.008663881197753269
   velocity: 0.007257891658368598
   attitude: 0.001914839224010316
   angular_velocity: 0.008470172326481666
-  seed: 525337136
+  seed: 1575195011
 faults:
 - rotor: 4
   time: 5.0

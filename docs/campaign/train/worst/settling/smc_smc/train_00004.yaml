@@ -55,12 +55,13 @@ vehicle:
   - 0.8605572263958068
   thrust_coefficient_scale: 1.035002426831597
   moment_coefficient_scale: 1.0313193920213748
+  motor_time_constant: 0.02396338197480308
 odometry_noise:
   position: 0.0017037929562616371
   velocity: 0.0019989893023700423
   attitude: 0.0002898526066687893
   angular_velocity: 0.006590297605548269
-  seed: 238739388
+  seed: 43274430
 faults:
 - rotor: 1
   time: 4.0

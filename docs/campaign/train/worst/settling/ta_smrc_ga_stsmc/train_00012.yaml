@@ -54,10 +54,11 @@ vehicle:
   - 1.0755068658806803
   thrust_coefficient_scale: 0.9754692973852266
   moment_coefficient_scale: 0.9972992721937717
+  motor_time_constant: 0.02824053116143594
 odometry_noise:
   position: 0.009366549805713144
   velocity: 0.01638243364511669
   attitude: 0.0003653504747790339
   angular_velocity: 0.0029728690401672154
-  seed: 718424640
+  seed: 765690932
 faults: []

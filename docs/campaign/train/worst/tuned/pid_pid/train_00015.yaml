@@ -54,10 +54,11 @@ vehicle:
   - 1.1695538175114328
   thrust_coefficient_scale: 1.021378324862716
   moment_coefficient_scale: 0.9717283709993922
+  motor_time_constant: 0.004763345296808431
 odometry_noise:
   position: 0.002630124484591824
   velocity: 0.019219313186010358
   attitude: 0.002497147351356961
   angular_velocity: 0.006252315552929554
-  seed: 1384957257
+  seed: 1985943076
 faults: []

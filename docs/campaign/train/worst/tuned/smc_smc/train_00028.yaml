@@ -1,8 +1,9 @@
 name: train_00028
-description: sample 28 of campaign train (seed 1701), base train/hover_steps
+description: sample 28 of campaign train (seed 1701), base train/climb_yaw
 duration: 8.0
 constants:
-  W: 0.5
+  vz: 0.6
+  wy: 0.4
   kv: 1.188639413116736
   fv: 1.0507841340407107
   kw: 0.27706549971523603
@@ -17,10 +18,10 @@ constants:
 reference:
   kind: position
   position:
-  - 0.8*0.5*(1 + tanh((t - 3)/W))
-  - -0.5*0.5*(1 + tanh((t - 5)/W))
-  - 0.5*0.5*(1 + tanh((t - 4)/W))
-  yaw: 0.5*0.5*(1 + tanh((t - 5.5)/W))
+  - 0.5*(1 - cos(0.5*t))
+  - 0
+  - vz*t
+  yaw: wy*t
 metrics:
   transient: 2.0
 disturbance:
@@ -53,10 +54,11 @@ vehicle:
   - 0.7641231651887022
   thrust_coefficient_scale: 1.029557770293289
   moment_coefficient_scale: 1.0146294886725298
+  motor_time_constant: 0.024193220370436714
 odometry_noise:
   position: 0.005487018686824752
   velocity: 0.010205238382708703
   attitude: 0.0026895831382142644
   angular_velocity: 0.007186951586758274
-  seed: 1141509785
+  seed: 1190898646
 faults: []

@@ -54,10 +54,11 @@ vehicle:
   - 0.7555312848510937
   thrust_coefficient_scale: 0.9779993534055446
   moment_coefficient_scale: 1.0493076404347272
+  motor_time_constant: 0.014553388259570909
 odometry_noise:
   position: 0.00165760834238185
   velocity: 0.015101730400497115
   attitude: 0.0032943305235242338
   angular_velocity: 0.0047228205601727545
-  seed: 1492316267
+  seed: 1081553125
 faults: []
