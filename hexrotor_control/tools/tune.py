@@ -379,7 +379,7 @@ def main(argv: list[str] | None = None) -> int:
             f"Command: `{command}`",
             "",
             "| position | attitude | objective, preset's gains | objective, tuned | " + " | ".join(TERMS) + " | training success | best trial | overlay |",
-            "|---" * 12 + "|",
+            "|---" * (7 + len(TERMS)) + "|",
         ]
         for s, best, start, path in rows:
             u = best.user_attrs
