@@ -21,6 +21,7 @@ position loop's response to odometry noise, which a rate estimate amplifies.
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 from scipy.linalg import expm
@@ -70,6 +71,19 @@ PARAMS: tuple[ParamSpec, ...] = (
 )
 
 
+@lru_cache(maxsize=64)
+def _zoh(dt: float, wn: float, zeta: float) -> tuple[float, ...]:
+    """The exact-ZOH step's coefficients (:func:`_filter_step`'s ``coef``) for period ``dt``: one ``expm`` per filter setting, not per filter."""
+    a = np.array([[0.0, 1.0], [-(wn**2), -2 * zeta * wn]])
+    b = np.array([[0.0], [wn**2]])
+    m = np.zeros((3, 3))
+    m[:2, :2], m[:2, 2:] = a * dt, b * dt
+    e = expm(m)
+    m[:2, 2:] = np.array([[0.0], [2 * zeta * wn]]) * dt  # the rate input's column, apart: the plain filter's coefficients stay as they were
+    c = expm(m)[:2, 2]
+    return (*(float(x) for x in e[0]), *(float(x) for x in e[1]), wn**2, 2 * zeta * wn, *(float(x) for x in c))
+
+
 class CommandFilter:
     """Exact-ZOH second-order filter over three axes.
 
@@ -93,14 +107,7 @@ class CommandFilter:
         self.input_period = dt if input_period is None else float(input_period)
         self.enabled = self.wn > 0
         if self.enabled:
-            a = np.array([[0.0, 1.0], [-(self.wn**2), -2 * self.zeta * self.wn]])
-            b = np.array([[0.0], [self.wn**2]])
-            m = np.zeros((3, 3))
-            m[:2, :2], m[:2, 2:] = a * dt, b * dt
-            e = expm(m)
-            m[:2, 2:] = np.array([[0.0], [2 * self.zeta * self.wn]]) * dt  # the rate input's column, apart: the plain filter's coefficients stay as they were
-            c = expm(m)[:2, 2]
-            self._coef = np.array([*e[0], *e[1], self.wn**2, 2 * self.zeta * self.wn, *c])
+            self._coef = np.array(_zoh(float(dt), float(self.wn), float(self.zeta)))
         self.reset(None)
 
     def reset(self, value: np.ndarray | None) -> None:

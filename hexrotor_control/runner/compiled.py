@@ -56,6 +56,9 @@ POSITION_CODES = {None: -1, "ta_smrc": 0, "smc": 1, "pid": 2}
 ATTITUDE_CODES = {"ga_stsmc": 0, "smc": 1, "pid": 2}
 MODEL_CODES = {RIGID_BODY: 0, POINT_MASS: 1, ROTATIONAL: 2}
 
+#: most bytes of inputs a flight keeps for the next configuration (:meth:`_Flight.block_inputs`): a 10 s batch of 250 takes 0.4 GB
+SHARED_BYTES = 1 << 29
+
 #: why a row of the batch ended early (:data:`END_REASONS`); 0 while it flies
 POSITION_LAW, ATTITUDE_LAW, ROTOR_COMMAND, NOT_FINITE, TOO_FAR, UPSIDE_DOWN = 1, 2, 3, 4, 5, 6
 
@@ -110,6 +113,13 @@ def _plant(model, state, rotor, command, efficiency, alloc, phys, dist, h, n, au
 
 
 @njit
+def _put(rec, k, b, row, at):  # noqa: ANN001, ANN202
+    """``rec[k, b, at : at + len(row)] = row``, element by element (a recorder field of tick ``k``, sample ``b``)."""
+    for i in range(row.shape[0]):
+        rec[k, b, at + i] = row[i]
+
+
+@njit
 def _end(b, k, code, alive, end_tick, end_code):  # noqa: ANN001, ANN202
     alive[b] = False
     end_tick[b] = k
@@ -161,6 +171,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
     w2 = np.empty((nb, 6))
     cmd = np.empty((nb, 6))
     pos_surface = np.full((nb, 3), np.nan)
+    zero3 = np.zeros(3)
     attitude_only = pos_code < 0
     rec_ref_on, rec_asurf_on, rec_psurf_on, rec_dhat_on, rec_gains_on = rec_flags[0], rec_flags[1], rec_flags[2], rec_flags[3], rec_flags[4]
     for k in range(k0, k1):
@@ -261,27 +272,27 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                 a_frozen[b] = saturated[b]
         # 4. the recorder's fields
         for b in range(nb):
-            rec_state[k, b] = state[b]
-            rec_sp[k, b] = setpoint[b]
-            rec_filt[k, b] = ed[b]
-            rec_torque[k, b] = tau[b]
-            rec_cmd[k, b] = cmd[b]
+            _put(rec_state, k, b, state[b], 0)
+            _put(rec_sp, k, b, setpoint[b], 0)
+            _put(rec_filt, k, b, ed[b], 0)
+            _put(rec_torque, k, b, tau[b], 0)
+            _put(rec_cmd, k, b, cmd[b], 0)
             rec_sat[k, b] = 1.0 if saturated[b] else 0.0
             if attitude_only:
-                rec_force[k, b] = 0.0
+                _put(rec_force, k, b, zero3, 0)
             else:
-                rec_force[k, b] = force[b]
+                _put(rec_force, k, b, force[b], 0)
                 if rec_ref_on:
-                    rec_ref[k, b] = cur_ref[0:6]
+                    _put(rec_ref, k, b, cur_ref[0:6], 0)
             if rec_asurf_on:
-                rec_asurf[k, b] = att_surface[b]
+                _put(rec_asurf, k, b, att_surface[b], 0)
             if rec_psurf_on:
-                rec_psurf[k, b] = pos_surface[b]
+                _put(rec_psurf, k, b, pos_surface[b], 0)
             if rec_dhat_on:
-                rec_dhat[k, b] = p_state[b]
+                _put(rec_dhat, k, b, p_state[b], 0)
             if rec_gains_on:
-                rec_gains[k, b, 0:3] = a_k1[b]
-                rec_gains[k, b, 3:6] = a_k2[b]
+                _put(rec_gains, k, b, a_k1[b], 0)
+                _put(rec_gains, k, b, a_k2[b], 3)
         # 5. the plant over the tick, then the health check
         for b in range(nb):
             if model == 1:  # the ideal-attitude point mass holds the setpoint
@@ -340,7 +351,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
 
 #: every module whose kernels are compiled into the loop: an edit in one recompiles it
 cache_depends_on(
-    (_position_law, _attitude_law, _plant, _end, fly_block),
+    (_position_law, _attitude_law, _plant, _put, _end, fly_block),
     (attitude_calculation, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc, dynamics, rotation, section_models),
 )
 
@@ -409,12 +420,15 @@ def fly(
     single: bool = False,
     duration: float | None = None,
     block_bytes: int = 1 << 24,
+    shared: dict | None = None,
 ) -> tuple[object, list[int], list[str]]:
     """Fly scenarios of one reference and duration with :func:`fly_block`: the recorder, the ticks each sample flew and its status.
 
     ``single``: the single runner's semantics and messages (one scenario, recorder without a
     batch axis); otherwise the batched runner's. ``block_bytes`` bounds the disturbance
-    samples held at once (a stretch of ticks is at most that many bytes of them).
+    samples held at once (a stretch of ticks is at most that many bytes of them). ``shared``: a
+    dict that keeps each stretch's inputs (disturbances, noise, references) for the next
+    flight of the same scenarios with another configuration (:meth:`_Flight.block_inputs`).
     """
     f = _Flight(list(scenarios), config, dt, divergence_error, single, duration)
     span = max(1, min(4096, block_bytes // (f.n * 9 * 8 * 2 * f.veh.sub)))
@@ -424,7 +438,7 @@ def fly(
         while k0 < f.ticks:
             f.tell_mixer(k0)
             k1 = min(f.ticks, k0 + span, *(f.eff_ticks[:1] or [f.ticks]))
-            going = fly_block(k0, k1, *f.head, *f.block_inputs(k0, k1, noise), *f.position, *f.attitude, *f.mixing(), *f.recording)
+            going = fly_block(k0, k1, *f.head, *f.block_inputs(k0, k1, noise, shared), *f.position, *f.attitude, *f.mixing(), *f.recording)
             k0 = k1
             if not going:
                 break
@@ -459,6 +473,7 @@ class _Flight:
         self.eff_ticks = _efficiency_ticks(scenarios, veh.period)
         self._known: list[list[float] | None] = [None] * n
         self._dists = [(b, d) for b, d in enumerate(veh._dist) if d is not None]
+        self._key = (tuple(map(id, scenarios)), dt, veh.sub, every, self.ticks)  # what the inputs of a stretch depend on
         # the outputs: which rows fly on, where each ended and why
         self.alive = np.ones(n, dtype=bool)
         self.end_tick = np.full(n, self.ticks, dtype=np.int64)
@@ -514,22 +529,34 @@ class _Flight:
         m = self.mixer
         return np.ascontiguousarray(m.efficiency, dtype=float).reshape(-1, 6), m._pinv, m.w2_min, m.w2_max, m.w2_unit
 
-    def block_inputs(self, k0: int, k1: int, noise: np.ndarray) -> tuple:
-        """Ticks ``k0 .. k1 - 1``'s disturbances (half-step grid), odometry noise and references at their position ticks."""
+    def block_inputs(self, k0: int, k1: int, noise: np.ndarray, shared: dict | None = None) -> tuple:
+        """Ticks ``k0 .. k1 - 1``'s disturbances (half-step grid), odometry noise and references at their position ticks.
+
+        ``shared``: these inputs of the same scenarios flown before with the same rates and
+        plant step (another configuration: a campaign's next pair), kept there by stretch.
+        """
         veh, every, n = self.veh, self.every, self.n
         j0 = 2 * k0 * veh.sub
-        dist = np.zeros((n, 9, 2 * (k1 - k0) * veh.sub + 1))  # a sample without disturbances keeps its zeros
-        if self._dists:
-            fill_many([d for _, d in self._dists], j0, dist, [b for b, _ in self._dists])
-        for b in veh._noisy:  # each sample's generator, in its order
-            veh.vehicles[b]._rng.standard_normal(out=noise[b, : k1 - k0])
         first = -(-k0 // every)  # the stretch's first position tick, counted in position ticks
-        times = [p * every * veh.period for p in range(first, (k1 - 1) // every + 1)]  # as the Python loop's tick * period
-        if self.ref_fn is not None:
-            rows = [_ref_row(self.ref_fn(t)) for t in times]
+        key = (self._key, k0, k1)
+        if shared is not None and key in shared:
+            dist, noise, refs = shared[key]
         else:
-            rows = [_setpoint_row(attitude_setpoint(self.sc0, t, self.af.mass, self.af.gravity)) for t in times]
-        return (dist, j0, *self.faulting, noise, np.ascontiguousarray(veh._std, dtype=float), np.array(rows).reshape(-1, 11), first, *self.held)
+            dist = np.zeros((n, 9, 2 * (k1 - k0) * veh.sub + 1))  # a sample without disturbances keeps its zeros
+            if self._dists:
+                fill_many([d for _, d in self._dists], j0, dist, [b for b, _ in self._dists])
+            for b in veh._noisy:  # each sample's generator, in its order
+                veh.vehicles[b]._rng.standard_normal(out=noise[b, : k1 - k0])
+            times = [p * every * veh.period for p in range(first, (k1 - 1) // every + 1)]  # as the Python loop's tick * period
+            if self.ref_fn is not None:
+                refs = self.ref_fn.rows(times)
+            else:
+                refs = np.array([_setpoint_row(attitude_setpoint(self.sc0, t, self.af.mass, self.af.gravity)) for t in times]).reshape(-1, 11)
+            size = dist.nbytes + noise[:, : k1 - k0].nbytes + refs.nbytes
+            if shared is not None and shared.get("bytes", 0) + size <= SHARED_BYTES:
+                shared[key] = (dist, noise[:, : k1 - k0].copy(), refs)
+                shared["bytes"] = shared.get("bytes", 0) + size
+        return (dist, j0, *self.faulting, noise, np.ascontiguousarray(veh._std, dtype=float), refs, first, *self.held)
 
 
 def _status(code: int, rows: int, vec: np.ndarray, period: float, divergence_error: float, single: bool) -> str:
@@ -549,10 +576,6 @@ def _status(code: int, rows: int, vec: np.ndarray, period: float, divergence_err
             UPSIDE_DOWN: "vehicle upside down",
         }[code]
     return f"diverged at t={k * period:.3f} s: {why}"
-
-
-def _ref_row(r: object) -> list[float]:
-    return [*r.position, *r.velocity, *r.acceleration, r.yaw, r.yaw_rate]
 
 
 def _setpoint_row(sp: object) -> list[float]:
