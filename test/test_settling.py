@@ -117,6 +117,20 @@ def test_proposed_pair_settles_with_a_slower_position_law(name, tmp_path):
     assert max(run.metrics[f"att_rms_{a}_deg"] for a in ("roll", "pitch", "yaw")) < 2.0
 
 
+@pytest.mark.parametrize("name", ["hover_noise_40s", "yaw_ramp", "circle"])
+def test_proposed_pair_settles_with_the_tuned_preset(name):
+    """The same checks with the shipped ``tuned`` overlay of TA-SMRC + GA-STSMC (hexrotor-tune's, with the yaw rate feed-forward)."""
+    run = simulate(load(name), LoopConfig.from_file("tuned", "ta_smrc", "ga_stsmc"))
+    assert run.ok, run.status
+    s = run.series
+    assert _growth(s) < 1.25
+    assert run.metrics["rotor_saturated_frac"] < 0.05 and run.metrics["limit_cycle"] == 0.0
+    tail = s["t"] >= 10.0
+    tracked = np.degrees(np.abs((s["euler"] - s["setpoint_filtered"] + np.pi) % (2 * np.pi) - np.pi))[tail]
+    assert tracked.max() < 2.0
+    assert max(run.metrics[f"att_rms_{a}_deg"] for a in ("roll", "pitch", "yaw")) < 2.0
+
+
 def test_paper_law_keeps_growing_in_the_same_hover():
     run = _fly("hover_noise_40s", "bounded")
     assert run.ok
