@@ -49,6 +49,7 @@ def cache_depends_on(kernels: Iterable[Callable], modules: Iterable[ModuleType])
     digest = hashlib.sha256(b"".join(Path(m.__file__).read_bytes() for m in modules)).hexdigest()
     for k in kernels:
         index = getattr(getattr(k, "_cache", None), "_cache_file", None)  # numba's IndexDataCacheFile
-        if index is None or not hasattr(index, "_source_stamp"):
-            raise RuntimeError(f"numba's cache layout changed: cannot key {k} on its dependencies")
+        if index is None or not hasattr(index, "_source_stamp"):  # another numba: its cache keyed as numba does, with a warning
+            warnings.warn(f"cannot key the disk cache of {k} on its dependencies: after an edit to them, clear __pycache__", RuntimeWarning, stacklevel=2)
+            continue
         index._source_stamp = (index._source_stamp, digest)

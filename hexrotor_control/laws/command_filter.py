@@ -24,7 +24,6 @@ import math
 from functools import lru_cache
 
 import numpy as np
-from scipy.linalg import expm
 
 from hexrotor_control.laws.params import ParamSpec, resolve
 from hexrotor_sim._jit import njit
@@ -74,6 +73,8 @@ PARAMS: tuple[ParamSpec, ...] = (
 @lru_cache(maxsize=64)
 def _zoh(dt: float, wn: float, zeta: float) -> tuple[float, ...]:
     """The exact-ZOH step's coefficients (:func:`_filter_step`'s ``coef``) for period ``dt``: one ``expm`` per filter setting, not per filter."""
+    from scipy.linalg import expm  # here, not at import: scipy.linalg is a third of a runner's start-up imports
+
     a = np.array([[0.0, 1.0], [-(wn**2), -2 * zeta * wn]])
     b = np.array([[0.0], [wn**2]])
     m = np.zeros((3, 3))
