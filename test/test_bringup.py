@@ -1,5 +1,6 @@
 """hexrotor-bringup as a user runs it: multi-process, to the end, and when things go wrong."""
 
+import json
 import os
 import re
 import signal
@@ -48,7 +49,10 @@ def wait_for_pids(proc, n, timeout=60):
 
 
 def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
-    p = bringup(["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--record", str(tmp_path)], domain_id)
+    from hexrotor_control.tools.analysis import MAIN_JOB_FIGURES
+
+    args = ["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--record", str(tmp_path)]
+    p = bringup([*args, "--timing", "--timing-json", str(tmp_path / "timing.json")], domain_id)
     out, err = p.communicate(timeout=240)
     assert p.returncode == 0, err
     row = next(line for line in out.splitlines() if line.startswith("| helix |"))
@@ -60,6 +64,18 @@ def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
     assert bag.parent == tmp_path and (bag / "metadata.yaml").exists()
     assert "MISMATCH" not in out and "| /odometry |" in out
     assert (tmp_path / "figures" / bag.name / "tracking.png").exists() and "figure: " in out  # the plots, from the bag
+    assert sorted(f.name for f in (tmp_path / "figures" / bag.name).glob("*.png")) == sorted(MAIN_JOB_FIGURES)  # what the README shows
+    # --timing: the phases from the command's start to its exit, in order, the sim's tick 0 and end among them
+    timing = json.loads((tmp_path / "timing.json").read_text())
+    names = [ph["phase"] for ph in timing["phases"]]
+    tick0, flight = names.index("start-up: nodes up, matched, observers ready, tick 0 out"), names.index("flight: tick 0 to the last tick")
+    assert names.index("node processes launched") < tick0 < flight
+    assert names[-1].startswith("figures") and all(ph["took_s"] >= 0 for ph in timing["phases"])
+    assert 0 < timing["first_tick_s"] < timing["total_s"] and timing["sim_s"] == 10.0
+    assert timing["start_to_exit_rtf"] == pytest.approx(10.0 / timing["total_s"])
+    assert {"sim_node", "trajectory_node", "position_node", "attitude_node", "recorder_node"} <= set(timing["nodes"])
+    assert all(0 < n["process"] <= n["created"] <= n["built"] for n in timing["nodes"].values())  # each in its own process, started by the bringup
+    assert "timing (wall, s from the command's start):" in out and "start-up to the first tick" in out
 
 
 def test_node_dying_stops_the_graph_nonzero(domain_id):

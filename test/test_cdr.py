@@ -14,7 +14,7 @@ from hexrotor_control.graph import cdr
 from hexrotor_control.graph.checks import odometry_problem, odometry_values_problem, rotor_speeds_problem
 from hexrotor_control.graph.messages import motor_msg, odometry_msg, vector_msg
 from hexrotor_control.graph.qos import ROTOR_NAMES
-from hexrotor_control.graph.series import odometry_arrays, odometry_value_arrays, odometry_values
+from hexrotor_control.graph.series import BYTES_TOPICS, message_values, odometry_arrays, odometry_value_arrays, odometry_values, sample_values
 
 NS = 12_345_678_901
 #: lengths 0..9 put every field after a string at each alignment
@@ -104,6 +104,28 @@ def test_joint_velocity_reader_reads_the_velocity_between_the_other_sequences() 
     assert cdr.read_joint_velocity(serialize_message(ref)) == (7 * 10**9 + 5, [4.0, 5.0])
     _, speeds = cdr.read_joint_velocity(serialize_message(motor_msg(NS, [1.0, 2.0, float("nan"), 4.0, 5.0, 6.0])))
     assert rotor_speeds_problem(speeds) == "non-finite rotor speed"
+
+
+@pytest.mark.parametrize("frame", FRAMES)
+def test_series_values_from_bytes_are_the_message_objects_values(frame: str) -> None:
+    """What the monitor and the bag reader take from a sample's bytes equals what the series took from the message object."""
+    vec = vector_msg(NS, frame, (1.5, -2.5, 1e-300))
+    q = QuaternionStamped()
+    q.header.stamp.sec, q.header.stamp.nanosec, q.header.frame_id = NS // 10**9, NS % 10**9, frame
+    q.quaternion.x, q.quaternion.y, q.quaternion.z, q.quaternion.w = 0.1, -0.2, 0.3, math.sqrt(1 - 0.14)
+    odo = odometry_msg(NS, [1.0, -2.0, 3.5], [0.1, 0.2, -0.3], [0.0, 0.0, 0.6, 0.8], [0.01, -0.02, 0.03])
+    odo.header.frame_id = frame
+    motor = motor_msg(NS, [100.0, 101.5, 102.0, 103.0, 104.0, 105.25])
+    motor.header.frame_id = frame
+    cases = {"debug/attitude/torque": vec, "command/thrust": vec, "command/attitude": q, "odometry": odo, "command/motor_speed": motor}
+    assert set(BYTES_TOPICS) >= set(cases) and "command/trajectory" not in BYTES_TOPICS
+    for topic, msg in cases.items():
+        assert sample_values(topic, serialize_message(msg)) == (NS, message_values(topic, msg)), topic
+    assert cdr.read_stamped_doubles(serialize_message(q), 4) == (NS, (0.1, -0.2, 0.3, math.sqrt(1 - 0.14)))
+    with pytest.raises(cdr.DecodeError):
+        cdr.read_stamped_doubles(serialize_message(vec)[:20], 3)
+    with pytest.raises(ValueError, match="no fixed layout"):
+        sample_values("command/trajectory", b"")
 
 
 def test_readers_refuse_what_is_not_a_sample_of_their_type() -> None:

@@ -1,13 +1,12 @@
 """The node graph: real nodes in one process on one executor, lockstep sim time."""
 
 import math
+import struct
 
 import numpy as np
 import pytest
 
 pytest.importorskip("rclpy")
-from rclpy.serialization import serialize_message  # noqa: E402
-
 from hexrotor_control.laws.loops import LoopConfig  # noqa: E402
 from hexrotor_control.runner.run import simulate  # noqa: E402
 from hexrotor_control.tools.bringup import score  # noqa: E402
@@ -50,9 +49,10 @@ def test_helix_through_real_nodes_meets_bounds_and_equals_runner(ros_context):
 
 
 def test_lockstep_is_deterministic(ros_context):
-    # Field-by-field, bit-exact equality (generated __eq__). Raw CDR bytes are not compared:
-    # Fast CDR leaves alignment padding uninitialised (e.g. the 6 bytes between
-    # child_frame_id and the first double), so identical messages can differ there.
+    # The monitor keeps each odometry sample's 13 values as read from its bytes (stamp, pose,
+    # twist); compared bit for bit (their IEEE bytes). Raw CDR bytes are not compared: Fast CDR
+    # leaves alignment padding uninitialised (e.g. the 6 bytes between child_frame_id and the
+    # first double), so identical messages can differ there.
     payloads = []
     for _ in range(2):
         spec = GraphSpec("helix", "pid", "pid", "bounded")
@@ -60,12 +60,12 @@ def test_lockstep_is_deterministic(ros_context):
         try:
             assert graph.spin_until_done(timeout=300)
             odo = graph.monitors[0].by_stamp["odometry"]
-            payloads.append([odo[k] for k in sorted(odo)])
+            payloads.append([(k, struct.pack("<13d", *odo[k])) for k in sorted(odo)])
         finally:
             graph.close()
     assert len(payloads[0]) == 2500
     assert payloads[0] == payloads[1]
-    assert [serialize_message(m)[-48:] for m in payloads[0]] == [serialize_message(m)[-48:] for m in payloads[1]]  # the twist: no padding
+    assert len({p for _, p in payloads[0]}) > 2000  # the vehicle moved: samples differ
 
 
 def test_two_vehicles_under_namespaces_do_not_talk(ros_context):

@@ -84,6 +84,8 @@ def test_user_scenario_file_flown_recorded_then_analysed_alone_elsewhere(tmp_pat
     out = capsys.readouterr().out
     assert _table(out) == printed  # the metrics table the bringup printed, from the bag alone
     assert (tmp_path / "an" / "disturbance.png").exists()
+    drawn = sorted((tmp_path / "bags" / "figures" / bag.name).glob("*.png"))
+    assert drawn and all(f.read_bytes() == (tmp_path / "an" / f.name).read_bytes() for f in drawn)  # the bringup's workers drew analyze's PNGs
 
     # what it carries, listed by the mcap reader's summary and by hexrotor-bag info
     with open(next(moved.glob("*.mcap")), "rb") as f:

@@ -139,6 +139,28 @@ def read_joint_velocity(data: bytes) -> tuple[int, list[float]]:
     return sec * NS_PER_S + nsec, velocity
 
 
+_STAMPED = {n: struct.Struct(f"<{n}d") for n in (3, 4)}
+
+
+def read_stamped_doubles(data: bytes, count: int) -> tuple[int, tuple[float, ...]]:
+    """Stamp (ns) and the ``count`` doubles after the header of a stamped sample (the ``frame_id`` skipped unread).
+
+    geometry_msgs/Vector3Stamped (3: x, y, z) and QuaternionStamped (4: x, y, z, w): the
+    telemetry and setpoints a run's series is built from (the monitor, bags).
+    """
+    _check_header(data)
+    sec, nsec = _STAMP.unpack_from(data, 4)
+    try:
+        (n,) = _U32.unpack_from(data, 12)
+    except struct.error:
+        raise DecodeError("sample too short") from None
+    o = _aligned(16 + n, 8)
+    st = _STAMPED.get(count) or struct.Struct(f"<{count}d")
+    if len(data) < o + 8 * count:
+        raise DecodeError("sample too short")
+    return sec * NS_PER_S + nsec, st.unpack_from(data, o)
+
+
 # -------------------------------------------------------------------- writing
 def _string(s: str) -> bytes:
     """A CDR string (to be placed at a multiple of 4)."""

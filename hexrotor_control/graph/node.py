@@ -25,7 +25,7 @@ from hexrotor_control.graph.messages import NS_PER_S, to_msg_time
 from hexrotor_control.graph.parameters import declare
 from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_PERIOD_NS, DIAGNOSTICS_TOPIC, WORLD_FRAME, writer_qos
 from hexrotor_control.graph.series import from_msg_time, odometry_values
-from hexrotor_control.graph.timing import PeriodMonitor
+from hexrotor_control.graph.timing import PeriodMonitor, process_started_at
 from hexrotor_control.laws.failsafe import INPUT_PARAMS, NOMINAL
 
 
@@ -55,6 +55,8 @@ class GraphNode(Node):
     tick: TickCache | None = None  # ... with this cache of the last tick answered
 
     def __init__(self, name: str, **kwargs) -> None:  # noqa: ANN003
+        self.created_at = time.monotonic()  # start-up phases (``hexrotor-bringup --timing``)
+        self.built_at = float("nan")  # set by whoever built the node, once its constructor returned
         super().__init__(name, **kwargs)
         self.published: dict[str, int] = {}
         desc = ParameterDescriptor(description="write per-topic publication counts here (JSON) at shutdown; empty = off", type=ParameterType.PARAMETER_STRING)
@@ -222,6 +224,7 @@ class GraphNode(Node):
     def stats(self) -> dict:
         """What this node did, for the bringup's report (and the benchmark's timing)."""
         out = {"node": self.get_fully_qualified_name(), "published": dict(self.published)}
+        out["start_up"] = {"process": process_started_at(), "created": self.created_at, "built": self.built_at}
         timing = self.timing()
         if timing:
             out["timing"] = timing

@@ -10,6 +10,7 @@ import os
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable
 
 import rclpy
@@ -80,6 +81,7 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
     code = 0
     try:
         node = factory()
+        node.built_at = time.monotonic()
         spin_process(node, lambda: getattr(node, "exit_code", None) is not None)  # a node ends its own run (the sim at the end)
         code = int(getattr(node, "exit_code", None) or 0)
     except StartupError as exc:

@@ -1,16 +1,19 @@
 """Messages -> arrays, and a run's time series from its messages. No ROS import.
 
 These functions only read fields, so they work on rclpy message objects and on messages
-decoded from an MCAP bag by ``mcap-ros2-support`` alike.
+decoded from an MCAP bag by ``mcap-ros2-support`` alike; the fixed-layout samples are also
+read straight from their CDR bytes (:func:`sample_values`), to the same doubles.
 """
 
 from __future__ import annotations
 
+from collections import defaultdict
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
+from hexrotor_control.graph import cdr
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.plant.rotation import quat_to_euler, rotate
 
@@ -81,14 +84,68 @@ def vector_array(m: Any) -> np.ndarray:
     return np.array([m.vector.x, m.vector.y, m.vector.z])
 
 
+def message_values(topic: str, m: Any) -> Any:
+    """The values a run's series takes from one message of a :data:`SERIES_TOPICS` topic (a message object's fields).
+
+    Odometry: :func:`odometry_values`; the trajectory: its :class:`PositionReference`; the rotor
+    command: its speeds; a quaternion setpoint: (x, y, z, w); a vector: (x, y, z).
+    """
+    kind = SERIES_TOPICS[topic]
+    if kind == "nav_msgs/msg/Odometry":
+        return odometry_values(m)
+    if kind == "trajectory_msgs/msg/MultiDOFJointTrajectory":
+        return trajectory_reference(m)
+    if kind == "sensor_msgs/msg/JointState":
+        return tuple(m.velocity)
+    if kind == "geometry_msgs/msg/QuaternionStamped":
+        q = m.quaternion
+        return (q.x, q.y, q.z, q.w)
+    v = m.vector
+    return (v.x, v.y, v.z)
+
+
+#: Topics whose samples have a fixed layout :func:`sample_values` reads from their bytes (all but the trajectory)
+BYTES_TOPICS = tuple(t for t, kind in SERIES_TOPICS.items() if kind != "trajectory_msgs/msg/MultiDOFJointTrajectory")
+
+
+def sample_values(topic: str, data: bytes) -> tuple[int, Any]:
+    """Stamp (ns) and :func:`message_values` of one sample's CDR bytes (a :data:`BYTES_TOPICS` topic), read with :mod:`~hexrotor_control.graph.cdr`.
+
+    The same doubles as the message object's fields (a few microseconds instead of a message
+    object built and read): what the monitor keeps and what a bag is read with.
+    """
+    kind = SERIES_TOPICS[topic]
+    if kind == "nav_msgs/msg/Odometry":
+        ns, _, _, values = cdr.read_odometry_values(data)
+        return ns, values
+    if kind == "sensor_msgs/msg/JointState":
+        ns, velocity = cdr.read_joint_velocity(data)
+        return ns, tuple(velocity)
+    if kind == "geometry_msgs/msg/QuaternionStamped":
+        return cdr.read_stamped_doubles(data, 4)
+    if kind == "geometry_msgs/msg/Vector3Stamped":
+        return cdr.read_stamped_doubles(data, 3)
+    raise ValueError(f"{topic} ({kind}) has no fixed layout to read from bytes")
+
+
 def build_series(by_stamp: dict[str, dict[int, object]]) -> dict[str, np.ndarray]:
-    """Time series in the runner's layout from messages keyed by topic and stamp.
+    """Time series in the runner's layout from messages (objects) keyed by topic and stamp: :func:`series_from_values` of their :func:`message_values`.
+
+    Works on rclpy messages and on messages decoded from an MCAP bag (same field names).
+    """
+    return series_from_values({t: {s: message_values(t, m) for s, m in d.items()} for t, d in by_stamp.items() if t in SERIES_TOPICS})
+
+
+def series_from_values(by_stamp: dict[str, dict[int, Any]]) -> dict[str, np.ndarray]:
+    """Time series in the runner's layout from each message's :func:`message_values`, keyed by topic and stamp.
 
     One row per attitude tick (motor command with odometry of the same stamp); reference,
     setpoint and position-law output are held from the latest position tick, as in the
     runner, so :func:`hexrotor_sim.metrics.score` scores a graph run and a runner run alike.
-    Works on rclpy messages and on messages decoded from a bag (same field names).
+    The values come from message objects (:func:`build_series`) or from the samples' bytes
+    (:func:`sample_values`): the same doubles either way.
     """
+    by_stamp = defaultdict(dict, by_stamp)
     motor = by_stamp["command/motor_speed"]
     odo = by_stamp["odometry"]
     stamps = sorted(s for s in motor if s in odo)
@@ -122,18 +179,18 @@ def build_series(by_stamp: dict[str, dict[int, object]]) -> dict[str, np.ndarray
     dbg = by_stamp
     for i, s in enumerate(stamps):
         if s in traj:
-            held["ref"] = trajectory_reference(traj[s])
+            held["ref"] = traj[s]
         if s in att and s in thr:
-            held["att"] = setpoint_from_msgs(att[s], thr[s])
+            r, p_, y = quat_to_euler(*att[s])
+            held["att"] = AttitudeSetpoint(r, p_, y, thr[s][2])
         if s in dbg["debug/position/force"]:
-            held["force"] = vector_array(dbg["debug/position/force"][s])
+            held["force"] = np.array(dbg["debug/position/force"][s])
         if s in dbg["debug/position/sliding_surface"] and s in dbg["debug/position/disturbance_estimate"]:
-            held["S"] = vector_array(dbg["debug/position/sliding_surface"][s])
-            held["dhat"] = vector_array(dbg["debug/position/disturbance_estimate"][s])
+            held["S"] = np.array(dbg["debug/position/sliding_surface"][s])
+            held["dhat"] = np.array(dbg["debug/position/disturbance_estimate"][s])
         m = odo[s]
-        p, v, _, w = odometry_arrays(m)
-        o = m.pose.pose.orientation
-        q = np.array([o.x, o.y, o.z, o.w])
+        p, v, _, w = odometry_value_arrays(m)
+        q = np.array(m[3:7])
         eta = np.array(quat_to_euler(*q))
         d["t"][i] = s / NS_PER_S
         d["position"][i], d["velocity"][i], d["quaternion"][i], d["euler"][i], d["angular_velocity"][i] = p, v, q, eta, w
@@ -149,11 +206,11 @@ def build_series(by_stamp: dict[str, dict[int, object]]) -> dict[str, np.ndarray
         d["force"][i] = held["force"] if held["force"] is not None else 0.0
         if held["S"] is not None:
             d["pos_surface"][i], d["disturbance_estimate"][i] = held["S"], held["dhat"]
-        d["rotor_cmd"][i] = motor[s].velocity
+        d["rotor_cmd"][i] = motor[s]
         if s in dbg["debug/attitude/torque"]:
-            d["torque"][i] = vector_array(dbg["debug/attitude/torque"][s])
+            d["torque"][i] = dbg["debug/attitude/torque"][s]
         if s in dbg["debug/attitude/sliding_surface"]:
-            d["att_surface"][i] = vector_array(dbg["debug/attitude/sliding_surface"][s])
+            d["att_surface"][i] = dbg["debug/attitude/sliding_surface"][s]
         if have_k and s in dbg["debug/attitude/k1"] and s in dbg["debug/attitude/k2"]:
-            d["k1"][i], d["k2"][i] = vector_array(dbg["debug/attitude/k1"][s]), vector_array(dbg["debug/attitude/k2"][s])
+            d["k1"][i], d["k2"][i] = dbg["debug/attitude/k1"][s], dbg["debug/attitude/k2"][s]
     return d

@@ -1,4 +1,4 @@
-"""Fixed-memory timing statistics for the nodes (latency, period jitter) and the benchmark.
+"""Fixed-memory timing statistics for the nodes (latency, period jitter) and the benchmark; when a process started.
 
 A node records every tick for as long as it runs, so the record must not grow with the
 flight: :class:`Histogram` keeps counts in 1 us bins (exact percentiles to 1 us, the exact
@@ -7,7 +7,25 @@ maximum), whatever the number of samples.
 
 from __future__ import annotations
 
+import os
+import time
+
 import numpy as np
+
+
+def process_started_at() -> float:
+    """When this process started, on ``time.monotonic()``'s clock (one clock for every process on Linux); nan where unknown.
+
+    From ``/proc/self/stat`` (start time in clock ticks since boot, against ``CLOCK_BOOTTIME``): the
+    interpreter's own start-up and the imports before any line of ours ran are counted too.
+    """
+    try:
+        with open("/proc/self/stat", encoding="ascii") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        started = int(fields[19]) / os.sysconf("SC_CLK_TCK")  # field 22 of stat(5); fields[0] is field 3
+        return time.monotonic() - (time.clock_gettime(time.CLOCK_BOOTTIME) - started)
+    except (OSError, ValueError, IndexError, AttributeError):
+        return float("nan")
 
 
 class Histogram:

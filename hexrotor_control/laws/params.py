@@ -12,6 +12,8 @@ parameter YAML files (``/**: ros__parameters: ...``), see :func:`load_ros_params
 
 from __future__ import annotations
 
+import copy
+import functools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -177,8 +179,8 @@ def load_ros_params(paths: str | Path | Sequence[str | Path], node: str = "/**")
         paths = [paths]
     out: dict[str, Any] = {}
     for path in paths:
-        with open(path, encoding="utf-8") as f:
-            doc = yaml.safe_load(f) or {}
+        st = Path(path).stat()
+        doc = copy.deepcopy(_parsed(str(path), st.st_mtime_ns, st.st_size))  # (merged below: the cached tree stays as read)
         if not isinstance(doc, dict):
             raise ParameterError(f"{path}: not a ROS parameter file")
         name = node.rsplit("/", 1)[-1]
@@ -187,6 +189,17 @@ def load_ros_params(paths: str | Path | Sequence[str | Path], node: str = "/**")
             if isinstance(block, dict):
                 _merge(out, block.get("ros__parameters", {}) or {})
     return out
+
+
+#: libyaml's parser where PyYAML has it (the same documents, 10-50x faster than the pure-Python one)
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+@functools.lru_cache(maxsize=64)
+def _parsed(path: str, mtime_ns: int, size: int) -> Any:
+    """A parameter file's YAML document, read once per version of the file (a node's start reads every preset: ``matching_preset``)."""
+    with open(path, encoding="utf-8") as f:
+        return yaml.load(f, Loader=_YAML_LOADER) or {}
 
 
 def _merge(dst: dict, src: Mapping) -> None:

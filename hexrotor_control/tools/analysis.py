@@ -2,8 +2,9 @@
 
     hexrotor-analyze BAG [BAG ...] --out DIR
 
-Each bag is read with ``mcap-ros2-support``, its series rebuilt from the stamps with the
-same code the live monitor uses (:func:`hexrotor_control.graph.series.build_series`), and scored
+Each bag is read with the ``mcap`` reader (the per-tick samples from their CDR bytes, the
+trajectory with ``mcap-ros2-support``'s decoder), its series rebuilt from the stamps with the
+same code the live monitor uses (:func:`hexrotor_control.graph.series.series_from_values`), and scored
 with :func:`hexrotor_sim.metrics.score`. Several bags are compared side by side (one per
 controller pair). Writes ``metrics.md``, ``metrics.csv``, ``metrics.json`` and PNG figures
 corresponding to the paper's Figs. 5-18:
@@ -38,7 +39,7 @@ import numpy as np
 from hexrotor_control.graph.bag import BagError
 from hexrotor_control.graph.bag_read import read_metadata
 from hexrotor_control.graph.provenance import BagOrigin, read_origin
-from hexrotor_control.graph.series import SERIES_TOPICS, build_series, from_msg_time
+from hexrotor_control.graph.series import BYTES_TOPICS, SERIES_TOPICS, from_msg_time, message_values, sample_values, series_from_values
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.laws.params import DEFAULT_PRESET
 from hexrotor_control.runner.run import RunResult, format_table, score_series
@@ -63,29 +64,51 @@ class BagRun:
     origin: BagOrigin | None = None  # what made the bag
 
 
-def read_bag(bag: str | Path, namespace: str = "") -> BagRun:
-    """Decode a bag's messages for one vehicle (``namespace``) and score the run."""
-    from mcap_ros2.reader import read_ros2_messages
+def read_series_messages(bag: Path, namespace: str = "") -> tuple[dict[str, dict[int, object]], dict[str, int]]:
+    """A bag's series messages for one vehicle (``namespace``), as their ``message_values``, keyed by topic and stamp; counts per topic.
 
-    bag = Path(bag)
-    if not (bag / "metadata.yaml").exists():
-        raise BagError(f"{bag} is not a bag directory (no metadata.yaml); a killed recording can be rebuilt with hexrotor-bag recover")
-    info = read_metadata(bag)
+    The fixed-layout samples are read from their bytes (:func:`~hexrotor_control.graph.series.sample_values`),
+    the trajectory with ``mcap-ros2-support``'s decoder; in file order (the order the recorder
+    received them), the first of a re-sent stamp kept, as the monitor keeps it.
+    """
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+
     prefix = f"/{namespace.strip('/')}/" if namespace.strip("/") else "/"
     wanted = {prefix + t: t for t in SERIES_TOPICS}
     by_stamp: dict[str, dict[int, object]] = defaultdict(dict)
     counts: dict[str, int] = defaultdict(int)
+    factory = DecoderFactory()
+    decoders: dict[int, object] = {}
     for mcap_file in sorted(bag.glob("*.mcap")):
-        for m in read_ros2_messages(str(mcap_file), topics=list(wanted)):
-            rel = wanted[m.channel.topic]
-            counts[rel] += 1
-            by_stamp[rel].setdefault(from_msg_time(m.ros_msg.header.stamp), m.ros_msg)
+        with open(mcap_file, "rb") as f:
+            for schema, channel, message in make_reader(f).iter_messages(topics=list(wanted), log_time_order=False):
+                rel = wanted[channel.topic]
+                counts[rel] += 1
+                if rel in BYTES_TOPICS:
+                    ns, values = sample_values(rel, message.data)
+                else:
+                    decode = decoders.get(channel.id) or decoders.setdefault(channel.id, factory.decoder_for(channel.message_encoding, schema))
+                    msg = decode(message.data)
+                    ns, values = from_msg_time(msg.header.stamp), message_values(rel, msg)
+                by_stamp[rel].setdefault(ns, values)
+    return by_stamp, counts
+
+
+def read_bag(bag: str | Path, namespace: str = "") -> BagRun:
+    """Decode a bag's messages for one vehicle (``namespace``) and score the run."""
+    bag = Path(bag)
+    if not (bag / "metadata.yaml").exists():
+        raise BagError(f"{bag} is not a bag directory (no metadata.yaml); a killed recording can be rebuilt with hexrotor-bag recover")
+    info = read_metadata(bag)
+    by_stamp, counts = read_series_messages(bag, namespace)
     if not by_stamp["odometry"]:
+        prefix = f"/{namespace.strip('/')}/" if namespace.strip("/") else "/"
         raise BagError(f"{bag} has no {prefix}odometry messages")
     custom = info.custom
     origin = read_origin(bag)
     sc = origin.scenario()  # the scenario file the bag carries (a bag alone is enough)
-    series = build_series(by_stamp)
+    series = series_from_values(by_stamp)
     pc, ac = custom.get("position_controller", "?"), custom.get("attitude_controller", "?")
     run = BagRun(bag, f"{pc}+{ac}" if pc != "-" else ac, sc.name, pc, ac, series, counts=dict(counts), scenario_spec=sc, origin=origin)
     run.metrics = score_series(series, sc)
@@ -175,13 +198,39 @@ def box_figure(plt, runs: list[BagRun], key: str, axes: tuple[str, ...], scale: 
     fig.suptitle(f"{title}; whiskers at 1.5 IQR (Tukey), + outliers", fontsize=10)
 
 
-def figures(runs: list[BagRun], out: Path) -> list[Path]:
-    """Write the PNG figures; returns their paths."""
+#: Every figure :func:`figures` draws (the table in the module docstring)
+FIGURES = (
+    "tracking.png",
+    "error_box.png",
+    "trajectory_3d.png",
+    "position_input.png",
+    "disturbance.png",
+    "attitude.png",
+    "attitude_error_box.png",
+    "attitude_input.png",
+    "gains.png",
+    "rotors.png",
+)
+#: The figures ``hexrotor-bringup --record`` draws (what the README's main job shows: position, attitude,
+#: rotor speeds, adaptive gains, 3-D path); ``hexrotor-analyze`` draws them all, the same PNGs
+MAIN_JOB_FIGURES = ("trajectory_3d.png", "tracking.png", "attitude.png", "gains.png", "rotors.png")
+
+
+def figures(runs: list[BagRun], out: Path, names: tuple[str, ...] | list[str] = FIGURES) -> list[Path]:
+    """Write the PNG figures among ``names`` (of :data:`FIGURES`; those the runs have data for); returns their paths.
+
+    Each figure is drawn alone (a figure of its own, closed once saved), so a subset gives the
+    same PNGs as the whole set.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    unknown = set(names) - set(FIGURES)
+    if unknown:
+        raise ValueError(f"no such figure: {', '.join(sorted(unknown))} (figures: {', '.join(FIGURES)})")
+    want = set(names).__contains__
     paths: list[Path] = []
     position = [r for r in runs if np.isfinite(r.series["ref_position"]).any()]
 
@@ -192,9 +241,9 @@ def figures(runs: list[BagRun], out: Path) -> list[Path]:
         plt.close(fig)
         paths.append(p)
 
-    if position:
+    r0 = position[0] if position else None
+    if position and want("tracking.png"):
         fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
-        r0 = position[0]
         for j, a in enumerate(AXES):
             ax[j].plot(r0.series["t"], r0.series["ref_position"][:, j], "k--", lw=1.5, label="reference")
             for r in position:
@@ -206,9 +255,11 @@ def figures(runs: list[BagRun], out: Path) -> list[Path]:
         fig.suptitle(f"Position tracking: {r0.scenario}")
         save(fig, "tracking.png")
 
+    if position and want("error_box.png"):
         box_figure(plt, position, "pos_error", AXES, 1.0, "m", "Position error, whole run (Figs. 6-8)")
         save(plt.gcf(), "error_box.png")
 
+    if position and want("trajectory_3d.png"):
         fig = plt.figure(figsize=(7, 6))
         ax3 = fig.add_subplot(projection="3d")
         ax3.plot(*r0.series["ref_position"].T, "k--", lw=1.5, label="reference")
@@ -220,6 +271,7 @@ def figures(runs: list[BagRun], out: Path) -> list[Path]:
         ax3.legend(fontsize=8)
         save(fig, "trajectory_3d.png")
 
+    if position and want("position_input.png"):
         fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
         for j, a in enumerate(AXES):
             for r in position:
@@ -231,6 +283,7 @@ def figures(runs: list[BagRun], out: Path) -> list[Path]:
         fig.suptitle("Position control input u - g e3")
         save(fig, "position_input.png")
 
+    if position and want("disturbance.png"):
         smrc = [r for r in position if np.isfinite(r.series["disturbance_estimate"]).any()]
         if smrc:
             sc = smrc[0].scenario_spec.compile()
@@ -247,34 +300,37 @@ def figures(runs: list[BagRun], out: Path) -> list[Path]:
             fig.suptitle("Disturbance estimate of TA-SMRC")
             save(fig, "disturbance.png")
 
-    fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
-    for j, a in enumerate(ATT):
-        for r in runs:
-            line = ax[j].plot(r.series["t"], np.degrees(r.series["euler"][:, j]), lw=1.1, label=r.label)[0]
-            ax[j].plot(r.series["t"], np.degrees(r.series["setpoint"][:, j]), "--", lw=0.8, color=line.get_color())
-        ax[j].set_ylabel(f"{a} (deg)")
-        ax[j].grid(alpha=0.3)
-    ax[0].legend(fontsize=8, title="solid: attitude, dashed: setpoint")
-    ax[-1].set_xlabel("t (s)")
-    save(fig, "attitude.png")
+    if want("attitude.png"):
+        fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
+        for j, a in enumerate(ATT):
+            for r in runs:
+                line = ax[j].plot(r.series["t"], np.degrees(r.series["euler"][:, j]), lw=1.1, label=r.label)[0]
+                ax[j].plot(r.series["t"], np.degrees(r.series["setpoint"][:, j]), "--", lw=0.8, color=line.get_color())
+            ax[j].set_ylabel(f"{a} (deg)")
+            ax[j].grid(alpha=0.3)
+        ax[0].legend(fontsize=8, title="solid: attitude, dashed: setpoint")
+        ax[-1].set_xlabel("t (s)")
+        save(fig, "attitude.png")
 
-    box_figure(plt, runs, "att_error", ATT, 180.0 / math.pi, "deg", "Attitude error, whole run (Figs. 11-13)")
-    save(plt.gcf(), "attitude_error_box.png")
+    if want("attitude_error_box.png"):
+        box_figure(plt, runs, "att_error", ATT, 180.0 / math.pi, "deg", "Attitude error, whole run (Figs. 11-13)")
+        save(plt.gcf(), "attitude_error_box.png")
 
-    inertia = np.asarray(nominal_airframe().inertia)
-    fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
-    for j, a in enumerate(ATT):
-        for r in runs:
-            ax[j].plot(r.series["t"], r.series["torque"][:, j] / inertia[j], lw=1.0, label=r.label)
-        ax[j].set_ylabel(f"{a} (rad/s$^2$)")
-        ax[j].grid(alpha=0.3)
-    ax[0].legend(fontsize=8)
-    ax[-1].set_xlabel("t (s)")
-    fig.suptitle("Attitude control input tau / I")
-    save(fig, "attitude_input.png")
+    if want("attitude_input.png"):
+        inertia = np.asarray(nominal_airframe().inertia)
+        fig, ax = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
+        for j, a in enumerate(ATT):
+            for r in runs:
+                ax[j].plot(r.series["t"], r.series["torque"][:, j] / inertia[j], lw=1.0, label=r.label)
+            ax[j].set_ylabel(f"{a} (rad/s$^2$)")
+            ax[j].grid(alpha=0.3)
+        ax[0].legend(fontsize=8)
+        ax[-1].set_xlabel("t (s)")
+        fig.suptitle("Attitude control input tau / I")
+        save(fig, "attitude_input.png")
 
     adaptive = [r for r in runs if "k1" in r.series]
-    if adaptive:
+    if adaptive and want("gains.png"):
         fig, ax = plt.subplots(1, 2, figsize=(11, 3.8))
         for r in adaptive:
             for j, a in enumerate(ATT):
@@ -287,14 +343,15 @@ def figures(runs: list[BagRun], out: Path) -> list[Path]:
         ax[0].legend(fontsize=7)
         save(fig, "gains.png")
 
-    fig, ax = plt.subplots(len(runs), 1, figsize=(9, 2.6 * len(runs)), sharex=True, squeeze=False)
-    for i, r in enumerate(runs):
-        ax[i, 0].plot(r.series["t"], r.series["rotor_cmd"], lw=0.8)
-        ax[i, 0].set_ylabel("rad/s")
-        ax[i, 0].set_title(f"rotor speed commands: {r.label}", fontsize=9)
-        ax[i, 0].grid(alpha=0.3)
-    ax[-1, 0].set_xlabel("t (s)")
-    save(fig, "rotors.png")
+    if want("rotors.png"):
+        fig, ax = plt.subplots(len(runs), 1, figsize=(9, 2.6 * len(runs)), sharex=True, squeeze=False)
+        for i, r in enumerate(runs):
+            ax[i, 0].plot(r.series["t"], r.series["rotor_cmd"], lw=0.8)
+            ax[i, 0].set_ylabel("rad/s")
+            ax[i, 0].set_title(f"rotor speed commands: {r.label}", fontsize=9)
+            ax[i, 0].grid(alpha=0.3)
+        ax[-1, 0].set_xlabel("t (s)")
+        save(fig, "rotors.png")
     return paths
 
 

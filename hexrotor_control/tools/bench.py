@@ -27,7 +27,17 @@ import tempfile
 import time
 from pathlib import Path
 
-from hexrotor_control.tools.bench_graph import bench_foxglove, bench_lockstep, bench_scaling, bench_wall_clock, memory_probe
+from hexrotor_control.tools.bench_graph import (
+    bench_foxglove,
+    bench_lockstep,
+    bench_main_job,
+    bench_scaling,
+    bench_wall_clock,
+    check_domains,
+    main_job_section,
+    main_job_summary,
+    memory_probe,
+)
 from hexrotor_control.tools.bench_measure import bench_batch, bench_core, machine
 from hexrotor_sim.scenarios.schema import ScenarioError
 
@@ -130,6 +140,8 @@ def report(m: dict) -> str:
                 bt["ratio"] >= TARGETS["batch_ratio"],
             )
         )
+    if "main_job" in m:  # g. the README's main job, start to exit (issue 20, the node graph's side)
+        summary += main_job_summary(m["main_job"])
     lines += [f"| {a} | {b} | {_verdict(c)} |" for a, b, c in summary]
     lines += [
         "",
@@ -238,6 +250,8 @@ def report(m: dict) -> str:
             f"| one at a time | {bt['single_vs']:.0f} |",
             f"| batched | {bt['batched_vs']:.0f} ({bt['ratio']:.1f}x) |",
         ]
+    if "main_job" in m:
+        lines += main_job_section(m["main_job"])
     lines += ["", m.get("notes", "").strip(), ""]
     return "\n".join(lines)
 
@@ -254,7 +268,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--foxglove", action="store_true", help="only: the lockstep graph with a live Foxglove viewer against without (bench_foxglove), the ratio"
     )
+    ap.add_argument("--main-job", action="store_true", help="only: the README's main job from its start to its exit, in each layout (section g), its table")
     a = ap.parse_args(argv)
+    if a.memory_probe is None and (why := check_domains(a.domain_id)):
+        ap.error(why)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     if a.foxglove:
         with tempfile.TemporaryDirectory() as tmp:
@@ -265,6 +282,14 @@ def main(argv: list[str] | None = None) -> int:
     if a.memory_probe:
         print(json.dumps(memory_probe(a.memory_probe, a.domain_id)))
         return 0
+    if a.main_job:
+        with tempfile.TemporaryDirectory() as tmp:
+            mj = bench_main_job(a.domain_id + 30, Path(tmp), 1 if a.quick else 3)
+        if a.json:
+            Path(a.json).write_text(json.dumps(mj, indent=1), encoding="utf-8")
+        rows = main_job_summary(mj)
+        print("\n".join([*(f"| {t} | {v} | {_verdict(ok)} |" for t, v, ok in rows), *main_job_section(mj)]))
+        return 0
     t0 = time.monotonic()
     m: dict = {"machine": machine(), "date": time.strftime("%Y-%m-%d")}
     try:
@@ -274,6 +299,8 @@ def main(argv: list[str] | None = None) -> int:
         with tempfile.TemporaryDirectory() as tmp:
             print("b, c. lockstep graph and floor", flush=True)
             m["lockstep"] = bench_lockstep(a.domain_id, Path(tmp))
+            print("g. the main job, start to exit", flush=True)
+            m["main_job"] = bench_main_job(a.domain_id + 30, Path(tmp), 1 if a.quick else 3)
             print("d. wall clock", flush=True)
             m["wall_idle"] = bench_wall_clock(a.domain_id + 11, Path(tmp), 10.0 if a.quick else 30.0, keep_awake=False)
             m["wall"] = bench_wall_clock(a.domain_id + 10, Path(tmp), 10.0 if a.quick else 30.0)

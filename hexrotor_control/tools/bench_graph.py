@@ -17,6 +17,24 @@ from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.tools.bench_measure import START_UP_MESSAGES, best_of, rss_mb, scenario_file
 from hexrotor_sim.scenarios.schema import load
 
+#: The largest ROS domain id Fast DDS takes: its ports are 7400 + 250 x domain + a few, past 65535 above 232.
+#: A participant in a higher domain prints "Calculated port number is too high" on its *stdout* and
+#: calls exit(1); with the children's stdout discarded and Fast DDS's own log not yet flushed, that
+#: was a bare "sim process exited with code 1" (``--domain-id 210``: the lockstep section reaches 239).
+MAX_DOMAIN_ID = 232
+#: Lockstep repeats (graph and floor alternate, a domain each)
+LOCKSTEP_REPEATS = 5
+#: Domain ids the benchmark takes from its first one on: the lockstep section's 2 x 3 layouts x repeats, then the main job's
+DOMAIN_SPAN = 2 * 3 * LOCKSTEP_REPEATS + 4
+
+
+def check_domains(first: int, span: int = DOMAIN_SPAN) -> str | None:
+    """Why ``first`` .. ``first + span - 1`` are not all valid domain ids (None when they are)."""
+    if first < 0 or first + span - 1 > MAX_DOMAIN_ID:
+        last = MAX_DOMAIN_ID - span + 1
+        return f"domain ids {first}-{first + span - 1} needed, but Fast DDS takes 0-{MAX_DOMAIN_ID} (its ports pass 65535 above): give --domain-id 0-{last}"
+    return None
+
 
 # --------------------------------------------------------- b, c. node graph
 def _graph_spec(scenario: str, lockstep: bool = True):  # noqa: ANN202
@@ -57,22 +75,41 @@ def _processes(
     nice: dict[str, int] | None = None,
     cpus: dict[str, set[int] | None] | None = None,
 ) -> list[dict]:
-    """Start one process per command (``nice``, ``cpus``: by name, as the bringup places them); wait for ``sim`` to exit, stop the rest; their stats files."""
+    """Start one process per command (``nice``, ``cpus``: by name, as the bringup places them); wait for ``sim`` to exit, stop the rest; their stats files.
+
+    Each child's stdout and stderr go to a file of its own (a pipe nobody reads can fill and
+    stall a chatty child); when the sim fails, the error names the exit and both tails of every
+    child that said something (Fast DDS reports some fatal errors on stdout only).
+    """
     from hexrotor_control.tools.launch import start_process, stop
 
     nice, cpus = nice or {}, cpus or {}
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    procs = {
-        name: start_process(cmd, env, nice.get(name, 0), cpus.get(name), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE) for name, cmd in commands.items()
-    }
-    try:
-        rc = procs["sim"].wait(timeout=timeout)
-    finally:
-        stop(procs)
-    if rc != 0:
-        err = procs["sim"].stderr.read().decode(errors="replace")[-2000:]
-        raise RuntimeError(f"sim process exited with code {rc}: {err}")
+    with tempfile.TemporaryDirectory(prefix="hexrotor-bench-") as logs:
+        out = {name: open(Path(logs) / f"{name}.log", "w+b") for name in commands}  # noqa: SIM115 - closed below
+        try:
+            procs = {
+                name: start_process(cmd, env, nice.get(name, 0), cpus.get(name), stdout=out[name], stderr=subprocess.STDOUT) for name, cmd in commands.items()
+            }
+            try:
+                rc = procs["sim"].wait(timeout=timeout)
+            finally:
+                stop(procs)
+            if rc != 0:
+                from hexrotor_control.tools.bringup import describe_exit
+
+                said = []
+                for name, f in out.items():
+                    f.seek(0)
+                    text = f.read().decode(errors="replace").strip()
+                    if text:
+                        said.append(f"--- {name} (exit {procs[name].returncode}):\n{text[-1500:]}")
+                told = "\n" + "\n".join(said) if said else "; no process printed anything"
+                raise RuntimeError(f"sim process {describe_exit(rc)} (domain {domain_id}){told}")
+        finally:
+            for f in out.values():
+                f.close()
     return [json.loads(f.read_text(encoding="utf-8")) for f in stats.values() if f.exists()]
 
 
@@ -152,7 +189,7 @@ def step_figures(stats: list[dict], rate: float) -> dict[str, float]:
     }
 
 
-def bench_lockstep(domain: int, folder: Path, repeats: int = 5) -> list[dict]:
+def bench_lockstep(domain: int, folder: Path, repeats: int = LOCKSTEP_REPEATS) -> list[dict]:
     """Graph and floor in each layout, back to back, ``repeats`` times.
 
     The figures of each are its fastest run; the share is the median of the ``repeats``
@@ -327,3 +364,96 @@ def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: in
     best = {k: min(v) for k, v in times.items()}
     ratio = best["with"] / best["without"]
     return {"duration": duration, "without_s": best["without"], "with_s": best["with"], "ratio": ratio, "runs": times, "viewer_messages": received}
+
+
+# ------------------------------------------------------------- g. the main job
+#: The README's main job (Quick start 1) after set-up, as its bringup command has it, less the layout and where it records
+MAIN_JOB = ("--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--params", "tuned")
+#: The layouts the main job is timed in: all nodes in one process on one executor (the README's, like a ROS 2
+#: component container), and one process per node
+MAIN_JOB_LAYOUTS: dict[str, tuple[str, ...]] = {"single process": ("--single-process",), "multi-process": ()}
+#: The issue's bounds for the main job: simulated time / wall time from its start to its exit, start-up to the first tick (s)
+MAIN_JOB_RTF, MAIN_JOB_FIRST_TICK_S = 1.5, 1.5
+
+
+def main_job_command(layout: str, record: Path, domain: int, timing: Path) -> list[str]:
+    """The README's main job in ``layout`` (``hexrotor-bringup``, the console script a user runs), recording into ``record``, its phases to ``timing``."""
+    script = Path(sys.executable).with_name("hexrotor-bringup")
+    head = [str(script)] if script.exists() else [sys.executable, "-m", "hexrotor_control.tools.bringup"]
+    return [*head, *MAIN_JOB, *MAIN_JOB_LAYOUTS[layout], "--record", str(record), "--domain-id", str(domain), "--timing-json", str(timing)]
+
+
+def bench_main_job(domain: int, folder: Path, repeats: int = 3) -> dict:
+    """The README's main job from its start to its exit, as a user runs it (recorded, figures drawn), in each layout in turns.
+
+    The wall time is taken from outside, from starting the command to its exit (the
+    interpreter's start and teardown included); the phases come from the bringup's own
+    ``--timing-json``. Per layout: every run, and the fastest.
+    """
+    env = dict(os.environ)
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    runs: dict[str, list[dict]] = {layout: [] for layout in MAIN_JOB_LAYOUTS}
+    for r in range(repeats):
+        for i, layout in enumerate(MAIN_JOB_LAYOUTS):
+            record, timing = folder / f"main_job_{r}_{i}", folder / f"main_job_{r}_{i}.json"
+            cmd = main_job_command(layout, record, domain + i, timing)
+            t0 = time.monotonic()
+            p = subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=env)
+            wall = time.monotonic() - t0
+            if p.returncode != 0:
+                raise RuntimeError(f"main job ({layout}) exited with code {p.returncode}:\n{(p.stdout + p.stderr)[-2000:]}")
+            doc = json.loads(timing.read_text(encoding="utf-8"))
+            doc["wall_s"] = wall
+            doc["rtf"] = doc["sim_s"] / wall
+            doc["figures"] = sum(line.startswith("figure: ") for line in p.stdout.splitlines())
+            runs[layout].append(doc)
+            first, flight = doc["first_tick_s"], doc["flight_s"]
+            print(f"  {layout:14s} {wall:6.2f} s start to exit ({doc['rtf']:.2f}x), first tick {first:.2f} s, flight {flight:.2f} s", flush=True)
+    return {layout: {"runs": docs, "best": min(docs, key=lambda d: d["wall_s"])} for layout, docs in runs.items()}
+
+
+def main_job_summary(main_job: dict) -> list[tuple[str, str, bool]]:
+    """The report's summary rows for the main job: (target, measured, met)."""
+    rows = []
+    for layout, res in main_job.items():
+        b = res["best"]
+        rtfs = ", ".join(f"{d['rtf']:.2f}x" for d in res["runs"])
+        measured = f"{b['rtf']:.2f}x ({b['wall_s']:.2f} s; runs {rtfs})"
+        rows.append((f"main job ({layout}), start to exit: >= {MAIN_JOB_RTF:g}x real time", measured, b["rtf"] >= MAIN_JOB_RTF))
+        first = b["first_tick_s"]
+        rows.append((f"main job ({layout}): start-up to the first tick <= {MAIN_JOB_FIRST_TICK_S:g} s", f"{first:.2f} s", first <= MAIN_JOB_FIRST_TICK_S))
+    return rows
+
+
+def main_job_section(main_job: dict) -> list[str]:
+    """The report's section g: the main job, start to exit, per layout, and the phases of each layout's fastest run."""
+    layouts = list(main_job)
+    cmd = " ".join(["hexrotor-bringup", *MAIN_JOB, "--record", "bags/"])
+    lines = [
+        "",
+        "## g. The main job, from its start to its exit",
+        "",
+        f"The README's main job after set-up (`{cmd}`, with `--single-process` in the README), run as a user runs it: "
+        "the console script started, the 10 s helix flown in lockstep, recorded, the metrics table printed, the figures drawn from the bag, "
+        "the process exited. The wall time is taken from outside the command; the phases are the bringup's own (`--timing`). "
+        f"The layouts alternate, {len(main_job[layouts[0]]['runs'])} runs each; the figures are each layout's fastest run.",
+        "",
+        "| layout | start to exit (s) | simulated / wall | start-up to the first tick (s) | flight (s) | after the flight (s) | figures |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for layout in layouts:
+        b = main_job[layout]["best"]
+        after = b["wall_s"] - b["first_tick_s"] - b["flight_s"]
+        flight = f"{b['flight_s']:.2f} ({b['sim_s'] / b['flight_s']:.2f}x)"
+        lines.append(f"| {layout} | {b['wall_s']:.2f} | {b['rtf']:.2f}x | {b['first_tick_s']:.2f} | {flight} | {after:.2f} | {b['figures']} |")
+    lines += ["", "Phases of each layout's fastest run (s from the command's start):", ""]
+    lines += ["| phase | " + " | ".join(layouts) + " |", "|---|" + "---|" * len(layouts)]
+    took: dict[str, dict[str, float]] = {}
+    for layout in layouts:
+        for ph in main_job[layout]["best"]["phases"]:
+            took.setdefault(ph["phase"], {})[layout] = ph["took_s"]
+    for phase, per in took.items():
+        lines.append(f"| {phase} | " + " | ".join(f"{per[lay]:.3f}" if lay in per else "-" for lay in layouts) + " |")
+    ends = " | ".join(f"{main_job[lay]['best']['wall_s'] - main_job[lay]['best']['total_s']:.3f}" for lay in layouts)
+    lines.append(f"| interpreter's exit (after the last phase, measured from outside) | {ends} |")
+    return lines

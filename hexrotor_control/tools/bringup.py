@@ -26,18 +26,17 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import numpy as np
-import rclpy
-from rclpy.context import Context
+from hexrotor_control.graph.timing import process_started_at
 
-from hexrotor_control.graph.bag import BagError, check_output
-from hexrotor_control.graph.process import make_executor
-from hexrotor_control.graph.provenance import scenario_argument
-from hexrotor_control.laws.loops import LoopConfig
-from hexrotor_control.runner.run import RunResult, format_table, score_series
-from hexrotor_control.tools.launch import FOXGLOVE_PORT, GraphSpec, InProcessGraph, awake_command, drain, namespace_args, start_process, stop
-from hexrotor_sim.scenarios.schema import ScenarioError, load
+if TYPE_CHECKING:
+    from hexrotor_control.runner.run import RunResult
+    from hexrotor_control.tools.launch import GraphSpec
+
+# rclpy, numba's kernels, sympy and scipy come with the imports inside the functions: a
+# bringup that records starts its figure workers first (hexrotor_control.tools.figure_pool)
+FOXGLOVE_PORT = 8765  # Foxglove's default for a WebSocket connection (foxglove_node's ``port``)
 
 
 def traffic(stats: list[dict]) -> tuple[str, bool, str | None]:
@@ -71,7 +70,11 @@ def traffic(stats: list[dict]) -> tuple[str, bool, str | None]:
 
 def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: ANN001
     """Metrics of a monitored run, in the runner's result type."""
-    sc = load(scenario_name)
+    from hexrotor_control.laws.loops import LoopConfig
+    from hexrotor_control.runner.run import RunResult, score_series
+    from hexrotor_sim.scenarios.schema import load
+
+    sc = spec.loaded_scenario() if scenario_name == spec.scenario else load(scenario_name)
     cfg = LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller)
     series = monitor.series()
     res = RunResult(sc.name, cfg.position["controller"] if not sc.is_attitude_only else "-", cfg.attitude["controller"], "ok", series)
@@ -93,21 +96,93 @@ def describe_exit(code: int) -> str:
     return f"exited with code {code}"
 
 
-def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_grace: float = 3.0) -> tuple[int, RunResult | None, list[dict]]:
+def _mark(timeline: Timeline | None, phase: str) -> None:
+    if timeline is not None:
+        timeline.mark(phase)
+
+
+class Timeline:
+    """Where a bringup's wall time goes, phase by phase (``--timing``), on ``time.monotonic()`` (one clock for every process).
+
+    Marks are taken in this process; the sim's tick 0 and last tick, and each node's start-up
+    (its process start, its constructor done) come from the nodes' stats.
+    """
+
+    def __init__(self) -> None:
+        self.started = process_started_at()
+        self.marks: list[tuple[str, float]] = []
+
+    def mark(self, phase: str) -> None:
+        """The phase that ends now."""
+        self.marks.append((phase, time.monotonic()))
+
+    def phases(self, stats: list[dict]) -> list[tuple[str, float, float]]:
+        """``(phase, start, end)`` in s from the command's start, in order, the sim's tick 0 and end placed among them."""
+        sim = sim_timing(stats)
+        events = list(self.marks)
+        if math.isfinite(sim.get("tick0_at", math.nan)):
+            events += [("start-up: nodes up, matched, observers ready, tick 0 out", sim["tick0_at"]), ("flight: tick 0 to the last tick", sim["end_at"])]
+        events.sort(key=lambda e: e[1])
+        out, last = [], self.started
+        for name, at in events:
+            out.append((name, last - self.started, at - self.started))
+            last = at
+        return out
+
+    def report(self, stats: list[dict], sim_s: float) -> tuple[str, dict]:
+        """The phases as text and as a dict (``--timing-json``): start-up to the first tick, flight, start to exit."""
+        phases = self.phases(stats)
+        end = time.monotonic() - self.started
+        sim = sim_timing(stats)
+        first = sim.get("tick0_at", math.nan) - self.started
+        lines = [f"{'phase':<62} {'from (s)':>9} {'took (s)':>9}"]
+        lines += [f"{name:<62} {a:9.3f} {b - a:9.3f}" for name, a, b in phases]
+        nodes = {}
+        for st in stats:
+            su = st.get("start_up")
+            if su and math.isfinite(su.get("built", math.nan)):
+                name = st["node"].rsplit("/", 1)[-1]
+                nodes[name] = {k: su[k] - self.started for k in ("process", "created", "built") if math.isfinite(su.get(k, math.nan))}
+        for name, su in sorted(nodes.items(), key=lambda kv: kv[1]["built"]):
+            where = f"process from {su['process']:.3f} s, " if "process" in su and su["process"] > 0.05 else ""
+            lines.append(f"  {name}: {where}constructor {su.get('created', math.nan):.3f}-{su['built']:.3f} s")
+        rtf = sim_s / end if end > 0 else math.nan
+        lines.append(f"start-up to the first tick {first:.2f} s; {sim_s:.2f} s simulated / {end:.2f} s from start to exit = {rtf:.2f}x")
+        doc = {
+            "phases": [{"phase": n, "from_s": a, "took_s": b - a} for n, a, b in phases],
+            "nodes": nodes,
+            "first_tick_s": first,
+            "flight_s": sim.get("wall_s", math.nan),
+            "total_s": end,
+            "sim_s": sim_s,
+            "start_to_exit_rtf": rtf,
+        }
+        return "\n".join(lines), doc
+
+
+def run_multiprocess(
+    spec: GraphSpec, domain_id: int, timeout: float, failsafe_grace: float = 3.0, timeline: Timeline | None = None
+) -> tuple[int, RunResult | None, list[dict]]:
     """Start each node as a process, monitor from here, stop everything at the end.
 
     When a node dies mid-flight the others keep running for ``failsafe_grace`` seconds of
     wall time, so their failsafes engage and are recorded; then the graph is stopped (the
     recorder closes its bag) and the exit code is 1.
     """
+    import rclpy
+    from rclpy.context import Context
+
     from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
+    from hexrotor_control.graph.process import make_executor
+    from hexrotor_control.laws.loops import LoopConfig
+    from hexrotor_control.tools.launch import awake_command, drain, namespace_args, start_process, stop
 
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
     ns = namespace_args(spec.namespace)
-    mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=ctx, cli_args=ns)
+    mon = Monitor(expected_topics(spec.loaded_scenario().is_attitude_only), context=ctx, cli_args=ns)
     ex = make_executor("events", ctx)  # the monitor hears every topic: the faster executor
     ex.add_node(mon)
     procs: dict[str, subprocess.Popen] = {}
@@ -128,6 +203,7 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
             procs[name] = start_process(cmd, env, spec.niceness(name), place[name])
             where = f", CPU {_cpu_list(place[name])}" if place[name] else ""
             print(f"started {name} (pid {procs[name].pid}{where})", file=sys.stderr, flush=True)
+        _mark(timeline, "node processes launched")
         end = time.monotonic() + timeout
         while True:
             ex.spin_once(timeout_sec=0.05)
@@ -156,21 +232,24 @@ def run_multiprocess(spec: GraphSpec, domain_id: int, timeout: float, failsafe_g
                 print(f"error: scenario did not finish within {timeout} s", file=sys.stderr)
                 code = 1
                 break
-        expected = load(spec.scenario).duration * LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller).attitude_rate
+        expected = spec.loaded_scenario().duration * LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller).attitude_rate
         if code == 0:
             drain(ex, [mon], [round(expected) if spec.lockstep else None])
+        _mark(timeline, "the monitor's backlog drained")
     except KeyboardInterrupt:
         print("interrupted: stopping the graph", file=sys.stderr)
         code = 130
     finally:
         stop({**procs, **helpers})
         os.sched_setaffinity(0, own_cpus)
+        _mark(timeline, "graph stopped: node processes exited, bag closed")
     stats = []
     for name in spec.nodes():
         f = spec.stats_file(name)
         if f.exists():
             stats.append(json.loads(f.read_text(encoding="utf-8")))
     result = score(mon, spec.scenario, spec) if code == 0 else None
+    _mark(timeline, "series and metrics from the monitor")
     if result is not None:
         if spec.lockstep:  # every tick is answered in lockstep; anything less is a fault
             result.status = "ok" if mon.ticks() == round(expected) else f"incomplete: {mon.ticks()} of {round(expected)} ticks"
@@ -194,6 +273,8 @@ def wall_clock_summary(monitor, expected: int, sim_timing: dict) -> str:  # noqa
     time (the sim counts those, ``late_commands``) or because the monitor did not hear it;
     the first and last rotor-command stamps heard, and the gaps between, tell which.
     """
+    import numpy as np
+
     ticks = monitor.ticks()
     line = f"wall clock: the attitude loop answered {ticks} of {expected} ticks"
     if ticks >= expected:
@@ -211,15 +292,25 @@ def wall_clock_summary(monitor, expected: int, sim_timing: dict) -> str:  # noqa
     return f"{line} ({'; '.join(why)})"
 
 
-def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: float) -> tuple[int, RunResult | None, list[dict]]:
+def run_single_process(
+    spec: GraphSpec, domain_id: int, executor: str, timeout: float, timeline: Timeline | None = None
+) -> tuple[int, RunResult | None, list[dict]]:
     """All nodes in this process on one executor."""
+    import rclpy
+    from rclpy.context import Context
+
+    from hexrotor_control.tools.launch import InProcessGraph
+
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
     graph = InProcessGraph([spec], ctx, executor)  # its monitor announces itself ready
+    _mark(timeline, "nodes built in this process")
     stats: list[dict] = []
     try:
         ok = graph.spin_until_done(timeout)
+        _mark(timeline, "the monitor's backlog drained")
         result = score(graph.monitors[0], spec.scenario, spec)
+        _mark(timeline, "series and metrics from the monitor")
         failure = graph.sims[0].failure
         if failure:
             result.status = failure
@@ -230,6 +321,7 @@ def run_single_process(spec: GraphSpec, domain_id: int, executor: str, timeout: 
         stats = graph.stats()
         graph.close()
         rclpy.shutdown(context=ctx)
+        _mark(timeline, "nodes destroyed, bag closed")
     return code, result, stats
 
 
@@ -266,8 +358,31 @@ def main(argv: list[str] | None = None) -> int:
         help="serve every topic live over the Foxglove WebSocket protocol on PORT (default 8765): open ws://localhost:PORT in Foxglove",
     )
     ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
+    ap.add_argument("--timing", action="store_true", help="print where the wall time went, phase by phase, from the command's start to its exit")
+    ap.add_argument("--timing-json", metavar="FILE", help="write those phases as JSON to FILE (hexrotor-bench)")
     a = ap.parse_args(argv)
+    timeline = Timeline()
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    workers = None
+    if a.record and not a.no_figures:
+        from hexrotor_control.tools.figure_pool import FigureWorkers
+
+        workers = FigureWorkers()  # they import while the graph starts and flies
+    try:
+        return _bringup(a, argv, timeline, workers)
+    finally:
+        if workers is not None:
+            workers.close()
+
+
+def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, workers) -> int:  # noqa: ANN001
+    from hexrotor_control.graph.bag import BagError, check_output
+    from hexrotor_control.graph.provenance import scenario_argument
+    from hexrotor_control.laws.loops import LoopConfig
+    from hexrotor_control.runner.run import format_table
+    from hexrotor_control.tools.launch import GraphSpec
+    from hexrotor_sim.scenarios.schema import ScenarioError
+
     try:
         a.scenario, a.params, preset = scenario_argument(a.scenario, a.params)
     except (BagError, ScenarioError, OSError) as exc:
@@ -296,17 +411,19 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if a.record:
-        pc = "-" if load(a.scenario).is_attitude_only else cfg.position["controller"]
+        pc = "-" if spec.loaded_scenario().is_attitude_only else cfg.position["controller"]
         spec.bag_name = a.bag_name or f"{Path(a.scenario).stem}_{pc}_{cfg.attitude['controller']}_{time.strftime('%Y%m%d_%H%M%S')}".replace("-_", "")
+    timeline.mark("interpreter, imports, arguments, scenario and parameters")
     t0 = time.monotonic()
     if a.single_process:
-        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout)
+        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline)
     else:
-        code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace)
+        code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace, timeline)
     wall = time.monotonic() - t0
+    sim_s = 0.0
     if result is not None:
         print(format_table([result]))
-        rate = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller).attitude_rate
+        rate = cfg.attitude_rate
         sim_s = result.series["t"][-1] + 1.0 / rate if len(result.series["t"]) else 0.0
         mode = "single process" if a.single_process else "multi-process"
         flight = sim_timing(stats).get("wall_s", math.nan)  # the sim's own: tick 0 out to the last tick
@@ -328,15 +445,26 @@ def main(argv: list[str] | None = None) -> int:
         if not same:
             print("error: the bag does not hold every published message", file=sys.stderr)
             code = code or 1
-        if not a.no_figures and code == 0:
-            from hexrotor_control.tools.analysis import figures, read_bag, write_tables
+    timeline.mark("metrics table, messages per topic")
+    if bag and workers is not None and code == 0:
+        from hexrotor_control.tools.analysis import MAIN_JOB_FIGURES
 
-            out = Path(a.record) / "figures" / Path(bag).name
-            out.mkdir(parents=True, exist_ok=True)
-            runs = [read_bag(bag, a.namespace)]  # the plots come from the bag, as a user's own analysis would
-            write_tables(runs, out)
-            for f in figures(runs, out):
+        out = Path(a.record) / "figures" / Path(bag).name
+        # the plots come from the bag, as a user's own analysis would (hexrotor-analyze draws the same PNGs, and more)
+        try:
+            for f in workers.draw(Path(bag), a.namespace, out, MAIN_JOB_FIGURES):
                 print(f"figure: {f}")
+        except RuntimeError as exc:
+            print(f"error: figures: {exc}", file=sys.stderr)
+            code = code or 1
+        timeline.mark(f"figures ({len(MAIN_JOB_FIGURES)}, {len(workers.procs)} worker processes, from the bag)")
+    if a.timing or a.timing_json:
+        text, doc = timeline.report(stats, sim_s)
+        if a.timing:
+            print("\ntiming (wall, s from the command's start):\n" + text)
+        if a.timing_json:
+            doc["mode"] = "single process" if a.single_process else "multi-process"
+            Path(a.timing_json).write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
     return code
 
 

@@ -26,7 +26,6 @@ from hexrotor_sim.scenarios.schema import load
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
 FOXGLOVE = "foxglove_node"
-FOXGLOVE_PORT = 8765  # Foxglove's default for a WebSocket connection (foxglove_node's ``port``)
 #: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
 SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10, FOXGLOVE: 19}  # the viewer yields to every node of the flight
 #: The 250 Hz chain: on the wall clock it gets a CPU of its own (:meth:`GraphSpec.cpus`).
@@ -54,6 +53,7 @@ class GraphSpec:
     preset: str = ""  # the preset's name for the bag's summary (empty: ``params``)
     foxglove: int | None = None  # port of a live Foxglove WebSocket server (foxglove_node; 0: any free port), None = none
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
+    _scenario: tuple | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def preset_label(self) -> str:
@@ -64,9 +64,15 @@ class GraphSpec:
         """The nodes' ``scenario`` parameter: a shipped name as is, a file as an absolute path (the nodes may run elsewhere)."""
         return str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
 
+    def loaded_scenario(self):  # noqa: ANN201
+        """The scenario, loaded once per value of ``scenario`` (the bringup asks for it several times)."""
+        if self._scenario is None or self._scenario[0] != self.scenario:
+            self._scenario = (self.scenario, load(self.scenario))
+        return self._scenario[1]
+
     def control_nodes(self) -> list[str]:
         """Nodes of the control graph (no position node when the position loop is off)."""
-        sc = load(self.scenario)
+        sc = self.loaded_scenario()
         return [n for n in NODES if not (sc.is_attitude_only and n == "position_node")]
 
     def nodes(self) -> list[str]:
@@ -138,7 +144,7 @@ class GraphSpec:
             from hexrotor_control.graph.nodes.monitor import expected_topics
 
             sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0, viewers=0)
-            sc = load(self.scenario)
+            sc = self.loaded_scenario()
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
             cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)
             pc = "-" if sc.is_attitude_only else cfg.position["controller"]
@@ -267,12 +273,13 @@ class InProcessGraph:
                 if name == "sim_node":
                     spec.parameters.setdefault(name, {})["exit_at_end"] = False  # this process keeps running
                 node = node_class(name)(context=context, cli_args=spec.ros_args(name))
+                node.built_at = time.monotonic()
                 self.nodes.append(node)
                 if name == "sim_node":
                     self.sims.append(node)
             if monitor:
                 ns = namespace_args(spec.namespace)
-                mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=context, cli_args=ns)
+                mon = Monitor(expected_topics(spec.loaded_scenario().is_attitude_only), context=context, cli_args=ns)
                 self.monitors.append(mon)
                 self.nodes.append(mon)
         for n in self.nodes:

@@ -5,6 +5,10 @@ with the ROS-free runner. The series has the runner's layout and semantics: one 
 attitude tick, reference, setpoint and position-law output held from the latest position
 tick, so :func:`hexrotor_sim.metrics.score` scores both the same way. Every subscription is
 reliable with ``KEEP_ALL`` history: nothing is dropped, and message counts are kept per topic.
+
+It only copies numbers: the per-tick samples are taken as bytes (``raw=True``) and read with
+:func:`~hexrotor_control.graph.series.sample_values` (a few microseconds; an rclpy message
+object costs tens), the trajectory as a message; ``/clock`` and the path are only counted.
 """
 
 from __future__ import annotations
@@ -18,9 +22,10 @@ from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Header
 
+from hexrotor_control.graph.cdr import DecodeError
 from hexrotor_control.graph.messages import message_class
 from hexrotor_control.graph.qos import DIAGNOSTICS_TOPIC, LATCHED_QOS, READY_TOPIC
-from hexrotor_control.graph.series import SERIES_TOPICS, build_series, from_msg_time
+from hexrotor_control.graph.series import BYTES_TOPICS, SERIES_TOPICS, from_msg_time, message_values, sample_values, series_from_values
 
 RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
 
@@ -49,16 +54,18 @@ class Monitor(Node):
 
     def __init__(self, expect: list[str] | None = None, **kwargs) -> None:  # noqa: ANN003
         super().__init__("monitor", **kwargs)
+        #: :func:`~hexrotor_control.graph.series.message_values` of every series message heard, by topic and stamp
         self.by_stamp: dict[str, dict[int, object]] = defaultdict(dict)
         self.counts: dict[str, int] = defaultdict(int)
-        self.subs = {topic: self.create_subscription(kind, topic, self._make(topic), RECORD_QOS) for topic, kind in TOPICS.items()}
+        self.undecodable: dict[str, int] = defaultdict(int)
+        self.subs = {topic: self.create_subscription(kind, topic, self._make(topic), RECORD_QOS, raw=topic in BYTES_TOPICS) for topic, kind in TOPICS.items()}
         # an observer hears every topic of the graph (the lockstep start relies on it), so the
         # monitor also takes /clock and the latched reference path, counting them only
         for topic, kind, q in (
             ("/clock", message_class("rosgraph_msgs/msg/Clock"), RECORD_QOS),
             ("reference_path", message_class("nav_msgs/msg/Path"), LATCHED_QOS),
         ):
-            self.create_subscription(kind, topic, self._counter(topic), q)
+            self.create_subscription(kind, topic, self._counter(topic), q, raw=True)
         #: (node, stamp ns, mode, level) of every diagnostics status heard, in arrival order
         self.modes: list[tuple[str, int, str, bytes]] = []
         self.subs[DIAGNOSTICS_TOPIC] = self.create_subscription(DiagnosticArray, DIAGNOSTICS_TOPIC, self._on_diagnostics, RECORD_QOS)
@@ -90,11 +97,26 @@ class Monitor(Node):
         return out
 
     def _make(self, topic: str):  # noqa: ANN202
-        def cb(msg) -> None:  # noqa: ANN001
-            self.counts[topic] += 1
-            self.by_stamp[topic].setdefault(from_msg_time(msg.header.stamp), msg)  # re-sends keep the first
+        counts, kept = self.counts, self.by_stamp[topic]
+        if topic in BYTES_TOPICS:
 
-        return cb
+            def cb(data: bytes) -> None:
+                counts[topic] += 1
+                try:
+                    ns, values = sample_values(topic, data)
+                except DecodeError:
+                    self.undecodable[topic] += 1  # (not a sample of ours: a big-endian publisher)
+                    return
+                if ns not in kept:  # re-sends keep the first
+                    kept[ns] = values
+
+            return cb
+
+        def cb_msg(msg) -> None:  # noqa: ANN001
+            counts[topic] += 1
+            kept.setdefault(from_msg_time(msg.header.stamp), message_values(topic, msg))
+
+        return cb_msg
 
     def _counter(self, topic: str):  # noqa: ANN202
         def cb(msg) -> None:  # noqa: ANN001
@@ -115,5 +137,5 @@ class Monitor(Node):
         return len(motor.keys() & set.intersection(*(set(d) for d in rest))) if rest else len(motor)
 
     def series(self) -> dict[str, np.ndarray]:
-        """Time series in the runner's layout (see :func:`hexrotor_control.graph.series.build_series`)."""
-        return build_series(self.by_stamp)
+        """Time series in the runner's layout (see :func:`hexrotor_control.graph.series.series_from_values`)."""
+        return series_from_values(self.by_stamp)

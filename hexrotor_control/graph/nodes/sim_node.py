@@ -129,6 +129,7 @@ class SimNode(GraphNode):
         self._t_first: int | None = None  # the first command (tick 0's) arrived
         self._answered: int | None = None
         self.wall_s = self.steady_s = float("nan")
+        self.tick0_at = self.end_at = float("nan")  # time.monotonic() (one clock for every process) at tick 0 out and at the end
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._resend_period = p["resend_period"]
         self.started = False
@@ -181,6 +182,8 @@ class SimNode(GraphNode):
             "steady_ticks": max(v.tick - 1, 0),
             "steady_s": self.steady_s,
             "resends": self.resends,
+            "tick0_at": self.tick0_at,
+            "end_at": self.end_at,
         }
 
     # ---------------------------------------------------------------- publish
@@ -221,7 +224,7 @@ class SimNode(GraphNode):
             return
         self.started = True
         self._start_timer.cancel()  # 100 wake-ups a second less for the rest of the run
-        self.wall_start = time.monotonic()
+        self.wall_start = self.tick0_at = time.monotonic()
         self._publish_tick()
         self.get_logger().info(f"every subscriber and observer matched: tick 0 published, flying '{self.vehicle.scenario.name}'")
 
@@ -367,7 +370,8 @@ class SimNode(GraphNode):
 
     def _finish(self) -> None:
         self.finished = True
-        wall = self.wall_s = time.monotonic() - self.wall_start
+        self.end_at = time.monotonic()
+        wall = self.wall_s = self.end_at - self.wall_start
         self.steady_s = (time.perf_counter_ns() - self._t_first) / 1e9 if self._t_first is not None else float("nan")
         v = self.vehicle
         self.get_logger().info(f"scenario '{v.scenario.name}' complete: {v.t:.3f} s simulated in {wall:.3f} s of wall time ({v.t / wall:.2f}x real time)")
