@@ -194,3 +194,33 @@ def test_wall_clock_summary_says_where_the_missing_ticks_went():
     )
     mon = SimpleNamespace(ticks=lambda: 750, by_stamp={})
     assert wall_clock_summary(mon, 750, {}) == "wall clock: the attitude loop answered 750 of 750 ticks"
+
+
+def _bag_of(stdout):
+    return Path(next(line for line in stdout.splitlines() if line.startswith("bag: ")).split(" ", 1)[1])
+
+
+@pytest.mark.parametrize("recorder", ["beside", "in the process"])
+def test_composition_records_the_multiprocess_bag_and_its_figures(domain_id, tmp_path, recorder):
+    """--single-process --record (every node on one executor, the recorder beside it or in it): the same table, series and PNGs as one process per node."""
+    import numpy as np
+
+    from hexrotor_control.tools.analysis import read_bag
+    from hexrotor_control.tools.bench_measure import scenario_file
+
+    path = scenario_file(tmp_path, 2.0)
+    runs = {}
+    extra = ["--recorder-in-process"] if recorder == "in the process" else []
+    for layout, args in (("multi", []), ("single", ["--single-process", *extra])):
+        p = bringup(["--scenario", path, "--record", str(tmp_path / layout), *args, "--timing"], domain_id)
+        out, err = p.communicate(timeout=300)
+        assert p.returncode == 0, err
+        assert "MISMATCH" not in out and "| /odometry | 500 | 500 |" in out  # published == recorded, whichever process recorded
+        rows = [line for line in out.splitlines() if line.startswith("| helix_2s |")]
+        runs[layout] = (rows, _bag_of(out), out)
+    assert runs["single"][0] == runs["multi"][0] and runs["single"][0][0].split("|")[4].strip() == "ok"  # the same metrics table
+    assert ("recorder_node: process from" in runs["single"][2]) == (recorder == "beside")  # where the recorder ran (--timing)
+    a, b = read_bag(runs["multi"][1]), read_bag(runs["single"][1])
+    assert a.series.keys() == b.series.keys() and all(np.array_equal(a.series[k], b.series[k], equal_nan=True) for k in a.series)  # lockstep: same bag
+    figs = sorted((runs["single"][1].parent / "figures" / runs["single"][1].name).glob("*.png"))
+    assert len(figs) == 5 and all(f.read_bytes() == (runs["multi"][1].parent / "figures" / runs["multi"][1].name / f.name).read_bytes() for f in figs)

@@ -293,21 +293,38 @@ def wall_clock_summary(monitor, expected: int, sim_timing: dict) -> str:  # noqa
 
 
 def run_single_process(
-    spec: GraphSpec, domain_id: int, executor: str, timeout: float, timeline: Timeline | None = None
+    spec: GraphSpec, domain_id: int, executor: str, timeout: float, timeline: Timeline | None = None, recorder_apart: bool = True
 ) -> tuple[int, RunResult | None, list[dict]]:
-    """All nodes in this process on one executor."""
+    """All nodes in this process on one executor; with ``recorder_apart`` the recorder in a process of its own.
+
+    The composition of the node graph (a ROS 2 component container): the sim, the trajectory,
+    position and attitude nodes and the monitor share one executor, their messages the same
+    DDS topics as across processes. The recorder, when recording, runs beside it as
+    ``ros2 bag record`` would (``python -m hexrotor_control.graph.nodes.recorder_node``): it
+    only copies bytes, on the other CPU, while the container flies (``recorder_apart=False``,
+    ``--recorder-in-process``: in the container too).
+    """
     import rclpy
     from rclpy.context import Context
 
-    from hexrotor_control.tools.launch import InProcessGraph
+    from hexrotor_control.tools.launch import RECORDER, InProcessGraph, start_process, stop
 
+    recorder = None
+    if spec.record and recorder_apart:  # first: it imports and starts while this process builds the graph
+        env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+        env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+        cmd = [sys.executable, "-m", f"hexrotor_control.graph.nodes.{RECORDER}", *spec.ros_args(RECORDER)]
+        recorder = start_process(cmd, env, spec.niceness(RECORDER), spec.cpus(RECORDER))
+        print(f"started {RECORDER} (pid {recorder.pid}) beside the graph's process", file=sys.stderr, flush=True)
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
-    graph = InProcessGraph([spec], ctx, executor)  # its monitor announces itself ready
-    _mark(timeline, "nodes built in this process")
+    graph = InProcessGraph([spec], ctx, executor, apart=(RECORDER,) if recorder else ())  # its monitor announces itself ready
+    _mark(timeline, "nodes built in this process" + (f" ({RECORDER} beside it)" if recorder else ""))
     stats: list[dict] = []
     try:
-        ok = graph.spin_until_done(timeout)
+        ok = graph.spin_until_done(timeout, alive=(lambda: recorder.poll() is None) if recorder else None)
+        if recorder is not None and recorder.poll() is not None:
+            print(f"error: {RECORDER} (pid {recorder.pid}) {describe_exit(recorder.returncode)}", file=sys.stderr)
         _mark(timeline, "the monitor's backlog drained")
         result = score(graph.monitors[0], spec.scenario, spec)
         _mark(timeline, "series and metrics from the monitor")
@@ -318,9 +335,21 @@ def run_single_process(
     except KeyboardInterrupt:
         code, result = 130, None
     finally:
+        if recorder is not None and recorder.poll() is None:
+            recorder.send_signal(signal.SIGINT)  # it finishes the bag while this process takes its graph down
         stats = graph.stats()
         graph.close()
         rclpy.shutdown(context=ctx)
+        if recorder is not None:
+            try:
+                recorder.wait(timeout=30.0)
+            except subprocess.TimeoutExpired:
+                stop({RECORDER: recorder})
+            if recorder.returncode != 0:
+                code = code or 1
+            f = spec.stats_file(RECORDER)
+            if f.exists():
+                stats.append(json.loads(f.read_text(encoding="utf-8")))
         _mark(timeline, "nodes destroyed, bag closed")
     return code, result, stats
 
@@ -333,7 +362,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
     ap.add_argument("--params", help="preset (bounded, paper, settling, tuned: the pair's overlay) or a params YAML (default: bounded, or a bag's own)")
     ap.add_argument("--namespace", default="", help="namespace of every node and topic, e.g. uav1")
-    ap.add_argument("--single-process", action="store_true", help="all nodes in this process, one executor")
+    ap.add_argument(
+        "--single-process",
+        action="store_true",
+        help="all nodes in this process, one executor (a component container); with --record the recorder runs beside it, in a process of its own",
+    )
+    ap.add_argument("--recorder-in-process", action="store_true", help="--single-process --record: the recorder in the graph's process too")
     ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor for --single-process")
     ap.add_argument("--real-time", action="store_true", help="1x wall clock instead of lockstep")
     ap.add_argument(
@@ -416,7 +450,7 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
     timeline.mark("interpreter, imports, arguments, scenario and parameters")
     t0 = time.monotonic()
     if a.single_process:
-        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline)
+        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline, recorder_apart=not a.recorder_in_process)
     else:
         code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace, timeline)
     wall = time.monotonic() - t0

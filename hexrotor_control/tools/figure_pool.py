@@ -3,7 +3,8 @@
 Importing matplotlib and the analysis (and loading the compiled kernels the series needs)
 costs a process about a second; drawing a figure a few tenths. The bringup starts the
 workers at its own start, at niceness 10, so they import while the graph starts and flies
-(yielding to it) and are idle by the time the bag is closed; then each reads the bag with
+(yielding to it) and are idle by the time the bag is closed; then (back at niceness 0 where
+the system lets a process raise its priority again) each reads the bag with
 :func:`hexrotor_control.tools.analysis.read_bag`, as a user's ``hexrotor-analyze`` would,
 and draws its share of the figures, in parallel. The PNGs are those ``hexrotor-analyze``
 draws from the same bag, byte for byte (:func:`~hexrotor_control.tools.analysis.figures`
@@ -98,6 +99,10 @@ def main() -> int:
     if not line.strip():
         return 0  # closed without a job
     job = json.loads(line)
+    try:
+        os.setpriority(os.PRIO_PROCESS, 0, 0)  # drawing is the bringup's critical path now (where permitted: lowering niceness needs privilege)
+    except OSError:
+        pass
     try:
         from hexrotor_control.tools.analysis import figures, read_bag, write_tables
 

@@ -12,6 +12,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -258,9 +259,13 @@ def drain(executor, monitors: list, expected: list[int | None], idle: float = 3.
 
 
 class InProcessGraph:
-    """Every node of one or more vehicles in this process, on one executor (tests, --single-process)."""
+    """Every node of one or more vehicles in this process, on one executor (tests, --single-process).
 
-    def __init__(self, specs: list[GraphSpec], context: Context, executor: str = "events", monitor: bool = True) -> None:
+    ``apart``: nodes of the specs that run elsewhere (``--single-process`` starts the recorder
+    as a process of its own) and are not built here.
+    """
+
+    def __init__(self, specs: list[GraphSpec], context: Context, executor: str = "events", monitor: bool = True, apart: tuple[str, ...] = ()) -> None:
         from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
 
         self.context = context
@@ -270,6 +275,8 @@ class InProcessGraph:
         self.monitors = []
         for spec in specs:
             for name in spec.nodes():
+                if name in apart:
+                    continue
                 if name == "sim_node":
                     spec.parameters.setdefault(name, {})["exit_at_end"] = False  # this process keeps running
                 node = node_class(name)(context=context, cli_args=spec.ros_args(name))
@@ -286,11 +293,11 @@ class InProcessGraph:
             self.executor.add_node(n)
         freeze_heap()  # as a node process does once its node is built: no full collection walks the start-up heap mid-flight
 
-    def spin_until_done(self, timeout: float = 600.0) -> bool:
-        """Spin until every sim finished its scenario; False on timeout."""
+    def spin_until_done(self, timeout: float = 600.0, alive: Callable[[], bool] | None = None) -> bool:
+        """Spin until every sim finished its scenario; False on timeout, or as soon as ``alive()`` (the nodes apart) is False."""
         end = time.monotonic() + timeout
         while not all(s.finished for s in self.sims):
-            if time.monotonic() > end:
+            if time.monotonic() > end or (alive is not None and not alive()):
                 return False
             self.executor.spin_once(timeout_sec=0.1)
         drain(self.executor, self.monitors, [s.vehicle.tick for s in self.sims], idle=1.0)
