@@ -17,6 +17,7 @@ import rclpy
 from rclpy.context import Context
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from hexrotor_control.graph.parameters import StartupError
 
@@ -67,11 +68,20 @@ def spin_process(node: Node, done: Callable[[], bool] | None = None) -> None:
 
 
 def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
-    """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
+    """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error).
+
+    A node class with ``drains_on_stop`` (the recorder) takes SIGINT and SIGTERM itself instead
+    of through rclpy's shutdown: its ``request_stop()`` is called (a second signal: again), and
+    the node ends its own run by setting ``exit_code``, once it has taken what was still on its
+    way to it (:class:`hexrotor_control.graph.nodes.recorder_node.RecorderNode`).
+    """
     args = sys.argv if argv is None else argv
+    drains = bool(getattr(factory, "drains_on_stop", False))
     previous = _sigint_through_rclpy()
+    built: list[Node] = []
+    previous_term = _stop_signals_to(built) if drains else None
     try:
-        rclpy.init(args=args)
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO if drains else None)
     except Exception as exc:  # RCLError: an unreadable or malformed --params-file, a bad --ros-args
         print(f"[ERROR] cannot start: {str(exc).removeprefix('failed to initialize rcl: ')}", file=sys.stderr)
         _restore_sigint(previous)
@@ -82,6 +92,7 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
     try:
         node = factory()
         node.built_at = time.monotonic()
+        built.append(node)
         spin_process(node, lambda: getattr(node, "exit_code", None) is not None)  # a node ends its own run (the sim at the end)
         code = int(getattr(node, "exit_code", None) or 0)
     except StartupError as exc:
@@ -104,7 +115,23 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
         if rclpy.ok():
             rclpy.shutdown()
         _restore_sigint(previous)
+        if previous_term is not None:
+            signal.signal(signal.SIGTERM, previous_term)
     return code
+
+
+def _stop_signals_to(built: list[Node]) -> object:
+    """SIGINT and SIGTERM call ``request_stop()`` of the node in ``built`` (before it is built: a clean stop); the previous SIGTERM handler."""
+    if threading.current_thread() is not threading.main_thread():
+        return None
+
+    def on_stop(signum: int, frame: object) -> None:
+        if not built:
+            raise KeyboardInterrupt  # still starting: nothing to finish (run_node: exit 0)
+        built[0].request_stop()
+
+    signal.signal(signal.SIGINT, on_stop)
+    return signal.signal(signal.SIGTERM, on_stop)
 
 
 def _sigint_through_rclpy() -> object:

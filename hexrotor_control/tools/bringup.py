@@ -175,7 +175,7 @@ def run_multiprocess(
     from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
     from hexrotor_control.graph.process import make_executor
     from hexrotor_control.laws.loops import LoopConfig
-    from hexrotor_control.tools.launch import awake_command, drain, namespace_args, start_process, stop
+    from hexrotor_control.tools.launch import RECORDER, RECORDER_STOP_GRACE, awake_command, drain, namespace_args, start_process, stop
 
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
@@ -240,6 +240,8 @@ def run_multiprocess(
         print("interrupted: stopping the graph", file=sys.stderr)
         code = 130
     finally:
+        if RECORDER in procs:  # first, while every writer is up: it takes what is still on its way, then finishes the bag
+            stop({RECORDER: procs[RECORDER]}, grace=RECORDER_STOP_GRACE)
         stop({**procs, **helpers})
         os.sched_setaffinity(0, own_cpus)
         _mark(timeline, "graph stopped: node processes exited, bag closed")
@@ -307,7 +309,7 @@ def run_single_process(
     import rclpy
     from rclpy.context import Context
 
-    from hexrotor_control.tools.launch import RECORDER, InProcessGraph, start_process, stop
+    from hexrotor_control.tools.launch import RECORDER, RECORDER_STOP_GRACE, InProcessGraph, start_process, stop
 
     recorder = None
     if spec.record and recorder_apart:  # first: it imports and starts while this process builds the graph
@@ -335,18 +337,14 @@ def run_single_process(
     except KeyboardInterrupt:
         code, result = 130, None
     finally:
-        if recorder is not None and recorder.poll() is None:
-            recorder.send_signal(signal.SIGINT)  # it finishes the bag while this process takes its graph down
+        if recorder is not None:  # first, while the graph's writers are up: it takes what is still on its way, then finishes the bag
+            stop({RECORDER: recorder}, grace=RECORDER_STOP_GRACE)
+            if recorder.returncode != 0:
+                code = code or 1
         stats = graph.stats()
         graph.close()
         rclpy.shutdown(context=ctx)
         if recorder is not None:
-            try:
-                recorder.wait(timeout=30.0)
-            except subprocess.TimeoutExpired:
-                stop({RECORDER: recorder})
-            if recorder.returncode != 0:
-                code = code or 1
             f = spec.stats_file(RECORDER)
             if f.exists():
                 stats.append(json.loads(f.read_text(encoding="utf-8")))

@@ -26,6 +26,8 @@ from hexrotor_sim.scenarios.schema import load
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
+#: How long a stopped recorder may take before it is killed: it drains for up to ``recorder_node.DRAIN_CAP`` (3 s), then finishes the bag
+RECORDER_STOP_GRACE = 15.0
 FOXGLOVE = "foxglove_node"
 #: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
 SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10, FOXGLOVE: 19}  # the viewer yields to every node of the flight

@@ -14,9 +14,12 @@
   start the scenario file (``scenario``) and the version, commit, libraries, command line
   and machine; then every other node's parameters, asked over its parameter services once
   it is discovered (``ready`` waits up to ``parameters_wait`` s for those answers);
-* on SIGINT or SIGTERM it finishes the bag (summary, indexes, ``metadata.yaml``); after a
-  SIGKILL every chunk written before the kill is on disk and ``hexrotor-bag recover``
-  rebuilds a complete bag from them.
+* on SIGINT or SIGTERM it first takes what is still on its way to it (until
+  ``DRAIN_QUIET`` s pass without a message, at most ``DRAIN_CAP`` s; a second signal: at
+  once), then finishes the bag (summary, indexes, ``metadata.yaml``): the bringup stops it
+  first, while every writer is still up, so a recorder that fell behind (a loaded machine)
+  still holds every message published; after a SIGKILL every chunk written before the kill
+  is on disk and ``hexrotor-bag recover`` rebuilds a complete bag from them.
 
 Bad output (missing and uncreatable, unwritable, or less than ``min_free_mb`` free) stops
 the node at start with a message naming the problem.
@@ -66,6 +69,10 @@ PARAMS: tuple[ParamSpec, ...] = (
 )
 
 TF_TYPE = "tf2_msgs/msg/TFMessage"
+#: On a stop request: the bag is finished once no message came for this long (s, wall time) ...
+DRAIN_QUIET = 0.25
+#: ... or this long after the request, whatever still comes (a graph that keeps flying)
+DRAIN_CAP = 3.0
 
 
 def _policy(p) -> str:  # noqa: ANN001
@@ -139,6 +146,8 @@ class OdometryTf:
 class RecorderNode(GraphNode):
     """Bag recorder (see module docstring)."""
 
+    drains_on_stop = True  # run_node hands SIGINT/SIGTERM to request_stop()
+
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
         super().__init__("recorder_node", **kwargs)
         p = declare(self, PARAMS)
@@ -165,6 +174,9 @@ class RecorderNode(GraphNode):
         self._tf_topic = None
         self._tf_encode = None
         self.ready = False
+        self.exit_code: int | None = None  # set once a stop request has been drained (run_node ends the process)
+        self._stop_requested: float | None = None
+        self._last_message = time.monotonic()
         self._ready_pub = self.create_publisher(Header, READY_TOPIC, LATCHED_QOS)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(p["discovery_period"], self._discover, clock=steady)
@@ -233,8 +245,24 @@ class RecorderNode(GraphNode):
         """True while a node discovered has not answered for its parameters."""
         return any(q.state not in ("done", "failed") for q in self.queries.values())
 
+    # ------------------------------------------------------------ stopping
+    def request_stop(self) -> None:
+        """SIGINT/SIGTERM (``run_node``): finish once what is on its way is in (see module docstring); a second request: at once."""
+        if self._stop_requested is not None:
+            self.exit_code = 0
+            return
+        self._stop_requested = time.monotonic()
+
+    def _drained(self) -> bool:
+        now = time.monotonic()
+        return now - self._last_message >= DRAIN_QUIET or now - self._stop_requested >= DRAIN_CAP
+
     # ------------------------------------------------------------ discovery
     def _discover(self) -> None:
+        if self._stop_requested is not None:
+            if self._drained():
+                self.exit_code = 0
+            return
         for found in new_topics(self, self.subs, self.include, self.exclude, "recording"):
             self._subscribe(*found)
         self._query_parameters()
@@ -284,6 +312,7 @@ class RecorderNode(GraphNode):
             self.recorded[entry.name] += 1
             if tf:
                 self._write_tf(entry.name, data, now)
+            self._last_message = time.monotonic()
 
         return cb
 
