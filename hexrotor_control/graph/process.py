@@ -6,6 +6,7 @@ The node base classes are in :mod:`hexrotor_control.graph.node`.
 from __future__ import annotations
 
 import gc
+import json
 import os
 import signal
 import sys
@@ -70,6 +71,10 @@ def spin_process(node: Node, done: Callable[[], bool] | None = None) -> None:
 def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
     """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error).
 
+    Started with the single argument :data:`ARGS_ON_STDIN`, the process (its imports done)
+    waits for its arguments as a JSON list on stdin: ``hexrotor-bringup --single-process``
+    starts the recorder so at its own start, while it imports and builds the graph.
+
     A node class with ``drains_on_stop`` (the recorder) takes SIGINT and SIGTERM itself instead
     of through rclpy's shutdown: its ``request_stop()`` is called (a second signal: again), and
     the node ends its own run by setting ``exit_code``, once it has taken what was still on its
@@ -80,6 +85,15 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
     previous = _sigint_through_rclpy()
     built: list[Node] = []
     previous_term = _stop_signals_to(built) if drains else None
+    if args[1:] == [ARGS_ON_STDIN]:  # started ahead of need, its imports done: the arguments come when the graph is ready for it
+        try:
+            line = sys.stdin.readline()
+        except KeyboardInterrupt:
+            line = ""
+        if not line.strip():
+            _restore_sigint(previous)
+            return 0  # stopped, or nothing to start: a clean exit
+        args = [args[0], *json.loads(line)]
     try:
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO if drains else None)
     except Exception as exc:  # RCLError: an unreadable or malformed --params-file, a bad --ros-args
@@ -118,6 +132,10 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
         if previous_term is not None:
             signal.signal(signal.SIGTERM, previous_term)
     return code
+
+
+#: A node process's only argument when it is started ahead of need: its ``--ros-args`` then come as one JSON list on stdin
+ARGS_ON_STDIN = "--args-on-stdin"
 
 
 def _stop_signals_to(built: list[Node]) -> object:

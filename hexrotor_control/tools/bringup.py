@@ -295,7 +295,13 @@ def wall_clock_summary(monitor, expected: int, sim_timing: dict) -> str:  # noqa
 
 
 def run_single_process(
-    spec: GraphSpec, domain_id: int, executor: str, timeout: float, timeline: Timeline | None = None, recorder_apart: bool = True
+    spec: GraphSpec,
+    domain_id: int,
+    executor: str,
+    timeout: float,
+    timeline: Timeline | None = None,
+    recorder_apart: bool = True,
+    standby: subprocess.Popen | None = None,
 ) -> tuple[int, RunResult | None, list[dict]]:
     """All nodes in this process on one executor; with ``recorder_apart`` the recorder in a process of its own.
 
@@ -304,7 +310,8 @@ def run_single_process(
     DDS topics as across processes. The recorder, when recording, runs beside it as
     ``ros2 bag record`` would (``python -m hexrotor_control.graph.nodes.recorder_node``): it
     only copies bytes, on the other CPU, while the container flies (``recorder_apart=False``,
-    ``--recorder-in-process``: in the container too).
+    ``--recorder-in-process``: in the container too). ``standby``: that process, started
+    earlier by :func:`standby_recorder` (its imports done), is given its arguments now.
     """
     import rclpy
     from rclpy.context import Context
@@ -312,11 +319,16 @@ def run_single_process(
     from hexrotor_control.tools.launch import RECORDER, RECORDER_STOP_GRACE, InProcessGraph, start_process, stop
 
     recorder = None
-    if spec.record and recorder_apart:  # first: it imports and starts while this process builds the graph
+    if spec.record and recorder_apart and standby is not None and standby.poll() is None:
+        recorder = standby  # first: it starts while this process builds the graph
+        recorder.stdin.write(json.dumps(spec.ros_args(RECORDER)) + "\n")
+        recorder.stdin.close()
+    elif spec.record and recorder_apart:
         env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
         env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
         cmd = [sys.executable, "-m", f"hexrotor_control.graph.nodes.{RECORDER}", *spec.ros_args(RECORDER)]
         recorder = start_process(cmd, env, spec.niceness(RECORDER), spec.cpus(RECORDER))
+    if recorder is not None:
         print(f"started {RECORDER} (pid {recorder.pid}) beside the graph's process", file=sys.stderr, flush=True)
     ctx = Context()
     rclpy.init(context=ctx, domain_id=domain_id)
@@ -400,14 +412,30 @@ def main(argv: list[str] | None = None) -> int:
         from hexrotor_control.tools.figure_pool import FigureWorkers
 
         workers = FigureWorkers()  # they import while the graph starts and flies
+    standby = None
+    if a.record and a.single_process and not a.recorder_in_process:
+        standby = standby_recorder(a.domain_id)  # it imports while this process does
     try:
-        return _bringup(a, argv, timeline, workers)
+        return _bringup(a, argv, timeline, workers, standby)
     finally:
         if workers is not None:
             workers.close()
+        if standby is not None and standby.poll() is None and standby.stdin is not None and not standby.stdin.closed:
+            standby.kill()  # never given its arguments (the bringup stopped before the graph): nothing recorded
+            standby.wait()
 
 
-def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, workers) -> int:  # noqa: ANN001
+def standby_recorder(domain_id: int) -> subprocess.Popen:
+    """The recorder's process, started now with ``ARGS_ON_STDIN`` (``graph.process``): it imports while the bringup does, then waits for its arguments."""
+    from hexrotor_control.graph.process import ARGS_ON_STDIN
+    from hexrotor_control.tools.launch import RECORDER, start_process
+
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    return start_process([sys.executable, "-m", f"hexrotor_control.graph.nodes.{RECORDER}", ARGS_ON_STDIN], env, stdin=subprocess.PIPE, text=True)
+
+
+def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, workers, standby=None) -> int:  # noqa: ANN001
     from hexrotor_control.graph.bag import BagError, check_output
     from hexrotor_control.graph.provenance import scenario_argument
     from hexrotor_control.laws.loops import LoopConfig
@@ -448,7 +476,7 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
     timeline.mark("interpreter, imports, arguments, scenario and parameters")
     t0 = time.monotonic()
     if a.single_process:
-        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline, recorder_apart=not a.recorder_in_process)
+        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline, recorder_apart=not a.recorder_in_process, standby=standby)
     else:
         code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace, timeline)
     wall = time.monotonic() - t0

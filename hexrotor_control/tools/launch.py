@@ -15,14 +15,17 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import yaml
-from rclpy.context import Context
 
-from hexrotor_control.graph.process import freeze_heap, make_executor
-from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.laws.params import nest, preset_paths  # noqa: F401 (nest: re-exported, the layout map names it here)
-from hexrotor_sim.scenarios.schema import load
+
+if TYPE_CHECKING:
+    from rclpy.context import Context
+
+# rclpy, the laws (numba, scipy) and the scenarios (sympy) are imported where they are used: a
+# process that only starts others (the bringup's first moments, its figure workers) stays light
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
@@ -70,6 +73,8 @@ class GraphSpec:
     def loaded_scenario(self):  # noqa: ANN201
         """The scenario, loaded once per value of ``scenario`` (the bringup asks for it several times)."""
         if self._scenario is None or self._scenario[0] != self.scenario:
+            from hexrotor_sim.scenarios.schema import load
+
             self._scenario = (self.scenario, load(self.scenario))
         return self._scenario[1]
 
@@ -149,6 +154,8 @@ class GraphSpec:
             sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0, viewers=0)
             sc = self.loaded_scenario()
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
+            from hexrotor_control.laws.loops import LoopConfig
+
             cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)
             pc = "-" if sc.is_attitude_only else cfg.position["controller"]
             info = {"scenario": sc.name, "position_controller": pc, "attitude_controller": cfg.attitude["controller"], "params": self.preset_label}
@@ -269,6 +276,7 @@ class InProcessGraph:
 
     def __init__(self, specs: list[GraphSpec], context: Context, executor: str = "events", monitor: bool = True, apart: tuple[str, ...] = ()) -> None:
         from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
+        from hexrotor_control.graph.process import freeze_heap, make_executor
 
         self.context = context
         self.executor = make_executor(executor, context)
