@@ -58,6 +58,30 @@ def test_compiled_batch_equals_python_batch(pair, campaign_samples):
         assert_same(a, b)
 
 
+def test_inputs_shared_between_configurations_give_the_same_batches(campaign_samples):
+    """A campaign's pairs fly the same scenarios: the second reuses the first's disturbances, noise and references."""
+    short = [sc.model_copy(update={"duration": 3.0}) for sc in campaign_samples]
+    shared: dict = {}
+    kept = []
+    for pair in PAIRS[:2]:
+        cfg = LoopConfig.from_file("bounded", *pair)
+        for a, b in zip(simulate_batch(short, cfg, shared=shared), simulate_batch(short, cfg)):
+            assert_same(a, b)
+        kept.append(len(shared))
+    assert kept[0] == kept[1] > 1  # the second pair flew the first's stretches
+
+
+def test_a_campaigns_few_metrics_are_the_full_scorings():
+    from hexrotor_control.runner.campaign import KEPT
+
+    sc = load("helix").model_copy(update={"duration": 3.0})
+    for pair in PAIRS:
+        cfg = LoopConfig.from_file("bounded", *pair)
+        few, every = simulate_batch([sc, sc], cfg, metrics=KEPT)[0].metrics, simulate_batch([sc, sc], cfg)[0].metrics
+        assert set(KEPT) <= set(few) < set(every)
+        assert all(few[k] == every[k] or (math.isnan(few[k]) and math.isnan(every[k])) for k in few)
+
+
 @pytest.mark.parametrize("name", ["attitude", "position_point_mass", "attitude_rotational_only"])
 def test_compiled_equals_python_on_attitude_only_and_section_models(name):
     sc = load(name)
@@ -67,6 +91,19 @@ def test_compiled_equals_python_on_attitude_only_and_section_models(name):
         short = [sc.model_copy(update={"duration": 2.0})] * 2
         for a, b in zip(simulate_batch(short, cfg, compiled=True), simulate_batch(short, cfg, compiled=False)):
             assert_same(a, b)
+
+
+def test_compiled_equals_python_with_the_yaw_rate_feedforward():
+    """``command_filter.rate_feedforward`` (the yaw_feedforward overlay) on a reference that yaws: single and batched, with noise."""
+    cfg = LoopConfig.from_file("settling+yaw_feedforward", "ta_smrc", "ga_stsmc")
+    assert tuple(cfg.attitude_groups["command_filter"]["rate_feedforward"]) == (0.0, 0.0, 1.0)
+    sc = load("validate/hover_steps").model_copy(update={"duration": 6.5})
+    assert_same(simulate(sc, cfg, compiled=True), simulate(sc, cfg, compiled=False))
+    camp = load_campaign("train")
+    first = next(f for name, f, *_ in camp.bases if name == "train/hover_yaw")
+    short = [camp.scenario(first + i).model_copy(update={"duration": 6.5}) for i in range(2)]
+    for a, b in zip(simulate_batch(short, cfg, compiled=True), simulate_batch(short, cfg, compiled=False)):
+        assert_same(a, b)
 
 
 def test_compiled_equals_python_with_the_rotor_limits_lifted():
