@@ -4,6 +4,8 @@ Speed goals are not asserted here (they live in ``hexrotor-bench``); these tests
 what the benchmark measures is measured right.
 """
 
+import sys
+
 import numpy as np
 import pytest
 
@@ -61,3 +63,45 @@ def test_floor_sends_the_graphs_messages_per_tick(ros_context, domain_id):
     ff, gf = bench.step_figures(floor, 250.0), bench.step_figures(graph, 250.0)
     assert ff["ticks"] == 300 and gf["ticks"] == 2500
     assert 0 < gf["p50_us"] <= gf["p99_us"] <= gf["max_us"] and ff["steps_per_s"] > 0
+
+
+def test_bench_refuses_domain_ids_fast_dds_cannot_take():
+    """Domain ids past 232 make Fast DDS exit(1) with its message on stdout only (the bench's bare 'sim process exited with code 1')."""
+    from hexrotor_control.tools import bench
+    from hexrotor_control.tools.bench_graph import DOMAIN_SPAN, MAX_DOMAIN_ID, check_domains
+
+    assert check_domains(150) is None and check_domains(MAX_DOMAIN_ID - DOMAIN_SPAN + 1) is None
+    why = check_domains(210)
+    assert why and f"210-{210 + DOMAIN_SPAN - 1}" in why and f"0-{MAX_DOMAIN_ID - DOMAIN_SPAN + 1}" in why
+    with pytest.raises(SystemExit) as exc:
+        bench.main(["--domain-id", "210"])
+    assert exc.value.code == 2
+
+
+def test_floor_child_that_exits_1_is_reported_with_what_it_printed(tmp_path):
+    """A bench child's stdout and stderr are both kept: Fast DDS's fatal port error goes to stdout."""
+    from hexrotor_control.tools.bench_graph import _processes
+
+    stats = {"sim": tmp_path / "sim.json"}
+    cmd = [sys.executable, "-c", "import sys; print('Calculated port number is too high', flush=True); sys.exit(1)"]
+    with pytest.raises(RuntimeError, match=r"(?s)exited with code 1 \(domain 7\).*Calculated port number is too high"):
+        _processes({"sim": cmd}, 7, stats, timeout=60)
+
+
+def test_main_job_report_rows():
+    from hexrotor_control.tools.bench_graph import MAIN_JOB_LAYOUTS, main_job_section, main_job_summary
+
+    def run(wall, first):
+        phases = [{"phase": "start-up", "from_s": 0.0, "took_s": first}, {"phase": "flight", "from_s": first, "took_s": 2.0}]
+        doc = {"wall_s": wall, "total_s": wall - 0.1, "rtf": 10.0 / wall, "sim_s": 10.0, "first_tick_s": first, "flight_s": 2.0}
+        return {**doc, "phases": phases, "figures": 5}
+
+    mj = {layout: {"runs": [run(5.0 + i, 1.2 + i), run(6.0 + i, 1.3 + i)]} for i, layout in enumerate(MAIN_JOB_LAYOUTS)}
+    for res in mj.values():
+        res["best"] = min(res["runs"], key=lambda d: d["wall_s"])
+    rows = main_job_summary(mj)
+    assert [ok for _, _, ok in rows] == [True, True, True, False]  # 2.00x, 1.2 s; 1.67x, 2.2 s
+    assert rows[0][1].startswith("2.00x (5.00 s; runs 2.00x, 1.67x)")
+    text = "\n".join(main_job_section(mj))
+    assert "| single process | 5.00 | 2.00x | 1.20 | 2.00 (5.00x) | 1.80 | 5 |" in text
+    assert "| start-up | 1.200 | 2.200 |" in text and "| interpreter's exit (after the last phase, measured from outside) | 0.100 | 0.100 |" in text
