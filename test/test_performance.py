@@ -105,3 +105,18 @@ def test_main_job_report_rows():
     text = "\n".join(main_job_section(mj))
     assert "| single process | 5.00 | 2.00x | 1.20 | 2.00 (5.00x) | 1.80 | 5 |" in text
     assert "| start-up | 1.200 | 2.200 |" in text and "| interpreter's exit (after the last phase, measured from outside) | 0.100 | 0.100 |" in text
+
+
+def test_the_runner_rows_of_the_report_state_the_targets_and_the_ratios():
+    from hexrotor_control.tools.bench import _campaign_lines, _whole_run_lines, runner_summary
+
+    m = {
+        "core": {"runner_rtf": 600.0, "runner_python_rtf": 100.0},
+        "whole_run": {"duration": 600.0, "compiled_s": 3.0, "python_s": 9.0, "compiled_rtf": 200.0, "python_rtf": 66.7},
+        "campaign": {"workers": 2, "vehicle_s": 30000.0, "compiled_s": 15.0, "python_s": 30.0, "compiled_vs": 2000.0, "python_vs": 1000.0, "same_rows": True},
+    }
+    rows = runner_summary(m)
+    assert [ok for _, _, ok in rows] == [True, True, False]  # 600x >= 300x, 200x >= 150x, 2,000 < 3,000
+    assert "6.0x the Python loop's 100x" in rows[0][1] and "same rows: yes" in rows[2][1]
+    assert "| compiled end to end | 3.00 | 200x |" in _whole_run_lines(m)
+    assert "| Python (`--loop python`) | 30.0 | 1,000 |" in _campaign_lines(m)
