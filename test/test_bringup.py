@@ -1,5 +1,6 @@
 """hexrotor-bringup as a user runs it: multi-process, to the end, and when things go wrong."""
 
+import json
 import os
 import re
 import signal
@@ -48,7 +49,10 @@ def wait_for_pids(proc, n, timeout=60):
 
 
 def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
-    p = bringup(["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--record", str(tmp_path)], domain_id)
+    from hexrotor_control.tools.analysis import MAIN_JOB_FIGURES
+
+    args = ["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--record", str(tmp_path)]
+    p = bringup([*args, "--timing", "--timing-json", str(tmp_path / "timing.json")], domain_id)
     out, err = p.communicate(timeout=240)
     assert p.returncode == 0, err
     row = next(line for line in out.splitlines() if line.startswith("| helix |"))
@@ -60,6 +64,18 @@ def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
     assert bag.parent == tmp_path and (bag / "metadata.yaml").exists()
     assert "MISMATCH" not in out and "| /odometry |" in out
     assert (tmp_path / "figures" / bag.name / "tracking.png").exists() and "figure: " in out  # the plots, from the bag
+    assert sorted(f.name for f in (tmp_path / "figures" / bag.name).glob("*.png")) == sorted(MAIN_JOB_FIGURES)  # what the README shows
+    # --timing: the phases from the command's start to its exit, in order, the sim's tick 0 and end among them
+    timing = json.loads((tmp_path / "timing.json").read_text())
+    names = [ph["phase"] for ph in timing["phases"]]
+    tick0, flight = names.index("start-up: nodes up, matched, observers ready, tick 0 out"), names.index("flight: tick 0 to the last tick")
+    assert names.index("node processes launched") < tick0 < flight
+    assert names[-1].startswith("figures") and all(ph["took_s"] >= 0 for ph in timing["phases"])
+    assert 0 < timing["first_tick_s"] < timing["total_s"] and timing["sim_s"] == 10.0
+    assert timing["start_to_exit_rtf"] == pytest.approx(10.0 / timing["total_s"])
+    assert {"sim_node", "trajectory_node", "position_node", "attitude_node", "recorder_node"} <= set(timing["nodes"])
+    assert all(0 < n["process"] <= n["created"] <= n["built"] for n in timing["nodes"].values())  # each in its own process, started by the bringup
+    assert "timing (wall, s from the command's start):" in out and "start-up to the first tick" in out
 
 
 def test_node_dying_stops_the_graph_nonzero(domain_id):
@@ -178,3 +194,33 @@ def test_wall_clock_summary_says_where_the_missing_ticks_went():
     )
     mon = SimpleNamespace(ticks=lambda: 750, by_stamp={})
     assert wall_clock_summary(mon, 750, {}) == "wall clock: the attitude loop answered 750 of 750 ticks"
+
+
+def _bag_of(stdout):
+    return Path(next(line for line in stdout.splitlines() if line.startswith("bag: ")).split(" ", 1)[1])
+
+
+@pytest.mark.parametrize("recorder", ["beside", "in the process"])
+def test_composition_records_the_multiprocess_bag_and_its_figures(domain_id, tmp_path, recorder):
+    """--single-process --record (every node on one executor, the recorder beside it or in it): the same table, series and PNGs as one process per node."""
+    import numpy as np
+
+    from hexrotor_control.tools.analysis import read_bag
+    from hexrotor_control.tools.bench_measure import scenario_file
+
+    path = scenario_file(tmp_path, 2.0)
+    runs = {}
+    extra = ["--recorder-in-process"] if recorder == "in the process" else []
+    for layout, args in (("multi", []), ("single", ["--single-process", *extra])):
+        p = bringup(["--scenario", path, "--record", str(tmp_path / layout), *args, "--timing"], domain_id)
+        out, err = p.communicate(timeout=300)
+        assert p.returncode == 0, err
+        assert "MISMATCH" not in out and "| /odometry | 500 | 500 |" in out  # published == recorded, whichever process recorded
+        rows = [line for line in out.splitlines() if line.startswith("| helix_2s |")]
+        runs[layout] = (rows, _bag_of(out), out)
+    assert runs["single"][0] == runs["multi"][0] and runs["single"][0][0].split("|")[4].strip() == "ok"  # the same metrics table
+    assert ("recorder_node: process from" in runs["single"][2]) == (recorder == "beside")  # where the recorder ran (--timing)
+    a, b = read_bag(runs["multi"][1]), read_bag(runs["single"][1])
+    assert a.series.keys() == b.series.keys() and all(np.array_equal(a.series[k], b.series[k], equal_nan=True) for k in a.series)  # lockstep: same bag
+    figs = sorted((runs["single"][1].parent / "figures" / runs["single"][1].name).glob("*.png"))
+    assert len(figs) == 5 and all(f.read_bytes() == (runs["multi"][1].parent / "figures" / runs["multi"][1].name / f.name).read_bytes() for f in figs)

@@ -6,16 +6,19 @@ The node base classes are in :mod:`hexrotor_control.graph.node`.
 from __future__ import annotations
 
 import gc
+import json
 import os
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable
 
 import rclpy
 from rclpy.context import Context
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from hexrotor_control.graph.parameters import StartupError
 
@@ -66,11 +69,33 @@ def spin_process(node: Node, done: Callable[[], bool] | None = None) -> None:
 
 
 def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int:
-    """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error)."""
+    """Standard node main: init, construct, spin until shutdown, exit code (2 on a start-up error).
+
+    Started with the single argument :data:`ARGS_ON_STDIN`, the process (its imports done)
+    waits for its arguments as a JSON list on stdin: ``hexrotor-bringup --single-process``
+    starts the recorder so at its own start, while it imports and builds the graph.
+
+    A node class with ``drains_on_stop`` (the recorder) takes SIGINT and SIGTERM itself instead
+    of through rclpy's shutdown: its ``request_stop()`` is called (a second signal: again), and
+    the node ends its own run by setting ``exit_code``, once it has taken what was still on its
+    way to it (:class:`hexrotor_control.graph.nodes.recorder_node.RecorderNode`).
+    """
     args = sys.argv if argv is None else argv
+    drains = bool(getattr(factory, "drains_on_stop", False))
     previous = _sigint_through_rclpy()
+    built: list[Node] = []
+    previous_term = _stop_signals_to(built) if drains else None
+    if args[1:] == [ARGS_ON_STDIN]:  # started ahead of need, its imports done: the arguments come when the graph is ready for it
+        try:
+            line = sys.stdin.readline()
+        except KeyboardInterrupt:
+            line = ""
+        if not line.strip():
+            _restore_sigint(previous)
+            return 0  # stopped, or nothing to start: a clean exit
+        args = [args[0], *json.loads(line)]
     try:
-        rclpy.init(args=args)
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO if drains else None)
     except Exception as exc:  # RCLError: an unreadable or malformed --params-file, a bad --ros-args
         print(f"[ERROR] cannot start: {str(exc).removeprefix('failed to initialize rcl: ')}", file=sys.stderr)
         _restore_sigint(previous)
@@ -80,6 +105,8 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
     code = 0
     try:
         node = factory()
+        node.built_at = time.monotonic()
+        built.append(node)
         spin_process(node, lambda: getattr(node, "exit_code", None) is not None)  # a node ends its own run (the sim at the end)
         code = int(getattr(node, "exit_code", None) or 0)
     except StartupError as exc:
@@ -102,7 +129,27 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
         if rclpy.ok():
             rclpy.shutdown()
         _restore_sigint(previous)
+        if previous_term is not None:
+            signal.signal(signal.SIGTERM, previous_term)
     return code
+
+
+#: A node process's only argument when it is started ahead of need: its ``--ros-args`` then come as one JSON list on stdin
+ARGS_ON_STDIN = "--args-on-stdin"
+
+
+def _stop_signals_to(built: list[Node]) -> object:
+    """SIGINT and SIGTERM call ``request_stop()`` of the node in ``built`` (before it is built: a clean stop); the previous SIGTERM handler."""
+    if threading.current_thread() is not threading.main_thread():
+        return None
+
+    def on_stop(signum: int, frame: object) -> None:
+        if not built:
+            raise KeyboardInterrupt  # still starting: nothing to finish (run_node: exit 0)
+        built[0].request_stop()
+
+    signal.signal(signal.SIGINT, on_stop)
+    return signal.signal(signal.SIGTERM, on_stop)
 
 
 def _sigint_through_rclpy() -> object:

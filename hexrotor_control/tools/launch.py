@@ -12,21 +12,26 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import yaml
-from rclpy.context import Context
 
-from hexrotor_control.graph.process import freeze_heap, make_executor
-from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.laws.params import nest, preset_paths  # noqa: F401 (nest: re-exported, the layout map names it here)
-from hexrotor_sim.scenarios.schema import load
+
+if TYPE_CHECKING:
+    from rclpy.context import Context
+
+# rclpy, the laws (numba, scipy) and the scenarios (sympy) are imported where they are used: a
+# process that only starts others (the bringup's first moments, its figure workers) stays light
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
+#: How long a stopped recorder may take before it is killed: it drains for up to ``recorder_node.DRAIN_CAP`` (3 s), then finishes the bag
+RECORDER_STOP_GRACE = 15.0
 FOXGLOVE = "foxglove_node"
-FOXGLOVE_PORT = 8765  # Foxglove's default for a WebSocket connection (foxglove_node's ``port``)
 #: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
 SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10, FOXGLOVE: 19}  # the viewer yields to every node of the flight
 #: The 250 Hz chain: on the wall clock it gets a CPU of its own (:meth:`GraphSpec.cpus`).
@@ -54,6 +59,7 @@ class GraphSpec:
     preset: str = ""  # the preset's name for the bag's summary (empty: ``params``)
     foxglove: int | None = None  # port of a live Foxglove WebSocket server (foxglove_node; 0: any free port), None = none
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
+    _scenario: tuple | None = field(default=None, init=False, repr=False, compare=False)
 
     @property
     def preset_label(self) -> str:
@@ -64,9 +70,17 @@ class GraphSpec:
         """The nodes' ``scenario`` parameter: a shipped name as is, a file as an absolute path (the nodes may run elsewhere)."""
         return str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
 
+    def loaded_scenario(self):  # noqa: ANN201
+        """The scenario, loaded once per value of ``scenario`` (the bringup asks for it several times)."""
+        if self._scenario is None or self._scenario[0] != self.scenario:
+            from hexrotor_sim.scenarios.schema import load
+
+            self._scenario = (self.scenario, load(self.scenario))
+        return self._scenario[1]
+
     def control_nodes(self) -> list[str]:
         """Nodes of the control graph (no position node when the position loop is off)."""
-        sc = load(self.scenario)
+        sc = self.loaded_scenario()
         return [n for n in NODES if not (sc.is_attitude_only and n == "position_node")]
 
     def nodes(self) -> list[str]:
@@ -138,8 +152,10 @@ class GraphSpec:
             from hexrotor_control.graph.nodes.monitor import expected_topics
 
             sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0, viewers=0)
-            sc = load(self.scenario)
+            sc = self.loaded_scenario()
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
+            from hexrotor_control.laws.loops import LoopConfig
+
             cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)
             pc = "-" if sc.is_attitude_only else cfg.position["controller"]
             info = {"scenario": sc.name, "position_controller": pc, "attitude_controller": cfg.attitude["controller"], "params": self.preset_label}
@@ -252,10 +268,15 @@ def drain(executor, monitors: list, expected: list[int | None], idle: float = 3.
 
 
 class InProcessGraph:
-    """Every node of one or more vehicles in this process, on one executor (tests, --single-process)."""
+    """Every node of one or more vehicles in this process, on one executor (tests, --single-process).
 
-    def __init__(self, specs: list[GraphSpec], context: Context, executor: str = "events", monitor: bool = True) -> None:
+    ``apart``: nodes of the specs that run elsewhere (``--single-process`` starts the recorder
+    as a process of its own) and are not built here.
+    """
+
+    def __init__(self, specs: list[GraphSpec], context: Context, executor: str = "events", monitor: bool = True, apart: tuple[str, ...] = ()) -> None:
         from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
+        from hexrotor_control.graph.process import freeze_heap, make_executor
 
         self.context = context
         self.executor = make_executor(executor, context)
@@ -264,26 +285,29 @@ class InProcessGraph:
         self.monitors = []
         for spec in specs:
             for name in spec.nodes():
+                if name in apart:
+                    continue
                 if name == "sim_node":
                     spec.parameters.setdefault(name, {})["exit_at_end"] = False  # this process keeps running
                 node = node_class(name)(context=context, cli_args=spec.ros_args(name))
+                node.built_at = time.monotonic()
                 self.nodes.append(node)
                 if name == "sim_node":
                     self.sims.append(node)
             if monitor:
                 ns = namespace_args(spec.namespace)
-                mon = Monitor(expected_topics(load(spec.scenario).is_attitude_only), context=context, cli_args=ns)
+                mon = Monitor(expected_topics(spec.loaded_scenario().is_attitude_only), context=context, cli_args=ns)
                 self.monitors.append(mon)
                 self.nodes.append(mon)
         for n in self.nodes:
             self.executor.add_node(n)
         freeze_heap()  # as a node process does once its node is built: no full collection walks the start-up heap mid-flight
 
-    def spin_until_done(self, timeout: float = 600.0) -> bool:
-        """Spin until every sim finished its scenario; False on timeout."""
+    def spin_until_done(self, timeout: float = 600.0, alive: Callable[[], bool] | None = None) -> bool:
+        """Spin until every sim finished its scenario; False on timeout, or as soon as ``alive()`` (the nodes apart) is False."""
         end = time.monotonic() + timeout
         while not all(s.finished for s in self.sims):
-            if time.monotonic() > end:
+            if time.monotonic() > end or (alive is not None and not alive()):
                 return False
             self.executor.spin_once(timeout_sec=0.1)
         drain(self.executor, self.monitors, [s.vehicle.tick for s in self.sims], idle=1.0)
