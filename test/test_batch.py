@@ -9,7 +9,7 @@ import yaml
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.runner.batch import simulate_batch
 from hexrotor_control.runner.run import simulate
-from hexrotor_sim.scenarios.schema import from_dict, scenario_dir
+from hexrotor_sim.scenarios.schema import ScenarioError, from_dict, scenario_dir
 
 BASE = yaml.safe_load((scenario_dir() / "helix.yaml").read_text())
 
@@ -107,6 +107,34 @@ def test_expressions_of_one_shape_share_one_compiled_function_and_evaluate_toget
     assert other._vector is not fns[0]._vector
     with pytest.raises(ValueError, match="one template"):
         sample_many([fns[0], other], t, np.empty((2, 3, t.size)))
+
+
+def test_unfolded_constants_are_arguments_parsed_once_and_checked_with_their_values():
+    """``fold=False`` (the disturbances): one parse for every value of the constants, the text's own order of operations, the values checked."""
+    from hexrotor_sim.scenarios.expressions import ExpressionError, sample_many, vector
+
+    texts = ["kw*(0.2 + 0.2*sin(fw*t))", "kw*0.1*sin(fw*t)", "0.3"]
+    fns = [vector(texts, {"kw": kw, "fw": fw, "unused": 9.0}, "d", fold=False) for kw, fw in ((1.3, 0.7), (0.123456789012345678, 1.45), (0.0, 0.5))]
+    assert len({id(f.exprs) for f in fns}) == 1 and len({id(f._vector) for f in fns}) == 1  # parsed and compiled once
+    t = np.linspace(0.0, 10.0, 1001)
+    together = np.empty((3, 3, t.size))
+    sample_many(fns, t, together)
+    for g, (kw, fw) in enumerate(((1.3, 0.7), (0.123456789012345678, 1.45), (0.0, 0.5))):
+        np.testing.assert_array_equal(together[g, 0], kw * (0.2 + 0.2 * np.sin(fw * t)))  # not sympy's distributed 0.2*kw + 0.2*kw*sin
+        np.testing.assert_array_equal(together[g, 2], 0.3)
+        np.testing.assert_array_equal(together[g], fns[g].sample(t).T)
+        assert fns[g](2.5) == pytest.approx(list(fns[g].sample(np.array([2.5]))[0]), rel=1e-15, abs=1e-15)
+    # texts without constants are the folded ones (shipped scenarios keep their bits)
+    assert vector(["0.5*sin(0.5*t)"], {"kw": 1.0}, "d", fold=False) is vector(["0.5*sin(0.5*t)"], {}, "d")
+    with pytest.raises(ExpressionError, match=r"d\[0\].*not a finite"):
+        vector(["log(k)*t"], {"k": 0.0}, "d", fold=False)  # the constant part with its value
+    with pytest.raises(ExpressionError, match="unknown name"):
+        vector(["k*foo"], {"k": 1.0}, "d", fold=False)
+    bad = yaml.safe_load((scenario_dir() / "helix.yaml").read_text())
+    bad["constants"]["k"] = 1.0
+    bad["disturbance"]["acceleration"] = ["sqrt(k - t)", 0, 0]  # not finite after 1 s: refused when loaded
+    with pytest.raises(ScenarioError, match=r"disturbance.acceleration\[0\]: not finite"):
+        from_dict(bad)
 
 
 def test_metrics_of_a_batch_equal_each_run_scored_alone():

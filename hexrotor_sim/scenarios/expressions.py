@@ -10,6 +10,7 @@ plain ``math`` (scalar) and ``numpy`` (vectorised) functions.
 from __future__ import annotations
 
 import ast
+import copy
 import math
 import re
 from collections.abc import Callable, Mapping, Sequence
@@ -50,11 +51,12 @@ _MATH = {
 assert set(_MATH) == set(_FUNCS) - {"pi", "e"}, "the checker's functions and sympy's must be the same list"
 
 
-def _check_syntax(text: str, constants: Mapping[str, float], where: str) -> None:
+def _check_syntax(text: str, constants: Mapping[str, float], where: str, symbolic: Sequence[str] = ()) -> None:
     """Refuse anything but numbers, known names, + - * / ** and calls of the known functions.
 
     The text is checked on Python's own syntax tree before sympy sees it, so a scenario file
     cannot reach attributes, strings, lambdas or other Python (sympy's parser evaluates).
+    ``symbolic``: names known without a value (as ``t``).
     """
     if len(text) > MAX_LENGTH:
         raise ExpressionError(f"{where}: expression longer than {MAX_LENGTH} characters")
@@ -64,7 +66,7 @@ def _check_syntax(text: str, constants: Mapping[str, float], where: str) -> None
         raise ExpressionError(f"{where}: cannot parse {text!r}: {getattr(exc, 'msg', exc)}") from None
 
     values = {"pi": math.pi, "e": math.e, **{k: float(v) for k, v in constants.items()}}
-    names = {*_FUNCS, *values, "t"}
+    names = {*_FUNCS, *values, *symbolic, "t"}
 
     def const(node: ast.AST) -> float | None:
         """Value of a constant-only subtree (float arithmetic), None when it depends on ``t``.
@@ -139,14 +141,19 @@ def _check_syntax(text: str, constants: Mapping[str, float], where: str) -> None
         raise ExpressionError(f"{where}: expression nested too deeply") from None
 
 
-def parse(text: str | float | int, constants: Mapping[str, float], where: str) -> sp.Expr:
-    """Parse one expression of ``t``; raise :class:`ExpressionError` naming ``where``."""
+def parse(text: str | float | int, constants: Mapping[str, float], where: str, symbols: Mapping[str, sp.Symbol] | None = None) -> sp.Expr:
+    """Parse one expression of ``t``; raise :class:`ExpressionError` naming ``where``.
+
+    ``symbols``: constants that stay these symbols (by name) instead of being folded in as
+    numbers (the syntax check knows their names, without values).
+    """
     if isinstance(text, bool):
         raise ExpressionError(f"{where}: expected an expression or number, got {text!r}")
     if isinstance(text, (int, float)):
         return sp.Float(text)
-    local = {**_FUNCS, **{k: sp.Float(v) for k, v in constants.items()}, "t": T}
-    _check_syntax(str(text), constants, where)
+    symbols = symbols or {}
+    local = {**_FUNCS, **{k: sp.Float(v) for k, v in constants.items()}, **symbols, "t": T}
+    _check_syntax(str(text), constants, where, tuple(symbols))
     try:
         expr = parse_expr(
             str(text), local_dict=local, global_dict={"__builtins__": {}, **_sympy_core()}, transformations=standard_transformations, evaluate=True
@@ -157,7 +164,7 @@ def parse(text: str | float | int, constants: Mapping[str, float], where: str) -
         raise ExpressionError(f"{where}: {text!r} is not a scalar expression")
     if expr.has(sp.zoo, sp.oo, -sp.oo, sp.nan, sp.I):
         raise ExpressionError(f"{where}: {text!r} is not a finite real expression")
-    unknown = {str(s) for s in expr.free_symbols} - {"t"}
+    unknown = {str(s) for s in expr.free_symbols - set(symbols.values())} - {"t"}
     if unknown:
         raise ExpressionError(f"{where}: unknown name(s) {sorted(unknown)} in {text!r} (define them under 'constants')")
     return expr
@@ -186,9 +193,9 @@ def template(expr: sp.Expr, values: list[float]) -> sp.Expr:
 
 
 @lru_cache(maxsize=512)
-def _compiled(levels: tuple[tuple[sp.Expr, ...], ...], k: int) -> tuple[list[Callable], list[Callable]]:
-    """Scalar (``math``) and vectorised (``numpy``) functions of ``(t, c0 .. c{k-1})``, one per level."""
-    args = (T, *(sp.Symbol(f"_c{i}", real=True) for i in range(k)))
+def _compiled(levels: tuple[tuple[sp.Expr, ...], ...], k: int, params: tuple[sp.Symbol, ...] = ()) -> tuple[list[Callable], list[Callable]]:
+    """Scalar (``math``) and vectorised (``numpy``) functions of ``(t, c0 .. c{k-1}, *params)``, one per level."""
+    args = (T, *(sp.Symbol(f"_c{i}", real=True) for i in range(k)), *params)
     return [sp.lambdify(args, list(lv), modules="math", cse=True) for lv in levels], [sp.lambdify(args, list(lv), modules="numpy", cse=True) for lv in levels]
 
 
@@ -206,9 +213,12 @@ class VectorFunction:
         One per component.
     derivatives : int
         How many time derivatives to compile (0, 1 or 2).
+    params : sequence of sympy symbols, optional
+        Symbols of ``exprs`` that are arguments too, after the numbers (constants not folded
+        in: :func:`vector`'s ``fold=False``); their values are :meth:`with_params`'s.
     """
 
-    def __init__(self, exprs: Sequence[sp.Expr], derivatives: int = 0) -> None:
+    def __init__(self, exprs: Sequence[sp.Expr], derivatives: int = 0, params: Sequence[sp.Symbol] = ()) -> None:
         self.exprs = list(exprs)
         levels = [self.exprs]
         for _ in range(derivatives):
@@ -216,9 +226,18 @@ class VectorFunction:
         self.levels = levels
         values: list[float] = []
         #: the templates of every level, hashable: equal keys share compiled functions
-        self.key = tuple(tuple(template(e, values) for e in lv) for lv in levels)
-        self.values = tuple(values)
-        self._scalar, self._vector = _compiled(self.key, len(values))
+        self.params = tuple(params)
+        self.key = (tuple(tuple(template(e, values) for e in lv) for lv in levels), self.params)
+        #: the arguments after ``t``: the numbers of the templates, then the params' values (nan until given)
+        self.values = (*values, *(math.nan for _ in self.params))
+        self._scalar, self._vector = _compiled(self.key[0], len(values), self.params)
+
+    def with_params(self, values: Sequence[float]) -> VectorFunction:
+        """A copy with its ``params`` set to ``values`` (sharing the parsed and compiled parts)."""
+        out = copy.copy(self)
+        n = len(self.values) - len(self.params)
+        out.values = (*self.values[:n], *(float(v) for v in values))
+        return out
 
     def __call__(self, t: float, order: int = 0) -> list[float]:
         """Components of the ``order``-th derivative at scalar time ``t``."""
@@ -254,16 +273,45 @@ def sample_many(fns: Sequence[VectorFunction], t: np.ndarray, out: np.ndarray, o
 _NAME = re.compile(r"[A-Za-z_][A-Za-z_0-9]*")
 
 
-def vector(texts: Sequence[str | float], constants: Mapping[str, float], where: str, derivatives: int = 0) -> VectorFunction:
+def vector(texts: Sequence[str | float], constants: Mapping[str, float], where: str, derivatives: int = 0, fold: bool = True) -> VectorFunction:
     """Parse a list of expression strings into a :class:`VectorFunction`.
 
     The same texts with the same values of the constants they name give the same function
     (parsed once: a campaign's samples share their unvaried expressions, the reference's
     symbolic derivatives among them).
+
+    ``fold=False``: the constants the texts name stay symbols, arguments of the compiled
+    function (:meth:`VectorFunction.with_params`), instead of being folded in by sympy; the
+    texts are then parsed once whatever the constants' values (a campaign's samples vary them).
+    The numbers differ in the last bits from the folded form's: sympy distributes a folded
+    number (``kw*(0.2 + 0.2*sin(t))`` becomes ``0.2*kw + 0.2*kw*sin(t)``), the argument form
+    evaluates the text's own order.
     """
     names = {n for x in texts if isinstance(x, str) for n in _NAME.findall(x)}
     used = tuple(sorted((k, float(v).hex()) for k, v in constants.items() if k in names))  # hex: -0.0 is not 0.0
-    return _vector(tuple((type(x).__name__, x) for x in texts), used, where, derivatives)
+    typed = tuple((type(x).__name__, x) for x in texts)
+    if fold or not used:
+        return _vector(typed, used, where, derivatives)
+    _check_syntax_all(typed, constants, where)  # the constant parts with their values (finite)
+    return _unfolded(typed, tuple(k for k, _ in used), where, derivatives).with_params([constants[k] for k, _ in used])
+
+
+def _check_syntax_all(texts: tuple[tuple[str, str | float], ...], constants: Mapping[str, float], where: str) -> None:
+    """:func:`_check_syntax` of each text with these constants' values (their constant parts must be finite)."""
+    for i, (_, x) in enumerate(texts):
+        if isinstance(x, str):
+            _check_syntax(x, constants, f"{where}[{i}]")
+
+
+@lru_cache(maxsize=1024)
+def _unfolded(texts: tuple[tuple[str, str | float], ...], names: tuple[str, ...], where: str, derivatives: int) -> VectorFunction:
+    """:func:`vector`'s ``fold=False``: the texts parsed with the constants ``names`` as symbols (their params)."""
+    symbols = {k: sp.Symbol(f"_k{i}", real=True) for i, k in enumerate(names)}
+    exprs = [parse(x, {}, f"{where}[{i}]", symbols) for i, (_, x) in enumerate(texts)]
+    try:
+        return VectorFunction(exprs, derivatives, params=tuple(symbols.values()))
+    except (RecursionError, KeyError, TypeError, ValueError, ArithmeticError) as exc:  # sympy on pathological input
+        raise ExpressionError(f"{where}: cannot compile {[x for _, x in texts]!r}: {type(exc).__name__}: {exc}") from None
 
 
 @lru_cache(maxsize=4096)

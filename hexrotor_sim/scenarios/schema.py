@@ -241,9 +241,10 @@ class CompiledScenario:
         else:
             self.attitude = vector(ref.attitude, c, "reference.attitude", derivatives=2)
             self.position = self.yaw = None
-        self.acceleration = vector(sc.disturbance.acceleration, c, "disturbance.acceleration")
-        self.angular_acceleration = vector(sc.disturbance.angular_acceleration, c, "disturbance.angular_acceleration")
-        self.wind = vector(sc.wind.velocity, c, "wind.velocity")
+        # the disturbances take the constants they name as arguments (a campaign varies them: parsed once)
+        self.acceleration = vector(sc.disturbance.acceleration, c, "disturbance.acceleration", fold=False)
+        self.angular_acceleration = vector(sc.disturbance.angular_acceleration, c, "disturbance.angular_acceleration", fold=False)
+        self.wind = vector(sc.wind.velocity, c, "wind.velocity", fold=False)
         self.drag_coefficient = sc.wind.drag_coefficient
 
     def check_finite(self, duration: float, samples: int = 201) -> None:
