@@ -26,35 +26,11 @@ _TIKHONOV = 1e-1  # weight of the pull towards the pseudo-inverse solution (unkn
 
 
 @njit
-def _mat_vec(m, v):  # noqa: ANN001, ANN202
-    """``m @ v`` for a small matrix, in loops (no BLAS call)."""
-    out = np.zeros(m.shape[0])
-    for i in range(m.shape[0]):
-        acc = 0.0
-        for j in range(m.shape[1]):
-            acc += m[i, j] * v[j]
-        out[i] = acc
-    return out
+def _spd_solve_into(h, r, n, c, y):  # noqa: ANN001, ANN202
+    """``y[:n] = h^-1 r`` for a symmetric positive definite ``h`` (``n`` by ``n``), ``c`` a work matrix of at least that size.
 
-
-@njit
-def _mat_t_mat(a, b):  # noqa: ANN001, ANN202
-    """``a.T @ b`` for small matrices, in loops."""
-    out = np.zeros((a.shape[1], b.shape[1]))
-    for i in range(a.shape[1]):
-        for j in range(b.shape[1]):
-            acc = 0.0
-            for r in range(a.shape[0]):
-                acc += a[r, i] * b[r, j]
-            out[i, j] = acc
-    return out
-
-
-@njit
-def _spd_solve(h, r):  # noqa: ANN001, ANN202
-    """``h^-1 r`` for a small symmetric positive definite ``h`` (Cholesky; no LAPACK call, whose overhead is microseconds)."""
-    n = h.shape[0]
-    c = np.zeros((n, n))
+    Cholesky in plain loops: no LAPACK call, whose overhead is microseconds, and no allocation.
+    """
     for j in range(n):
         d = h[j, j]
         for p in range(j):
@@ -65,7 +41,6 @@ def _spd_solve(h, r):  # noqa: ANN001, ANN202
             for p in range(j):
                 v -= c[i, p] * c[j, p]
             c[i, j] = v / c[j, j]
-    y = np.empty(n)
     for i in range(n):
         v = r[i]
         for p in range(i):
@@ -76,7 +51,19 @@ def _spd_solve(h, r):  # noqa: ANN001, ANN202
         for p in range(i + 1, n):
             v -= c[p, i] * y[p]
         y[i] = v / c[i, i]
-    return y
+
+
+#: rows of the bounded problem at most (4 requests + one Tikhonov row per rotor) and unknowns at most (rotors)
+_ROWS, _COLS = 10, 6
+#: floats of :func:`_workspace`: a, b; h, c, hf (k x k); g, x, y, rhs, target, grad, prior, out; want
+_WORK_F = _ROWS * _COLS + _ROWS + 3 * _COLS * _COLS + 8 * _COLS + 4
+_WORK_I = 3 * _COLS  # state, free, working
+
+
+@njit
+def _workspace():  # noqa: ANN202
+    """The bounded solver's work arrays (floats, integers): allocated once per batch, not per call."""
+    return np.empty(_WORK_F), np.empty(_WORK_I, dtype=np.int64)
 
 
 @njit
@@ -88,24 +75,56 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
     fixed; a step that leaves the box stops at the first bound and fixes it; at the
     free optimum, the bound variable whose gradient most wants it back inside is released.
     The solution is unique, so this gives the same answer as any exact solver (scipy's BVLS
-    in ``test_controllers``), in microseconds instead of a millisecond.
+    in ``test_controllers``), in microseconds instead of a millisecond. At most 10 rows and
+    6 unknowns (:func:`_box_lsq_into`'s work arrays).
     """
-    k = a.shape[1]
-    h = _mat_t_mat(a, a)  # small: plain loops beat a BLAS call's overhead
-    g = _mat_vec(a.T, b)
-    x = _spd_solve(h, g)
-    state = np.zeros(k, dtype=np.int64)  # 0 free, -1 at lo, +1 at hi
+    wf, wi = _workspace()
+    out = np.empty(a.shape[1])
+    _box_lsq_into(a, b, a.shape[0], a.shape[1], lo, hi, wf, wi, out)
+    return out
+
+
+@njit
+def _box_lsq_into(a, b, nr, k, lo, hi, wf, wi, x_out):  # noqa: ANN001, ANN202
+    """:func:`box_lsq` of ``a[:nr, :k]``, ``b[:nr]`` into ``x_out[:k]``, on the work arrays of :func:`_workspace` (no allocation)."""
+    o = _ROWS * _COLS + _ROWS
+    kk = _COLS * _COLS
+    h = wf[o : o + kk].reshape(_COLS, _COLS)
+    c = wf[o + kk : o + 2 * kk].reshape(_COLS, _COLS)
+    hf = wf[o + 2 * kk : o + 3 * kk].reshape(_COLS, _COLS)
+    o += 3 * kk
+    g, x, y, rhs, target, grad = wf[o : o + 6], wf[o + 6 : o + 12], wf[o + 12 : o + 18], wf[o + 18 : o + 24], wf[o + 24 : o + 30], wf[o + 30 : o + 36]
+    state, free = wi[0:_COLS], wi[_COLS : 2 * _COLS]
+    for i in range(k):  # h = a.T a, g = a.T b: small, plain loops beat a BLAS call's overhead
+        for j in range(k):
+            acc = 0.0
+            for r in range(nr):
+                acc += a[r, i] * a[r, j]
+            h[i, j] = acc
+    gmax = 0.0
     for i in range(k):
+        acc = 0.0
+        for r in range(nr):
+            acc += a[r, i] * b[r]
+        g[i] = acc
+        v = abs(acc)
+        if v > gmax or v != v:  # np.abs(g).max(), NaN included
+            gmax = v
+    _spd_solve_into(h, g, k, c, y)
+    for i in range(k):
+        x[i] = y[i]
+        state[i] = 0  # 0 free, -1 at lo, +1 at hi
         if x[i] <= lo:
             x[i], state[i] = lo, -1
         elif x[i] >= hi:
             x[i], state[i] = hi, 1
     for _ in range(10 * k + 10):
-        free = np.flatnonzero(state == 0)
-        if free.size:
-            nf = free.size
-            hf = np.empty((nf, nf))
-            rhs = np.empty(nf)
+        nf = 0
+        for i in range(k):
+            if state[i] == 0:
+                free[nf] = i
+                nf += 1
+        if nf:
             for p in range(nf):
                 v = g[free[p]]
                 for j in range(k):
@@ -114,10 +133,10 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
                 rhs[p] = v
                 for q in range(nf):
                     hf[p, q] = h[free[p], free[q]]
-            target = _spd_solve(hf, rhs)
+            _spd_solve_into(hf, rhs, nf, c, target)
             step = 1.0
             block = -1
-            for j in range(free.size):
+            for j in range(nf):
                 i = free[j]
                 d = target[j] - x[i]
                 if target[j] < lo and d < 0.0:
@@ -128,7 +147,7 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
                     t = (hi - x[i]) / d
                     if t < step:
                         step, block = t, j
-            for j in range(free.size):
+            for j in range(nf):
                 x[free[j]] += step * (target[j] - x[free[j]])
             if block >= 0:
                 i = free[block]
@@ -137,16 +156,21 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
                 else:
                     x[i], state[i] = hi, 1
                 continue
-        grad = _mat_vec(h, x) - g  # KKT: at lo the gradient must be >= 0, at hi <= 0
+        for i in range(k):  # KKT: at lo the gradient must be >= 0, at hi <= 0
+            acc = 0.0
+            for j in range(k):
+                acc += h[i, j] * x[j]
+            grad[i] = acc - g[i]
         worst, release = 0.0, -1
         for i in range(k):
             v = -grad[i] if state[i] == -1 else (grad[i] if state[i] == 1 else 0.0)
             if v > worst:
                 worst, release = v, i
-        if release < 0 or worst <= 1e-14 * (1.0 + np.abs(g).max()):
-            return x
+        if release < 0 or worst <= 1e-14 * (1.0 + gmax):
+            break
         state[release] = 0
-    return x
+    for i in range(k):
+        x_out[i] = x[i]
 
 
 @njit
@@ -242,36 +266,63 @@ class Mixer:
 
 @njit
 def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max, w2_unit):  # noqa: ANN001, ANN202
-    """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit, and which of T/roll/pitch/yaw are met.
+    """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit, and which of T/roll/pitch/yaw are met (:func:`_bounded_into`)."""
+    wf, wi = _workspace()
+    out = np.empty(6)
+    met = np.empty(4, dtype=np.bool_)
+    _bounded_into(m, eff, pinv, thrust, torque[0], torque[1], torque[2], w2_min, w2_max, w2_unit, wf, wi, out, met)
+    return out, met
+
+
+@njit
+def _bounded_into(m, eff, pinv, thrust, tx, ty, tz, w2_min, w2_max, w2_unit, wf, wi, out, met):  # noqa: ANN001, ANN202
+    """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit (into ``out``, 6) and which of T/roll/pitch/yaw are met (``met``, 4).
 
     Weighted least squares (thrust first: weights 1e4, 1e2, 1e2, 1) over the working rotors.
     The redundant rotors make the bounded problem's solution set a segment or polygon; a
     small Tikhonov term towards the (unbounded) pseudo-inverse solution makes it strictly
     convex, so the answer is unique and continuous in the request (no jumps between equally
-    good allocations, which would be rotor chatter).
+    good allocations, which would be rotor chatter). On the work arrays of :func:`_workspace`:
+    no allocation.
     """
-    want = np.array([thrust, torque[0], torque[1], torque[2]])
-    working = np.flatnonzero(eff > 1e-3)
-    k = working.size
+    a = wf[0 : _ROWS * _COLS].reshape(_ROWS, _COLS)
+    rhs = wf[_ROWS * _COLS : _ROWS * _COLS + _ROWS]
+    o = _ROWS * _COLS + _ROWS + 3 * _COLS * _COLS + 6 * _COLS
+    prior, x, want = wf[o : o + 6], wf[o + 6 : o + 12], wf[o + 12 : o + 16]
+    working = wi[2 * _COLS : 3 * _COLS]
+    want[0], want[1], want[2], want[3] = thrust, tx, ty, tz
+    k = 0
+    for j in range(6):
+        if eff[j] > 1e-3:
+            working[k] = j
+            k += 1
     scale = 1.0 / w2_unit  # condition the problem: unknowns in units of w_max^2 (the nominal's)
-    me = m * eff  # (4, 6) effective allocation
-    a = np.zeros((4 + k, k))
-    rhs = np.zeros(4 + k)
-    prior = _mat_vec(pinv, want)
+    for i in range(6):  # the pseudo-inverse solution, the Tikhonov term's target
+        acc = 0.0
+        for j in range(4):
+            acc += pinv[i, j] * want[j]
+        prior[i] = acc
+    for r in range(4 + k):
+        rhs[r] = 0.0
+        for j in range(k):
+            a[r, j] = 0.0
     for r in range(4):
         rhs[r] = want[r] * _WEIGHTS[r]
         for j in range(k):
-            a[r, j] = me[r, working[j]] * _WEIGHTS[r] / scale
+            a[r, j] = m[r, working[j]] * eff[working[j]] * _WEIGHTS[r] / scale  # (m * eff) [r, j], the effective allocation
     for j in range(k):
         a[4 + j, j] = _TIKHONOV
         rhs[4 + j] = _TIKHONOV * prior[working[j]] * scale
-    x = box_lsq(a, rhs, w2_min * scale, 1.0 if w2_unit == w2_max else w2_max * scale)
-    out = np.zeros(6)
+    _box_lsq_into(a, rhs, 4 + k, k, w2_min * scale, 1.0 if w2_unit == w2_max else w2_max * scale, wf, wi, x)
+    for i in range(6):
+        out[i] = 0.0
     for j in range(k):
         out[working[j]] = min(max(x[j] / scale, w2_min), w2_max)
-    got = _mat_vec(me, out)
-    met = np.abs(got - want) <= 1e-6 * np.maximum(1.0, np.abs(want))
-    return out, met
+    for r in range(4):
+        acc = 0.0
+        for j in range(6):
+            acc += m[r, j] * eff[j] * out[j]
+        met[r] = abs(acc - want[r]) <= 1e-6 * max(1.0, abs(want[r]))
 
 
 @njit
@@ -279,10 +330,12 @@ def _bounded_rows(m, eff, pinv, thrust, torque, flagged, w2_min, w2_max, w2_unit
     """:func:`_bounded` for the flagged vehicles of a batch (their rows of ``w2`` replaced); saturated per vehicle."""
     nb = thrust.shape[0]
     saturated = np.zeros(nb, dtype=np.bool_)
+    wf, wi = _workspace()
+    met = np.empty(4, dtype=np.bool_)
     for b in range(nb):
-        if not flagged[b] or not (np.isfinite(thrust[b]) and np.isfinite(torque[b]).all()):  # a dead vehicle's NaNs stay NaN
-            continue
-        out, met = _bounded(m, eff[b], pinv[b if pinv.shape[0] > 1 else 0], thrust[b], torque[b], w2_min, w2_max, w2_unit)
-        w2[b] = out
-        saturated[b] = not met.all()
+        if not flagged[b] or not (np.isfinite(thrust[b]) and np.isfinite(torque[b, 0]) and np.isfinite(torque[b, 1]) and np.isfinite(torque[b, 2])):
+            continue  # a dead vehicle's NaNs stay NaN
+        p = pinv[b if pinv.shape[0] > 1 else 0]
+        _bounded_into(m, eff[b], p, thrust[b], torque[b, 0], torque[b, 1], torque[b, 2], w2_min, w2_max, w2_unit, wf, wi, w2[b], met)
+        saturated[b] = not (met[0] and met[1] and met[2] and met[3])
     return saturated
