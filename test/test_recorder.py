@@ -287,3 +287,11 @@ def test_foxglove_layout_paths_resolve_on_a_bag(helix_bag):
     assert "/tf" in first and "/reference_path" in first  # what the 3D panel shows
     for path in plotted_paths(doc):
         assert isinstance(plotted_value(first, path), float), path
+
+
+def test_a_node_started_ahead_of_need_exits_cleanly_without_its_arguments(domain_id):
+    """``--args-on-stdin`` (the bringup's early recorder): no arguments on stdin (the bringup stopped first) is a clean exit, nothing recorded."""
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+    cmd = [sys.executable, "-m", "hexrotor_control.graph.nodes.recorder_node", "--args-on-stdin"]
+    r = subprocess.run(cmd, env=env, input="", capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr

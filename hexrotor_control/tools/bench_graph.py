@@ -449,10 +449,12 @@ def main_job_section(main_job: dict) -> list[str]:
     lines += ["", "Phases of each layout's fastest run (s from the command's start):", ""]
     lines += ["| phase | " + " | ".join(layouts) + " |", "|---|" + "---|" * len(layouts)]
     took: dict[str, dict[str, float]] = {}
+    start: dict[str, float] = {}
     for layout in layouts:
         for ph in main_job[layout]["best"]["phases"]:
             took.setdefault(ph["phase"], {})[layout] = ph["took_s"]
-    for phase, per in took.items():
+            start[ph["phase"]] = min(start.get(ph["phase"], ph["from_s"]), ph["from_s"])
+    for phase, per in sorted(took.items(), key=lambda kv: start[kv[0]]):  # in the order they happen
         lines.append(f"| {phase} | " + " | ".join(f"{per[lay]:.3f}" if lay in per else "-" for lay in layouts) + " |")
     ends = " | ".join(f"{main_job[lay]['best']['wall_s'] - main_job[lay]['best']['total_s']:.3f}" for lay in layouts)
     lines.append(f"| interpreter's exit (after the last phase, measured from outside) | {ends} |")
