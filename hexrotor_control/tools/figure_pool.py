@@ -123,4 +123,7 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:  # the user's Ctrl-C reaches the whole process group: the bringup reports it
+        sys.exit(130)
