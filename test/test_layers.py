@@ -19,6 +19,7 @@ PACKAGES = ("hexrotor_sim", "hexrotor_control")
 LAYERS = (
     ("hexrotor_sim._jit", "jit"),
     ("hexrotor_sim.metrics", "metrics"),
+    ("hexrotor_sim.paper_statistics", "metrics"),
     ("hexrotor_sim.scenarios", "scenarios"),
     ("hexrotor_sim.plant", "plant"),
     ("hexrotor_control.laws", "laws"),
@@ -153,3 +154,13 @@ def test_the_check_accepts_imports_downwards():
     assert not violations("from ..laws.loops import LoopConfig\nimport rclpy", "hexrotor_control.graph.node", False, known)
     assert not violations("from hexrotor_control.runner.run import simulate\nfrom ..graph import cdr", "hexrotor_control.tools.run", False, known)
     assert not violations("from . import dynamics\nfrom .._jit import njit", "hexrotor_sim.plant.vehicle", False, known)
+
+
+#: issue 16: no module over about 400 lines (a module that grows past it is split by what it does)
+MAX_LINES = 420
+
+
+def test_no_module_is_over_about_400_lines():
+    sizes = {name: len(path.read_text().splitlines()) for name, path in modules().items()}
+    big = {name: n for name, n in sizes.items() if n > MAX_LINES}
+    assert not big, f"modules over {MAX_LINES} lines (split them): {big}"

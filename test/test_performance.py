@@ -89,7 +89,7 @@ def test_floor_child_that_exits_1_is_reported_with_what_it_printed(tmp_path):
 
 
 def test_main_job_report_rows():
-    from hexrotor_control.tools.bench_graph import MAIN_JOB_LAYOUTS, main_job_section, main_job_summary
+    from hexrotor_control.tools.bench_main_job import MAIN_JOB_LAYOUTS, main_job_section, main_job_summary
 
     def run(wall, first):
         phases = [{"phase": "start-up", "from_s": 0.0, "took_s": first}, {"phase": "flight", "from_s": first, "took_s": 2.0}]

@@ -19,7 +19,7 @@ from hexrotor_control.graph.provenance import read_origin  # noqa: E402
 from hexrotor_control.tools import analysis  # noqa: E402
 from hexrotor_control.tools.bringup import traffic  # noqa: E402
 from hexrotor_control.tools.launch import GraphSpec, InProcessGraph  # noqa: E402
-from hexrotor_sim import metrics as mt  # noqa: E402
+from hexrotor_sim import paper_statistics as ps  # noqa: E402
 from hexrotor_sim.scenarios.schema import scenario_dir  # noqa: E402
 
 from .layout_paths import plotted_value  # noqa: E402
@@ -128,9 +128,9 @@ def test_analyze_makes_tables_and_figures(helix_bag, tmp_path):
     assert run.metrics["pos_max_x"] < 0.05 and run.position_controller == "ta_smrc"
     # the paper's statistics, from the bag's whole run
     ex = run.series["pos_error"][:, 0]
-    assert (run.metrics["pos_whisker_lo_x"], run.metrics["pos_whisker_hi_x"]) == mt.box_whiskers(ex)
-    assert run.metrics["pos_kurtosis_x"] == mt.kurtosis(ex)
-    assert run.metrics["att_median_pitch_deg"] == mt.quartiles(np.degrees(run.series["att_error"][:, 1]))[1]
+    assert (run.metrics["pos_whisker_lo_x"], run.metrics["pos_whisker_hi_x"]) == ps.box_whiskers(ex)
+    assert run.metrics["pos_kurtosis_x"] == ps.kurtosis(ex)
+    assert run.metrics["att_median_pitch_deg"] == ps.quartiles(np.degrees(run.series["att_error"][:, 1]))[1]
 
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])

@@ -32,35 +32,26 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from hexrotor_control.laws import attitude_calculation, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc
-from hexrotor_control.laws.attitude_calculation import _setpoint
-from hexrotor_control.laws.baselines import pid_attitude_step, pid_position_step, smc_attitude_step, smc_position_step
-from hexrotor_control.laws.command_filter import _filter_step
-from hexrotor_control.laws.ga_stsmc import _ga_stsmc_step
-from hexrotor_control.laws.governor import _governor_step
 from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
-from hexrotor_control.laws.mixer import _allocate, _bounded_rows
-from hexrotor_control.laws.ta_smrc import _ta_smrc_step
 from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
-from hexrotor_sim._jit import cache_depends_on, njit
-from hexrotor_sim.plant import dynamics, rotation, section_models
+from hexrotor_control.runner.loop_kernel import (
+    ATTITUDE_CODES,
+    ATTITUDE_LAW,
+    MODEL_CODES,
+    NOT_FINITE,
+    POSITION_CODES,
+    POSITION_LAW,
+    ROTOR_COMMAND,
+    TOO_FAR,
+    UPSIDE_DOWN,
+    fly_block,
+)
 from hexrotor_sim.plant.disturbances import fill_many
-from hexrotor_sim.plant.dynamics import rk4_advance
-from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
-from hexrotor_sim.plant.section_models import POINT_MASS, RIGID_BODY, ROTATIONAL, point_mass_advance, rotational_advance
 from hexrotor_sim.plant.vehicle import known_efficiency, nominal_airframe
 from hexrotor_sim.scenarios.schema import Scenario
 
-#: position laws (None: an attitude-only scenario, no position loop) and attitude laws by kernel code
-POSITION_CODES = {None: -1, "ta_smrc": 0, "smc": 1, "pid": 2}
-ATTITUDE_CODES = {"ga_stsmc": 0, "smc": 1, "pid": 2}
-MODEL_CODES = {RIGID_BODY: 0, POINT_MASS: 1, ROTATIONAL: 2}
-
 #: most bytes of inputs a flight keeps for the next configuration (:meth:`_Flight.block_inputs`): a 10 s batch of 250 takes 0.4 GB
 SHARED_BYTES = 1 << 29
-
-#: why a row of the batch ended early (:data:`END_REASONS`); 0 while it flies
-POSITION_LAW, ATTITUDE_LAW, ROTOR_COMMAND, NOT_FINITE, TOO_FAR, UPSIDE_DOWN = 1, 2, 3, 4, 5, 6
 
 
 def supported(scenarios: Sequence[Scenario], config: LoopConfig) -> str | None:
@@ -77,283 +68,6 @@ def supported(scenarios: Sequence[Scenario], config: LoopConfig) -> str | None:
         if sc.plant.model not in MODEL_CODES:
             return f"plant model {sc.plant.model!r} is not in the compiled loop"
     return None
-
-
-@njit
-def _position_law(code, dt, p, v, rp, rv, ra, pf, state, frozen, ta_gains):  # noqa: ANN001, ANN202
-    """The position law ``code`` on a batch: force (B, 3), surface (B, 3) (NaN for PID)."""
-    if code == 0:
-        return _ta_smrc_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], state, frozen, ta_gains)
-    if code == 1:
-        return smc_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10])
-    u = pid_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10], state, frozen)
-    return u, np.full(u.shape, np.nan)
-
-
-@njit
-def _attitude_law(code, dt, eta, w, ed, edd, eddd, af, inertia, k1, k2, integral, noise, frozen, ga_gains):  # noqa: ANN001, ANN202
-    """The attitude law ``code`` on a batch: torque (B, 3), surface (B, 3) (NaN for PID)."""
-    if code == 0:
-        return _ga_stsmc_step(dt, eta, w, ed, edd, eddd, af[0:3], inertia, k1, k2, integral, noise, frozen, ga_gains)
-    if code == 1:
-        return smc_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia)
-    tau = pid_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia, integral, frozen)
-    return tau, np.full(tau.shape, np.nan)
-
-
-@njit
-def _plant(model, state, rotor, command, efficiency, alloc, phys, dist, h, n, aux):  # noqa: ANN001, ANN202
-    """The plant model's kernel (:data:`MODEL_CODES`) over ``n`` steps (as each model's ``Plant.kernel`` calls it)."""
-    if model == 0:
-        rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n)
-    elif model == 1:
-        point_mass_advance(state, aux, phys, dist, h, n)
-    else:
-        rotational_advance(state, aux, rotor, command, efficiency, alloc, phys, dist, h, n)
-
-
-@njit
-def _put(rec, k, b, row, at):  # noqa: ANN001, ANN202
-    """``rec[k, b, at : at + len(row)] = row``, element by element (a recorder field of tick ``k``, sample ``b``)."""
-    for i in range(row.shape[0]):
-        rec[k, b, at + i] = row[i]
-
-
-@njit
-def _end(b, k, code, alive, end_tick, end_code):  # noqa: ANN001, ANN202
-    alive[b] = False
-    end_tick[b] = k
-    end_code[b] = code
-
-
-@njit
-def fly_block(  # noqa: ANN201, PLR0913, PLR0915
-    k0, k1, every, sub, h, dt_pos, dt_att, single, divergence, model,
-    state, rotor, command, efficiency, alloc, phys, aux, lo, hi, dist, dist_j0,
-    fault_step, fault_row, fault_rotor, fault_eff, fault_next,
-    noise_z, noise_std,
-    refs, ref_base, cur_ref, setpoint, force,
-    pos_code, pf, p_state, p_frozen, ta_gains,
-    gov_on, gov_offset, gov_started, gov_clipped, gov_gains, calc,
-    att_code, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains,
-    filt_on, filt_x, filt_v, filt_started, filt_coef, filt_ff, filt_rff_on, filt_rff, filt_period, filt_last, filt_rd,
-    mix_m, mix_eff, mix_pinv, w2_min, w2_max, w2_unit,
-    rec_state, rec_ref, rec_force, rec_sp, rec_filt, rec_torque, rec_cmd, rec_sat, rec_asurf, rec_psurf, rec_dhat, rec_gains, rec_flags,
-    alive, end_tick, end_code, fail_vec,
-):  # fmt: skip
-    """Fly ticks ``k0 .. k1 - 1`` of a batch (arrays with a leading batch axis B, updated in place); False once no row is alive.
-
-    Per tick ``k`` (time ``k / attitude_rate``), as :func:`~hexrotor_control.runner.run.simulate`
-    and :func:`~hexrotor_control.runner.batch.simulate_batch` do it:
-
-    1. odometry: the true ``state`` plus ``noise_std`` (B, 4) times ``noise_z[:, k - k0]`` (12 per row);
-    2. on a position tick, the reference ``refs[k // every - ref_base]`` (p, v, a, yaw, yaw rate;
-       an attitude-only scenario: roll, pitch, yaw, thrust) into ``cur_ref``, then governor,
-       position law ``pos_code``, attitude calculation ``calc`` = (mass, tan tilt, thrust min,
-       max, enabled) into ``setpoint`` (B, 4) and ``force``, saturation back to the law and governor;
-    3. command filter, attitude law ``att_code``, mixer, saturation back to the law;
-    4. the recorder's fields of tick ``k`` into ``rec_*`` (tick-major, ``rec_flags``: which are recorded);
-    5. the command clamped to ``[lo, hi]`` and held over ``sub`` plant steps of ``h`` (the plant model
-       ``model``; rotor faults ``fault_*`` from their step on; disturbances ``dist`` on the half-step grid from
-       ``dist_j0``), then the health check against ``cur_ref``'s position.
-
-    A row whose law output is not finite ends at ``k`` (``end_code`` 1, 2), one that fails the
-    health check at ``k + 1`` (4, 5, 6); ``single``: a non-finite rotor command ends it too
-    (3, at ``k + 1``) instead of flying 0. ``fail_vec`` keeps the output that ended it.
-    """
-    nb = state.shape[0]
-    meas = np.empty((nb, 13))
-    rows3 = np.empty((11, nb, 3))  # scratch: (B, 3) each
-    eta, ref_p, ref_v, ref_a = rows3[0], rows3[1], rows3[2], rows3[3]
-    gp, gv, ga, angles = rows3[4], rows3[5], rows3[6], rows3[7]
-    ed, edd, eddd = rows3[8], rows3[9], rows3[10]
-    thrust = np.empty(nb)
-    w2 = np.empty((nb, 6))
-    cmd = np.empty((nb, 6))
-    pos_surface = np.full((nb, 3), np.nan)
-    zero3 = np.zeros(3)
-    attitude_only = pos_code < 0
-    rec_ref_on, rec_asurf_on, rec_psurf_on, rec_dhat_on, rec_gains_on = rec_flags[0], rec_flags[1], rec_flags[2], rec_flags[3], rec_flags[4]
-    for k in range(k0, k1):
-        # 1. odometry
-        for b in range(nb):
-            sp_, sv, sa, sw = noise_std[b, 0], noise_std[b, 1], noise_std[b, 2], noise_std[b, 3]
-            for i in range(13):
-                meas[b, i] = state[b, i]
-            if not (sp_ == 0.0 and sv == 0.0 and sa == 0.0 and sw == 0.0):
-                z = noise_z[b, k - k0]
-                for i in range(3):
-                    meas[b, i] = meas[b, i] + sp_ * z[i]
-                    meas[b, 3 + i] = meas[b, 3 + i] + sv * z[3 + i]
-                    meas[b, 10 + i] = meas[b, 10 + i] + sw * z[9 + i]
-                r, p, y = quat_to_euler(meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9])
-                meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9] = euler_to_quat(r + sa * z[6], p + sa * z[7], y + sa * z[8])
-            eta[b, 0], eta[b, 1], eta[b, 2] = quat_to_euler(meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9])
-        # 2. position loop
-        if k % every == 0:
-            row = refs[k // every - ref_base]
-            for i in range(row.shape[0]):
-                cur_ref[i] = row[i]
-            if attitude_only:
-                for b in range(nb):
-                    for i in range(4):
-                        setpoint[b, i] = cur_ref[i]
-            else:
-                for b in range(nb):
-                    for i in range(3):
-                        ref_p[b, i], ref_v[b, i], ref_a[b, i] = cur_ref[i], cur_ref[3 + i], cur_ref[6 + i]
-                if gov_on:
-                    _governor_step(dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, gov_offset, gov_started, gov_clipped, gov_gains, gp, gv, ga)
-                    u, pos_surface = _position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], gp, gv, ga, pf, p_state, p_frozen, ta_gains)
-                else:
-                    u, pos_surface = _position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, pf, p_state, p_frozen, ta_gains)
-                yaw = cur_ref[9]
-                for b in range(nb):
-                    ux, uy, uz = u[b, 0], u[b, 1], u[b, 2]
-                    for i in range(3):
-                        force[b, i] = u[b, i]
-                    sat = False
-                    if math.isfinite(ux) and math.isfinite(uy) and math.isfinite(uz):
-                        res = _setpoint(ux, uy, uz, yaw, calc[0], calc[1], calc[2], calc[3], calc[4] > 0.5)
-                        setpoint[b, 0], setpoint[b, 1], setpoint[b, 2], setpoint[b, 3] = res[0], res[1], res[2], res[3]
-                        sat = res[4]
-                    else:
-                        for i in range(4):
-                            setpoint[b, i] = np.nan
-                        if alive[b]:
-                            fail_vec[b, 0], fail_vec[b, 1], fail_vec[b, 2] = ux, uy, uz
-                            _end(b, k, 1, alive, end_tick, end_code)
-                    if pos_code != 1:
-                        p_frozen[b] = sat
-                    gov_clipped[b] = sat
-                if single and not alive[0]:
-                    return False
-            if filt_rff_on:  # a new setpoint: the fed-forward rate estimate (CommandFilter.new_input)
-                for b in range(nb):
-                    for i in range(3):
-                        d = 0.0
-                        if filt_started[0]:
-                            d = setpoint[b, i] - filt_last[b, i]
-                            if i == 2:
-                                d = (d + math.pi) % (2.0 * math.pi) - math.pi
-                        filt_last[b, i] = setpoint[b, i]
-                        filt_rd[b, i] = filt_rff[i] * d / filt_period
-        # 3. attitude loop
-        for b in range(nb):
-            angles[b, 0], angles[b, 1], angles[b, 2] = setpoint[b, 0], setpoint[b, 1], setpoint[b, 2]
-            thrust[b] = setpoint[b, 3]
-        if filt_on:
-            if not filt_started[0]:
-                filt_x[:] = angles
-                filt_v[:] = 0.0
-                filt_started[0] = True
-            _filter_step(angles, filt_rd, filt_x, filt_v, filt_coef, ed, edd, eddd)
-            if filt_ff != 1.0:
-                for b in range(nb):
-                    for i in range(3):
-                        eddd[b, i] *= filt_ff
-        else:
-            ed[:] = angles
-            edd[:] = 0.0
-            eddd[:] = 0.0
-        tau, att_surface = _attitude_law(att_code, dt_att, eta, meas[:, 10:13], ed, edd, eddd, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains)
-        for b in range(nb):
-            if alive[b] and not (math.isfinite(tau[b, 0]) and math.isfinite(tau[b, 1]) and math.isfinite(tau[b, 2])):
-                fail_vec[b, 0], fail_vec[b, 1], fail_vec[b, 2] = tau[b, 0], tau[b, 1], tau[b, 2]
-                _end(b, k, 2, alive, end_tick, end_code)
-        if single and not alive[0]:
-            return False
-        flagged = _allocate(mix_pinv, thrust, tau, w2_min, w2_max, w2)
-        saturated = _bounded_rows(mix_m, mix_eff, mix_pinv, thrust, tau, flagged, w2_min, w2_max, w2_unit, w2)
-        for b in range(nb):
-            for i in range(6):
-                cmd[b, i] = math.sqrt(w2[b, i])
-            if att_code != 1:
-                a_frozen[b] = saturated[b]
-        # 4. the recorder's fields
-        for b in range(nb):
-            _put(rec_state, k, b, state[b], 0)
-            _put(rec_sp, k, b, setpoint[b], 0)
-            _put(rec_filt, k, b, ed[b], 0)
-            _put(rec_torque, k, b, tau[b], 0)
-            _put(rec_cmd, k, b, cmd[b], 0)
-            rec_sat[k, b] = 1.0 if saturated[b] else 0.0
-            if attitude_only:
-                _put(rec_force, k, b, zero3, 0)
-            else:
-                _put(rec_force, k, b, force[b], 0)
-                if rec_ref_on:
-                    _put(rec_ref, k, b, cur_ref[0:6], 0)
-            if rec_asurf_on:
-                _put(rec_asurf, k, b, att_surface[b], 0)
-            if rec_psurf_on:
-                _put(rec_psurf, k, b, pos_surface[b], 0)
-            if rec_dhat_on:
-                _put(rec_dhat, k, b, p_state[b], 0)
-            if rec_gains_on:
-                _put(rec_gains, k, b, a_k1[b], 0)
-                _put(rec_gains, k, b, a_k2[b], 3)
-        # 5. the plant over the tick, then the health check
-        for b in range(nb):
-            if model == 1:  # the ideal-attitude point mass holds the setpoint
-                state[b, 6], state[b, 7], state[b, 8], state[b, 9] = euler_to_quat(setpoint[b, 0], setpoint[b, 1], setpoint[b, 2])
-                aux[b, 0] = setpoint[b, 3]
-            finite = True
-            for i in range(6):
-                c = cmd[b, i]
-                if not math.isfinite(c):
-                    finite = False
-                    c = 0.0
-                command[b, i] = min(max(c, lo[b, 0]), hi[b, 0])
-            if single and not finite:  # recorded, as the Python loop has when the plant refuses the command
-                for i in range(6):
-                    fail_vec[b, i] = cmd[b, i]
-                _end(b, k + 1, 3, alive, end_tick, end_code)
-                return False
-        first, last = k * sub, (k + 1) * sub
-        a = first
-        while a < last:
-            stop = last
-            while fault_next[0] < fault_step.shape[0] and fault_step[fault_next[0]] <= a:
-                j = fault_next[0]
-                efficiency[fault_row[j], fault_rotor[j]] = fault_eff[j]
-                fault_next[0] += 1
-            if fault_next[0] < fault_step.shape[0] and fault_step[fault_next[0]] < last:
-                stop = fault_step[fault_next[0]]
-            c0 = 2 * a - dist_j0
-            _plant(model, state, rotor, command, efficiency, alloc, phys, dist[:, :, c0 : c0 + 2 * (stop - a) + 1], h, stop - a, aux)
-            a = stop
-        while fault_next[0] < fault_step.shape[0] and fault_step[fault_next[0]] <= last:
-            j = fault_next[0]
-            efficiency[fault_row[j], fault_rotor[j]] = fault_eff[j]
-            fault_next[0] += 1
-        any_alive = False
-        rx, ry, rz = cur_ref[0], cur_ref[1], cur_ref[2]
-        for b in range(nb):
-            if not alive[b]:
-                continue
-            finite = True
-            for i in range(13):
-                if not math.isfinite(state[b, i]):
-                    finite = False
-            if not finite:
-                _end(b, k + 1, 4, alive, end_tick, end_code)
-            elif not attitude_only and math.sqrt((state[b, 0] - rx) ** 2 + (state[b, 1] - ry) ** 2 + (state[b, 2] - rz) ** 2) > divergence:
-                _end(b, k + 1, 5, alive, end_tick, end_code)
-            elif 1.0 - 2.0 * (state[b, 6] ** 2 + state[b, 7] ** 2) < 0.0:
-                _end(b, k + 1, 6, alive, end_tick, end_code)
-            else:
-                any_alive = True
-        if not any_alive:
-            return False
-    return True
-
-
-#: every module whose kernels are compiled into the loop: an edit in one recompiles it
-cache_depends_on(
-    (_position_law, _attitude_law, _plant, _put, _end, fly_block),
-    (attitude_calculation, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc, dynamics, rotation, section_models),
-)
 
 
 def _v3(x: object) -> np.ndarray:

@@ -43,7 +43,7 @@ from hexrotor_control.graph.series import BYTES_TOPICS, SERIES_TOPICS, from_msg_
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.laws.params import DEFAULT_PRESET
 from hexrotor_control.runner.run import RunResult, format_table, score_series
-from hexrotor_sim import metrics as mt
+from hexrotor_sim import paper_statistics as ps
 from hexrotor_sim.plant.vehicle import nominal_airframe
 from hexrotor_sim.scenarios.schema import Scenario
 
@@ -112,7 +112,7 @@ def read_bag(bag: str | Path, namespace: str = "") -> BagRun:
     pc, ac = custom.get("position_controller", "?"), custom.get("attitude_controller", "?")
     run = BagRun(bag, f"{pc}+{ac}" if pc != "-" else ac, sc.name, pc, ac, series, counts=dict(counts), scenario_spec=sc, origin=origin)
     run.metrics = score_series(series, sc)
-    run.metrics.update(mt.paper_statistics(series, sc.is_attitude_only, sc.metrics.transient))  # the paper's box-plot statistics
+    run.metrics.update(ps.paper_statistics(series, sc.is_attitude_only, sc.metrics.transient))  # the paper's box-plot statistics
     return run
 
 
@@ -188,7 +188,7 @@ def box_figure(plt, runs: list[BagRun], key: str, axes: tuple[str, ...], scale: 
         stats = []
         for r in runs:
             e = r.series[key][:, j] * scale
-            st = mt.box_stats(e[np.isfinite(e)])
+            st = ps.box_stats(e[np.isfinite(e)])
             st["label"] = r.label
             stats.append(st)
         ax[j].bxp(stats, showfliers=True, flierprops={"marker": "+", "markersize": 4, "markeredgecolor": "tab:red", "alpha": 0.5})

@@ -30,14 +30,12 @@ from pathlib import Path
 from hexrotor_control.tools.bench_graph import (
     bench_foxglove,
     bench_lockstep,
-    bench_main_job,
     bench_scaling,
     bench_wall_clock,
     check_domains,
-    main_job_section,
-    main_job_summary,
     memory_probe,
 )
+from hexrotor_control.tools.bench_main_job import bench_main_job, main_job_section, main_job_summary
 from hexrotor_control.tools.bench_measure import bench_batch, bench_campaign, bench_core, bench_whole_run, machine
 from hexrotor_sim.scenarios.schema import ScenarioError
 
