@@ -215,7 +215,10 @@ def test_composition_records_the_multiprocess_bag_and_its_figures(domain_id, tmp
         p = bringup(["--scenario", path, "--record", str(tmp_path / layout), *args, "--timing"], domain_id)
         out, err = p.communicate(timeout=300)
         assert p.returncode == 0, err
-        assert "MISMATCH" not in out and "| /odometry | 500 | 500 |" in out  # published == recorded, whichever process recorded
+        # published == recorded, whichever process recorded; a loaded machine can make the lockstep sim resend a tick
+        # that went unanswered (its timing's "resends"), so odometry is 500 ticks or a few more, the same in the bag
+        odometry = re.search(r"^\| /odometry \| (\d+) \| (\d+) \|$", out, re.M)
+        assert "MISMATCH" not in out and odometry and odometry[1] == odometry[2] and 500 <= int(odometry[1]) <= 510
         rows = [line for line in out.splitlines() if line.startswith("| helix_2s |")]
         runs[layout] = (rows, _bag_of(out), out)
     assert runs["single"][0] == runs["multi"][0] and runs["single"][0][0].split("|")[4].strip() == "ok"  # the same metrics table

@@ -311,7 +311,32 @@ class InProcessGraph:
                 return False
             self.executor.spin_once(timeout_sec=0.1)
         drain(self.executor, self.monitors, [s.vehicle.tick for s in self.sims], idle=1.0)
+        self.drain_recorders()
         return True
+
+    def drain_recorders(self, idle: float = 1.0, cap: float = 60.0) -> None:
+        """Spin until each recorder in this process holds every message published here, or none arrived for ``idle`` s.
+
+        On one executor the recorder's callbacks take turns with everyone else's: once the
+        monitors hold every tick, a loaded recorder can still have messages of other topics
+        on their way (the monitors do not wait for it), and closing it then lost them.
+        """
+        from hexrotor_control.tools.bringup_report import traffic
+
+        if not any(hasattr(n, "recorded") for n in self.nodes):
+            return
+        end = time.monotonic() + cap
+        last, last_change = -1, time.monotonic()
+        while time.monotonic() < end:
+            stats = self.stats()
+            if traffic(stats)[1]:
+                return
+            got = sum(sum(st.get("recorded", {}).values()) for st in stats)
+            if got != last:
+                last, last_change = got, time.monotonic()
+            elif time.monotonic() - last_change > idle:
+                return
+            self.executor.spin_once(timeout_sec=0.05)
 
     def stats(self) -> list[dict]:
         """Per-node publication (and recording) counts so far."""
