@@ -77,9 +77,8 @@ def _growth(series: dict, last: float = 30.0) -> float:
     return float(max((series["k1"][-1] / series["k1"][i0]).max(), (series["k2"][-1] / series["k2"][i0]).max()))
 
 
-@pytest.mark.parametrize("name", ["hover_noise_40s", "yaw_ramp", "circle"])
-def test_shtessel_gains_settle_at_constant_rate_and_under_noise(name):
-    run = _fly(name)
+def assert_settles(run) -> None:  # noqa: ANN001
+    """The issue's checks: k1, k2 grow < 25 % over the last 30 s, rotors saturated < 5 %, attitude error < 2 deg."""
     assert run.ok, run.status
     s = run.series
     assert _growth(s) < 1.25  # k1, k2 grow by less than 25 % over the last 30 s
@@ -88,6 +87,11 @@ def test_shtessel_gains_settle_at_constant_rate_and_under_noise(name):
     tracked = np.degrees(np.abs((s["euler"] - s["setpoint_filtered"] + np.pi) % (2 * np.pi) - np.pi))[tail]
     assert tracked.max() < 2.0  # attitude error against the setpoint the law tracks (the command filter's output)
     assert max(run.metrics[f"att_rms_{a}_deg"] for a in ("roll", "pitch", "yaw")) < 2.0  # and against the raw setpoint
+
+
+@pytest.mark.parametrize("name", ["hover_noise_40s", "yaw_ramp", "circle"])
+def test_shtessel_gains_settle_at_constant_rate_and_under_noise(name):
+    assert_settles(_fly(name))
 
 
 SLOWER_TA_SMRC = """
@@ -107,28 +111,16 @@ def test_proposed_pair_settles_with_a_slower_position_law(name, tmp_path):
     overlay = tmp_path / "slower.yaml"
     overlay.write_text(SLOWER_TA_SMRC)
     run = simulate(load(name), LoopConfig.from_file(f"settling+{overlay}", "ta_smrc", "ga_stsmc"))
-    assert run.ok, run.status
-    s = run.series
-    assert _growth(s) < 1.25
-    assert run.metrics["rotor_saturated_frac"] < 0.05 and run.metrics["limit_cycle"] == 0.0
-    tail = s["t"] >= 10.0
-    tracked = np.degrees(np.abs((s["euler"] - s["setpoint_filtered"] + np.pi) % (2 * np.pi) - np.pi))[tail]
-    assert tracked.max() < 2.0
-    assert max(run.metrics[f"att_rms_{a}_deg"] for a in ("roll", "pitch", "yaw")) < 2.0
+    assert_settles(run)
+    assert run.metrics["limit_cycle"] == 0.0
 
 
 @pytest.mark.parametrize("name", ["hover_noise_40s", "yaw_ramp", "circle"])
 def test_proposed_pair_settles_with_the_tuned_preset(name):
     """The same checks with the shipped ``tuned`` overlay of TA-SMRC + GA-STSMC (hexrotor-tune's, with the yaw rate feed-forward)."""
     run = simulate(load(name), LoopConfig.from_file("tuned", "ta_smrc", "ga_stsmc"))
-    assert run.ok, run.status
-    s = run.series
-    assert _growth(s) < 1.25
-    assert run.metrics["rotor_saturated_frac"] < 0.05 and run.metrics["limit_cycle"] == 0.0
-    tail = s["t"] >= 10.0
-    tracked = np.degrees(np.abs((s["euler"] - s["setpoint_filtered"] + np.pi) % (2 * np.pi) - np.pi))[tail]
-    assert tracked.max() < 2.0
-    assert max(run.metrics[f"att_rms_{a}_deg"] for a in ("roll", "pitch", "yaw")) < 2.0
+    assert_settles(run)
+    assert run.metrics["limit_cycle"] == 0.0
 
 
 def test_paper_law_keeps_growing_in_the_same_hover():
