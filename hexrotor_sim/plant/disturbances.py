@@ -41,7 +41,7 @@ class SampledDisturbance:
         fill_many([self], start, out[None])
 
     def _fill(self, start: int, n: int) -> None:
-        self._rows = np.empty((sum(len(f.exprs) for f in self.functions), max(n, self.block)))
+        self._rows = np.empty((sum(f.size for f in self.functions), max(n, self.block)))
         self.fill_into(start, self._rows)
         self._start = start
 
@@ -60,8 +60,8 @@ class SampledDisturbance:
         row = self.grid(j, 1)[:, 0].tolist()
         out, i = [], 0
         for f in self.functions:
-            out.append(tuple(row[i : i + len(f.exprs)]))
-            i += len(f.exprs)
+            out.append(tuple(row[i : i + f.size]))
+            i += f.size
         return tuple(out)
 
 
@@ -78,7 +78,7 @@ def fill_many(disturbances: Sequence[SampledDisturbance], start: int, out: np.nd
     t = (start + np.arange(out.shape[2])) * d0.half
     col = 0
     for slot, f0 in enumerate(d0.functions):
-        k = len(f0.exprs)
+        k = f0.size
         groups: dict[int, list[int]] = {}
         for i, d in enumerate(disturbances):  # equal keys share one compiled function (a cheap identity to group by)
             groups.setdefault(id(d.functions[slot]._vector), []).append(i)

@@ -4,7 +4,9 @@ An expression may use ``t`` (s), the scenario's named ``constants``, ``pi``, ``e
 functions ``sin cos tan asin acos atan atan2 sinh cosh tanh exp log ln sqrt abs sign
 Heaviside Min Max``. It is parsed once with sympy, differentiated symbolically (the
 reference's velocity and acceleration are exact, not finite differences) and compiled to
-plain ``math`` (scalar) and ``numpy`` (vectorised) functions.
+plain ``math`` (scalar) and ``numpy`` (vectorised) functions. The compiled functions are
+kept on disk (:mod:`hexrotor_sim.scenarios.expression_cache`): a process whose expressions
+are there loads them without importing sympy.
 """
 
 from __future__ import annotations
@@ -15,18 +17,29 @@ import math
 import re
 from collections.abc import Callable, Mapping, Sequence
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
-import sympy as sp
-from sympy.parsing.sympy_parser import parse_expr, standard_transformations
 
-T = sp.Symbol("t", real=True)
+from hexrotor_sim.scenarios import expression_cache
 
-_FUNCS = {
-    name: getattr(sp, name)
-    for name in ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "sqrt", "sign", "Heaviside", "Min", "Max")
-}
-_FUNCS.update({"ln": sp.log, "abs": sp.Abs, "pi": sp.pi, "e": sp.E})
+if TYPE_CHECKING:
+    import sympy as sp
+
+# sympy is imported where an expression is parsed: a process whose expressions are all in the
+# disk cache (:mod:`hexrotor_sim.scenarios.expression_cache`) never imports it
+_FUNC_NAMES = ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "sqrt", "sign", "Heaviside", "Min", "Max")
+_NAMES = (*_FUNC_NAMES, "ln", "abs", "pi", "e")
+
+
+@lru_cache(maxsize=1)
+def _sympy() -> tuple:
+    """sympy, its names of the functions an expression may use, and the symbol ``t``."""
+    import sympy as sp
+
+    funcs = {name: getattr(sp, name) for name in _FUNC_NAMES}
+    funcs.update({"ln": sp.log, "abs": sp.Abs, "pi": sp.pi, "e": sp.E})
+    return sp, funcs, sp.Symbol("t", real=True)
 
 
 class ExpressionError(ValueError):
@@ -48,7 +61,7 @@ _MATH = {
     "Min": min,
     "Max": max,
 }
-assert set(_MATH) == set(_FUNCS) - {"pi", "e"}, "the checker's functions and sympy's must be the same list"
+assert set(_MATH) == set(_NAMES) - {"pi", "e"}, "the checker's functions and sympy's must be the same list"
 
 
 def _check_syntax(text: str, constants: Mapping[str, float], where: str, symbolic: Sequence[str] = ()) -> None:
@@ -66,7 +79,7 @@ def _check_syntax(text: str, constants: Mapping[str, float], where: str, symboli
         raise ExpressionError(f"{where}: cannot parse {text!r}: {getattr(exc, 'msg', exc)}") from None
 
     values = {"pi": math.pi, "e": math.e, **{k: float(v) for k, v in constants.items()}}
-    names = {*_FUNCS, *values, *symbolic, "t"}
+    names = {*_NAMES, *values, *symbolic, "t"}
 
     def const(node: ast.AST) -> float | None:
         """Value of a constant-only subtree (float arithmetic), None when it depends on ``t``.
@@ -149,10 +162,13 @@ def parse(text: str | float | int, constants: Mapping[str, float], where: str, s
     """
     if isinstance(text, bool):
         raise ExpressionError(f"{where}: expected an expression or number, got {text!r}")
+    sp, funcs, t = _sympy()
+    from sympy.parsing.sympy_parser import parse_expr, standard_transformations
+
     if isinstance(text, (int, float)):
         return sp.Float(text)
     symbols = symbols or {}
-    local = {**_FUNCS, **{k: sp.Float(v) for k, v in constants.items()}, **symbols, "t": T}
+    local = {**funcs, **{k: sp.Float(v) for k, v in constants.items()}, **symbols, "t": t}
     _check_syntax(str(text), constants, where, tuple(symbols))
     try:
         expr = parse_expr(
@@ -171,6 +187,7 @@ def parse(text: str | float | int, constants: Mapping[str, float], where: str, s
 
 
 def _sympy_core() -> dict:
+    sp = _sympy()[0]
     return {"Integer": sp.Integer, "Float": sp.Float, "Rational": sp.Rational, "Symbol": sp.Symbol}
 
 
@@ -182,6 +199,7 @@ def template(expr: sp.Expr, values: list[float]) -> sp.Expr:
     their numbers (a campaign's samples) get the same template, so one compiled function
     serves them all.
     """
+    sp = _sympy()[0]
     if isinstance(expr, sp.Float):
         v = float(expr)
         if v not in values:
@@ -195,8 +213,21 @@ def template(expr: sp.Expr, values: list[float]) -> sp.Expr:
 @lru_cache(maxsize=512)
 def _compiled(levels: tuple[tuple[sp.Expr, ...], ...], k: int, params: tuple[sp.Symbol, ...] = ()) -> tuple[list[Callable], list[Callable]]:
     """Scalar (``math``) and vectorised (``numpy``) functions of ``(t, c0 .. c{k-1}, *params)``, one per level."""
-    args = (T, *(sp.Symbol(f"_c{i}", real=True) for i in range(k)), *params)
+    sp, _, t = _sympy()
+    args = (t, *(sp.Symbol(f"_c{i}", real=True) for i in range(k)), *params)
     return [sp.lambdify(args, list(lv), modules="math", cse=True) for lv in levels], [sp.lambdify(args, list(lv), modules="numpy", cse=True) for lv in levels]
+
+
+#: Compiled functions by their source: one set of function objects per source, made by sympy now or from the disk cache
+#: (:func:`sample_many` and a batch take equal functions by identity)
+_SHARED: dict[tuple[str, ...], tuple[list[Callable], list[Callable]]] = {}
+
+
+def _shared(scalar: list[Callable], vector: list[Callable]) -> tuple[list[Callable], list[Callable]]:
+    parts = [expression_cache.describe(f) for f in (*scalar, *vector)]
+    if any(p is None for p in parts):
+        return scalar, vector
+    return _SHARED.setdefault(tuple(p["source"] for p in parts), (scalar, vector))
 
 
 class VectorFunction:
@@ -219,23 +250,56 @@ class VectorFunction:
     """
 
     def __init__(self, exprs: Sequence[sp.Expr], derivatives: int = 0, params: Sequence[sp.Symbol] = ()) -> None:
-        self.exprs = list(exprs)
-        levels = [self.exprs]
+        sp, _, t = _sympy()
+        exprs = list(exprs)
+        levels = [exprs]
         for _ in range(derivatives):
-            levels.append([sp.diff(e, T) for e in levels[-1]])
-        self.levels = levels
+            levels.append([sp.diff(e, t) for e in levels[-1]])
         values: list[float] = []
-        #: the templates of every level, hashable: equal keys share compiled functions
-        self.params = tuple(params)
-        self.key = (tuple(tuple(template(e, values) for e in lv) for lv in levels), self.params)
+        params = tuple(params)
+        key = tuple(tuple(template(e, values) for e in lv) for lv in levels)  # hashable: equal templates share compiled functions
+        self._symbolic: list = [(exprs, levels)]  # one list shared by the copies (with_params)
+        #: components, levels (the expressions, then each derivative) and params
+        self.size, self.orders, self.nparams = len(exprs), len(levels), len(params)
         #: the arguments after ``t``: the numbers of the templates, then the params' values (nan until given)
-        self.values = (*values, *(math.nan for _ in self.params))
-        self._scalar, self._vector = _compiled(self.key[0], len(values), self.params)
+        self.values = (*values, *(math.nan for _ in params))
+        self._scalar, self._vector = _shared(*_compiled(key, len(values), params))
+
+    @classmethod
+    def from_cache(cls, entry: dict, symbolic: Callable[[], VectorFunction]) -> VectorFunction:
+        """The function of a disk-cache entry (:mod:`~hexrotor_sim.scenarios.expression_cache`): no sympy until :attr:`exprs` is asked, from ``symbolic()``."""
+        out = cls.__new__(cls)
+        out._symbolic = [symbolic]
+        out.size, out.orders, out.nparams = int(entry["size"]), int(entry["orders"]), int(entry["params"])
+        out.values = (*(float(v) for v in entry["values"]), *(math.nan for _ in range(out.nparams)))
+        if len(entry["scalar"]) != out.orders or len(entry["vector"]) != out.orders:
+            raise ValueError("cache entry: one function per level")
+        sources = tuple(p["source"] for p in (*entry["scalar"], *entry["vector"]))
+        if sources not in _SHARED:
+            _SHARED[sources] = ([expression_cache.function(p) for p in entry["scalar"]], [expression_cache.function(p) for p in entry["vector"]])
+        out._scalar, out._vector = _SHARED[sources]
+        return out
+
+    def _parsed(self) -> tuple:
+        got = self._symbolic[0]
+        if callable(got):
+            got = self._symbolic[0] = got()._symbolic[0]
+        return got
+
+    @property
+    def exprs(self) -> list:
+        """The sympy expressions, one per component (parsed when first asked if the functions came from the disk cache)."""
+        return self._parsed()[0]
+
+    @property
+    def levels(self) -> list:
+        """The expressions, then each derivative's."""
+        return self._parsed()[1]
 
     def with_params(self, values: Sequence[float]) -> VectorFunction:
         """A copy with its ``params`` set to ``values`` (sharing the parsed and compiled parts)."""
         out = copy.copy(self)
-        n = len(self.values) - len(self.params)
+        n = len(self.values) - self.nparams
         out.values = (*self.values[:n], *(float(v) for v in values))
         return out
 
@@ -246,7 +310,7 @@ class VectorFunction:
     def sample(self, t: np.ndarray, order: int = 0) -> np.ndarray:
         """Vectorised evaluation, shape ``(len(t), n)``."""
         t = np.asarray(t, dtype=float)
-        out = np.empty((t.shape[0], len(self.exprs)))
+        out = np.empty((t.shape[0], self.size))
         self.sample_into(t, out, order)
         return out
 
@@ -256,7 +320,7 @@ class VectorFunction:
 
 
 def sample_many(fns: Sequence[VectorFunction], t: np.ndarray, out: np.ndarray, order: int = 0) -> None:
-    """Evaluate functions of one :attr:`~VectorFunction.key` at the times ``t`` in one call: ``out[g, j, i]`` is ``fns[g]``'s component ``j`` at ``t[i]``.
+    """Evaluate functions of one template (the same compiled functions) at ``t`` in one call: ``out[g, j, i]`` is ``fns[g]``'s component ``j`` at ``t[i]``.
 
     One function alone goes through here too (:meth:`VectorFunction.sample_into`), so a
     batch gives each function the same bits as evaluating it on its own.
@@ -303,9 +367,27 @@ def _check_syntax_all(texts: tuple[tuple[str, str | float], ...], constants: Map
             _check_syntax(x, constants, f"{where}[{i}]")
 
 
+def _cached(key: tuple, build: Callable[[], VectorFunction]) -> VectorFunction:
+    """The function of ``key`` from the disk cache, else ``build()`` (sympy) and into the cache."""
+    entry = expression_cache.load(key)
+    if entry is not None:
+        try:
+            return VectorFunction.from_cache(entry, build)
+        except (ImportError, AttributeError, KeyError, TypeError, ValueError, SyntaxError, IndexError):  # an entry that cannot be used: a miss
+            pass
+    fn = build()
+    expression_cache.store(key, fn.size, fn.orders, fn.values, fn.nparams, fn._scalar, fn._vector)
+    return fn
+
+
 @lru_cache(maxsize=1024)
 def _unfolded(texts: tuple[tuple[str, str | float], ...], names: tuple[str, ...], where: str, derivatives: int) -> VectorFunction:
     """:func:`vector`'s ``fold=False``: the texts parsed with the constants ``names`` as symbols (their params)."""
+    return _cached(("unfolded", texts, names, derivatives), lambda: _unfolded_sympy(texts, names, where, derivatives))
+
+
+def _unfolded_sympy(texts: tuple[tuple[str, str | float], ...], names: tuple[str, ...], where: str, derivatives: int) -> VectorFunction:
+    sp = _sympy()[0]
     symbols = {k: sp.Symbol(f"_k{i}", real=True) for i, k in enumerate(names)}
     exprs = [parse(x, {}, f"{where}[{i}]", symbols) for i, (_, x) in enumerate(texts)]
     try:
@@ -317,6 +399,10 @@ def _unfolded(texts: tuple[tuple[str, str | float], ...], names: tuple[str, ...]
 @lru_cache(maxsize=4096)
 def _vector(texts: tuple[tuple[str, str | float], ...], constants: tuple[tuple[str, str], ...], where: str, derivatives: int) -> VectorFunction:
     """:func:`vector` of typed texts (``True`` is not ``1``) and the constants they name (values as ``float.hex``)."""
+    return _cached(("folded", texts, constants, derivatives), lambda: _vector_sympy(texts, constants, where, derivatives))
+
+
+def _vector_sympy(texts: tuple[tuple[str, str | float], ...], constants: tuple[tuple[str, str], ...], where: str, derivatives: int) -> VectorFunction:
     constants = {k: float.fromhex(v) for k, v in constants}
     texts = [x for _, x in texts]
     exprs = [parse(x, constants, f"{where}[{i}]") for i, x in enumerate(texts)]

@@ -19,7 +19,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from hexrotor_sim.scenarios.expressions import ExpressionError, VectorFunction, parse, vector
+from hexrotor_sim.scenarios.expressions import ExpressionError, vector
 
 Expr = str | float
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
@@ -236,7 +236,7 @@ class CompiledScenario:
         ref = sc.reference
         if isinstance(ref, PositionReferenceSpec):
             self.position = vector(ref.position, c, "reference.position", derivatives=2)
-            self.yaw = VectorFunction([parse(ref.yaw, c, "reference.yaw")], derivatives=1)
+            self.yaw = vector([ref.yaw], c, "reference.yaw", derivatives=1)
             self.attitude = None
         else:
             self.attitude = vector(ref.attitude, c, "reference.attitude", derivatives=2)
@@ -255,7 +255,7 @@ class CompiledScenario:
         for where, fn in fns.items():
             if fn is None:
                 continue
-            for order in range(len(fn.levels)):
+            for order in range(fn.orders):
                 what = where if order == 0 else f"{where} (derivative {order})"
                 try:
                     with np.errstate(all="ignore"), warnings.catch_warnings():
