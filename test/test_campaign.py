@@ -96,6 +96,20 @@ def test_campaign_batched_equals_one_at_a_time_and_workers_and_dask(small, tmp_p
     assert len([p for p in written if p.suffix == ".yaml"]) == 2
 
 
+def test_a_chunk_flown_in_groups_gives_the_rows_of_one_batch(small, monkeypatch):
+    """run_chunk's groups (a worker's memory) change no bit of any row, nor their order."""
+    from hexrotor_control.laws.loops import LoopConfig
+
+    camp = cs.load_campaign(small)
+    sc, cfg = camp.scenario(0), LoopConfig.from_file(camp.spec.params, "pid", "pid")
+    whole = cp.run_chunk(str(small), [0, 1, 2, 3, 4])
+    assert cp.group_size(sc, cfg) >= 5  # one group
+    per_sample = cp.GROUP_BYTES // cp.group_size(sc, cfg)
+    monkeypatch.setattr(cp, "GROUP_BYTES", 2 * per_sample + 1)
+    assert cp.group_size(sc, cfg) == 2  # five samples: groups of 2, 2, 1
+    assert repr(cp.run_chunk(str(small), [0, 1, 2, 3, 4])) == repr(whole)
+
+
 def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_readers(small, tmp_path, domain_id):
     """Must-show 5: a worst sample written by the campaign is an ordinary scenario for the bringup."""
     import rclpy

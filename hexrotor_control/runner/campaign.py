@@ -29,7 +29,9 @@ KEPT += ("att_max_roll_deg", "att_max_pitch_deg", "att_max_yaw_deg", "rotor_satu
 def run_chunk(path: str, indices: list[int], batched: bool = True, params: Sequence[str] | None = None, compiled: bool | None = None) -> list[dict]:
     """Fly samples ``indices`` of the campaign file ``path`` with every law pair; one row per sample, pair (and preset).
 
-    The scenarios are built once for all pairs. Module-level and taking only plain arguments,
+    The scenarios are built once for all pairs, and flown in groups of at most :func:`group_size`
+    samples, each group with every pair (its disturbances, noise and references computed once
+    for them): a sample's row does not depend on its group. Module-level and taking only plain arguments,
     so a process pool, Dask or Ray can call it; ``batched=False`` flies them one at a time
     with :func:`~hexrotor_control.runner.run.simulate` (the reference the batch is checked against).
     ``params``: fly each of these presets (or parameter files) instead of the campaign's
@@ -40,14 +42,37 @@ def run_chunk(path: str, indices: list[int], batched: bool = True, params: Seque
 
     camp = load_campaign(path)
     scenarios = [camp.scenario(i) for i in indices]
-    shared: dict = {}  # the compiled loop's disturbances, noise and references, computed for the first pair, flown by all
-    rows = []
-    for preset in params or [camp.spec.params]:
-        for pair in camp.spec.pairs:
-            cfg = LoopConfig.from_file(preset, *pair)
-            for i, res in zip(indices, fly(scenarios, cfg, batched, compiled, shared, KEPT)):  # a row keeps KEPT only
+    configs = [(preset, pair, LoopConfig.from_file(preset, *pair)) for preset in params or [camp.spec.params] for pair in camp.spec.pairs]
+    most = group_size(scenarios[0], configs[0][2]) if batched and scenarios else max(len(indices), 1)
+    size = -(-len(indices) // -(-len(indices) // most)) if indices else 1  # groups of equal size, none above ``most``
+    out: list[list[dict]] = [[] for _ in configs]  # per preset and pair, in that order
+    for a in range(0, len(indices), size):  # a group of samples with every pair, then the next group
+        group = scenarios[a : a + size]
+        shared: dict = {}  # the compiled loop's disturbances, noise and references, computed for the first pair, flown by all
+        for rows, (preset, pair, cfg) in zip(out, configs):
+            for i, res in zip(indices[a : a + size], fly(group, cfg, batched, compiled, shared, KEPT)):  # a row keeps KEPT only
                 rows.append(_row(camp, i, pair, res, preset if params else None))
-    return rows
+    return [r for rows in out for r in rows]
+
+
+#: most bytes a group of samples flown together takes (:func:`group_size`): a worker's memory, which this VM makes costly to touch fresh
+GROUP_BYTES = 1 << 28
+
+
+def group_size(sc: Scenario, config: LoopConfig, dt: float = 1e-3) -> int:
+    """How many samples of a chunk to fly as one batch at most: :data:`GROUP_BYTES` of inputs and series (:func:`run_chunk` evens the groups).
+
+    A sample of ``ticks`` attitude ticks takes about ``8 ticks (54 + 12 + 18 sub)`` bytes: the
+    recorder's 54 columns (:attr:`~hexrotor_control.runner.run.Recorder.FIELDS`), 12 of noise and
+    the disturbances' 9 on the half-step grid of ``sub`` plant steps a tick (shared by the pairs).
+    The samples' results do not depend on the batch they fly in.
+    """
+    from hexrotor_control.runner.run import Recorder
+
+    sub = max(1, round(1.0 / (config.attitude_rate * dt)))
+    ticks = max(1, round(sc.duration * config.attitude_rate))
+    cols = sum(max(w, 1) for w in Recorder.FIELDS.values()) + 12 + 18 * sub
+    return max(1, GROUP_BYTES // (8 * ticks * cols))
 
 
 def fly(
