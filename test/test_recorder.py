@@ -84,6 +84,22 @@ def test_two_independent_readers_decode_everything(helix_bag):
     assert dict(decoded) == meta.counts
 
 
+def test_the_fast_reader_gives_mcaps_messages(helix_bag):
+    """analysis.read_bag's record walk (bag_read.raw_messages): the messages, bytes, channels and schemas of mcap's own reader, in its order."""
+    from mcap.reader import make_reader
+
+    from hexrotor_control.graph.bag_read import raw_messages
+
+    bag, _ = helix_bag
+    mcap_file = next(bag.glob("*.mcap"))
+    topics = {"/odometry", "/command/motor_speed", "/command/trajectory", "/debug/attitude/k1"}
+    with open(mcap_file, "rb") as f:
+        messages = make_reader(f).iter_messages(topics=list(topics), log_time_order=False)
+        theirs = [(c.id, c.topic, c.message_encoding, s.name, s.encoding, s.data, m.data) for s, c, m in messages]
+    ours = [(c.id, c.topic, c.message_encoding, s.name, s.encoding, s.data, d) for s, c, d in raw_messages(mcap_file, topics)]
+    assert len(ours) > 5000 and {t[1] for t in ours} <= topics and ours == theirs
+
+
 def test_mcap_layout_is_rosbag2s(helix_bag):
     from mcap.reader import make_reader
 
@@ -295,3 +311,28 @@ def test_a_node_started_ahead_of_need_exits_cleanly_without_its_arguments(domain
     cmd = [sys.executable, "-m", "hexrotor_control.graph.nodes.recorder_node", "--args-on-stdin"]
     r = subprocess.run(cmd, env=env, input="", capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr
+
+
+def test_a_stop_with_the_published_counts_finishes_the_bag_once_it_holds_them(ros_context, tmp_path):
+    """The bringup's stop: the counts it wrote end the drain as soon as the bag holds them; the stats file comes once the bag is complete."""
+    import json
+
+    from hexrotor_control.graph.nodes.recorder_node import RecorderNode
+
+    counts, stats = tmp_path / "stop.json", tmp_path / "stats.json"
+    args = ["--ros-args", "-p", f"output_dir:={tmp_path}", "-p", "bag_name:=b", "-p", f"stop_counts_file:={counts}", "-p", f"stats_file:={stats}"]
+    node = RecorderNode(context=ros_context, cli_args=args)
+    try:
+        node.recorded.update({"/odometry": 3, "/tf": 3})
+        node._last_message = time.monotonic() + 3600  # never a quiet spell here: only the counts can end the drain
+        counts.write_text(json.dumps({"/odometry": 4, "/rosout": 7}))  # /rosout is not recorded: not waited for
+        node.request_stop()
+        assert node.exit_code is None  # one odometry message still on its way
+        node.recorded["/odometry"] += 1
+        node._discover()
+        assert node.exit_code == 0
+        node.write_stats()
+        assert not stats.exists()  # not before the bag is complete
+    finally:
+        node.destroy_node()
+    assert (tmp_path / "b" / "metadata.yaml").exists() and json.loads(stats.read_text())["recorded"]["/odometry"] == 4

@@ -7,6 +7,7 @@ Nothing here imports ROS.
 
 from __future__ import annotations
 
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -15,6 +16,9 @@ from mcap.records import Attachment, Channel, Chunk, Message, Metadata, Schema
 from mcap.stream_reader import StreamReader
 
 from hexrotor_control.graph.bag import SUMMARY_RECORD, BagError, BagWriter, Topic
+
+#: libyaml's safe loader where PyYAML has it (the same data as ``yaml.safe_load``, ten times faster on a bag's metadata.yaml)
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 # ----------------------------------------------------------------- recovery
@@ -134,6 +138,78 @@ class BagSummary:
 def read_metadata(bag: str | Path) -> BagSummary:
     """Parse a bag's metadata.yaml."""
     bag = Path(bag)
-    info = yaml.safe_load((bag / "metadata.yaml").read_text(encoding="utf-8"))["rosbag2_bagfile_information"]
+    info = yaml.load((bag / "metadata.yaml").read_text(encoding="utf-8"), Loader=_YAML_LOADER)["rosbag2_bagfile_information"]
     counts = {t["topic_metadata"]["name"]: t["message_count"] for t in info["topics_with_message_count"]}
     return BagSummary(bag, counts, info["starting_time"]["nanoseconds_since_epoch"], info["duration"]["nanoseconds"], info.get("custom_data") or {})
+
+
+# ------------------------------------------------------------ fast reading
+_MAGIC = b"\x89MCAP0\r\n"
+_SCHEMA, _CHANNEL, _MESSAGE, _CHUNK, _DATA_END = 0x03, 0x04, 0x05, 0x06, 0x0F
+_HEAD, _U16, _U32, _U64 = struct.Struct("<BQ"), struct.Struct("<H"), struct.Struct("<I"), struct.Struct("<Q")
+
+
+def _string(buf: bytes, at: int) -> tuple[str, int]:
+    n = _U32.unpack_from(buf, at)[0]
+    return buf[at + 4 : at + 4 + n].decode("utf-8"), at + 4 + n
+
+
+def _decompress(compression: str, data: bytes, size: int) -> bytes:
+    if compression == "":
+        return data
+    if compression == "zstd":
+        import zstandard
+
+        return zstandard.ZstdDecompressor().decompress(data, max_output_size=size)
+    if compression == "lz4":
+        import lz4.frame
+
+        return lz4.frame.decompress(data)
+    raise BagError(f"unknown chunk compression {compression!r}")
+
+
+def raw_messages(mcap_file: Path, topics: set[str]) -> list[tuple[Schema | None, Channel, bytes]]:
+    """The messages of ``topics`` in a finished MCAP file, in file order, as ``(schema, channel, CDR bytes)``.
+
+    What ``mcap``'s reader gives for ``iter_messages(topics=..., log_time_order=False)``
+    (``test_recorder`` compares them), read with ``struct`` and slices instead of a record
+    object per message: the records are walked once, chunks decompressed, the messages of
+    other channels skipped by their length.
+    """
+    data = Path(mcap_file).read_bytes()
+    if data[:8] != _MAGIC:
+        raise BagError(f"{mcap_file} is not an MCAP file")
+    schemas: dict[int, Schema] = {}
+    wanted: dict[int, tuple[Schema | None, Channel]] = {}
+    out: list[tuple[Schema | None, Channel, bytes]] = []
+
+    def walk(b: bytes, at: int) -> bool:  # False at the end of the data section
+        end = len(b)
+        while at + 9 <= end:
+            op, n = _HEAD.unpack_from(b, at)
+            a, z = at + 9, at + 9 + n
+            at = z
+            if op == _MESSAGE:
+                got = wanted.get(_U16.unpack_from(b, a)[0])
+                if got is not None:
+                    out.append((*got, b[a + 22 : z]))
+            elif op == _CHUNK:
+                compression, c = _string(b, a + 28)
+                walk(_decompress(compression, b[c + 8 : c + 8 + _U64.unpack_from(b, c)[0]], _U64.unpack_from(b, a + 16)[0]), 0)
+            elif op == _SCHEMA:
+                name, c = _string(b, a + 2)
+                encoding, c = _string(b, c)
+                sid = _U16.unpack_from(b, a)[0]
+                schemas[sid] = Schema(id=sid, name=name, encoding=encoding, data=b[c + 4 : c + 4 + _U32.unpack_from(b, c)[0]])
+            elif op == _CHANNEL:
+                topic, c = _string(b, a + 4)
+                if topic in topics:
+                    cid, sid = _U16.unpack_from(b, a)[0], _U16.unpack_from(b, a + 2)[0]
+                    ch = Channel(id=cid, schema_id=sid, topic=topic, message_encoding=_string(b, c)[0], metadata={})
+                    wanted[cid] = (schemas.get(sid), ch)
+            elif op == _DATA_END:
+                return False
+        return True
+
+    walk(data, 8)
+    return out

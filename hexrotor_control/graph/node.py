@@ -232,12 +232,12 @@ class GraphNode(Node):
             out["dropped"] = {t: dict(per) for t, per in self.dropped.items()}
         return out
 
-    def write_stats(self) -> None:
-        """Write :meth:`stats` to ``stats_file`` if one was given."""
+    def write_stats(self, stats: dict | None = None) -> None:
+        """Write ``stats`` (default: :meth:`stats` now) to ``stats_file`` if one was given."""
         if self._stats_file:
             tmp = f"{self._stats_file}.tmp"
             with open(tmp, "w", encoding="utf-8") as f:
-                json.dump(self.stats(), f)
+                json.dump(self.stats() if stats is None else stats, f)
             os.replace(tmp, self._stats_file)
 
 

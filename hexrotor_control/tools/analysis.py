@@ -37,7 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from hexrotor_control.graph.bag import BagError
-from hexrotor_control.graph.bag_read import read_metadata
+from hexrotor_control.graph.bag_read import raw_messages, read_metadata
 from hexrotor_control.graph.provenance import BagOrigin, read_origin
 from hexrotor_control.graph.series import BYTES_TOPICS, SERIES_TOPICS, from_msg_time, message_values, sample_values, series_from_values
 from hexrotor_control.laws.loops import LoopConfig
@@ -67,11 +67,11 @@ class BagRun:
 def read_series_messages(bag: Path, namespace: str = "") -> tuple[dict[str, dict[int, object]], dict[str, int]]:
     """A bag's series messages for one vehicle (``namespace``), as their ``message_values``, keyed by topic and stamp; counts per topic.
 
-    The fixed-layout samples are read from their bytes (:func:`~hexrotor_control.graph.series.sample_values`),
+    The bag's records are walked once (:func:`~hexrotor_control.graph.bag_read.raw_messages`);
+    the fixed-layout samples are read from their bytes (:func:`~hexrotor_control.graph.series.sample_values`),
     the trajectory with ``mcap-ros2-support``'s decoder; in file order (the order the recorder
     received them), the first of a re-sent stamp kept, as the monitor keeps it.
     """
-    from mcap.reader import make_reader
     from mcap_ros2.decoder import DecoderFactory
 
     prefix = f"/{namespace.strip('/')}/" if namespace.strip("/") else "/"
@@ -81,17 +81,16 @@ def read_series_messages(bag: Path, namespace: str = "") -> tuple[dict[str, dict
     factory = DecoderFactory()
     decoders: dict[int, object] = {}
     for mcap_file in sorted(bag.glob("*.mcap")):
-        with open(mcap_file, "rb") as f:
-            for schema, channel, message in make_reader(f).iter_messages(topics=list(wanted), log_time_order=False):
-                rel = wanted[channel.topic]
-                counts[rel] += 1
-                if rel in BYTES_TOPICS:
-                    ns, values = sample_values(rel, message.data)
-                else:
-                    decode = decoders.get(channel.id) or decoders.setdefault(channel.id, factory.decoder_for(channel.message_encoding, schema))
-                    msg = decode(message.data)
-                    ns, values = from_msg_time(msg.header.stamp), message_values(rel, msg)
-                by_stamp[rel].setdefault(ns, values)
+        for schema, channel, data in raw_messages(mcap_file, set(wanted)):
+            rel = wanted[channel.topic]
+            counts[rel] += 1
+            if rel in BYTES_TOPICS:
+                ns, values = sample_values(rel, data)
+            else:
+                decode = decoders.get(channel.id) or decoders.setdefault(channel.id, factory.decoder_for(channel.message_encoding, schema))
+                msg = decode(data)
+                ns, values = from_msg_time(msg.header.stamp), message_values(rel, msg)
+            by_stamp[rel].setdefault(ns, values)
     return by_stamp, counts
 
 

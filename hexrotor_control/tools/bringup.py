@@ -167,6 +167,7 @@ def run_single_process(
     timeline: Timeline | None = None,
     recorder_apart: bool = True,
     standby: subprocess.Popen | None = None,
+    reap: list[subprocess.Popen] | None = None,
 ) -> tuple[int, RunResult | None, list[dict]]:
     """All nodes in this process on one executor; with ``recorder_apart`` the recorder in a process of its own.
 
@@ -177,11 +178,13 @@ def run_single_process(
     only copies bytes, on the other CPU, while the container flies (``recorder_apart=False``,
     ``--recorder-in-process``: in the container too). ``standby``: that process, started
     earlier by :func:`standby_recorder` (its imports done), is given its arguments now.
+    ``reap``: once the recorder's bag is complete, its process goes in there to be waited for
+    later (its interpreter exits while the caller goes on); without it, it is waited for here.
     """
     import rclpy
     from rclpy.context import Context
 
-    from hexrotor_control.tools.launch import RECORDER, RECORDER_STOP_GRACE, InProcessGraph, start_process, stop
+    from hexrotor_control.tools.launch import RECORDER, RECORDER_STOP_GRACE, InProcessGraph, start_process, stop, stop_recorder
 
     recorder = None
     if spec.record and recorder_apart and standby is not None and standby.poll() is None:
@@ -214,11 +217,18 @@ def run_single_process(
     except KeyboardInterrupt:
         code, result = 130, None
     finally:
-        if recorder is not None:  # first, while the graph's writers are up: it takes what is still on its way, then finishes the bag
-            stop({RECORDER: recorder}, grace=RECORDER_STOP_GRACE)
-            if recorder.returncode != 0:
-                code = code or 1
         stats = graph.stats()
+        if recorder is not None:  # first, while the graph's writers are up: it takes what is still on its way, then finishes the bag
+            published: dict[str, int] = {}
+            for st in stats:
+                for topic, n in st.get("published", {}).items():
+                    published[topic] = published.get(topic, 0) + n
+            if stop_recorder(spec, recorder, published) and reap is not None:
+                reap.append(recorder)
+            else:
+                stop({RECORDER: recorder}, grace=RECORDER_STOP_GRACE)
+                if recorder.returncode != 0:
+                    code = code or 1
         graph.close()
         rclpy.shutdown(context=ctx)
         if recorder is not None:
@@ -340,8 +350,11 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
         spec.bag_name = a.bag_name or f"{Path(a.scenario).stem}_{pc}_{cfg.attitude['controller']}_{time.strftime('%Y%m%d_%H%M%S')}".replace("-_", "")
     timeline.mark("interpreter, imports, arguments, scenario and parameters")
     t0 = time.monotonic()
+    reap: list[subprocess.Popen] = []  # the recorder's process, its bag complete, exiting while the figures are drawn
     if a.single_process:
-        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline, recorder_apart=not a.recorder_in_process, standby=standby)
+        code, result, stats = run_single_process(
+            spec, a.domain_id, a.executor, a.timeout, timeline, recorder_apart=not a.recorder_in_process, standby=standby, reap=reap
+        )
     else:
         code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace, timeline)
     wall = time.monotonic() - t0
@@ -383,6 +396,13 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
             print(f"error: figures: {exc}", file=sys.stderr)
             code = code or 1
         timeline.mark(f"figures ({len(MAIN_JOB_FIGURES)}, {len(workers.procs)} worker processes, from the bag)")
+    if reap:
+        from hexrotor_control.tools.launch import RECORDER_STOP_GRACE, stop
+
+        stop({str(p.pid): p for p in reap}, grace=RECORDER_STOP_GRACE, signal_first=False)
+        for p in (p for p in reap if p.returncode != 0):
+            print(f"error: recorder_node (pid {p.pid}) {describe_exit(p.returncode)} after finishing the bag", file=sys.stderr)
+            code = code or 1
     if a.timing or a.timing_json:
         text, doc = timeline.report(stats, sim_s)
         if a.timing:

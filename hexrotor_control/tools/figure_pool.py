@@ -90,6 +90,33 @@ def _warm() -> None:
 
     quat_to_euler(0.0, 0.0, 0.0, 1.0)
     rotate((0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0))
+    _first_drawing()
+
+
+def _first_drawing() -> None:
+    """A throwaway figure drawn and saved (into memory) as the figures are: a process's first drawing loads the fonts, the 3-D axes and the PNG writer.
+
+    Nothing of it reaches a figure of the job (each is a figure of its own, :func:`~hexrotor_control.tools.analysis.figures`):
+    the PNGs are the same bytes (``test_provenance`` compares them with ``hexrotor-analyze``'s).
+    """
+    import io
+
+    import matplotlib.pyplot as plt
+
+    fig = plt.figure(figsize=(4.0, 3.0))
+    ax3 = fig.add_subplot(1, 2, 1, projection="3d")
+    ax3.plot([0.0, 1.0], [0.0, 1.0], [0.0, 1.0], label="path")
+    ax3.set_xlabel("x (m)")
+    ax3.legend()
+    ax = fig.add_subplot(1, 2, 2)
+    ax.plot([0.0, 1.0], [1.0, 0.0], "--", label="reference")
+    ax.set_xlabel("t (s)")
+    ax.set_title("warm-up")
+    ax.grid(True)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(io.BytesIO(), format="png", dpi=100)
+    plt.close(fig)
 
 
 def main() -> int:

@@ -6,6 +6,7 @@ Used by the bringup (:mod:`hexrotor_control.tools.bringup`), the reproduction, t
 from __future__ import annotations
 
 import ctypes
+import json
 import os
 import signal
 import subprocess
@@ -138,6 +139,10 @@ class GraphSpec:
         """Where a node writes its publication counts at shutdown."""
         return self._dir() / f"{node}.stats.json"
 
+    def stop_counts_file(self) -> Path:
+        """Where the bringup writes what the graph published before it stops the recorder (:func:`stop_recorder`)."""
+        return self._dir() / f"{RECORDER}.stop.json"
+
     def _dir(self) -> Path:
         if self._tmp is None:
             self._tmp = tempfile.TemporaryDirectory(prefix="hexrotor-bringup-")
@@ -152,6 +157,7 @@ class GraphSpec:
             from hexrotor_control.graph.nodes.monitor import expected_topics
 
             sets.update(use_sim_time=True, output_dir=str(Path(self.record).resolve()), bag_name=self.bag_name, observers=0, viewers=0)
+            sets["stop_counts_file"] = str(self.stop_counts_file())
             sc = self.loaded_scenario()
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
             from hexrotor_control.laws.loops import LoopConfig
@@ -349,10 +355,38 @@ class InProcessGraph:
             n.destroy_node()
 
 
-def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0) -> None:
-    """SIGINT every live child, then SIGKILL what is still alive after ``grace`` seconds."""
+def stop_recorder(spec: GraphSpec, recorder: subprocess.Popen, published: dict[str, int], grace: float = RECORDER_STOP_GRACE) -> bool:
+    """Stop the recorder's process once the bag holds ``published`` (messages per topic); True as soon as the bag is complete.
+
+    The counts go to :meth:`GraphSpec.stop_counts_file` first: the recorder then finishes the
+    bag the moment it holds them all instead of after a quiet spell, and writes its stats
+    file once the bag is complete. That file is waited for, not the process's exit (its
+    interpreter's teardown): the caller reaps the process later (``recorder.wait()``). False
+    when the process ended without that file, or was killed after ``grace`` s.
+    """
+    path = spec.stop_counts_file()
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(published), encoding="utf-8")
+    os.replace(tmp, path)
+    stats = spec.stats_file(RECORDER)
+    if recorder.poll() is None:
+        recorder.send_signal(signal.SIGINT)
+    end = time.monotonic() + grace
+    while not stats.exists():
+        if recorder.poll() is not None:
+            return stats.exists()
+        if time.monotonic() > end:
+            recorder.kill()
+            recorder.wait()
+            return False
+        time.sleep(0.002)  # the recorder finishes the bag on the other CPU
+    return True
+
+
+def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0, signal_first: bool = True) -> None:
+    """SIGINT every live child (unless not ``signal_first``: they are ending already), then SIGKILL what is still alive after ``grace`` seconds."""
     for p in procs.values():
-        if p.poll() is None:
+        if signal_first and p.poll() is None:
             p.send_signal(signal.SIGINT)
     end = time.monotonic() + grace
     for p in procs.values():

@@ -14,12 +14,14 @@
   start the scenario file (``scenario``) and the version, commit, libraries, command line
   and machine; then every other node's parameters, asked over its parameter services once
   it is discovered (``ready`` waits up to ``parameters_wait`` s for those answers);
-* on SIGINT or SIGTERM it first takes what is still on its way to it (until
-  ``DRAIN_QUIET`` s pass without a message, at most ``DRAIN_CAP`` s; a second signal: at
-  once), then finishes the bag (summary, indexes, ``metadata.yaml``): the bringup stops it
-  first, while every writer is still up, so a recorder that fell behind (a loaded machine)
-  still holds every message published; after a SIGKILL every chunk written before the kill
-  is on disk and ``hexrotor-bag recover`` rebuilds a complete bag from them.
+* on SIGINT or SIGTERM it first takes what is still on its way to it (until it holds the
+  counts of ``stop_counts_file`` when the stopper wrote one, else until ``DRAIN_QUIET`` s pass
+  without a message; at most ``DRAIN_CAP`` s; a second signal: at once), then finishes the
+  bag (summary, indexes, ``metadata.yaml``) and only then writes its ``stats_file``, so that
+  file's appearance says the bag can be read: the bringup stops it first, while every writer
+  is still up, so a recorder that fell behind (a loaded machine) still holds every message
+  published; after a SIGKILL every chunk written before the kill is on disk and
+  ``hexrotor-bag recover`` rebuilds a complete bag from them.
 
 Bad output (missing and uncreatable, unwritable, or less than ``min_free_mb`` free) stops
 the node at start with a message naming the problem.
@@ -27,6 +29,7 @@ the node at start with a message naming the problem.
 
 from __future__ import annotations
 
+import json
 import re
 import signal
 import sys
@@ -66,6 +69,11 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("scenario", "", description="scenario name or file flown: its file is attached to the bag (empty = none)"),
     ParamSpec("command_line", "", description="command line stored in the bag (empty = this process's)"),
     ParamSpec("parameters_wait", 2.0, 0.0, 60.0, "s", "before announcing ready, wait at most this long (wall time) for the nodes' parameters"),
+    ParamSpec(
+        "stop_counts_file",
+        "",
+        description="read on a stop request if it exists: JSON {topic: messages published}; the bag is finished once it holds them (else on a quiet spell)",
+    ),
 )
 
 TF_TYPE = "tf2_msgs/msg/TFMessage"
@@ -165,6 +173,9 @@ class RecorderNode(GraphNode):
         self._describe_bag(p["scenario"], p["command_line"])
         self.get_logger().info(f"recording to {self.bag.path}")
         self.parameters_wait = p["parameters_wait"]
+        self._counts_file = p["stop_counts_file"]
+        self._expected: dict[str, int] | None = None  # what the stopper published, per topic
+        self._stats_due: dict | None = None
         self.queries: dict[str, _ParameterQuery] = {}
         self._topics_matched_at: float | None = None
         self.record_tf = p["record_tf"]
@@ -252,8 +263,24 @@ class RecorderNode(GraphNode):
             self.exit_code = 0
             return
         self._stop_requested = time.monotonic()
+        self._expected = self._stop_counts()
+        if self._drained():
+            self.exit_code = 0
+
+    def _stop_counts(self) -> dict[str, int] | None:
+        """The stopper's published counts of the topics this recorder records (None without a readable file)."""
+        try:
+            with open(self._counts_file, encoding="utf-8") as f:
+                counts = json.load(f)
+        except (OSError, ValueError):
+            return None
+        if not isinstance(counts, dict):
+            return None
+        return {t: int(n) for t, n in counts.items() if self.include.search(t) and not (self.exclude and self.exclude.search(t))}
 
     def _drained(self) -> bool:
+        if self._expected is not None and all(self.recorded.get(t, 0) >= n for t, n in self._expected.items()):
+            return True  # everything published is in the bag
         now = time.monotonic()
         return now - self._last_message >= DRAIN_QUIET or now - self._stop_requested >= DRAIN_CAP
 
@@ -313,6 +340,8 @@ class RecorderNode(GraphNode):
             if tf:
                 self._write_tf(entry.name, data, now)
             self._last_message = time.monotonic()
+            if self._stop_requested is not None and self.exit_code is None and self._drained():
+                self.exit_code = 0
 
         return cb
 
@@ -328,8 +357,12 @@ class RecorderNode(GraphNode):
         """Publication counts plus what was recorded, per topic, and the bag's path."""
         return {**super().stats(), "recorded": dict(self.recorded), "bag": str(self.bag.path)}
 
+    def write_stats(self) -> None:
+        """Keep :meth:`stats` to write once the bag is complete (:meth:`destroy_node`): the file's appearance tells the bringup it can read the bag."""
+        self._stats_due = self.stats()
+
     def destroy_node(self) -> None:
-        """Finish the bag before the node goes.
+        """Finish the bag before the node goes, then write the stats kept by :meth:`write_stats`.
 
         SIGINT and SIGTERM are blocked while the bag is finished: a second signal (a user's
         second Ctrl-C, the bringup stopping the graph, the parent dying) would otherwise
@@ -342,6 +375,8 @@ class RecorderNode(GraphNode):
         finally:
             signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
         print(f"[recorder_node] bag complete: {path} ({sum(self.recorded.values())} messages)", file=sys.stderr)  # rosout may be gone
+        if self._stats_due is not None:
+            super().write_stats(self._stats_due)
         super().destroy_node()
 
 
