@@ -26,10 +26,10 @@ _TIKHONOV = 1e-1  # weight of the pull towards the pseudo-inverse solution (unkn
 
 
 @njit
-def _spd_solve_into(h, r, n, c, y):  # noqa: ANN001, ANN202
-    """``y[:n] = h^-1 r`` for a symmetric positive definite ``h`` (``n`` by ``n``), ``c`` a work matrix of at least that size.
+def _cholesky_into(h, n, c):  # noqa: ANN001, ANN202
+    """``c[:n, :n]`` (lower part) = the Cholesky factor of the symmetric positive definite ``h[:n, :n]``.
 
-    Cholesky in plain loops: no LAPACK call, whose overhead is microseconds, and no allocation.
+    Plain loops: no LAPACK call, whose overhead is microseconds, and no allocation.
     """
     for j in range(n):
         d = h[j, j]
@@ -41,6 +41,11 @@ def _spd_solve_into(h, r, n, c, y):  # noqa: ANN001, ANN202
             for p in range(j):
                 v -= c[i, p] * c[j, p]
             c[i, j] = v / c[j, j]
+
+
+@njit
+def _cholesky_solve_into(c, r, n, y):  # noqa: ANN001, ANN202
+    """``y[:n] = h^-1 r`` from ``h``'s Cholesky factor ``c`` (:func:`_cholesky_into`)."""
     for i in range(n):
         v = r[i]
         for p in range(i):
@@ -55,9 +60,12 @@ def _spd_solve_into(h, r, n, c, y):  # noqa: ANN001, ANN202
 
 #: rows of the bounded problem at most (4 requests + one Tikhonov row per rotor) and unknowns at most (rotors)
 _ROWS, _COLS = 10, 6
-#: floats of :func:`_workspace`: a, b; h, c, hf (k x k); g, x, y, rhs, target, grad, prior, out; want
+#: floats of :func:`_workspace`: a, b; h, c, hf (k x k); g, x, y, rhs, target, grad, prior, out; want; then the factors
+#: :func:`_box_lsq_into` keeps for its next call on the same matrix: of ``h`` and of ``h`` over each free set (one per bit mask)
 _WORK_F = _ROWS * _COLS + _ROWS + 3 * _COLS * _COLS + 8 * _COLS + 4
-_WORK_I = 3 * _COLS  # state, free, working
+_FACTORS = _WORK_F
+_WORK_F += (1 + (1 << _COLS)) * _COLS * _COLS
+_WORK_I = 3 * _COLS + (1 << _COLS)  # state, free, working; which free sets' factors are kept
 
 
 @njit
@@ -80,27 +88,35 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
     """
     wf, wi = _workspace()
     out = np.empty(a.shape[1])
-    _box_lsq_into(a, b, a.shape[0], a.shape[1], lo, hi, wf, wi, out)
+    _box_lsq_into(a, b, a.shape[0], a.shape[1], lo, hi, wf, wi, out, False)
     return out
 
 
 @njit
-def _box_lsq_into(a, b, nr, k, lo, hi, wf, wi, x_out):  # noqa: ANN001, ANN202
-    """:func:`box_lsq` of ``a[:nr, :k]``, ``b[:nr]`` into ``x_out[:k]``, on the work arrays of :func:`_workspace` (no allocation)."""
+def _box_lsq_into(a, b, nr, k, lo, hi, wf, wi, x_out, same_a):  # noqa: ANN001, ANN202
+    """:func:`box_lsq` of ``a[:nr, :k]``, ``b[:nr]`` into ``x_out[:k]``, on the work arrays of :func:`_workspace` (no allocation).
+
+    ``same_a``: ``a`` is the previous call's on these work arrays (only ``b`` differs), whose
+    normal matrix and Cholesky factors (of it and of it over each free set met) are kept
+    there and used again: the same numbers as computing them anew, without the work.
+    """
     o = _ROWS * _COLS + _ROWS
     kk = _COLS * _COLS
     h = wf[o : o + kk].reshape(_COLS, _COLS)
-    c = wf[o + kk : o + 2 * kk].reshape(_COLS, _COLS)
     hf = wf[o + 2 * kk : o + 3 * kk].reshape(_COLS, _COLS)
     o += 3 * kk
     g, x, y, rhs, target, grad = wf[o : o + 6], wf[o + 6 : o + 12], wf[o + 12 : o + 18], wf[o + 18 : o + 24], wf[o + 24 : o + 30], wf[o + 30 : o + 36]
-    state, free = wi[0:_COLS], wi[_COLS : 2 * _COLS]
-    for i in range(k):  # h = a.T a, g = a.T b: small, plain loops beat a BLAS call's overhead
-        for j in range(k):
-            acc = 0.0
-            for r in range(nr):
-                acc += a[r, i] * a[r, j]
-            h[i, j] = acc
+    state, free, kept = wi[0:_COLS], wi[_COLS : 2 * _COLS], wi[3 * _COLS :]
+    c_all = wf[_FACTORS : _FACTORS + kk].reshape(_COLS, _COLS)
+    if not same_a:
+        for i in range(k):  # h = a.T a: small, plain loops beat a BLAS call's overhead
+            for j in range(k):
+                acc = 0.0
+                for r in range(nr):
+                    acc += a[r, i] * a[r, j]
+                h[i, j] = acc
+        _cholesky_into(h, k, c_all)
+        kept[:] = 0
     gmax = 0.0
     for i in range(k):
         acc = 0.0
@@ -110,7 +126,7 @@ def _box_lsq_into(a, b, nr, k, lo, hi, wf, wi, x_out):  # noqa: ANN001, ANN202
         v = abs(acc)
         if v > gmax or v != v:  # np.abs(g).max(), NaN included
             gmax = v
-    _spd_solve_into(h, g, k, c, y)
+    _cholesky_solve_into(c_all, g, k, y)
     for i in range(k):
         x[i] = y[i]
         state[i] = 0  # 0 free, -1 at lo, +1 at hi
@@ -119,11 +135,12 @@ def _box_lsq_into(a, b, nr, k, lo, hi, wf, wi, x_out):  # noqa: ANN001, ANN202
         elif x[i] >= hi:
             x[i], state[i] = hi, 1
     for _ in range(10 * k + 10):
-        nf = 0
+        nf = mask = 0
         for i in range(k):
             if state[i] == 0:
                 free[nf] = i
                 nf += 1
+                mask |= 1 << i
         if nf:
             for p in range(nf):
                 v = g[free[p]]
@@ -131,9 +148,15 @@ def _box_lsq_into(a, b, nr, k, lo, hi, wf, wi, x_out):  # noqa: ANN001, ANN202
                     if state[j] != 0:
                         v -= h[free[p], j] * x[j]
                 rhs[p] = v
-                for q in range(nf):
-                    hf[p, q] = h[free[p], free[q]]
-            _spd_solve_into(hf, rhs, nf, c, target)
+            at = _FACTORS + (1 + mask) * kk
+            c = wf[at : at + kk].reshape(_COLS, _COLS)  # the factor of h over this free set
+            if not kept[mask]:
+                for p in range(nf):
+                    for q in range(nf):
+                        hf[p, q] = h[free[p], free[q]]
+                _cholesky_into(hf, nf, c)
+                kept[mask] = 1
+            _cholesky_solve_into(c, rhs, nf, target)
             step = 1.0
             block = -1
             for j in range(nf):
@@ -270,12 +293,12 @@ def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max, w2_unit):  # noqa: AN
     wf, wi = _workspace()
     out = np.empty(6)
     met = np.empty(4, dtype=np.bool_)
-    _bounded_into(m, eff, pinv, thrust, torque[0], torque[1], torque[2], w2_min, w2_max, w2_unit, wf, wi, out, met)
+    _bounded_into(m, eff, pinv, thrust, torque[0], torque[1], torque[2], w2_min, w2_max, w2_unit, wf, wi, out, met, False)
     return out, met
 
 
 @njit
-def _bounded_into(m, eff, pinv, thrust, tx, ty, tz, w2_min, w2_max, w2_unit, wf, wi, out, met):  # noqa: ANN001, ANN202
+def _bounded_into(m, eff, pinv, thrust, tx, ty, tz, w2_min, w2_max, w2_unit, wf, wi, out, met, same_eff):  # noqa: ANN001, ANN202
     """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit (into ``out``, 6) and which of T/roll/pitch/yaw are met (``met``, 4).
 
     Weighted least squares (thrust first: weights 1e4, 1e2, 1e2, 1) over the working rotors.
@@ -283,7 +306,9 @@ def _bounded_into(m, eff, pinv, thrust, tx, ty, tz, w2_min, w2_max, w2_unit, wf,
     small Tikhonov term towards the (unbounded) pseudo-inverse solution makes it strictly
     convex, so the answer is unique and continuous in the request (no jumps between equally
     good allocations, which would be rotor chatter). On the work arrays of :func:`_workspace`:
-    no allocation.
+    no allocation. ``same_eff``: the previous call on these work arrays had the same ``m``,
+    ``eff`` and ``w2_unit``, so the problem's matrix is the one they hold (and its factors,
+    :func:`_box_lsq_into`'s ``same_a``).
     """
     a = wf[0 : _ROWS * _COLS].reshape(_ROWS, _COLS)
     rhs = wf[_ROWS * _COLS : _ROWS * _COLS + _ROWS]
@@ -304,16 +329,18 @@ def _bounded_into(m, eff, pinv, thrust, tx, ty, tz, w2_min, w2_max, w2_unit, wf,
         prior[i] = acc
     for r in range(4 + k):
         rhs[r] = 0.0
-        for j in range(k):
-            a[r, j] = 0.0
+        if not same_eff:
+            for j in range(k):
+                a[r, j] = 0.0
     for r in range(4):
         rhs[r] = want[r] * _WEIGHTS[r]
-        for j in range(k):
-            a[r, j] = m[r, working[j]] * eff[working[j]] * _WEIGHTS[r] / scale  # (m * eff) [r, j], the effective allocation
+        if not same_eff:
+            for j in range(k):
+                a[r, j] = m[r, working[j]] * eff[working[j]] * _WEIGHTS[r] / scale  # (m * eff) [r, j], the effective allocation
     for j in range(k):
         a[4 + j, j] = _TIKHONOV
         rhs[4 + j] = _TIKHONOV * prior[working[j]] * scale
-    _box_lsq_into(a, rhs, 4 + k, k, w2_min * scale, 1.0 if w2_unit == w2_max else w2_max * scale, wf, wi, x)
+    _box_lsq_into(a, rhs, 4 + k, k, w2_min * scale, 1.0 if w2_unit == w2_max else w2_max * scale, wf, wi, x, same_eff)
     for i in range(6):
         out[i] = 0.0
     for j in range(k):
@@ -332,10 +359,16 @@ def _bounded_rows(m, eff, pinv, thrust, torque, flagged, w2_min, w2_max, w2_unit
     saturated = np.zeros(nb, dtype=np.bool_)
     wf, wi = _workspace()
     met = np.empty(4, dtype=np.bool_)
+    last = -1  # the row whose problem the work arrays hold
     for b in range(nb):
         if not flagged[b] or not (np.isfinite(thrust[b]) and np.isfinite(torque[b, 0]) and np.isfinite(torque[b, 1]) and np.isfinite(torque[b, 2])):
             continue  # a dead vehicle's NaNs stay NaN
         p = pinv[b if pinv.shape[0] > 1 else 0]
-        _bounded_into(m, eff[b], p, thrust[b], torque[b, 0], torque[b, 1], torque[b, 2], w2_min, w2_max, w2_unit, wf, wi, w2[b], met)
+        same = last >= 0
+        for j in range(6):
+            if same and eff[b, j] != eff[last, j]:
+                same = False
+        _bounded_into(m, eff[b], p, thrust[b], torque[b, 0], torque[b, 1], torque[b, 2], w2_min, w2_max, w2_unit, wf, wi, w2[b], met, same)
+        last = b
         saturated[b] = not (met[0] and met[1] and met[2] and met[3])
     return saturated
