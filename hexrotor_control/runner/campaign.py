@@ -56,7 +56,7 @@ def run_chunk(path: str, indices: list[int], batched: bool = True, params: Seque
 
 
 #: most bytes a group of samples flown together takes (:func:`group_size`): a worker's memory, which this VM makes costly to touch fresh
-GROUP_BYTES = 1 << 28
+GROUP_BYTES = 1 << 27
 
 
 def group_size(sc: Scenario, config: LoopConfig, dt: float = 1e-3) -> int:
