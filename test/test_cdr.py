@@ -106,6 +106,26 @@ def test_joint_velocity_reader_reads_the_velocity_between_the_other_sequences() 
     assert rotor_speeds_problem(speeds) == "non-finite rotor speed"
 
 
+def test_joint_velocity_reader_reads_a_layout_it_has_seen_at_once_and_only_that_layout() -> None:
+    """The sim's reader remembers a layout by the bytes around the velocities; a sample of the same length laid out otherwise is read field by field."""
+
+    def sample(names: list[str], position: list[float], velocity: list[float]) -> bytes:
+        m = JointState()
+        m.header.stamp.sec, m.header.frame_id = 2, "base_link"
+        m.name, m.position, m.velocity = names, position, velocity
+        return serialize_message(m)
+
+    seen = sample(["ab", "cd"], [], [7.0, 8.0])
+    assert cdr.read_joint_velocity(seen) == (2 * 10**9, [7.0, 8.0])
+    assert cdr.read_joint_velocity(sample(["ab", "cd"], [], [-1.5, 1e300])) == (2 * 10**9, [-1.5, 1e300])  # the layout seen
+    swapped = sample(["ab", "cd"], [7.0, 8.0], [])  # the same length, the doubles where the velocities were
+    renamed = sample(["xy", "zw"], [], [3.0, 4.0])
+    assert len(swapped) == len(renamed) == len(seen)
+    assert cdr.read_joint_velocity(swapped) == (2 * 10**9, [])
+    assert cdr.read_joint_velocity(renamed) == (2 * 10**9, [3.0, 4.0])
+    assert cdr.read_joint_velocity(seen) == (2 * 10**9, [7.0, 8.0])
+
+
 @pytest.mark.parametrize("frame", FRAMES)
 def test_series_values_from_bytes_are_the_message_objects_values(frame: str) -> None:
     """What the monitor and the bag reader take from a sample's bytes equals what the series took from the message object."""

@@ -117,10 +117,30 @@ def _doubles(data: bytes, at: int) -> tuple[list[float], int]:
     return list(st.unpack_from(data, o)), o + 8 * n
 
 
+#: JointState layouts seen, by sample length: (the bytes from the frame id to the velocities, their offset and
+#: count, the bytes after them). A sample whose bytes around its velocities are those of one seen before has
+#: the same layout: the velocities are read at once instead of walking the names (bounded).
+_JOINT_LAYOUTS: dict[int, tuple[bytes, int, struct.Struct, bytes]] = {}
+
+
 def read_joint_velocity(data: bytes) -> tuple[int, list[float]]:
     """Stamp (ns) and ``velocity`` of a sensor_msgs/JointState sample, the names skipped unread (what the sim takes)."""
     _check_header(data)
     sec, nsec = _STAMP.unpack_from(data, 4)
+    known = _JOINT_LAYOUTS.get(len(data))
+    if known is not None:
+        head, at, st, tail = known
+        if data.startswith(head, 12) and data.endswith(tail):
+            return sec * NS_PER_S + nsec, list(st.unpack_from(data, at))
+    velocity, at = _joint_velocity(data)
+    if len(_JOINT_LAYOUTS) < 16 and 0 < len(velocity) <= 64:
+        end = at + 8 * len(velocity)
+        _JOINT_LAYOUTS[len(data)] = (bytes(data[12:at]), at, _DOUBLES[len(velocity)], bytes(data[end:]))
+    return sec * NS_PER_S + nsec, velocity
+
+
+def _joint_velocity(data: bytes) -> tuple[list[float], int]:
+    """A JointState sample's ``velocity`` and its payload offset, read field by field (names and positions skipped)."""
     _, o = _text(data, 12)
     o = _aligned(o, 4)
     try:
@@ -135,8 +155,8 @@ def read_joint_velocity(data: bytes) -> tuple[int, list[float]]:
     if n > len(data) or o > len(data):
         raise DecodeError("bad sequence length")
     _, o = _doubles(data, _aligned(o, 4))  # position
-    velocity, _ = _doubles(data, _aligned(o, 4))
-    return sec * NS_PER_S + nsec, velocity
+    velocity, end = _doubles(data, _aligned(o, 4))
+    return velocity, end - 8 * len(velocity)
 
 
 _STAMPED = {n: struct.Struct(f"<{n}d") for n in (3, 4)}

@@ -166,12 +166,19 @@ def input_limits(values: dict[str, Any] | None = None) -> dict[str, Any]:
     return resolve(INPUT_PARAMS, values, "inputs")
 
 
-def safe_rotor_command(w: np.ndarray, w_max: float) -> np.ndarray | None:
-    """``w`` clipped to ``[0, w_max]``, or None when it is not six finite numbers."""
+def safe_rotor_command(w: Sequence[float] | np.ndarray, w_max: float) -> list[float] | None:
+    """``w`` clipped to ``[0, w_max]`` as six floats, or None when it is not six finite numbers.
+
+    Plain floats: numpy's ``isfinite``, ``all``, ``maximum`` and ``minimum`` on six numbers cost
+    more than the clipping, and the rotor command is packed from floats anyway (once per tick).
+    """
     w = np.asarray(w, dtype=float)
-    if w.shape != (6,) or not np.isfinite(w).all():
+    if w.shape != (6,):
         return None
-    return np.minimum(np.maximum(w, 0.0), w_max)  # np.clip's dispatch costs more than the clipping, per tick
+    speeds = w.tolist()
+    if not _finite(speeds):
+        return None
+    return [min(max(x, 0.0), w_max) for x in speeds]
 
 
 # ------------------------------------------------------------------ link faults

@@ -48,10 +48,15 @@ def odometry_values(m: Any) -> tuple[float, ...]:
     return (pp.x, pp.y, pp.z, oo.x, oo.y, oo.z, oo.w, lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
 
 
+def attitude_value_arrays(v: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+    """ZYX Euler angles and body rates from :func:`odometry_values` (what the attitude loop takes every tick)."""
+    return np.array(quat_to_euler(v[3], v[4], v[5], v[6])), np.array(v[10:13])
+
+
 def odometry_value_arrays(v: Sequence[float]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Position, velocity (world), ZYX Euler angles and body rates from :func:`odometry_values`."""
-    q = (v[3], v[4], v[5], v[6])
-    return np.array(v[0:3]), np.array(rotate(q, (v[7], v[8], v[9]))), np.array(quat_to_euler(*q)), np.array(v[10:13])
+    eta, w = attitude_value_arrays(v)
+    return np.array(v[0:3]), np.array(rotate((v[3], v[4], v[5], v[6]), (v[7], v[8], v[9]))), eta, w
 
 
 def odometry_arrays(m: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -115,8 +115,10 @@ class CommandFilter:
         """Start at rest at ``value`` (or uninitialised: the first input is taken as is)."""
         self._x = None if value is None else np.array(value, dtype=float)
         self._v = None if value is None else np.zeros_like(self._x)
+        self._state_rows = None if value is None else (self._x.reshape(-1, 3), self._v.reshape(-1, 3))
         self._last = None
         self._rd = None
+        self._no_rate: np.ndarray | None = None  # zeros for the kernel's rate input when nothing is fed forward (read only)
 
     def new_input(self, r: np.ndarray) -> None:
         """A new setpoint ``r`` arrived (once per setpoint period): update the fed-forward rate estimate.
@@ -138,15 +140,22 @@ class CommandFilter:
 
     def update(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Advance one period with input ``r`` (``(3,)`` or ``(B, 3)``); return value, rate and acceleration."""
-        r = np.array(r, dtype=float)
         if not self.enabled:
+            r = np.array(r, dtype=float)
             return r, np.zeros_like(r), np.zeros_like(r)
+        r = np.ascontiguousarray(r, dtype=float)  # only read (the state starts from a copy)
         if self._x is None:  # start at rest at the first input (the rate estimate starts with the next setpoint)
             self._x, self._v = r.copy(), np.zeros_like(r)
-        rd = self._rd if self._rd is not None and self._rd.shape == r.shape else np.zeros_like(r)
-        out, rate, acc = np.empty_like(r), np.empty_like(r), np.empty_like(r)
-        rows = (r, rd, self._x, self._v)
-        _filter_step(*(a.reshape(-1, 3) for a in rows), self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
+            self._state_rows = (self._x.reshape(-1, 3), self._v.reshape(-1, 3))
+        rd = self._rd
+        if rd is None or rd.shape != r.shape:
+            rd = self._no_rate
+            if rd is None or rd.shape != r.shape:
+                rd = self._no_rate = np.zeros_like(r)
+        # per call at 250 Hz in a node: one allocation for the three outputs, the state's (n, 3) views made once
+        out, rate, acc = np.empty((3, *r.shape))
+        x, v = self._state_rows
+        _filter_step(r.reshape(-1, 3), rd.reshape(-1, 3), x, v, self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
         if self.acceleration_feedforward != 1.0:
             acc *= self.acceleration_feedforward
         return out, rate, acc

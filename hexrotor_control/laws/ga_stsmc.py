@@ -219,6 +219,7 @@ class GaStsmc:
         self.noise[:, 3:] = 0.0
         self.sliding_surface = np.zeros(shape)
         self._frozen = np.zeros(1 if self.batch is None else self.batch, dtype=bool)
+        self._state_rows = (self.k1.reshape(-1, 3), self.k2.reshape(-1, 3), self.integral.reshape(-1, 3))  # views: updated in place
 
     def freeze_adaptation(self, frozen: bool | np.ndarray) -> None:
         """Pause gain adaptation and the integral (rotors saturated); a mask per vehicle for a batch."""
@@ -234,8 +235,8 @@ class GaStsmc:
         eta_d_ddot: np.ndarray,
     ) -> np.ndarray:
         """Body torque (N m), eq. 35. Arrays are ``(3,)``, or ``(B, 3)`` for a batch of vehicles."""
-        k1, k2, z = self.k1.reshape(-1, 3), self.k2.reshape(-1, 3), self.integral.reshape(-1, 3)  # views: updated in place
-        args = (np.asarray(a, dtype=float).reshape(-1, 3) for a in (eta, omega, eta_d, eta_d_dot, eta_d_ddot))
+        k1, k2, z = self._state_rows
+        args = [np.asarray(a, dtype=float).reshape(-1, 3) for a in (eta, omega, eta_d, eta_d_dot, eta_d_ddot)]
         tau, s = _ga_stsmc_step(dt, *args, self.c3, self.inertia, k1, k2, z, self.noise, self._frozen, self._gains)
         if self.batch is None:
             tau, s = tau[0], s[0]

@@ -12,6 +12,7 @@ passes with ``--params-file``.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from typing import Any
@@ -173,7 +174,7 @@ class PositionLoop:
         ref = self.governor(self.dt, position, velocity, ref)
         u = self.law.update(self.dt, position, velocity, ref)
         if self.batch is None:
-            if not np.isfinite(u).all():
+            if not all(map(math.isfinite, u.tolist())):
                 raise FloatingPointError(f"position law produced non-finite output {u}")
         else:
             self.bad = ~np.isfinite(u).all(axis=1)
@@ -221,7 +222,7 @@ class AttitudeLoop:
         self.filtered = (eta_d, deta_d, ddeta_d)
         tau = self.law.update(self.dt, eta, omega, eta_d, deta_d, ddeta_d)
         if self.batch is None:
-            if not np.isfinite(tau).all():
+            if not all(map(math.isfinite, tau.tolist())):  # (numpy's isfinite and all cost a few us on three numbers)
                 raise FloatingPointError(f"attitude law produced non-finite torque {tau}")
         else:
             self.bad = ~np.isfinite(tau).all(axis=1)

@@ -37,7 +37,7 @@ from hexrotor_control.graph.node import ControllerNode
 from hexrotor_control.graph.parameters import StartupError, declare, declare_groups
 from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import BODY_FRAME, WORLD_FRAME, qos
-from hexrotor_control.graph.series import from_msg_time, odometry_value_arrays, setpoint_from_msgs
+from hexrotor_control.graph.series import attitude_value_arrays, from_msg_time, odometry_value_arrays, setpoint_from_msgs
 from hexrotor_control.laws.failsafe import NOMINAL, AttitudeFailsafe
 from hexrotor_control.laws.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups, warm_up
 from hexrotor_control.laws.params import ParameterError, ParamSpec, flatten, matching_preset
@@ -68,6 +68,7 @@ class AttitudeNode(ControllerNode):
         except ScenarioError as exc:
             raise StartupError(f"parameter 'scenario': {exc}") from None
         self.efficiency: list[float] | None = None
+        self.told_of_faults = self.scenario is not None and self.scenario.allocation.reallocate and bool(self.scenario.faults)
         q = qos(lockstep)
         try:
             cfg = LoopConfig.from_trees(None, {**own, **groups})
@@ -90,11 +91,13 @@ class AttitudeNode(ControllerNode):
         self.applied_ns: int | None = None  # stamp of the setpoint the loop holds
         self.wait = InputWait(groups["failsafe"]["input_wait"])
         self.waits_for = "setpoint"
-        self.last_command = np.full(6, af.hover_speed)
+        self.last_command = [float(af.hover_speed)] * 6
         self.motor_pub = self.counted_publisher(JointState, "command/motor_speed", q)
         self.debug_pubs = {
             k: self.counted_publisher(Vector3Stamped, f"debug/attitude/{k}", q) for k in ("sliding_surface", "k1", "k2", "torque", "euler", "setpoint")
         }
+        # the law's internals published per tick (PID has no sliding surface: not published as zeros), each an array attribute of the law
+        self.law_debug = tuple(k for k in ("sliding_surface", "k1", "k2") if k in self.loop.law.debug())
         self.declare_inputs(q, groups["inputs"])
         self.subscribe_odometry(q)
         self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
@@ -158,13 +161,13 @@ class AttitudeNode(ControllerNode):
             self.log_mode(before, mode, ns, {"odometry": self.odom_link.age(ns), "setpoint": self.sp_link.age(ns)})
             self.applied_ns = None
         if mode == "odometry_lost":
-            eta = np.zeros(3) if odo is None else odometry_value_arrays(odo[1])[2]
+            eta = np.zeros(3) if odo is None else attitude_value_arrays(odo[1])[0]
             cmd = self.failsafe.open_loop(ns)
             self.loop.torque = np.zeros(3)
         else:
-            _, v, eta, w = odometry_value_arrays(odo[1])
+            eta, w = attitude_value_arrays(odo[1])
             if mode == "setpoint_lost":
-                self.loop.set_setpoint(self.failsafe.setpoint(ns, eta, float(v[2])))
+                self.loop.set_setpoint(self.failsafe.setpoint(ns, eta, float(odometry_value_arrays(odo[1])[1][2])))
             elif sp is not None and sp[0] != self.applied_ns:
                 self.loop.set_setpoint(sp[1])
                 self.applied_ns = sp[0]
@@ -180,8 +183,8 @@ class AttitudeNode(ControllerNode):
         self._publish(ns, eta, cmd, mode)
 
     def _update_efficiency(self, ns: int) -> None:
-        if self.scenario is None:
-            return
+        if not self.told_of_faults:
+            return  # (known_efficiency would say None at every tick)
         eff = known_efficiency(self.scenario, ns / NS_PER_S)
         if eff is not None and eff != self.efficiency:
             self.loop.mixer.set_efficiency(eff)
@@ -196,17 +199,16 @@ class AttitudeNode(ControllerNode):
     def _publish(self, ns: int, eta: np.ndarray, cmd: np.ndarray, mode: str) -> None:
         self.tick.answer(ns, self.with_diagnostics(self._answer(ns, eta, cmd), ns, mode, _LEVELS[mode]))
 
-    def _answer(self, ns: int, eta: np.ndarray, cmd: np.ndarray) -> Iterator[tuple[object, bytes]]:
+    def _answer(self, ns: int, eta: np.ndarray, cmd: list[float]) -> Iterator[tuple[object, bytes]]:
         """The tick's messages, the rotor command first and out before the telemetry is packed: the sim waits for it, the plots do not."""
         yield self.motor_pub, motor_bytes(ns, cmd)
         sp = self.loop.setpoint
-        yield self.debug_pubs["torque"], vector_bytes(ns, BODY_FRAME, self.loop.torque)
-        yield self.debug_pubs["euler"], vector_bytes(ns, WORLD_FRAME, eta)
+        yield self.debug_pubs["torque"], vector_bytes(ns, BODY_FRAME, self.loop.torque.tolist())
+        yield self.debug_pubs["euler"], vector_bytes(ns, WORLD_FRAME, eta.tolist())
         yield self.debug_pubs["setpoint"], vector_bytes(ns, WORLD_FRAME, (sp.roll, sp.pitch, sp.yaw))
-        dbg = self.loop.law.debug()
-        for k in ("sliding_surface", "k1", "k2"):
-            if k in dbg:
-                yield self.debug_pubs[k], vector_bytes(ns, BODY_FRAME, dbg[k])
+        law = self.loop.law
+        for k in self.law_debug:  # the law's own arrays, packed at once (its debug() copies them, for keeping)
+            yield self.debug_pubs[k], vector_bytes(ns, BODY_FRAME, getattr(law, k).tolist())
 
 
 def main(argv: list[str] | None = None) -> int:

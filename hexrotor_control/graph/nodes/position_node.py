@@ -97,6 +97,8 @@ class PositionNode(ControllerNode):
         self.att_pub = self.counted_publisher(QuaternionStamped, "command/attitude", q)
         self.thrust_pub = self.counted_publisher(Vector3Stamped, "command/thrust", q)
         self.debug_pubs = {k: self.counted_publisher(Vector3Stamped, f"debug/position/{k}", q) for k in ("sliding_surface", "disturbance_estimate", "force")}
+        # the law's internals published per tick (PID has no sliding surface: not published as zeros), each an array attribute of the law
+        self.law_debug = tuple(k for k in ("sliding_surface", "disturbance_estimate") if k in self.loop.law.debug())
         self.declare_inputs(q, groups["inputs"])
         self.lockstep = lockstep
         self.subscribe_odometry(q)
@@ -158,12 +160,10 @@ class PositionNode(ControllerNode):
         q, th = setpoint_bytes(ns, sp)
         yield self.att_pub, q
         yield self.thrust_pub, th
-        yield self.debug_pubs["force"], vector_bytes(ns, WORLD_FRAME, self.loop.force)
-        dbg = self.loop.law.debug()
-        # internals a law does not have (PID has no sliding surface) are not published as zeros
-        for k in ("sliding_surface", "disturbance_estimate"):
-            if k in dbg:
-                yield self.debug_pubs[k], vector_bytes(ns, WORLD_FRAME, dbg[k])
+        yield self.debug_pubs["force"], vector_bytes(ns, WORLD_FRAME, self.loop.force.tolist())
+        law = self.loop.law
+        for k in self.law_debug:  # the law's own arrays, packed at once (its debug() copies them, for keeping)
+            yield self.debug_pubs[k], vector_bytes(ns, WORLD_FRAME, getattr(law, k).tolist())
 
     def diagnostic_values(self, ns: int) -> dict[str, object]:
         """Input ages and samples lost to message faults."""
