@@ -107,8 +107,7 @@ class CommandFilter:
         self.rate_feedforward = np.array(p["rate_feedforward"], dtype=float)
         self.input_period = dt if input_period is None else float(input_period)
         self.enabled = self.wn > 0
-        if self.enabled:
-            self._coef = np.array(_zoh(float(dt), float(self.wn), float(self.zeta)))
+        self._coef = np.array(_zoh(float(dt), float(self.wn), float(self.zeta))) if self.enabled else np.zeros(10)
         self.reset(None)
 
     def reset(self, value: np.ndarray | None) -> None:
@@ -138,13 +137,19 @@ class CommandFilter:
         self._last = r
         self._rd = self.rate_feedforward * d / self.input_period
 
-    def update(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Advance one period with input ``r`` (``(3,)`` or ``(B, 3)``); return value, rate and acceleration."""
-        if not self.enabled:
-            r = np.array(r, dtype=float)
-            return r, np.zeros_like(r), np.zeros_like(r)
+    def rows(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:func:`_filter_step`'s inputs for input ``r``, each (n, 3): the input, the fed-forward rate, the state ``x``, ``v``.
+
+        The state starts at rest at the first input (the rate estimate starts with the next
+        setpoint), and its views are made once. Off (``natural_frequency = 0``): zeros for all
+        but the input, no state. What :meth:`update` and the attitude loop's kernel
+        (:func:`~hexrotor_control.laws.attitude_kernel.attitude_tick`) run on.
+        """
         r = np.ascontiguousarray(r, dtype=float)  # only read (the state starts from a copy)
-        if self._x is None:  # start at rest at the first input (the rate estimate starts with the next setpoint)
+        if not self.enabled:
+            z = np.zeros((r.size // 3, 3))
+            return r.reshape(-1, 3), z, z, z
+        if self._x is None:
             self._x, self._v = r.copy(), np.zeros_like(r)
             self._state_rows = (self._x.reshape(-1, 3), self._v.reshape(-1, 3))
         rd = self._rd
@@ -152,10 +157,16 @@ class CommandFilter:
             rd = self._no_rate
             if rd is None or rd.shape != r.shape:
                 rd = self._no_rate = np.zeros_like(r)
-        # per call at 250 Hz in a node: one allocation for the three outputs, the state's (n, 3) views made once
-        out, rate, acc = np.empty((3, *r.shape))
-        x, v = self._state_rows
-        _filter_step(r.reshape(-1, 3), rd.reshape(-1, 3), x, v, self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
+        return (r.reshape(-1, 3), rd.reshape(-1, 3), *self._state_rows)
+
+    def update(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Advance one period with input ``r`` (``(3,)`` or ``(B, 3)``); return value, rate and acceleration."""
+        if not self.enabled:
+            r = np.array(r, dtype=float)
+            return r, np.zeros_like(r), np.zeros_like(r)
+        rows, rd, x, v = self.rows(r)
+        out, rate, acc = np.empty((3, *np.shape(r)))  # one allocation for the three outputs
+        _filter_step(rows, rd, x, v, self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
         if self.acceleration_feedforward != 1.0:
             acc *= self.acceleration_feedforward
         return out, rate, acc

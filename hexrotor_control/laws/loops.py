@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from hexrotor_control.laws.attitude_calculation import AttitudeCalculation
+from hexrotor_control.laws.attitude_kernel import attitude_law_arrays, attitude_tick
 from hexrotor_control.laws.baselines import PidAttitude, PidPosition, SmcAttitude, SmcPosition
 from hexrotor_control.laws.command_filter import CommandFilter
 from hexrotor_control.laws.failsafe import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
@@ -208,35 +209,59 @@ class AttitudeLoop:
         self.torque = np.zeros(shape)
         self.filtered = (np.zeros(shape), np.zeros(shape), np.zeros(shape))
         self.bad = np.zeros(batch or 1, dtype=bool)
+        # the law's parameters and state as attitude_tick takes them (views of the law's arrays: updated in place)
+        self._law_args = attitude_law_arrays(self.law, batch or 1)
+        self._surface = hasattr(self.law, "sliding_surface")
+        self._mix_m = np.ascontiguousarray(self.mixer.m, dtype=float)
 
     def set_setpoint(self, sp: AttitudeSetpoint) -> None:
         """Latest setpoint from the position loop (held until the next)."""
         self.setpoint = sp
         self._angles = np.array([sp.roll, sp.pitch, sp.yaw]) if self.batch is None else np.stack([sp.roll, sp.pitch, sp.yaw], axis=-1)
+        self._thrust = np.array([float(sp.thrust)]) if self.batch is None else np.ascontiguousarray(sp.thrust, dtype=float)
         self.filter.new_input(self._angles)
 
     def step(self, eta: np.ndarray, omega: np.ndarray) -> np.ndarray:
-        """One attitude period: six rotor speeds (rad/s), (6,) or (B, 6)."""
-        sp = self.setpoint
-        eta_d, deta_d, ddeta_d = self.filter.update(self._angles)
-        self.filtered = (eta_d, deta_d, ddeta_d)
-        tau = self.law.update(self.dt, eta, omega, eta_d, deta_d, ddeta_d)
-        if self.batch is None:
-            if not all(map(math.isfinite, tau.tolist())):  # (numpy's isfinite and all cost a few us on three numbers)
-                raise FloatingPointError(f"attitude law produced non-finite torque {tau}")
-        else:
+        """One attitude period: six rotor speeds (rad/s), (6,) or (B, 6).
+
+        One call of :func:`~hexrotor_control.laws.attitude_kernel.attitude_tick` (filter, law,
+        mixer, saturation back to the law). One vehicle: a torque that is not finite raises
+        :class:`FloatingPointError` before anything is mixed; a batch flags it in :attr:`bad`.
+        """
+        single = self.batch is None
+        n = 1 if single else self.batch
+        f, m = self.filter, self.mixer
+        rows = np.empty((5, n, 3))  # filter value, rate, acceleration, torque, surface
+        cmd = np.empty((n, 6))
+        saturated = np.empty(n, dtype=bool)
+        r, rd, x, v = f.rows(self._angles)
+        eta, omega = (np.ascontiguousarray(a, dtype=float).reshape(-1, 3) for a in (eta, omega))
+        ok = attitude_tick(
+            self.dt, r, rd, self._thrust, eta, omega,
+            f.enabled, x, v, f._coef, float(f.acceleration_feedforward),
+            *self._law_args,
+            self._mix_m, m.efficiency.reshape(-1, 6), m._pinv, m.w2_min, m.w2_max, m.w2_unit,
+            single, rows, cmd, saturated,
+        )  # fmt: skip
+        ed, edd, eddd, tau, s = rows[:, 0] if single else rows
+        self.filtered = (ed, edd, eddd)
+        if self._surface:
+            self.law.sliding_surface = s
+        if not ok:
+            raise FloatingPointError(f"attitude law produced non-finite torque {tau}")
+        if not single:
             self.bad = ~np.isfinite(tau).all(axis=1)
         self.torque = tau
-        w = self.mixer.mix(sp.thrust, tau)
-        self.law.freeze_adaptation(self.mixer.saturated)
-        return w
+        m.saturated = bool(saturated[0]) if single else saturated
+        return cmd[0] if single else cmd
 
 
 def warm_up(kind: type[PositionLoop] | type[AttitudeLoop], config: LoopConfig, airframe: Airframe) -> None:
     """Step a throwaway loop once, so its compiled kernels are loaded before the flight.
 
     Loading one costs tens of ms; on the wall clock that would be a stall in the first tick,
-    or at the first saturation (the mixer's bounded solver), which comes in flight.
+    or at the first saturation (the mixer's bounded solver), which comes in flight. The
+    attitude loop is stepped twice: within the rotors' range and beyond it.
     """
     z = np.zeros(3)
     loop = kind(config, airframe)
@@ -244,4 +269,5 @@ def warm_up(kind: type[PositionLoop] | type[AttitudeLoop], config: LoopConfig, a
         loop.step(z, z, PositionReference())
     else:
         loop.step(z, z)
-        loop.mixer.mix(100.0 * airframe.mass * airframe.gravity, z)  # beyond the rotors: the saturated path
+        loop.set_setpoint(AttitudeSetpoint(0.0, 0.0, 0.0, 100.0 * airframe.mass * airframe.gravity))  # beyond the rotors: the saturated path
+        loop.step(z, z)

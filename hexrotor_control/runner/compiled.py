@@ -32,10 +32,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from hexrotor_control.laws.attitude_kernel import ATTITUDE_CODES, attitude_law_arrays
 from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
 from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
 from hexrotor_control.runner.loop_kernel import (
-    ATTITUDE_CODES,
     ATTITUDE_LAW,
     MODEL_CODES,
     NOT_FINITE,
@@ -89,24 +89,11 @@ def _law_arrays(pos_loop: PositionLoop | None, att_loop: AttitudeLoop, n: int) -
         else:
             pf[:] = [*_v3(law.kp), *_v3(law.ki), *_v3(law.kd), law.integral_max, law.g]
             p_state, p_frozen = law.integral.reshape(n, 3), law._frozen
-    law = att_loop.law
-    af = np.zeros(10)
-    a_k1 = a_k2 = a_int = zeros3
-    a_noise, a_frozen = np.zeros((n, 6)), never
-    ga_gains = (0.0,) * 16
-    if law.name == "ga_stsmc":
-        af[0:3] = law.c3
-        a_k1, a_k2, a_int = law.k1.reshape(n, 3), law.k2.reshape(n, 3), law.integral.reshape(n, 3)
-        a_noise, a_frozen, ga_gains = law.noise, law._frozen, law._gains
-    elif law.name == "smc":
-        af[:] = [*_v3(law.c), *_v3(law.ks), *_v3(law.K), law.phi]
-    else:
-        af[:] = [*_v3(law.kp), *_v3(law.ki), *_v3(law.kd), law.integral_max]
-        a_int, a_frozen = law.integral.reshape(n, 3), law._frozen
+    _, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains = attitude_law_arrays(att_loop.law, n)
     return {
         "pf": pf, "p_state": p_state, "p_frozen": p_frozen, "ta_gains": tuple(float(x) for x in ta_gains),
-        "af": af, "inertia": _v3(law.inertia), "a_k1": a_k1, "a_k2": a_k2, "a_int": a_int, "a_noise": a_noise, "a_frozen": a_frozen,
-        "ga_gains": tuple(float(x) for x in ga_gains),
+        "af": af, "inertia": inertia, "a_k1": a_k1, "a_k2": a_k2, "a_int": a_int, "a_noise": a_noise, "a_frozen": a_frozen,
+        "ga_gains": ga_gains,
     }  # fmt: skip
 
 

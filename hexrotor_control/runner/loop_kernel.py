@@ -13,11 +13,11 @@ import math
 
 import numpy as np
 
-from hexrotor_control.laws import attitude_calculation, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc
+from hexrotor_control.laws import attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc
 from hexrotor_control.laws.attitude_calculation import _setpoint
-from hexrotor_control.laws.baselines import pid_attitude_step, pid_position_step, smc_attitude_step, smc_position_step
+from hexrotor_control.laws.attitude_kernel import attitude_law
+from hexrotor_control.laws.baselines import pid_position_step, smc_position_step
 from hexrotor_control.laws.command_filter import _filter_step
-from hexrotor_control.laws.ga_stsmc import _ga_stsmc_step
 from hexrotor_control.laws.governor import _governor_step
 from hexrotor_control.laws.mixer import _allocate, _bounded_rows
 from hexrotor_control.laws.ta_smrc import _ta_smrc_step
@@ -27,9 +27,8 @@ from hexrotor_sim.plant.dynamics import rk4_advance
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
 from hexrotor_sim.plant.section_models import POINT_MASS, RIGID_BODY, ROTATIONAL, point_mass_advance, rotational_advance
 
-#: position laws (None: an attitude-only scenario, no position loop) and attitude laws by kernel code
+#: position laws by kernel code (None: an attitude-only scenario, no position loop); the attitude laws': ``attitude_kernel.ATTITUDE_CODES``
 POSITION_CODES = {None: -1, "ta_smrc": 0, "smc": 1, "pid": 2}
-ATTITUDE_CODES = {"ga_stsmc": 0, "smc": 1, "pid": 2}
 MODEL_CODES = {RIGID_BODY: 0, POINT_MASS: 1, ROTATIONAL: 2}
 
 #: why a row of the batch ended early (``compiled._status`` names them); 0 while it flies
@@ -45,17 +44,6 @@ def _position_law(code, dt, p, v, rp, rv, ra, pf, state, frozen, ta_gains):  # n
         return smc_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10])
     u = pid_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10], state, frozen)
     return u, np.full(u.shape, np.nan)
-
-
-@njit
-def _attitude_law(code, dt, eta, w, ed, edd, eddd, af, inertia, k1, k2, integral, noise, frozen, ga_gains):  # noqa: ANN001, ANN202
-    """The attitude law ``code`` on a batch: torque (B, 3), surface (B, 3) (NaN for PID)."""
-    if code == 0:
-        return _ga_stsmc_step(dt, eta, w, ed, edd, eddd, af[0:3], inertia, k1, k2, integral, noise, frozen, ga_gains)
-    if code == 1:
-        return smc_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia)
-    tau = pid_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia, integral, frozen)
-    return tau, np.full(tau.shape, np.nan)
 
 
 @njit
@@ -213,7 +201,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
             ed[:] = angles
             edd[:] = 0.0
             eddd[:] = 0.0
-        tau, att_surface = _attitude_law(att_code, dt_att, eta, meas[:, 10:13], ed, edd, eddd, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains)
+        tau, att_surface = attitude_law(att_code, dt_att, eta, meas[:, 10:13], ed, edd, eddd, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains)
         for b in range(nb):
             if alive[b] and not (math.isfinite(tau[b, 0]) and math.isfinite(tau[b, 1]) and math.isfinite(tau[b, 2])):
                 fail_vec[b, 0], fail_vec[b, 1], fail_vec[b, 2] = tau[b, 0], tau[b, 1], tau[b, 2]
@@ -308,6 +296,6 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
 
 #: every module whose kernels are compiled into the loop: an edit in one recompiles it
 cache_depends_on(
-    (_position_law, _attitude_law, _plant, _put, _end, fly_block),
-    (attitude_calculation, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc, dynamics, rotation, section_models),
+    (_position_law, _plant, _put, _end, fly_block),
+    (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc, dynamics, rotation, section_models),
 )

@@ -1,0 +1,119 @@
+"""The attitude loop's period as one compiled call: command filter, attitude law, mixer, anti-windup. No ROS import.
+
+:class:`~hexrotor_control.laws.loops.AttitudeLoop` runs :func:`attitude_tick` once per
+attitude period, in a node (250 Hz) and in the runner's Python loop. The three pieces called
+one by one from Python cost about 12 us a period on one vehicle, most of it numba's argument
+handling and the small arrays between the calls, not arithmetic; one call of the same kernels
+costs a few. The kernels are the ones every path runs (:func:`~hexrotor_control.laws.command_filter._filter_step`,
+the laws' through :func:`attitude_law`, :func:`~hexrotor_control.laws.mixer._allocate` and
+:func:`~hexrotor_control.laws.mixer._bounded_rows`), in the same order, so the results are the
+same bits (``test_kernels``, ``test_compiled``). The runner's compiled loop
+(:mod:`hexrotor_control.runner.loop_kernel`) calls :func:`attitude_law` too.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from hexrotor_control.laws import baselines, command_filter, ga_stsmc, mixer
+from hexrotor_control.laws.baselines import _v3, pid_attitude_step, smc_attitude_step
+from hexrotor_control.laws.command_filter import _filter_step
+from hexrotor_control.laws.ga_stsmc import _ga_stsmc_step
+from hexrotor_control.laws.mixer import _allocate, _bounded_rows
+from hexrotor_sim._jit import cache_depends_on, njit
+
+#: attitude laws by kernel code
+ATTITUDE_CODES = {"ga_stsmc": 0, "smc": 1, "pid": 2}
+
+
+@njit
+def attitude_law(code, dt, eta, w, ed, edd, eddd, af, inertia, k1, k2, integral, noise, frozen, ga_gains):  # noqa: ANN001, ANN201
+    """The attitude law ``code`` on a batch: torque (B, 3), surface (B, 3) (NaN for PID)."""
+    if code == 0:
+        return _ga_stsmc_step(dt, eta, w, ed, edd, eddd, af[0:3], inertia, k1, k2, integral, noise, frozen, ga_gains)
+    if code == 1:
+        return smc_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia)
+    tau = pid_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia, integral, frozen)
+    return tau, np.full(tau.shape, np.nan)
+
+
+def attitude_law_arrays(law: object, n: int) -> tuple:
+    """An attitude law's parameters and state in :func:`attitude_law`'s layout, for ``n`` vehicles.
+
+    ``(code, af, inertia, k1, k2, integral, noise, frozen, ga_gains)``: views of the law's own
+    state arrays where it has state (updated in place by the kernel; a law's ``reset`` makes new
+    ones, so take them again after it), zeros where it has none.
+    """
+    af = np.zeros(10)
+    zeros3, never = np.zeros((n, 3)), np.zeros(n, dtype=bool)
+    k1 = k2 = integral = zeros3
+    noise, frozen = np.zeros((n, 6)), never
+    gains = (0.0,) * 16
+    if law.name == "ga_stsmc":
+        af[0:3] = law.c3
+        k1, k2, integral = law.k1.reshape(n, 3), law.k2.reshape(n, 3), law.integral.reshape(n, 3)
+        noise, frozen, gains = law.noise, law._frozen, law._gains
+    elif law.name == "smc":
+        af[:] = [*_v3(law.c), *_v3(law.ks), *_v3(law.K), law.phi]
+    else:
+        af[:] = [*_v3(law.kp), *_v3(law.ki), *_v3(law.kd), law.integral_max]
+        integral, frozen = law.integral.reshape(n, 3), law._frozen
+    return (ATTITUDE_CODES[law.name], af, _v3(law.inertia), k1, k2, integral, noise, frozen, tuple(float(x) for x in gains))
+
+
+@njit
+def attitude_tick(  # noqa: ANN201, PLR0913
+    dt, r, rd, thrust, eta, w,
+    filt_on, filt_x, filt_v, filt_coef, filt_ff,
+    code, af, inertia, k1, k2, integral, noise, frozen, ga_gains,
+    mix_m, mix_eff, mix_pinv, w2_min, w2_max, w2_unit,
+    stop, rows, cmd, saturated,
+):  # fmt: skip
+    """One attitude period of a batch (arrays with a leading batch axis B); False when ``stop`` and a torque is not finite.
+
+    The command filter (``filt_on``; state ``filt_x``, ``filt_v`` started) on the held setpoint
+    angles ``r`` with the fed-forward rate ``rd``, its acceleration times ``filt_ff``; the law
+    ``code`` (:func:`attitude_law`); then, unless ``stop`` and a vehicle's torque is not finite
+    (nothing is mixed then: a single vehicle's loop raises), the mixer for ``thrust`` (B,):
+    the pseudo-inverse allocation, the bounded solver where it does not fit, the rotor speeds
+    into ``cmd`` (B, 6), ``saturated`` (B,), and saturation frozen into the law's adaptation
+    (but for SMC, which has none). ``rows`` (5, B, 3) receives the filter's value, rate and
+    acceleration, the torque and the law's surface.
+    """
+    nb = r.shape[0]
+    ed, edd, eddd = rows[0], rows[1], rows[2]
+    if filt_on:
+        _filter_step(r, rd, filt_x, filt_v, filt_coef, ed, edd, eddd)
+        if filt_ff != 1.0:
+            for b in range(nb):
+                for i in range(3):
+                    eddd[b, i] *= filt_ff
+    else:
+        for b in range(nb):
+            for i in range(3):
+                ed[b, i], edd[b, i], eddd[b, i] = r[b, i], 0.0, 0.0
+    tau, surface = attitude_law(code, dt, eta, w, ed, edd, eddd, af, inertia, k1, k2, integral, noise, frozen, ga_gains)
+    finite = True
+    for b in range(nb):
+        for i in range(3):
+            rows[3, b, i], rows[4, b, i] = tau[b, i], surface[b, i]
+            if not math.isfinite(tau[b, i]):
+                finite = False
+    if stop and not finite:
+        return False
+    w2 = np.empty((nb, 6))
+    flagged = _allocate(mix_pinv, thrust, tau, w2_min, w2_max, w2)
+    sat = _bounded_rows(mix_m, mix_eff, mix_pinv, thrust, tau, flagged, w2_min, w2_max, w2_unit, w2)
+    for b in range(nb):
+        for i in range(6):
+            cmd[b, i] = math.sqrt(w2[b, i])
+        saturated[b] = sat[b]
+        if code != 1:
+            frozen[b] = sat[b]
+    return True
+
+
+#: the modules whose kernels are compiled into these: an edit in one recompiles them
+cache_depends_on((attitude_law, attitude_tick), (baselines, command_filter, ga_stsmc, mixer))
