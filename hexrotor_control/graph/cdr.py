@@ -91,12 +91,24 @@ def _odometry_layout(data: bytes) -> tuple[int, str, str, int]:
     return sec * NS_PER_S + nsec, frame, child, o
 
 
+#: Odometry layouts seen, by their frame ids' bytes (the sample from offset 12 to the pose): the frames and the pose's offset (bounded)
+_ODOMETRY_LAYOUTS: dict[bytes, tuple[str, str, int]] = {}
+
+
 def read_odometry_values(data: bytes) -> tuple[int, str, str, tuple[float, ...]]:
     """Stamp (ns), ``frame_id``, ``child_frame_id`` and the 13 values of :func:`hexrotor_control.graph.series.odometry_values`.
 
-    What the nodes take from every odometry sample (about 2 us).
+    What the nodes take from every odometry sample (about 2 us; 1 us for frames seen before,
+    whose bytes give the pose's offset without reading the strings again).
     """
+    _check_header(data)
+    for head, (frame, child, o) in _ODOMETRY_LAYOUTS.items():
+        if data.startswith(head, 12) and len(data) >= o + 680:
+            sec, nsec = _STAMP.unpack_from(data, 4)
+            return sec * NS_PER_S + nsec, frame, child, _POSE.unpack_from(data, o) + _TWIST.unpack_from(data, o + 344)
     ns, frame, child, o = _odometry_layout(data)
+    if len(_ODOMETRY_LAYOUTS) < 4:
+        _ODOMETRY_LAYOUTS[bytes(data[12:o])] = (frame, child, o)
     return ns, frame, child, _POSE.unpack_from(data, o) + _TWIST.unpack_from(data, o + 344)
 
 

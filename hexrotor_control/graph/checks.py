@@ -81,7 +81,16 @@ def stamp_problem(stamp_ns: int, now_ns: int | None, limits: dict[str, Any]) -> 
 
 def odometry_values_problem(frame_id: str, child_frame_id: str, v: Sequence[float], limits: dict[str, Any], world: str, body: str) -> str | None:
     """Reason an odometry sample (frames and :func:`~hexrotor_control.graph.series.odometry_values`) is refused, or None."""
-    return (
+    if frame_id == world and child_frame_id == body and len(v) == 13 and _finite(v):  # the good sample (every node, every sample): the bounds at once
+        x, y, z, qx, qy, qz, qw, vx, vy, vz, wx, wy, wz = v
+        if (
+            math.hypot(x, y, z) <= limits["max_position"]
+            and abs(math.hypot(qx, qy, qz, qw) - 1.0) <= limits["quaternion_tolerance"]
+            and math.hypot(vx, vy, vz) <= limits["max_speed"]
+            and math.hypot(wx, wy, wz) <= limits["max_body_rate"]
+        ):
+            return None
+    return (  # the reason, in the order of the checks
         _frame_problem(frame_id, world)
         or _frame_problem(child_frame_id, body, "child_frame_id")
         or _vector_problem("position", v[0:3], limits["max_position"])
