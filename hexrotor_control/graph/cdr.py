@@ -91,12 +91,24 @@ def _odometry_layout(data: bytes) -> tuple[int, str, str, int]:
     return sec * NS_PER_S + nsec, frame, child, o
 
 
+#: Odometry layouts seen, by their frame ids' bytes (the sample from offset 12 to the pose): the frames and the pose's offset (bounded)
+_ODOMETRY_LAYOUTS: dict[bytes, tuple[str, str, int]] = {}
+
+
 def read_odometry_values(data: bytes) -> tuple[int, str, str, tuple[float, ...]]:
     """Stamp (ns), ``frame_id``, ``child_frame_id`` and the 13 values of :func:`hexrotor_control.graph.series.odometry_values`.
 
-    What the nodes take from every odometry sample (about 2 us).
+    What the nodes take from every odometry sample (about 2 us; 1 us for frames seen before,
+    whose bytes give the pose's offset without reading the strings again).
     """
+    _check_header(data)
+    for head, (frame, child, o) in _ODOMETRY_LAYOUTS.items():
+        if data.startswith(head, 12) and len(data) >= o + 680:
+            sec, nsec = _STAMP.unpack_from(data, 4)
+            return sec * NS_PER_S + nsec, frame, child, _POSE.unpack_from(data, o) + _TWIST.unpack_from(data, o + 344)
     ns, frame, child, o = _odometry_layout(data)
+    if len(_ODOMETRY_LAYOUTS) < 4:
+        _ODOMETRY_LAYOUTS[bytes(data[12:o])] = (frame, child, o)
     return ns, frame, child, _POSE.unpack_from(data, o) + _TWIST.unpack_from(data, o + 344)
 
 
@@ -117,10 +129,30 @@ def _doubles(data: bytes, at: int) -> tuple[list[float], int]:
     return list(st.unpack_from(data, o)), o + 8 * n
 
 
+#: JointState layouts seen, by sample length: (the bytes from the frame id to the velocities, their offset and
+#: count, the bytes after them). A sample whose bytes around its velocities are those of one seen before has
+#: the same layout: the velocities are read at once instead of walking the names (bounded).
+_JOINT_LAYOUTS: dict[int, tuple[bytes, int, struct.Struct, bytes]] = {}
+
+
 def read_joint_velocity(data: bytes) -> tuple[int, list[float]]:
     """Stamp (ns) and ``velocity`` of a sensor_msgs/JointState sample, the names skipped unread (what the sim takes)."""
     _check_header(data)
     sec, nsec = _STAMP.unpack_from(data, 4)
+    known = _JOINT_LAYOUTS.get(len(data))
+    if known is not None:
+        head, at, st, tail = known
+        if data.startswith(head, 12) and data.endswith(tail):
+            return sec * NS_PER_S + nsec, list(st.unpack_from(data, at))
+    velocity, at = _joint_velocity(data)
+    if len(_JOINT_LAYOUTS) < 16 and 0 < len(velocity) <= 64:
+        end = at + 8 * len(velocity)
+        _JOINT_LAYOUTS[len(data)] = (bytes(data[12:at]), at, _DOUBLES[len(velocity)], bytes(data[end:]))
+    return sec * NS_PER_S + nsec, velocity
+
+
+def _joint_velocity(data: bytes) -> tuple[list[float], int]:
+    """A JointState sample's ``velocity`` and its payload offset, read field by field (names and positions skipped)."""
     _, o = _text(data, 12)
     o = _aligned(o, 4)
     try:
@@ -135,8 +167,8 @@ def read_joint_velocity(data: bytes) -> tuple[int, list[float]]:
     if n > len(data) or o > len(data):
         raise DecodeError("bad sequence length")
     _, o = _doubles(data, _aligned(o, 4))  # position
-    velocity, _ = _doubles(data, _aligned(o, 4))
-    return sec * NS_PER_S + nsec, velocity
+    velocity, end = _doubles(data, _aligned(o, 4))
+    return velocity, end - 8 * len(velocity)
 
 
 _STAMPED = {n: struct.Struct(f"<{n}d") for n in (3, 4)}

@@ -81,7 +81,16 @@ def stamp_problem(stamp_ns: int, now_ns: int | None, limits: dict[str, Any]) -> 
 
 def odometry_values_problem(frame_id: str, child_frame_id: str, v: Sequence[float], limits: dict[str, Any], world: str, body: str) -> str | None:
     """Reason an odometry sample (frames and :func:`~hexrotor_control.graph.series.odometry_values`) is refused, or None."""
-    return (
+    if frame_id == world and child_frame_id == body and len(v) == 13 and _finite(v):  # the good sample (every node, every sample): the bounds at once
+        x, y, z, qx, qy, qz, qw, vx, vy, vz, wx, wy, wz = v
+        if (
+            math.hypot(x, y, z) <= limits["max_position"]
+            and abs(math.hypot(qx, qy, qz, qw) - 1.0) <= limits["quaternion_tolerance"]
+            and math.hypot(vx, vy, vz) <= limits["max_speed"]
+            and math.hypot(wx, wy, wz) <= limits["max_body_rate"]
+        ):
+            return None
+    return (  # the reason, in the order of the checks
         _frame_problem(frame_id, world)
         or _frame_problem(child_frame_id, body, "child_frame_id")
         or _vector_problem("position", v[0:3], limits["max_position"])
@@ -166,12 +175,19 @@ def input_limits(values: dict[str, Any] | None = None) -> dict[str, Any]:
     return resolve(INPUT_PARAMS, values, "inputs")
 
 
-def safe_rotor_command(w: np.ndarray, w_max: float) -> np.ndarray | None:
-    """``w`` clipped to ``[0, w_max]``, or None when it is not six finite numbers."""
+def safe_rotor_command(w: Sequence[float] | np.ndarray, w_max: float) -> list[float] | None:
+    """``w`` clipped to ``[0, w_max]`` as six floats, or None when it is not six finite numbers.
+
+    Plain floats: numpy's ``isfinite``, ``all``, ``maximum`` and ``minimum`` on six numbers cost
+    more than the clipping, and the rotor command is packed from floats anyway (once per tick).
+    """
     w = np.asarray(w, dtype=float)
-    if w.shape != (6,) or not np.isfinite(w).all():
+    if w.shape != (6,):
         return None
-    return np.minimum(np.maximum(w, 0.0), w_max)  # np.clip's dispatch costs more than the clipping, per tick
+    speeds = w.tolist()
+    if not _finite(speeds):
+        return None
+    return [min(max(x, 0.0), w_max) for x in speeds]
 
 
 # ------------------------------------------------------------------ link faults

@@ -107,16 +107,17 @@ class CommandFilter:
         self.rate_feedforward = np.array(p["rate_feedforward"], dtype=float)
         self.input_period = dt if input_period is None else float(input_period)
         self.enabled = self.wn > 0
-        if self.enabled:
-            self._coef = np.array(_zoh(float(dt), float(self.wn), float(self.zeta)))
+        self._coef = np.array(_zoh(float(dt), float(self.wn), float(self.zeta))) if self.enabled else np.zeros(10)
         self.reset(None)
 
     def reset(self, value: np.ndarray | None) -> None:
         """Start at rest at ``value`` (or uninitialised: the first input is taken as is)."""
         self._x = None if value is None else np.array(value, dtype=float)
         self._v = None if value is None else np.zeros_like(self._x)
+        self._state_rows = None if value is None else (self._x.reshape(-1, 3), self._v.reshape(-1, 3))
         self._last = None
         self._rd = None
+        self._no_rate: np.ndarray | None = None  # zeros for the kernel's rate input when nothing is fed forward (read only)
 
     def new_input(self, r: np.ndarray) -> None:
         """A new setpoint ``r`` arrived (once per setpoint period): update the fed-forward rate estimate.
@@ -136,17 +137,36 @@ class CommandFilter:
         self._last = r
         self._rd = self.rate_feedforward * d / self.input_period
 
+    def rows(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:func:`_filter_step`'s inputs for input ``r``, each (n, 3): the input, the fed-forward rate, the state ``x``, ``v``.
+
+        The state starts at rest at the first input (the rate estimate starts with the next
+        setpoint), and its views are made once. Off (``natural_frequency = 0``): zeros for all
+        but the input, no state. What :meth:`update` and the attitude loop's kernel
+        (:func:`~hexrotor_control.laws.attitude_kernel.attitude_tick`) run on.
+        """
+        r = np.ascontiguousarray(r, dtype=float)  # only read (the state starts from a copy)
+        if not self.enabled:
+            z = np.zeros((r.size // 3, 3))
+            return r.reshape(-1, 3), z, z, z
+        if self._x is None:
+            self._x, self._v = r.copy(), np.zeros_like(r)
+            self._state_rows = (self._x.reshape(-1, 3), self._v.reshape(-1, 3))
+        rd = self._rd
+        if rd is None or rd.shape != r.shape:
+            rd = self._no_rate
+            if rd is None or rd.shape != r.shape:
+                rd = self._no_rate = np.zeros_like(r)
+        return (r.reshape(-1, 3), rd.reshape(-1, 3), *self._state_rows)
+
     def update(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Advance one period with input ``r`` (``(3,)`` or ``(B, 3)``); return value, rate and acceleration."""
-        r = np.array(r, dtype=float)
         if not self.enabled:
+            r = np.array(r, dtype=float)
             return r, np.zeros_like(r), np.zeros_like(r)
-        if self._x is None:  # start at rest at the first input (the rate estimate starts with the next setpoint)
-            self._x, self._v = r.copy(), np.zeros_like(r)
-        rd = self._rd if self._rd is not None and self._rd.shape == r.shape else np.zeros_like(r)
-        out, rate, acc = np.empty_like(r), np.empty_like(r), np.empty_like(r)
-        rows = (r, rd, self._x, self._v)
-        _filter_step(*(a.reshape(-1, 3) for a in rows), self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
+        rows, rd, x, v = self.rows(r)
+        out, rate, acc = np.empty((3, *np.shape(r)))  # one allocation for the three outputs
+        _filter_step(rows, rd, x, v, self._coef, out.reshape(-1, 3), rate.reshape(-1, 3), acc.reshape(-1, 3))
         if self.acceleration_feedforward != 1.0:
             acc *= self.acceleration_feedforward
         return out, rate, acc
