@@ -120,3 +120,16 @@ def test_the_runner_rows_of_the_report_state_the_targets_and_the_ratios():
     assert "6.0x the Python loop's 100x" in rows[0][1] and "same rows: yes" in rows[2][1]
     assert "| compiled end to end | 3.00 | 200x |" in _whole_run_lines(m)
     assert "| Python (`--loop python`) | 30.0 | 1,000 |" in _campaign_lines(m)
+
+
+def test_the_main_job_bench_compiles_the_package_first():
+    """Section g reads the package's bytecode as a user's second run does, even where PYTHONDONTWRITEBYTECODE is set."""
+    import importlib.util
+    from pathlib import Path
+
+    from hexrotor_control.tools import launch
+    from hexrotor_control.tools.bench_main_job import compile_package
+    from hexrotor_sim.scenarios import expression_cache
+
+    compile_package()
+    assert all(Path(importlib.util.cache_from_source(m.__file__)).exists() for m in (launch, expression_cache))
