@@ -131,5 +131,8 @@ def test_the_main_job_bench_compiles_the_package_first():
     from hexrotor_control.tools.bench_main_job import compile_package
     from hexrotor_sim.scenarios import expression_cache
 
+    cached = [Path(importlib.util.cache_from_source(m.__file__)) for m in (launch, expression_cache)]
+    for f in cached:
+        f.unlink(missing_ok=True)
     compile_package()
-    assert all(Path(importlib.util.cache_from_source(m.__file__)).exists() for m in (launch, expression_cache))
+    assert all(f.exists() for f in cached)
