@@ -26,52 +26,58 @@ _TIKHONOV = 1e-1  # weight of the pull towards the pseudo-inverse solution (unkn
 
 
 @njit
-def _cholesky_into(h, n, c):  # noqa: ANN001, ANN202
-    """``c[:n, :n]`` (lower part) = the Cholesky factor of the symmetric positive definite ``h[:n, :n]``.
+def _cholesky_into(wm, src, n, dst):  # noqa: ANN001, ANN202
+    """``wm[dst, :n, :n]`` (lower part) = the Cholesky factor of the symmetric positive definite ``wm[src, :n, :n]``.
 
-    Plain loops: no LAPACK call, whose overhead is microseconds, and no allocation.
+    Plain loops: no LAPACK call, whose overhead is microseconds, and no allocation. The work
+    arrays are indexed, not sliced: in a compiled loop each view made is a reference count
+    taken and dropped (atomic operations), which cost more than this arithmetic.
     """
     for j in range(n):
-        d = h[j, j]
+        d = wm[src, j, j]
         for p in range(j):
-            d -= c[j, p] * c[j, p]
-        c[j, j] = math.sqrt(d)
+            d -= wm[dst, j, p] * wm[dst, j, p]
+        wm[dst, j, j] = math.sqrt(d)
         for i in range(j + 1, n):
-            v = h[i, j]
+            v = wm[src, i, j]
             for p in range(j):
-                v -= c[i, p] * c[j, p]
-            c[i, j] = v / c[j, j]
+                v -= wm[dst, i, p] * wm[dst, j, p]
+            wm[dst, i, j] = v / wm[dst, j, j]
 
 
 @njit
-def _cholesky_solve_into(c, r, n, y):  # noqa: ANN001, ANN202
-    """``y[:n] = h^-1 r`` from ``h``'s Cholesky factor ``c`` (:func:`_cholesky_into`)."""
+def _cholesky_solve_into(wm, fac, wv, src, n, dst):  # noqa: ANN001, ANN202
+    """``wv[dst, :n] = h^-1 wv[src, :n]`` from ``h``'s Cholesky factor ``wm[fac]`` (:func:`_cholesky_into`)."""
     for i in range(n):
-        v = r[i]
+        v = wv[src, i]
         for p in range(i):
-            v -= c[i, p] * y[p]
-        y[i] = v / c[i, i]
+            v -= wm[fac, i, p] * wv[dst, p]
+        wv[dst, i] = v / wm[fac, i, i]
     for i in range(n - 1, -1, -1):
-        v = y[i]
+        v = wv[dst, i]
         for p in range(i + 1, n):
-            v -= c[p, i] * y[p]
-        y[i] = v / c[i, i]
+            v -= wm[fac, p, i] * wv[dst, p]
+        wv[dst, i] = v / wm[fac, i, i]
 
 
 #: rows of the bounded problem at most (4 requests + one Tikhonov row per rotor) and unknowns at most (rotors)
 _ROWS, _COLS = 10, 6
-#: floats of :func:`_workspace`: a, b; h, c, hf (k x k); g, x, y, rhs, target, grad, prior, out; want; then the factors
-#: :func:`_box_lsq_into` keeps for its next call on the same matrix: of ``h`` and of ``h`` over each free set (one per bit mask)
-_WORK_F = _ROWS * _COLS + _ROWS + 3 * _COLS * _COLS + 8 * _COLS + 4
-_FACTORS = _WORK_F
-_WORK_F += (1 + (1 << _COLS)) * _COLS * _COLS
-_WORK_I = 3 * _COLS + (1 << _COLS)  # state, free, working; which free sets' factors are kept
+#: the work vectors (rows of :func:`_workspace`'s first array): the bounded problem's right-hand side, a.T b, the
+#: solution, the unconstrained one, the free set's right-hand side and solution, the gradient, the pseudo-inverse
+#: solution, the bounded problem's solution, the request
+_B, _G, _X, _Y, _RHS, _TARGET, _GRAD, _PRIOR, _SOL, _WANT = range(10)
+#: the work matrices (of the second): the bounded problem's, the normal matrix, it over the free set, its Cholesky
+#: factor; then the factor over each free set (one per bit mask), which :func:`_box_lsq_into` keeps for its next
+#: call on the same matrix
+_A, _H, _HF, _C_ALL, _C_MASK = range(5)
+#: the integer rows (of the third): bound state, free set, working rotors, which free sets' factors are kept
+_STATE, _FREE, _WORKING, _KEPT = range(4)
 
 
 @njit
 def _workspace():  # noqa: ANN202
-    """The bounded solver's work arrays (floats, integers): allocated once per batch, not per call."""
-    return np.empty(_WORK_F), np.empty(_WORK_I, dtype=np.int64)
+    """The bounded solver's work arrays (vectors, matrices, integers): allocated once per batch, not per call."""
+    return np.empty((10, _ROWS)), np.empty((_C_MASK + (1 << _COLS), _ROWS, _COLS)), np.empty((4, 1 << _COLS), dtype=np.int64)
 
 
 @njit
@@ -86,114 +92,109 @@ def box_lsq(a: np.ndarray, b: np.ndarray, lo: float, hi: float) -> np.ndarray:
     in ``test_controllers``), in microseconds instead of a millisecond. At most 10 rows and
     6 unknowns (:func:`_box_lsq_into`'s work arrays).
     """
-    wf, wi = _workspace()
+    wv, wm, wi = _workspace()
     out = np.empty(a.shape[1])
-    _box_lsq_into(a, b, a.shape[0], a.shape[1], lo, hi, wf, wi, out, False)
+    _box_lsq_into(a, b, a.shape[0], a.shape[1], lo, hi, wv, wm, wi, out, False)
     return out
 
 
 @njit
-def _box_lsq_into(a, b, nr, k, lo, hi, wf, wi, x_out, same_a):  # noqa: ANN001, ANN202
+def _box_lsq_into(a, b, nr, k, lo, hi, wv, wm, wi, x_out, same_a):  # noqa: ANN001, ANN202
     """:func:`box_lsq` of ``a[:nr, :k]``, ``b[:nr]`` into ``x_out[:k]``, on the work arrays of :func:`_workspace` (no allocation).
 
     ``same_a``: ``a`` is the previous call's on these work arrays (only ``b`` differs), whose
     normal matrix and Cholesky factors (of it and of it over each free set met) are kept
     there and used again: the same numbers as computing them anew, without the work.
     """
-    o = _ROWS * _COLS + _ROWS
-    kk = _COLS * _COLS
-    h = wf[o : o + kk].reshape(_COLS, _COLS)
-    hf = wf[o + 2 * kk : o + 3 * kk].reshape(_COLS, _COLS)
-    o += 3 * kk
-    g, x, y, rhs, target, grad = wf[o : o + 6], wf[o + 6 : o + 12], wf[o + 12 : o + 18], wf[o + 18 : o + 24], wf[o + 24 : o + 30], wf[o + 30 : o + 36]
-    state, free, kept = wi[0:_COLS], wi[_COLS : 2 * _COLS], wi[3 * _COLS :]
-    c_all = wf[_FACTORS : _FACTORS + kk].reshape(_COLS, _COLS)
     if not same_a:
         for i in range(k):  # h = a.T a: small, plain loops beat a BLAS call's overhead
             for j in range(k):
                 acc = 0.0
                 for r in range(nr):
                     acc += a[r, i] * a[r, j]
-                h[i, j] = acc
-        _cholesky_into(h, k, c_all)
-        kept[:] = 0
+                wm[_H, i, j] = acc
+        _cholesky_into(wm, _H, k, _C_ALL)
+        for i in range(1 << _COLS):
+            wi[_KEPT, i] = 0
     gmax = 0.0
     for i in range(k):
         acc = 0.0
         for r in range(nr):
             acc += a[r, i] * b[r]
-        g[i] = acc
+        wv[_G, i] = acc
         v = abs(acc)
         if v > gmax or v != v:  # np.abs(g).max(), NaN included
             gmax = v
-    _cholesky_solve_into(c_all, g, k, y)
+    _cholesky_solve_into(wm, _C_ALL, wv, _G, k, _Y)
     for i in range(k):
-        x[i] = y[i]
-        state[i] = 0  # 0 free, -1 at lo, +1 at hi
-        if x[i] <= lo:
-            x[i], state[i] = lo, -1
-        elif x[i] >= hi:
-            x[i], state[i] = hi, 1
+        wv[_X, i] = wv[_Y, i]
+        wi[_STATE, i] = 0  # 0 free, -1 at lo, +1 at hi
+        if wv[_X, i] <= lo:
+            wv[_X, i], wi[_STATE, i] = lo, -1
+        elif wv[_X, i] >= hi:
+            wv[_X, i], wi[_STATE, i] = hi, 1
     for _ in range(10 * k + 10):
         nf = mask = 0
         for i in range(k):
-            if state[i] == 0:
-                free[nf] = i
+            if wi[_STATE, i] == 0:
+                wi[_FREE, nf] = i
                 nf += 1
                 mask |= 1 << i
         if nf:
             for p in range(nf):
-                v = g[free[p]]
+                fp = wi[_FREE, p]
+                v = wv[_G, fp]
                 for j in range(k):
-                    if state[j] != 0:
-                        v -= h[free[p], j] * x[j]
-                rhs[p] = v
-            at = _FACTORS + (1 + mask) * kk
-            c = wf[at : at + kk].reshape(_COLS, _COLS)  # the factor of h over this free set
-            if not kept[mask]:
+                    if wi[_STATE, j] != 0:
+                        v -= wm[_H, fp, j] * wv[_X, j]
+                wv[_RHS, p] = v
+            fac = _C_MASK + mask  # the factor of h over this free set
+            if not wi[_KEPT, mask]:
                 for p in range(nf):
                     for q in range(nf):
-                        hf[p, q] = h[free[p], free[q]]
-                _cholesky_into(hf, nf, c)
-                kept[mask] = 1
-            _cholesky_solve_into(c, rhs, nf, target)
+                        wm[_HF, p, q] = wm[_H, wi[_FREE, p], wi[_FREE, q]]
+                _cholesky_into(wm, _HF, nf, fac)
+                wi[_KEPT, mask] = 1
+            _cholesky_solve_into(wm, fac, wv, _RHS, nf, _TARGET)
             step = 1.0
             block = -1
             for j in range(nf):
-                i = free[j]
-                d = target[j] - x[i]
-                if target[j] < lo and d < 0.0:
-                    t = (lo - x[i]) / d
+                i = wi[_FREE, j]
+                d = wv[_TARGET, j] - wv[_X, i]
+                if wv[_TARGET, j] < lo and d < 0.0:
+                    t = (lo - wv[_X, i]) / d
                     if t < step:
                         step, block = t, j
-                elif target[j] > hi and d > 0.0:
-                    t = (hi - x[i]) / d
+                elif wv[_TARGET, j] > hi and d > 0.0:
+                    t = (hi - wv[_X, i]) / d
                     if t < step:
                         step, block = t, j
             for j in range(nf):
-                x[free[j]] += step * (target[j] - x[free[j]])
+                i = wi[_FREE, j]
+                wv[_X, i] += step * (wv[_TARGET, j] - wv[_X, i])
             if block >= 0:
-                i = free[block]
-                if target[block] < lo:
-                    x[i], state[i] = lo, -1
+                i = wi[_FREE, block]
+                if wv[_TARGET, block] < lo:
+                    wv[_X, i], wi[_STATE, i] = lo, -1
                 else:
-                    x[i], state[i] = hi, 1
+                    wv[_X, i], wi[_STATE, i] = hi, 1
                 continue
         for i in range(k):  # KKT: at lo the gradient must be >= 0, at hi <= 0
             acc = 0.0
             for j in range(k):
-                acc += h[i, j] * x[j]
-            grad[i] = acc - g[i]
+                acc += wm[_H, i, j] * wv[_X, j]
+            wv[_GRAD, i] = acc - wv[_G, i]
         worst, release = 0.0, -1
         for i in range(k):
-            v = -grad[i] if state[i] == -1 else (grad[i] if state[i] == 1 else 0.0)
+            st = wi[_STATE, i]
+            v = -wv[_GRAD, i] if st == -1 else (wv[_GRAD, i] if st == 1 else 0.0)
             if v > worst:
                 worst, release = v, i
         if release < 0 or worst <= 1e-14 * (1.0 + gmax):
             break
-        state[release] = 0
+        wi[_STATE, release] = 0
     for i in range(k):
-        x_out[i] = x[i]
+        x_out[i] = wv[_X, i]
 
 
 @njit
@@ -290,66 +291,64 @@ class Mixer:
 @njit
 def _bounded(m, eff, pinv, thrust, torque, w2_min, w2_max, w2_unit):  # noqa: ANN001, ANN202
     """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit, and which of T/roll/pitch/yaw are met (:func:`_bounded_into`)."""
-    wf, wi = _workspace()
-    out = np.empty(6)
+    wv, wm, wi = _workspace()
+    out = np.empty((1, 6))
     met = np.empty(4, dtype=np.bool_)
-    _bounded_into(m, eff, pinv, thrust, torque[0], torque[1], torque[2], w2_min, w2_max, w2_unit, wf, wi, out, met, False)
-    return out, met
+    e, p = eff.reshape(1, 6), pinv.reshape(1, 6, 4)
+    _bounded_into(m, e, 0, p, 0, thrust, torque[0], torque[1], torque[2], w2_min, w2_max, w2_unit, wv, wm, wi, out, 0, met, False)
+    return out[0], met
 
 
 @njit
-def _bounded_into(m, eff, pinv, thrust, tx, ty, tz, w2_min, w2_max, w2_unit, wf, wi, out, met, same_eff):  # noqa: ANN001, ANN202
-    """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit (into ``out``, 6) and which of T/roll/pitch/yaw are met (``met``, 4).
+def _bounded_into(m, eff, eb, pinv, pb, thrust, tx, ty, tz, w2_min, w2_max, w2_unit, wv, wm, wi, out, ob, met, same_eff):  # noqa: ANN001, ANN202, PLR0913
+    """Best squared speeds within ``[w2_min, w2_max]`` for a request that does not fit (into ``out[ob]``, 6) and which of T/roll/pitch/yaw are met (``met``, 4).
 
+    The rotors' efficiencies are ``eff[eb]``, the pseudo-inverse ``pinv[pb]``.
     Weighted least squares (thrust first: weights 1e4, 1e2, 1e2, 1) over the working rotors.
     The redundant rotors make the bounded problem's solution set a segment or polygon; a
     small Tikhonov term towards the (unbounded) pseudo-inverse solution makes it strictly
     convex, so the answer is unique and continuous in the request (no jumps between equally
     good allocations, which would be rotor chatter). On the work arrays of :func:`_workspace`:
     no allocation. ``same_eff``: the previous call on these work arrays had the same ``m``,
-    ``eff`` and ``w2_unit``, so the problem's matrix is the one they hold (and its factors,
+    ``eff[eb]`` and ``w2_unit``, so the problem's matrix is the one they hold (and its factors,
     :func:`_box_lsq_into`'s ``same_a``).
     """
-    a = wf[0 : _ROWS * _COLS].reshape(_ROWS, _COLS)
-    rhs = wf[_ROWS * _COLS : _ROWS * _COLS + _ROWS]
-    o = _ROWS * _COLS + _ROWS + 3 * _COLS * _COLS + 6 * _COLS
-    prior, x, want = wf[o : o + 6], wf[o + 6 : o + 12], wf[o + 12 : o + 16]
-    working = wi[2 * _COLS : 3 * _COLS]
-    want[0], want[1], want[2], want[3] = thrust, tx, ty, tz
+    wv[_WANT, 0], wv[_WANT, 1], wv[_WANT, 2], wv[_WANT, 3] = thrust, tx, ty, tz
     k = 0
     for j in range(6):
-        if eff[j] > 1e-3:
-            working[k] = j
+        if eff[eb, j] > 1e-3:
+            wi[_WORKING, k] = j
             k += 1
     scale = 1.0 / w2_unit  # condition the problem: unknowns in units of w_max^2 (the nominal's)
     for i in range(6):  # the pseudo-inverse solution, the Tikhonov term's target
         acc = 0.0
         for j in range(4):
-            acc += pinv[i, j] * want[j]
-        prior[i] = acc
+            acc += pinv[pb, i, j] * wv[_WANT, j]
+        wv[_PRIOR, i] = acc
     for r in range(4 + k):
-        rhs[r] = 0.0
+        wv[_B, r] = 0.0
         if not same_eff:
             for j in range(k):
-                a[r, j] = 0.0
+                wm[_A, r, j] = 0.0
     for r in range(4):
-        rhs[r] = want[r] * _WEIGHTS[r]
+        wv[_B, r] = wv[_WANT, r] * _WEIGHTS[r]
         if not same_eff:
             for j in range(k):
-                a[r, j] = m[r, working[j]] * eff[working[j]] * _WEIGHTS[r] / scale  # (m * eff) [r, j], the effective allocation
+                wj = wi[_WORKING, j]
+                wm[_A, r, j] = m[r, wj] * eff[eb, wj] * _WEIGHTS[r] / scale  # (m * eff) [r, j], the effective allocation
     for j in range(k):
-        a[4 + j, j] = _TIKHONOV
-        rhs[4 + j] = _TIKHONOV * prior[working[j]] * scale
-    _box_lsq_into(a, rhs, 4 + k, k, w2_min * scale, 1.0 if w2_unit == w2_max else w2_max * scale, wf, wi, x, same_eff)
+        wm[_A, 4 + j, j] = _TIKHONOV
+        wv[_B, 4 + j] = _TIKHONOV * wv[_PRIOR, wi[_WORKING, j]] * scale
+    _box_lsq_into(wm[_A], wv[_B], 4 + k, k, w2_min * scale, 1.0 if w2_unit == w2_max else w2_max * scale, wv, wm, wi, wv[_SOL], same_eff)
     for i in range(6):
-        out[i] = 0.0
+        out[ob, i] = 0.0
     for j in range(k):
-        out[working[j]] = min(max(x[j] / scale, w2_min), w2_max)
+        out[ob, wi[_WORKING, j]] = min(max(wv[_SOL, j] / scale, w2_min), w2_max)
     for r in range(4):
         acc = 0.0
         for j in range(6):
-            acc += m[r, j] * eff[j] * out[j]
-        met[r] = abs(acc - want[r]) <= 1e-6 * max(1.0, abs(want[r]))
+            acc += m[r, j] * eff[eb, j] * out[ob, j]
+        met[r] = abs(acc - wv[_WANT, r]) <= 1e-6 * max(1.0, abs(wv[_WANT, r]))
 
 
 @njit
@@ -357,18 +356,18 @@ def _bounded_rows(m, eff, pinv, thrust, torque, flagged, w2_min, w2_max, w2_unit
     """:func:`_bounded` for the flagged vehicles of a batch (their rows of ``w2`` replaced); saturated per vehicle."""
     nb = thrust.shape[0]
     saturated = np.zeros(nb, dtype=np.bool_)
-    wf, wi = _workspace()
+    wv, wm, wi = _workspace()
     met = np.empty(4, dtype=np.bool_)
     last = -1  # the row whose problem the work arrays hold
     for b in range(nb):
         if not flagged[b] or not (np.isfinite(thrust[b]) and np.isfinite(torque[b, 0]) and np.isfinite(torque[b, 1]) and np.isfinite(torque[b, 2])):
             continue  # a dead vehicle's NaNs stay NaN
-        p = pinv[b if pinv.shape[0] > 1 else 0]
         same = last >= 0
         for j in range(6):
             if same and eff[b, j] != eff[last, j]:
                 same = False
-        _bounded_into(m, eff[b], p, thrust[b], torque[b, 0], torque[b, 1], torque[b, 2], w2_min, w2_max, w2_unit, wf, wi, w2[b], met, same)
+        pb = b if pinv.shape[0] > 1 else 0
+        _bounded_into(m, eff, b, pinv, pb, thrust[b], torque[b, 0], torque[b, 1], torque[b, 2], w2_min, w2_max, w2_unit, wv, wm, wi, w2, b, met, same)
         last = b
         saturated[b] = not (met[0] and met[1] and met[2] and met[3])
     return saturated
