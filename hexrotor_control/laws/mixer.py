@@ -206,10 +206,10 @@ def _allocate(pinv, thrust, torque, lo, hi, w2):  # noqa: ANN001, ANN201
     nb = thrust.shape[0]
     out = np.zeros(nb, dtype=np.bool_)
     for b in range(nb):
-        m = pinv[b if pinv.shape[0] > 1 else 0]
+        p = b if pinv.shape[0] > 1 else 0  # indexed, not a view per vehicle (a reference count)
         t, tx, ty, tz = thrust[b], torque[b, 0], torque[b, 1], torque[b, 2]
         for i in range(6):
-            x = m[i, 0] * t + m[i, 1] * tx + m[i, 2] * ty + m[i, 3] * tz
+            x = pinv[p, i, 0] * t + pinv[p, i, 1] * tx + pinv[p, i, 2] * ty + pinv[p, i, 3] * tz
             w2[b, i] = x
             if x < lo or x > hi:
                 out[b] = True

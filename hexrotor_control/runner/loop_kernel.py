@@ -58,10 +58,21 @@ def _plant(model, state, rotor, command, efficiency, alloc, phys, dist, h, n, au
 
 
 @njit
-def _put(rec, k, b, row, at):  # noqa: ANN001, ANN202
-    """``rec[k, b, at : at + len(row)] = row``, element by element (a recorder field of tick ``k``, sample ``b``)."""
-    for i in range(row.shape[0]):
-        rec[k, b, at + i] = row[i]
+def _put(rec, k, b, src, at):  # noqa: ANN001, ANN202
+    """``rec[k, b, at : at + n] = src[b]`` (``src`` (B, n)), element by element (a recorder field of tick ``k``, sample ``b``).
+
+    Indexed, not sliced: in the compiled loop a view per vehicle and field is a reference count
+    taken and dropped (atomic operations), which cost more than the copy.
+    """
+    for i in range(src.shape[1]):
+        rec[k, b, at + i] = src[b, i]
+
+
+@njit
+def _put_head(rec, k, b, vec, n):  # noqa: ANN001, ANN202
+    """``rec[k, b, :n] = vec[:n]`` (:func:`_put` of one vector for every sample)."""
+    for i in range(n):
+        rec[k, b, i] = vec[i]
 
 
 @njit
@@ -126,13 +137,13 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
             for i in range(13):
                 meas[b, i] = state[b, i]
             if not (sp_ == 0.0 and sv == 0.0 and sa == 0.0 and sw == 0.0):
-                z = noise_z[b, k - k0]
+                j = k - k0  # this tick's noise: noise_z[b, j] (indexed, not a view)
                 for i in range(3):
-                    meas[b, i] = meas[b, i] + sp_ * z[i]
-                    meas[b, 3 + i] = meas[b, 3 + i] + sv * z[3 + i]
-                    meas[b, 10 + i] = meas[b, 10 + i] + sw * z[9 + i]
+                    meas[b, i] = meas[b, i] + sp_ * noise_z[b, j, i]
+                    meas[b, 3 + i] = meas[b, 3 + i] + sv * noise_z[b, j, 3 + i]
+                    meas[b, 10 + i] = meas[b, 10 + i] + sw * noise_z[b, j, 9 + i]
                 r, p, y = quat_to_euler(meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9])
-                meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9] = euler_to_quat(r + sa * z[6], p + sa * z[7], y + sa * z[8])
+                meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9] = euler_to_quat(r + sa * noise_z[b, j, 6], p + sa * noise_z[b, j, 7], y + sa * noise_z[b, j, 8])
             eta[b, 0], eta[b, 1], eta[b, 2] = quat_to_euler(meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9])
         # 2. position loop
         if k % every == 0:
@@ -217,27 +228,27 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                 a_frozen[b] = saturated[b]
         # 4. the recorder's fields
         for b in range(nb):
-            _put(rec_state, k, b, state[b], 0)
-            _put(rec_sp, k, b, setpoint[b], 0)
-            _put(rec_filt, k, b, ed[b], 0)
-            _put(rec_torque, k, b, tau[b], 0)
-            _put(rec_cmd, k, b, cmd[b], 0)
+            _put(rec_state, k, b, state, 0)
+            _put(rec_sp, k, b, setpoint, 0)
+            _put(rec_filt, k, b, ed, 0)
+            _put(rec_torque, k, b, tau, 0)
+            _put(rec_cmd, k, b, cmd, 0)
             rec_sat[k, b] = 1.0 if saturated[b] else 0.0
             if attitude_only:
-                _put(rec_force, k, b, zero3, 0)
+                _put_head(rec_force, k, b, zero3, 3)
             else:
-                _put(rec_force, k, b, force[b], 0)
+                _put(rec_force, k, b, force, 0)
                 if rec_ref_on:
-                    _put(rec_ref, k, b, cur_ref[0:6], 0)
+                    _put_head(rec_ref, k, b, cur_ref, 6)
             if rec_asurf_on:
-                _put(rec_asurf, k, b, att_surface[b], 0)
+                _put(rec_asurf, k, b, att_surface, 0)
             if rec_psurf_on:
-                _put(rec_psurf, k, b, pos_surface[b], 0)
+                _put(rec_psurf, k, b, pos_surface, 0)
             if rec_dhat_on:
-                _put(rec_dhat, k, b, p_state[b], 0)
+                _put(rec_dhat, k, b, p_state, 0)
             if rec_gains_on:
-                _put(rec_gains, k, b, a_k1[b], 0)
-                _put(rec_gains, k, b, a_k2[b], 3)
+                _put(rec_gains, k, b, a_k1, 0)
+                _put(rec_gains, k, b, a_k2, 3)
         # 5. the plant over the tick, then the health check
         for b in range(nb):
             if model == 1:  # the ideal-attitude point mass holds the setpoint
@@ -296,6 +307,6 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
 
 #: every module whose kernels are compiled into the loop: an edit in one recompiles it
 cache_depends_on(
-    (_position_law, _plant, _put, _end, fly_block),
+    (_position_law, _plant, _put, _put_head, _end, fly_block),
     (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc, dynamics, rotation, section_models),
 )

@@ -143,21 +143,20 @@ def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # 
                     dvy = dvy + drag * (dist[b, 7, jd] - vy)
                     dvz = dvz + drag * (dist[b, 8, jd] - vz)
                 a = u[ju, 0] / mass
-                kk = k[stage]
-                kk[0] = vx
-                kk[1] = vy
-                kk[2] = vz
-                # third column of R(q) times T/m
-                kk[3] = a * 2.0 * (qx * qz + qw * qy) + dvx
-                kk[4] = a * 2.0 * (qy * qz - qw * qx) + dvy
-                kk[5] = a * (1.0 - 2.0 * (qx * qx + qy * qy)) - g + dvz
-                kk[6] = 0.5 * (qw * wx + qy * wz - qz * wy)
-                kk[7] = 0.5 * (qw * wy + qz * wx - qx * wz)
-                kk[8] = 0.5 * (qw * wz + qx * wy - qy * wx)
-                kk[9] = -0.5 * (qx * wx + qy * wy + qz * wz)
-                kk[10] = (u[ju, 1] + (iyy - izz) * wy * wz) / ixx + dist[b, 3, jd]
-                kk[11] = (u[ju, 2] + (izz - ixx) * wz * wx) / iyy + dist[b, 4, jd]
-                kk[12] = (u[ju, 3] + (ixx - iyy) * wx * wy) / izz + dist[b, 5, jd]
+                k[stage, 0] = vx
+                k[stage, 1] = vy
+                k[stage, 2] = vz
+                # third column of R(q) times T/m (k indexed, not a view of its row: a view per stage is a reference count)
+                k[stage, 3] = a * 2.0 * (qx * qz + qw * qy) + dvx
+                k[stage, 4] = a * 2.0 * (qy * qz - qw * qx) + dvy
+                k[stage, 5] = a * (1.0 - 2.0 * (qx * qx + qy * qy)) - g + dvz
+                k[stage, 6] = 0.5 * (qw * wx + qy * wz - qz * wy)
+                k[stage, 7] = 0.5 * (qw * wy + qz * wx - qx * wz)
+                k[stage, 8] = 0.5 * (qw * wz + qx * wy - qy * wx)
+                k[stage, 9] = -0.5 * (qx * wx + qy * wy + qz * wz)
+                k[stage, 10] = (u[ju, 1] + (iyy - izz) * wy * wz) / ixx + dist[b, 3, jd]
+                k[stage, 11] = (u[ju, 2] + (izz - ixx) * wz * wx) / iyy + dist[b, 4, jd]
+                k[stage, 12] = (u[ju, 3] + (ixx - iyy) * wx * wy) / izz + dist[b, 5, jd]
             h6 = h / 6.0
             for i in range(13):
                 state[b, i] = state[b, i] + h6 * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])

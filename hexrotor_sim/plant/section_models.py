@@ -83,9 +83,8 @@ def point_mass_advance(state, thrust, phys, dist, h, n):  # noqa: ANN001, ANN201
                     dvx = dvx + drag * (dist[b, 6, jd] - vx)
                     dvy = dvy + drag * (dist[b, 7, jd] - vy)
                     dvz = dvz + drag * (dist[b, 8, jd] - vz)
-                kk = k[stage]
-                kk[0], kk[1], kk[2] = vx, vy, vz
-                kk[3], kk[4], kk[5] = fx + dvx, fy + dvy, fz + dvz
+                k[stage, 0], k[stage, 1], k[stage, 2] = vx, vy, vz
+                k[stage, 3], k[stage, 4], k[stage, 5] = fx + dvx, fy + dvy, fz + dvz
             h6 = h / 6.0
             for i in range(6):
                 state[b, i] = state[b, i] + h6 * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
@@ -122,11 +121,10 @@ def rotational_advance(state, eta, rotor, command, efficiency, alloc, phys, dist
                 ju = 0 if stage == 0 else (2 if stage == 3 else 1)
                 jd = 2 * step + ju
                 wx, wy, wz = st[3], st[4], st[5]
-                kk = k[stage]
-                kk[0], kk[1], kk[2] = wx, wy, wz  # R ~ I: d eta / dt = omega
-                kk[3] = (u[ju, 1] + (iyy - izz) * wy * wz) / ixx + dist[b, 3, jd]
-                kk[4] = (u[ju, 2] + (izz - ixx) * wz * wx) / iyy + dist[b, 4, jd]
-                kk[5] = (u[ju, 3] + (ixx - iyy) * wx * wy) / izz + dist[b, 5, jd]
+                k[stage, 0], k[stage, 1], k[stage, 2] = wx, wy, wz  # R ~ I: d eta / dt = omega
+                k[stage, 3] = (u[ju, 1] + (iyy - izz) * wy * wz) / ixx + dist[b, 3, jd]
+                k[stage, 4] = (u[ju, 2] + (izz - ixx) * wz * wx) / iyy + dist[b, 4, jd]
+                k[stage, 5] = (u[ju, 3] + (ixx - iyy) * wx * wy) / izz + dist[b, 5, jd]
             h6 = h / 6.0
             for i in range(3):
                 eta[b, i] = eta[b, i] + h6 * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
