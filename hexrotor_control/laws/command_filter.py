@@ -105,6 +105,7 @@ class CommandFilter:
         self.wn, self.zeta = p["natural_frequency"], p["damping"]
         self.acceleration_feedforward = p["acceleration_feedforward"]
         self.rate_feedforward = np.array(p["rate_feedforward"], dtype=float)
+        self._feeds_rate = bool(self.rate_feedforward.any())
         self.input_period = dt if input_period is None else float(input_period)
         self.enabled = self.wn > 0
         self._coef = np.array(_zoh(float(dt), float(self.wn), float(self.zeta))) if self.enabled else np.zeros(10)
@@ -126,7 +127,7 @@ class CommandFilter:
         zero until the filter has started (the setpoints before its first :meth:`update`, such
         as a loop's default, are not a rate) and where ``rate_feedforward`` is 0.
         """
-        if not self.rate_feedforward.any():
+        if not self._feeds_rate:
             return
         r = np.array(r, dtype=float)
         if self._x is None or self._last is None or self._last.shape != r.shape:

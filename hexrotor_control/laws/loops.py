@@ -220,6 +220,7 @@ class AttitudeLoop:
         self._angles = np.array([sp.roll, sp.pitch, sp.yaw]) if self.batch is None else np.stack([sp.roll, sp.pitch, sp.yaw], axis=-1)
         self._thrust = np.array([float(sp.thrust)]) if self.batch is None else np.ascontiguousarray(sp.thrust, dtype=float)
         self.filter.new_input(self._angles)
+        self._filter_rows: tuple | None = None  # the filter's kernel inputs for this setpoint (CommandFilter.rows), made at the next step
 
     def step(self, eta: np.ndarray, omega: np.ndarray) -> np.ndarray:
         """One attitude period: six rotor speeds (rad/s), (6,) or (B, 6).
@@ -234,8 +235,11 @@ class AttitudeLoop:
         rows = np.empty((5, n, 3))  # filter value, rate, acceleration, torque, surface
         cmd = np.empty((n, 6))
         saturated = np.empty(n, dtype=bool)
-        r, rd, x, v = f.rows(self._angles)
-        eta, omega = (np.ascontiguousarray(a, dtype=float).reshape(-1, 3) for a in (eta, omega))
+        if self._filter_rows is None:
+            self._filter_rows = f.rows(self._angles)
+        r, rd, x, v = self._filter_rows
+        eta = np.ascontiguousarray(eta, dtype=float).reshape(-1, 3)
+        omega = np.ascontiguousarray(omega, dtype=float).reshape(-1, 3)
         ok = attitude_tick(
             self.dt, r, rd, self._thrust, eta, omega,
             f.enabled, x, v, f._coef, float(f.acceleration_feedforward),

@@ -149,6 +149,14 @@ class SimulatedVehicle:
             self._sample = (p, v, q, w)
         return self._sample
 
+    def measure_values(self) -> tuple[list[float], list[float], list[float], list[float]]:
+        """:meth:`measure` as lists of floats (what the sim node packs into its odometry, every tick)."""
+        if not self.noisy:  # the true state: read once, no arrays in between
+            s = self.plant.state.tolist()
+            return s[0:3], s[3:6], s[6:10], s[10:13]
+        p, v, q, w = self.measure()
+        return p.tolist(), v.tolist(), q.tolist(), w.tolist()
+
     @property
     def uses_attitude_command(self) -> bool:
         """True when the plant model takes the attitude setpoint and thrust (the ideal-attitude point mass)."""

@@ -190,7 +190,7 @@ class SimNode(GraphNode):
     def _fill_odometry(self) -> None:
         """The current tick's odometry sample, as the bytes the next publish (and any re-send) sends."""
         v = self.vehicle
-        p, vel, q, w = (a.tolist() for a in v.measure())  # Python floats: cheaper arithmetic and packing than numpy scalars
+        p, vel, q, w = v.measure_values()  # Python floats: cheaper arithmetic and packing than numpy scalars
         self._odom_data = odometry_bytes(v.stamp_ns, p, vel, q, w)
 
     def _publish_clock(self, ns: int) -> None:
