@@ -12,7 +12,6 @@ passes with ``--params-file``.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from typing import Any
@@ -28,6 +27,7 @@ from hexrotor_control.laws.ga_stsmc import GaStsmc
 from hexrotor_control.laws.governor import ReferenceGovernor
 from hexrotor_control.laws.mixer import Mixer
 from hexrotor_control.laws.params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
+from hexrotor_control.laws.position_kernel import position_law_arrays, position_tick
 from hexrotor_control.laws.ta_smrc import TaSmrc
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.plant.airframe import Airframe
@@ -151,6 +151,12 @@ class LoopConfig:
         return cls.from_trees(pt, at)
 
 
+def _rows3(x: np.ndarray, n: int) -> np.ndarray:
+    """``x`` as ``n`` C-contiguous float rows of three (one row for all when it is one vector)."""
+    a = np.ascontiguousarray(x, dtype=float)
+    return a.reshape(n, 3) if a.size == 3 * n else np.ascontiguousarray(np.broadcast_to(a, (n, 3)))
+
+
 class PositionLoop:
     """Reference governor (optional) + position law + attitude calculation, with saturation fed back as anti-windup.
 
@@ -169,20 +175,41 @@ class PositionLoop:
         self.last: AttitudeSetpoint | None = None
         self.force = np.zeros(3 if batch is None else (batch, 3))
         self.bad = np.zeros(batch or 1, dtype=bool)
+        # the law's and the governor's parameters and state as position_tick takes them (views: updated in place)
+        self._law_args = position_law_arrays(self.law, batch or 1)
+        g, c = self.governor, self.calc
+        self._governor_args = (bool(g.enabled), g.offset, g._started, g._clipped, g._gains)
+        self._limits = np.array([c.mass, c.tan_tilt, c.thrust_min, c.thrust_max, float(c.enabled)])
+        self._surface = hasattr(self.law, "sliding_surface")
 
     def step(self, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> AttitudeSetpoint:
-        """One position period: setpoint for the attitude loop (``ref``: the scenario's reference, governed if enabled)."""
-        ref = self.governor(self.dt, position, velocity, ref)
-        u = self.law.update(self.dt, position, velocity, ref)
-        if self.batch is None:
-            if not all(map(math.isfinite, u.tolist())):
-                raise FloatingPointError(f"position law produced non-finite output {u}")
-        else:
+        """One position period: setpoint for the attitude loop (``ref``: the scenario's reference, governed if enabled).
+
+        One call of :func:`~hexrotor_control.laws.position_kernel.position_tick` (governor, law,
+        attitude calculation, saturation back to both). One vehicle: a force that is not finite
+        raises :class:`FloatingPointError` before the attitude calculation; a batch flags it in
+        :attr:`bad` (its setpoint is NaN).
+        """
+        single = self.batch is None
+        n = 1 if single else self.batch
+        rows = np.empty((5, n, 3))  # governed position, velocity, acceleration; force; surface
+        out = np.empty((n, 8))
+        p, v, rp, rv, ra = (_rows3(x, n) for x in (position, velocity, ref.position, ref.velocity, ref.acceleration))
+        yaw = float(ref.yaw)
+        ok = position_tick(self.dt, p, v, rp, rv, ra, yaw, *self._governor_args, *self._law_args, self._limits, single, rows, out)
+        u, s = (rows[3, 0], rows[4, 0]) if single else (rows[3], rows[4])
+        if self._surface:
+            self.law.sliding_surface = s
+        if not ok:
+            raise FloatingPointError(f"position law produced non-finite output {u}")
+        if not single:
             self.bad = ~np.isfinite(u).all(axis=1)
         self.force = u
-        sp = self.calc(u, ref.yaw)
-        self.law.freeze_adaptation(sp.saturated)
-        self.governor.clipped(sp.saturated)
+        if single:
+            roll, pitch, yaw_sp, thrust, saturated = out[0, 0:5].tolist()
+            sp = AttitudeSetpoint(roll, pitch, yaw_sp, thrust, saturated > 0.5, out[0, 5:8].copy())
+        else:
+            sp = AttitudeSetpoint(out[:, 0], out[:, 1], out[:, 2], out[:, 3], out[:, 4] > 0.5, out[:, 5:8])
         self.last = sp
         return sp
 

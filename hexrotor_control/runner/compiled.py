@@ -34,12 +34,12 @@ import numpy as np
 
 from hexrotor_control.laws.attitude_kernel import ATTITUDE_CODES, attitude_law_arrays
 from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
+from hexrotor_control.laws.position_kernel import POSITION_CODES, position_law_arrays
 from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
 from hexrotor_control.runner.loop_kernel import (
     ATTITUDE_LAW,
     MODEL_CODES,
     NOT_FINITE,
-    POSITION_CODES,
     POSITION_LAW,
     ROTOR_COMMAND,
     TOO_FAR,
@@ -76,19 +76,10 @@ def _v3(x: object) -> np.ndarray:
 
 def _law_arrays(pos_loop: PositionLoop | None, att_loop: AttitudeLoop, n: int) -> dict:
     """The loops' parameters and state in the kernel's layout: views of the loop objects' arrays where they have state."""
-    zeros3, never = np.zeros((n, 3)), np.zeros(n, dtype=bool)
     ta_gains = (0.5, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0)
-    pf, p_state, p_frozen = np.zeros(11), zeros3, never
+    pf, p_state, p_frozen = np.zeros(11), np.zeros((n, 3)), np.zeros(n, dtype=bool)
     if pos_loop is not None:
-        law = pos_loop.law
-        if law.name == "ta_smrc":
-            pf[0:9] = np.concatenate([law.c1, law.c2, law.a])
-            p_state, p_frozen, ta_gains = law.disturbance_estimate.reshape(n, 3), law._frozen, law._gains
-        elif law.name == "smc":
-            pf[:] = [*_v3(law.lam), *_v3(law.ks), *_v3(law.K), law.phi, law.g]
-        else:
-            pf[:] = [*_v3(law.kp), *_v3(law.ki), *_v3(law.kd), law.integral_max, law.g]
-            p_state, p_frozen = law.integral.reshape(n, 3), law._frozen
+        _, pf, p_state, p_frozen, ta_gains = position_law_arrays(pos_loop.law, n)
     _, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains = attitude_law_arrays(att_loop.law, n)
     return {
         "pf": pf, "p_state": p_state, "p_frozen": p_frozen, "ta_gains": tuple(float(x) for x in ta_gains),

@@ -13,37 +13,23 @@ import math
 
 import numpy as np
 
-from hexrotor_control.laws import attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc
+from hexrotor_control.laws import attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, position_kernel, ta_smrc
 from hexrotor_control.laws.attitude_calculation import _setpoint
 from hexrotor_control.laws.attitude_kernel import attitude_law
-from hexrotor_control.laws.baselines import pid_position_step, smc_position_step
 from hexrotor_control.laws.command_filter import _filter_step
 from hexrotor_control.laws.governor import _governor_step
 from hexrotor_control.laws.mixer import _allocate, _bounded_rows
-from hexrotor_control.laws.ta_smrc import _ta_smrc_step
+from hexrotor_control.laws.position_kernel import position_law
 from hexrotor_sim._jit import cache_depends_on, njit
 from hexrotor_sim.plant import dynamics, rotation, section_models
 from hexrotor_sim.plant.dynamics import rk4_advance
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
 from hexrotor_sim.plant.section_models import POINT_MASS, RIGID_BODY, ROTATIONAL, point_mass_advance, rotational_advance
 
-#: position laws by kernel code (None: an attitude-only scenario, no position loop); the attitude laws': ``attitude_kernel.ATTITUDE_CODES``
-POSITION_CODES = {None: -1, "ta_smrc": 0, "smc": 1, "pid": 2}
 MODEL_CODES = {RIGID_BODY: 0, POINT_MASS: 1, ROTATIONAL: 2}
 
 #: why a row of the batch ended early (``compiled._status`` names them); 0 while it flies
 POSITION_LAW, ATTITUDE_LAW, ROTOR_COMMAND, NOT_FINITE, TOO_FAR, UPSIDE_DOWN = 1, 2, 3, 4, 5, 6
-
-
-@njit
-def _position_law(code, dt, p, v, rp, rv, ra, pf, state, frozen, ta_gains):  # noqa: ANN001, ANN202
-    """The position law ``code`` on a batch: force (B, 3), surface (B, 3) (NaN for PID)."""
-    if code == 0:
-        return _ta_smrc_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], state, frozen, ta_gains)
-    if code == 1:
-        return smc_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10])
-    u = pid_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10], state, frozen)
-    return u, np.full(u.shape, np.nan)
 
 
 @njit
@@ -149,9 +135,9 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                         ref_p[b, i], ref_v[b, i], ref_a[b, i] = cur_ref[i], cur_ref[3 + i], cur_ref[6 + i]
                 if gov_on:
                     _governor_step(dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, gov_offset, gov_started, gov_clipped, gov_gains, gp, gv, ga)
-                    u, pos_surface = _position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], gp, gv, ga, pf, p_state, p_frozen, ta_gains)
+                    u, pos_surface = position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], gp, gv, ga, pf, p_state, p_frozen, ta_gains)
                 else:
-                    u, pos_surface = _position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, pf, p_state, p_frozen, ta_gains)
+                    u, pos_surface = position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, pf, p_state, p_frozen, ta_gains)
                 yaw = cur_ref[9]
                 for b in range(nb):
                     ux, uy, uz = u[b, 0], u[b, 1], u[b, 2]
@@ -296,6 +282,6 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
 
 #: every module whose kernels are compiled into the loop: an edit in one recompiles it
 cache_depends_on(
-    (_position_law, _plant, _put, _end, fly_block),
-    (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc, dynamics, rotation, section_models),
+    (_plant, _put, _end, fly_block),
+    (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, position_kernel, ta_smrc, dynamics, rotation, section_models),
 )

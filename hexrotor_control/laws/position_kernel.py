@@ -1,0 +1,114 @@
+"""The position loop's period as one compiled call: reference governor, position law, attitude calculation, anti-windup. No ROS import.
+
+:class:`~hexrotor_control.laws.loops.PositionLoop` runs :func:`position_tick` once per
+position period, in a node (50 Hz) and in the runner's Python loop, as
+:mod:`hexrotor_control.laws.attitude_kernel` does for the attitude loop: the kernels every
+path runs (:func:`~hexrotor_control.laws.governor._governor_step`, the laws' through
+:func:`position_law`, :func:`~hexrotor_control.laws.attitude_calculation._setpoint`), in the
+same order, in one call instead of three with small arrays between them, so the results are
+the same bits (``test_compiled``, ``test_kernels``). The runner's compiled loop
+(:mod:`hexrotor_control.runner.loop_kernel`) calls :func:`position_law` too.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from hexrotor_control.laws import attitude_calculation, baselines, governor, ta_smrc
+from hexrotor_control.laws.attitude_calculation import _setpoint
+from hexrotor_control.laws.baselines import _v3, pid_position_step, smc_position_step
+from hexrotor_control.laws.governor import _governor_step
+from hexrotor_control.laws.ta_smrc import _ta_smrc_step
+from hexrotor_sim._jit import cache_depends_on, njit
+
+#: position laws by kernel code (None: an attitude-only scenario, no position loop)
+POSITION_CODES = {None: -1, "ta_smrc": 0, "smc": 1, "pid": 2}
+
+
+@njit
+def position_law(code, dt, p, v, rp, rv, ra, pf, state, frozen, ta_gains):  # noqa: ANN001, ANN201
+    """The position law ``code`` on a batch: force (B, 3), surface (B, 3) (NaN for PID)."""
+    if code == 0:
+        return _ta_smrc_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], state, frozen, ta_gains)
+    if code == 1:
+        return smc_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10])
+    u = pid_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10], state, frozen)
+    return u, np.full(u.shape, np.nan)
+
+
+def position_law_arrays(law: object, n: int) -> tuple:
+    """A position law's parameters and state in :func:`position_law`'s layout, for ``n`` vehicles.
+
+    ``(code, pf, state, frozen, ta_gains)``: views of the law's own state arrays where it has
+    state (updated in place by the kernel; a law's ``reset`` makes new ones), zeros where it
+    has none.
+    """
+    pf, state, frozen = np.zeros(11), np.zeros((n, 3)), np.zeros(n, dtype=bool)
+    gains = (0.5, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0)
+    if law.name == "ta_smrc":
+        pf[0:9] = np.concatenate([law.c1, law.c2, law.a])
+        state, frozen, gains = law.disturbance_estimate.reshape(n, 3), law._frozen, law._gains
+    elif law.name == "smc":
+        pf[:] = [*_v3(law.lam), *_v3(law.ks), *_v3(law.K), law.phi, law.g]
+    else:
+        pf[:] = [*_v3(law.kp), *_v3(law.ki), *_v3(law.kd), law.integral_max, law.g]
+        state, frozen = law.integral.reshape(n, 3), law._frozen
+    return (POSITION_CODES[law.name], pf, state, frozen, tuple(float(x) for x in gains))
+
+
+@njit
+def position_tick(  # noqa: ANN201, PLR0913
+    dt, p, v, rp, rv, ra, yaw,
+    gov_on, gov_offset, gov_started, gov_clipped, gov_gains,
+    code, pf, state, frozen, ta_gains,
+    calc, stop, rows, sp,
+):  # fmt: skip
+    """One position period of a batch (arrays with a leading batch axis B); False when ``stop`` and a force is not finite.
+
+    The governor (``gov_on``; its state updated in place) turns the reference ``rp``, ``rv``,
+    ``ra`` into the one the law ``code`` (:func:`position_law`) tracks; then, unless ``stop``
+    and a vehicle's force is not finite (a single vehicle's loop raises), the attitude
+    calculation with the limits ``calc`` = (mass, tan tilt, thrust min, max, enabled) at
+    ``yaw`` into ``sp`` (B, 8: roll, pitch, yaw, thrust, saturated, limited force; NaN for a
+    force that is not finite) and the saturation back into the law (but for SMC) and the
+    governor. ``rows`` (5, B, 3) receives the governed reference (position, velocity,
+    acceleration), the force and the law's surface.
+    """
+    nb = p.shape[0]
+    gp, gv, ga = rows[0], rows[1], rows[2]
+    if gov_on:
+        _governor_step(dt, p, v, rp, rv, ra, gov_offset, gov_started, gov_clipped, gov_gains, gp, gv, ga)
+    else:
+        for b in range(nb):
+            for i in range(3):
+                gp[b, i], gv[b, i], ga[b, i] = rp[b, i], rv[b, i], ra[b, i]
+    u, surface = position_law(code, dt, p, v, gp, gv, ga, pf, state, frozen, ta_gains)
+    finite = True
+    for b in range(nb):
+        for i in range(3):
+            rows[3, b, i], rows[4, b, i] = u[b, i], surface[b, i]
+            if not math.isfinite(u[b, i]):
+                finite = False
+    if stop and not finite:
+        return False
+    for b in range(nb):
+        ux, uy, uz = u[b, 0], u[b, 1], u[b, 2]
+        sat = False
+        if math.isfinite(ux) and math.isfinite(uy) and math.isfinite(uz):
+            r = _setpoint(ux, uy, uz, yaw, calc[0], calc[1], calc[2], calc[3], calc[4] > 0.5)
+            sp[b, 0], sp[b, 1], sp[b, 2], sp[b, 3] = r[0], r[1], r[2], r[3]
+            sp[b, 4], sp[b, 5], sp[b, 6], sp[b, 7] = 1.0 if r[4] else 0.0, r[5], r[6], r[7]
+            sat = r[4]
+        else:
+            for i in range(8):
+                sp[b, i] = np.nan
+        if code != 1:
+            frozen[b] = sat
+        gov_clipped[b] = sat
+    return True
+
+
+#: the modules whose kernels are compiled into these: an edit in one recompiles them
+cache_depends_on((position_law, position_tick), (attitude_calculation, baselines, governor, ta_smrc))
