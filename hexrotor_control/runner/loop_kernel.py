@@ -13,37 +13,23 @@ import math
 
 import numpy as np
 
-from hexrotor_control.laws import attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc
+from hexrotor_control.laws import attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, position_kernel, ta_smrc
 from hexrotor_control.laws.attitude_calculation import _setpoint
 from hexrotor_control.laws.attitude_kernel import attitude_law
-from hexrotor_control.laws.baselines import pid_position_step, smc_position_step
 from hexrotor_control.laws.command_filter import _filter_step
 from hexrotor_control.laws.governor import _governor_step
 from hexrotor_control.laws.mixer import _allocate, _bounded_rows
-from hexrotor_control.laws.ta_smrc import _ta_smrc_step
+from hexrotor_control.laws.position_kernel import position_law
 from hexrotor_sim._jit import cache_depends_on, njit
 from hexrotor_sim.plant import dynamics, rotation, section_models
 from hexrotor_sim.plant.dynamics import rk4_advance
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
 from hexrotor_sim.plant.section_models import POINT_MASS, RIGID_BODY, ROTATIONAL, point_mass_advance, rotational_advance
 
-#: position laws by kernel code (None: an attitude-only scenario, no position loop); the attitude laws': ``attitude_kernel.ATTITUDE_CODES``
-POSITION_CODES = {None: -1, "ta_smrc": 0, "smc": 1, "pid": 2}
 MODEL_CODES = {RIGID_BODY: 0, POINT_MASS: 1, ROTATIONAL: 2}
 
 #: why a row of the batch ended early (``compiled._status`` names them); 0 while it flies
 POSITION_LAW, ATTITUDE_LAW, ROTOR_COMMAND, NOT_FINITE, TOO_FAR, UPSIDE_DOWN = 1, 2, 3, 4, 5, 6
-
-
-@njit
-def _position_law(code, dt, p, v, rp, rv, ra, pf, state, frozen, ta_gains):  # noqa: ANN001, ANN202
-    """The position law ``code`` on a batch: force (B, 3), surface (B, 3) (NaN for PID)."""
-    if code == 0:
-        return _ta_smrc_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], state, frozen, ta_gains)
-    if code == 1:
-        return smc_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10])
-    u = pid_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10], state, frozen)
-    return u, np.full(u.shape, np.nan)
 
 
 @njit
@@ -58,10 +44,21 @@ def _plant(model, state, rotor, command, efficiency, alloc, phys, dist, h, n, au
 
 
 @njit
-def _put(rec, k, b, row, at):  # noqa: ANN001, ANN202
-    """``rec[k, b, at : at + len(row)] = row``, element by element (a recorder field of tick ``k``, sample ``b``)."""
-    for i in range(row.shape[0]):
-        rec[k, b, at + i] = row[i]
+def _put(rec, k, b, src, at):  # noqa: ANN001, ANN202
+    """``rec[k, b, at : at + n] = src[b]`` (``src`` (B, n)), element by element (a recorder field of tick ``k``, sample ``b``).
+
+    Indexed, not sliced: in the compiled loop a view per vehicle and field is a reference count
+    taken and dropped (atomic operations), which cost more than the copy.
+    """
+    for i in range(src.shape[1]):
+        rec[k, b, at + i] = src[b, i]
+
+
+@njit
+def _put_head(rec, k, b, vec, n):  # noqa: ANN001, ANN202
+    """``rec[k, b, :n] = vec[:n]`` (:func:`_put` of one vector for every sample)."""
+    for i in range(n):
+        rec[k, b, i] = vec[i]
 
 
 @njit
@@ -126,13 +123,13 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
             for i in range(13):
                 meas[b, i] = state[b, i]
             if not (sp_ == 0.0 and sv == 0.0 and sa == 0.0 and sw == 0.0):
-                z = noise_z[b, k - k0]
+                j = k - k0  # this tick's noise: noise_z[b, j] (indexed, not a view)
                 for i in range(3):
-                    meas[b, i] = meas[b, i] + sp_ * z[i]
-                    meas[b, 3 + i] = meas[b, 3 + i] + sv * z[3 + i]
-                    meas[b, 10 + i] = meas[b, 10 + i] + sw * z[9 + i]
+                    meas[b, i] = meas[b, i] + sp_ * noise_z[b, j, i]
+                    meas[b, 3 + i] = meas[b, 3 + i] + sv * noise_z[b, j, 3 + i]
+                    meas[b, 10 + i] = meas[b, 10 + i] + sw * noise_z[b, j, 9 + i]
                 r, p, y = quat_to_euler(meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9])
-                meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9] = euler_to_quat(r + sa * z[6], p + sa * z[7], y + sa * z[8])
+                meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9] = euler_to_quat(r + sa * noise_z[b, j, 6], p + sa * noise_z[b, j, 7], y + sa * noise_z[b, j, 8])
             eta[b, 0], eta[b, 1], eta[b, 2] = quat_to_euler(meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9])
         # 2. position loop
         if k % every == 0:
@@ -149,9 +146,9 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                         ref_p[b, i], ref_v[b, i], ref_a[b, i] = cur_ref[i], cur_ref[3 + i], cur_ref[6 + i]
                 if gov_on:
                     _governor_step(dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, gov_offset, gov_started, gov_clipped, gov_gains, gp, gv, ga)
-                    u, pos_surface = _position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], gp, gv, ga, pf, p_state, p_frozen, ta_gains)
+                    u, pos_surface = position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], gp, gv, ga, pf, p_state, p_frozen, ta_gains)
                 else:
-                    u, pos_surface = _position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, pf, p_state, p_frozen, ta_gains)
+                    u, pos_surface = position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, pf, p_state, p_frozen, ta_gains)
                 yaw = cur_ref[9]
                 for b in range(nb):
                     ux, uy, uz = u[b, 0], u[b, 1], u[b, 2]
@@ -217,27 +214,27 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                 a_frozen[b] = saturated[b]
         # 4. the recorder's fields
         for b in range(nb):
-            _put(rec_state, k, b, state[b], 0)
-            _put(rec_sp, k, b, setpoint[b], 0)
-            _put(rec_filt, k, b, ed[b], 0)
-            _put(rec_torque, k, b, tau[b], 0)
-            _put(rec_cmd, k, b, cmd[b], 0)
+            _put(rec_state, k, b, state, 0)
+            _put(rec_sp, k, b, setpoint, 0)
+            _put(rec_filt, k, b, ed, 0)
+            _put(rec_torque, k, b, tau, 0)
+            _put(rec_cmd, k, b, cmd, 0)
             rec_sat[k, b] = 1.0 if saturated[b] else 0.0
             if attitude_only:
-                _put(rec_force, k, b, zero3, 0)
+                _put_head(rec_force, k, b, zero3, 3)
             else:
-                _put(rec_force, k, b, force[b], 0)
+                _put(rec_force, k, b, force, 0)
                 if rec_ref_on:
-                    _put(rec_ref, k, b, cur_ref[0:6], 0)
+                    _put_head(rec_ref, k, b, cur_ref, 6)
             if rec_asurf_on:
-                _put(rec_asurf, k, b, att_surface[b], 0)
+                _put(rec_asurf, k, b, att_surface, 0)
             if rec_psurf_on:
-                _put(rec_psurf, k, b, pos_surface[b], 0)
+                _put(rec_psurf, k, b, pos_surface, 0)
             if rec_dhat_on:
-                _put(rec_dhat, k, b, p_state[b], 0)
+                _put(rec_dhat, k, b, p_state, 0)
             if rec_gains_on:
-                _put(rec_gains, k, b, a_k1[b], 0)
-                _put(rec_gains, k, b, a_k2[b], 3)
+                _put(rec_gains, k, b, a_k1, 0)
+                _put(rec_gains, k, b, a_k2, 3)
         # 5. the plant over the tick, then the health check
         for b in range(nb):
             if model == 1:  # the ideal-attitude point mass holds the setpoint
@@ -296,6 +293,6 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
 
 #: every module whose kernels are compiled into the loop: an edit in one recompiles it
 cache_depends_on(
-    (_position_law, _plant, _put, _end, fly_block),
-    (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, ta_smrc, dynamics, rotation, section_models),
+    (_plant, _put, _put_head, _end, fly_block),
+    (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, position_kernel, ta_smrc, dynamics, rotation, section_models),
 )
