@@ -135,3 +135,24 @@ def test_supported_is_the_rule_for_the_compiled_path():
     assert supported([sc], cfg) is None
     cfg.position["controller"] = "lqr"  # a law without a kernel in the loop: the Python loop flies it
     assert "lqr" in supported([sc], cfg)
+
+
+@pytest.mark.parametrize("batch, ticks", [(5, 300), (1, 300)])
+def test_derived_errors_are_numpys_to_the_bit_and_in_its_layouts(batch, ticks):
+    """derive_series' compiled pass (Euler angles, attitude and position errors of a recorder's views) gives numpy's bits and memory layouts."""
+    from hexrotor_control.runner.run import _errors
+    from hexrotor_sim.plant.rotation import quat_to_euler_batch
+
+    rng = np.random.default_rng(4)
+    big = {"state": rng.normal(size=(ticks, batch, 13)), "ref": rng.normal(size=(ticks, batch, 6)), "setpoint": 10.0 * rng.normal(size=(ticks, batch, 4))}
+    big["state"][:, :, 6:10] /= np.linalg.norm(big["state"][:, :, 6:10], axis=-1, keepdims=True)
+    big["setpoint"][:3, :, 0], big["setpoint"][3:6, :, 1], big["setpoint"][6:9, :, 2] = np.pi, -np.pi, 1e300  # wrap at the edges, huge
+    big["setpoint"][9, 0, 0], big["setpoint"][10, 0, 1], big["state"][11, 0, 2], big["ref"][12, 0, 0] = np.nan, np.inf, np.nan, -np.inf
+    state, ref, setpoint = (big[k].swapaxes(0, 1) for k in ("state", "ref", "setpoint"))  # as Recorder.derived hands them over
+    with np.errstate(all="ignore"):
+        euler = quat_to_euler_batch(np.ascontiguousarray(state[..., 6:10]).reshape(-1, 4)).reshape(batch, ticks, 3)
+        expected = (euler, (euler - setpoint[..., :3] + np.pi) % (2 * np.pi) - np.pi, state[..., 0:3] - ref[..., :3])
+        got = _errors(state, ref, setpoint)
+    for name, a, b in zip(("euler", "att_error", "pos_error"), expected, got):
+        assert a.strides == b.strides, name  # the same layout: reductions over time add in the same order
+        np.testing.assert_array_equal(a.view(np.int64), b.view(np.int64), err_msg=name)

@@ -33,6 +33,8 @@ from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoin
 from hexrotor_control.laws.types import AttitudeSetpoint
 from hexrotor_control.runner.compiled import fly, supported
 from hexrotor_sim import metrics as mt
+from hexrotor_sim._jit import cache_depends_on, njit
+from hexrotor_sim.plant import rotation
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler, quat_to_euler_batch
 from hexrotor_sim.plant.vehicle import SimulatedVehicle, nominal_airframe
 from hexrotor_sim.scenarios.schema import Scenario, ScenarioError
@@ -298,8 +300,12 @@ def derive_series(rows: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """
     state, ref, setpoint = rows["state"], rows["ref"], rows["setpoint"]
     q = state[..., 6:10]
-    euler = quat_to_euler_batch(np.ascontiguousarray(q).reshape(-1, 4)).reshape(*q.shape[:-1], 3)
     sp = setpoint[..., :3]
+    if all(x.ndim == 3 and x.strides[0] <= x.strides[1] for x in (state, ref, setpoint)):  # a recorder's (B, ticks, ...) views
+        euler, att_error, pos_error = _errors(state, ref, setpoint)
+    else:
+        euler = quat_to_euler_batch(np.ascontiguousarray(q).reshape(-1, 4)).reshape(*q.shape[:-1], 3)
+        att_error, pos_error = (euler - sp + np.pi) % (2 * np.pi) - np.pi, state[..., 0:3] - ref[..., :3]
     d = {
         "position": state[..., 0:3],
         "velocity": state[..., 3:6],
@@ -308,12 +314,12 @@ def derive_series(rows: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         "angular_velocity": state[..., 10:13],
         "ref_position": ref[..., :3],
         "ref_velocity": ref[..., 3:],
-        "pos_error": state[..., 0:3] - ref[..., :3],
+        "pos_error": pos_error,
         "force": rows["force"],
         "setpoint": sp,
         "thrust": setpoint[..., 3],
         "setpoint_filtered": rows["filtered"],
-        "att_error": (euler - sp + np.pi) % (2 * np.pi) - np.pi,
+        "att_error": att_error,
         "torque": rows["torque"],
         "rotor_cmd": rows["rotor_cmd"],
         "rotor_saturated": rows["saturated"],
@@ -324,6 +330,34 @@ def derive_series(rows: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     if "gains" in rows:
         d["k1"], d["k2"] = rows["gains"][..., :3], rows["gains"][..., 3:]
     return d
+
+
+def _errors(state: np.ndarray, ref: np.ndarray, setpoint: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`derive_series`'s Euler angles, attitude and position errors of a recorder's (B, ticks, ...) views, in one compiled pass.
+
+    The same arithmetic as the numpy expressions (``quat_to_euler``, ``(euler - sp + pi) % 2 pi - pi``,
+    ``p - p_ref``) into arrays of the layouts numpy gives them (Euler angles and attitude errors
+    (B, ticks, 3), position errors tick-major as its inputs), so what reduces them reduces in the same order.
+    """
+    nb, nt = state.shape[0], state.shape[1]
+    euler, att = np.empty((nb, nt, 3)), np.empty((nb, nt, 3))
+    pos = np.empty((nb, nt, 3)) if nb == 1 else np.empty((nt, nb, 3)).swapaxes(0, 1)  # numpy's layouts of p - p_ref
+    _errors_into(state, ref, setpoint, 2 * np.pi, euler, att, pos)
+    return euler, att, pos
+
+
+@njit
+def _errors_into(state, ref, setpoint, two_pi, euler, att, pos):  # noqa: ANN001, ANN202
+    for k in range(state.shape[1]):  # tick-major: the order of the recorder's memory
+        for b in range(state.shape[0]):
+            r, p, y = quat_to_euler(state[b, k, 6], state[b, k, 7], state[b, k, 8], state[b, k, 9])
+            euler[b, k, 0], euler[b, k, 1], euler[b, k, 2] = r, p, y
+            for i in range(3):
+                att[b, k, i] = (euler[b, k, i] - setpoint[b, k, i] + math.pi) % two_pi - math.pi
+                pos[b, k, i] = state[b, k, i] - ref[b, k, i]
+
+
+cache_depends_on((_errors_into,), (rotation,))
 
 
 SUMMARY = [
