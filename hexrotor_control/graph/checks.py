@@ -270,5 +270,9 @@ class Link:
 
     def age(self, now_ns: int) -> float:
         """Seconds since the newest visible sample was stamped (inf before the first)."""
-        cur = self.latest(now_ns)
-        return math.inf if cur is None else (now_ns - cur[0]) / NS_PER_S
+        return sample_age(self.latest(now_ns), now_ns)
+
+
+def sample_age(sample: tuple[int, Any] | None, now_ns: int) -> float:
+    """Seconds from the stamp of ``sample`` (``(stamp_ns, payload)`` as :meth:`Link.latest` gives it) to ``now_ns`` (inf for None)."""
+    return math.inf if sample is None else (now_ns - sample[0]) / NS_PER_S

@@ -9,7 +9,7 @@ controllers' internal state advances exactly once per tick.
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 
 
 class TickCache:
@@ -18,7 +18,7 @@ class TickCache:
     def __init__(self, period_ns: int) -> None:
         self.period_ns = period_ns
         self.last_ns: int | None = None
-        self._replay: Callable[[], None] | None = None
+        self._replay: list[tuple[object, object]] = []  # the last answer's (publisher, message) pairs
 
     def on_grid(self, ns: int) -> bool:
         """True when ``ns`` is a tick of this loop."""
@@ -27,8 +27,9 @@ class TickCache:
     def answered(self, ns: int) -> bool:
         """True (and the cached answer is re-published) when ``ns`` was answered already."""
         if self.last_ns is not None and ns <= self.last_ns:
-            if ns == self.last_ns and self._replay is not None:
-                self._replay()
+            if ns == self.last_ns:
+                for pub, msg in self._replay:
+                    pub.publish(msg)
             return True
         return False
 
@@ -50,13 +51,8 @@ class TickCache:
         for pub, msg in messages:
             pub.publish(msg)
             batch.append((pub, msg))
-
-        def publish() -> None:
-            for pub, msg in batch:
-                pub.publish(msg)
-
         self.last_ns = ns
-        self._replay = publish
+        self._replay = batch
 
 
 class InputWait:

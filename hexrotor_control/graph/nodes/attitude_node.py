@@ -30,7 +30,7 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from sensor_msgs.msg import JointState
 
-from hexrotor_control.graph.checks import Link, attitude_setpoint_problem, safe_rotor_command, thrust_problem
+from hexrotor_control.graph.checks import Link, attitude_setpoint_problem, safe_rotor_command, sample_age, thrust_problem
 from hexrotor_control.graph.lockstep import InputWait, TickCache
 from hexrotor_control.graph.messages import NS_PER_S, motor_bytes, vector_bytes
 from hexrotor_control.graph.node import ControllerNode
@@ -153,12 +153,13 @@ class AttitudeNode(ControllerNode):
     def _compute(self, ns: int) -> None:
         odo = self.odom_link.latest(ns)
         sp = self.sp_link.latest(ns)
+        odo_age, sp_age = sample_age(odo, ns), sample_age(sp, ns)  # (the links' ages, from the samples in hand)
         if sp is not None:
             self.failsafe.last_good = sp[1]
         before = self.failsafe.mode
-        mode = self.failsafe.update(ns, self.odom_link.age(ns), self.sp_link.age(ns))
+        mode = self.failsafe.update(ns, odo_age, sp_age)
         if mode != before:
-            self.log_mode(before, mode, ns, {"odometry": self.odom_link.age(ns), "setpoint": self.sp_link.age(ns)})
+            self.log_mode(before, mode, ns, {"odometry": odo_age, "setpoint": sp_age})
             self.applied_ns = None
         if mode == "odometry_lost":
             eta = np.zeros(3) if odo is None else attitude_value_arrays(odo[1])[0]

@@ -29,7 +29,7 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import QuaternionStamped, Vector3Stamped
 from trajectory_msgs.msg import MultiDOFJointTrajectory
 
-from hexrotor_control.graph.checks import Link, trajectory_problem
+from hexrotor_control.graph.checks import Link, sample_age, trajectory_problem
 from hexrotor_control.graph.lockstep import InputWait, TickCache
 from hexrotor_control.graph.messages import NS_PER_S, setpoint_bytes, vector_bytes
 from hexrotor_control.graph.node import ControllerNode
@@ -135,13 +135,14 @@ class PositionNode(ControllerNode):
     def _compute(self, ns: int) -> None:
         odo = self.odom_link.latest(ns)
         ref = self.ref_link.latest(ns)
+        odo_age, ref_age = sample_age(odo, ns), sample_age(ref, ns)  # (the links' ages, from the samples in hand)
         p = v = None
         if odo is not None:  # converted here, at the position rate, not for every odometry sample
             p, v, _, _ = odometry_value_arrays(odo[1])
         before = self.failsafe.mode
-        mode = self.failsafe.update(ns, self.odom_link.age(ns), self.ref_link.age(ns), p)
+        mode = self.failsafe.update(ns, odo_age, ref_age, p)
         if mode != before:
-            self.log_mode(before, mode, ns, {"odometry": self.odom_link.age(ns), "reference": self.ref_link.age(ns)})
+            self.log_mode(before, mode, ns, {"odometry": odo_age, "reference": ref_age})
         if mode == "odometry_lost":
             sp = self.failsafe.level()
             self.loop.force = np.zeros(3)
