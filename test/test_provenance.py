@@ -142,17 +142,3 @@ def test_bringup_takes_a_bag_as_scenario_with_its_parameters(tmp_path):
     assert spec.overrides("position_node")["scenario"] == str(Path(scenario).resolve())  # not the recorded path
     assert "scenario" not in yaml.safe_load(Path(params).read_text())["/**/position_node"]["ros__parameters"]
     assert "the parameters of b" in spec.preset_label
-
-
-def test_provenance_is_found_once_a_process_and_takes_each_command_line():
-    """A recorder started ahead of need finds its provenance before its arguments come (RecorderNode.prepare_ahead); the command line is the bag's own."""
-    from hexrotor_control.graph import provenance as prov
-    from hexrotor_control.graph.nodes.recorder_node import RecorderNode
-
-    prov.process_provenance.cache_clear()
-    RecorderNode.prepare_ahead()
-    assert prov.process_provenance.cache_info().currsize == 1
-    a, b = prov.provenance("hexrotor-bringup --scenario helix"), prov.provenance(["hexrotor-bringup", "--scenario", "my file.yaml"])
-    assert a["command_line"] == "hexrotor-bringup --scenario helix" and b["command_line"] == "hexrotor-bringup --scenario 'my file.yaml'"
-    assert list(a)[:3] == ["hexrotor_version", "git_commit", "command_line"] and {**a, "command_line": ""} == {**b, "command_line": ""}
-    assert a["numpy_version"] == prov.version_of("numpy") and a["python"] == prov.machine()["python"]

@@ -73,8 +73,7 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
 
     Started with the single argument :data:`ARGS_ON_STDIN`, the process (its imports done)
     waits for its arguments as a JSON list on stdin: ``hexrotor-bringup --single-process``
-    starts the recorder so at its own start, while it imports and builds the graph. A node
-    class's ``prepare_ahead()``, if it has one, runs before that wait.
+    starts the recorder so at its own start, while it imports and builds the graph.
 
     A node class with ``drains_on_stop`` (the recorder) takes SIGINT and SIGTERM itself instead
     of through rclpy's shutdown: its ``request_stop()`` is called (a second signal: again), and
@@ -88,7 +87,6 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
     previous_term = _stop_signals_to(built) if drains else None
     if args[1:] == [ARGS_ON_STDIN]:  # started ahead of need, its imports done: the arguments come when the graph is ready for it
         try:
-            getattr(factory, "prepare_ahead", lambda: None)()  # what the node can find before it knows its arguments
             line = sys.stdin.readline()
         except KeyboardInterrupt:
             line = ""

@@ -108,17 +108,7 @@ def provenance(command_line: list[str] | str | None = None) -> dict[str, str]:
     if command_line is None:
         command_line = sys.argv
     cmd = command_line if isinstance(command_line, str) else shlex.join(command_line)
-    fixed = process_provenance()
-    return {"hexrotor_version": fixed["hexrotor_version"], "git_commit": fixed["git_commit"], "command_line": cmd, **fixed}
-
-
-@functools.lru_cache(maxsize=1)
-def process_provenance() -> dict[str, str]:
-    """What :func:`provenance` says besides the command line, found once per process (the distributions scan, two git calls: 0.1-0.4 s).
-
-    A recorder started ahead of need (``run_node``'s ``ARGS_ON_STDIN``) finds it while it waits for its arguments.
-    """
-    out = {"hexrotor_version": version_of("hexrotor_control"), "git_commit": git_commit()}
+    out = {"hexrotor_version": version_of("hexrotor_control"), "git_commit": git_commit(), "command_line": cmd}
     out.update({f"{lib}_version": version_of(lib) for lib in LIBRARIES})
     out.update(machine())
     return out

@@ -156,11 +156,6 @@ class RecorderNode(GraphNode):
 
     drains_on_stop = True  # run_node hands SIGINT/SIGTERM to request_stop()
 
-    @staticmethod
-    def prepare_ahead() -> None:
-        """Started ahead of need (``run_node``): find the bag's provenance while the bringup builds the graph."""
-        provenance.process_provenance()
-
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
         super().__init__("recorder_node", **kwargs)
         p = declare(self, PARAMS)
