@@ -324,7 +324,7 @@ def test_a_stop_with_the_published_counts_finishes_the_bag_once_it_holds_them(ro
     node = RecorderNode(context=ros_context, cli_args=args)
     try:
         node.recorded.update({"/odometry": 3, "/tf": 3})
-        node._last_message = time.monotonic() + 3600  # never a quiet spell here: only the counts can end the drain
+        node._last_message = time.monotonic() - 60  # a long quiet spell (a starved recorder): only the counts end the drain
         counts.write_text(json.dumps({"/odometry": 4, "/rosout": 7}))  # /rosout is not recorded: not waited for
         node.request_stop()
         assert node.exit_code is None  # one odometry message still on its way

@@ -30,7 +30,7 @@ if TYPE_CHECKING:
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
-#: How long a stopped recorder may take before it is killed: it drains for up to ``recorder_node.DRAIN_CAP`` (3 s), then finishes the bag
+#: How long a stopped recorder may take before it is killed: it drains up to ``recorder_node.DRAIN_CAP_COUNTED`` (10 s), then finishes the bag
 RECORDER_STOP_GRACE = 15.0
 FOXGLOVE = "foxglove_node"
 #: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).

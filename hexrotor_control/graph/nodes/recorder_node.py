@@ -15,8 +15,9 @@
   and machine; then every other node's parameters, asked over its parameter services once
   it is discovered (``ready`` waits up to ``parameters_wait`` s for those answers);
 * on SIGINT or SIGTERM it first takes what is still on its way to it (until it holds the
-  counts of ``stop_counts_file`` when the stopper wrote one, else until ``DRAIN_QUIET`` s pass
-  without a message; at most ``DRAIN_CAP`` s; a second signal: at once), then finishes the
+  counts of ``stop_counts_file`` when the stopper wrote one, at most ``DRAIN_CAP_COUNTED`` s;
+  else until ``DRAIN_QUIET`` s pass without a message, at most ``DRAIN_CAP`` s; a second
+  signal: at once), then finishes the
   bag (summary, indexes, ``metadata.yaml``) and only then writes its ``stats_file``, so that
   file's appearance says the bag can be read: the bringup stops it first, while every writer
   is still up, so a recorder that fell behind (a loaded machine) still holds every message
@@ -81,6 +82,8 @@ TF_TYPE = "tf2_msgs/msg/TFMessage"
 DRAIN_QUIET = 0.25
 #: ... or this long after the request, whatever still comes (a graph that keeps flying)
 DRAIN_CAP = 3.0
+#: With the stopper's counts (``stop_counts_file``) no quiet spell ends the drain, only the counts or this (s)
+DRAIN_CAP_COUNTED = 10.0
 
 
 def _policy(p) -> str:  # noqa: ANN001
@@ -279,9 +282,9 @@ class RecorderNode(GraphNode):
         return {t: int(n) for t, n in counts.items() if self.include.search(t) and not (self.exclude and self.exclude.search(t))}
 
     def _drained(self) -> bool:
-        if self._expected is not None and all(self.recorded.get(t, 0) >= n for t, n in self._expected.items()):
-            return True  # everything published is in the bag
         now = time.monotonic()
+        if self._expected is not None:  # everything published is in the bag, whatever the gaps between messages (a starved process)
+            return all(self.recorded.get(t, 0) >= n for t, n in self._expected.items()) or now - self._stop_requested >= DRAIN_CAP_COUNTED
         return now - self._last_message >= DRAIN_QUIET or now - self._stop_requested >= DRAIN_CAP
 
     # ------------------------------------------------------------ discovery
