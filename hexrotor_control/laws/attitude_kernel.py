@@ -63,29 +63,55 @@ def attitude_law_arrays(law: object, n: int) -> tuple:
     return (ATTITUDE_CODES[law.name], af, _v3(law.inertia), k1, k2, integral, noise, frozen, tuple(float(x) for x in gains))
 
 
+#: :func:`attitude_tick`'s constants, packed by :func:`attitude_constants` (offsets into one float array)
+_DT, _FILT_ON, _FILT_FF, _CODE, _STOP, _W2_MIN, _W2_MAX, _W2_UNIT = range(8)
+_COEF, _AF, _INERTIA, _GA_GAINS, _MIX_M, _N_CONSTANTS = 8, 18, 28, 31, 47, 71
+
+
+def attitude_constants(dt: float, filt: object, law_arrays: tuple, mixer: object, stop: bool) -> np.ndarray:
+    """What :func:`attitude_tick` takes that does not change between periods, as one float array.
+
+    The period ``dt``, the command filter's switch, coefficients and acceleration feed-forward
+    (``filt``: a :class:`~hexrotor_control.laws.command_filter.CommandFilter`), the law's code,
+    parameters, inertia and gains (``law_arrays``: :func:`attitude_law_arrays`), the mixer's
+    matrix and squared-speed bounds (``mixer``: a :class:`~hexrotor_control.laws.mixer.Mixer`;
+    its efficiencies and pseudo-inverse change with a rotor fault and are passed per call), and
+    ``stop`` (a single vehicle: nothing mixed after a torque that is not finite). One array
+    instead of thirteen arguments: numba's unpacking of each argument costs more than the
+    period's arithmetic. The same float64 values, so the results are the same bits.
+    """
+    code, af, inertia, _, _, _, _, _, gains = law_arrays
+    c = np.zeros(_N_CONSTANTS)
+    c[_DT], c[_FILT_ON], c[_FILT_FF], c[_CODE], c[_STOP] = dt, float(filt.enabled), float(filt.acceleration_feedforward), code, float(stop)
+    c[_W2_MIN], c[_W2_MAX], c[_W2_UNIT] = mixer.w2_min, mixer.w2_max, mixer.w2_unit
+    c[_COEF:_AF], c[_AF:_INERTIA], c[_INERTIA:_GA_GAINS], c[_GA_GAINS:_MIX_M] = filt._coef, af, inertia, gains
+    c[_MIX_M:] = np.asarray(mixer.m, dtype=float).reshape(24)  # the 4x6 allocation matrix, row-major
+    return c
+
+
 @njit
-def attitude_tick(  # noqa: ANN201, PLR0913
-    dt, r, rd, thrust, eta, w,
-    filt_on, filt_x, filt_v, filt_coef, filt_ff,
-    code, af, inertia, k1, k2, integral, noise, frozen, ga_gains,
-    mix_m, mix_eff, mix_pinv, w2_min, w2_max, w2_unit,
-    stop, rows, cmd, saturated,
-):  # fmt: skip
+def attitude_tick(c, r, rd, thrust, eta, w, filt_x, filt_v, k1, k2, integral, noise, frozen, mix_eff, mix_pinv, out):  # noqa: ANN001, ANN201
     """One attitude period of a batch (arrays with a leading batch axis B); False when ``stop`` and a torque is not finite.
 
-    The command filter (``filt_on``; state ``filt_x``, ``filt_v`` started) on the held setpoint
-    angles ``r`` with the fed-forward rate ``rd``, its acceleration times ``filt_ff``; the law
-    ``code`` (:func:`attitude_law`); then, unless ``stop`` and a vehicle's torque is not finite
-    (nothing is mixed then: a single vehicle's loop raises), the mixer for ``thrust`` (B,):
-    the pseudo-inverse allocation, the bounded solver where it does not fit, the rotor speeds
-    into ``cmd`` (B, 6), ``saturated`` (B,), and saturation frozen into the law's adaptation
-    (but for SMC, which has none). ``rows`` (5, B, 3) receives the filter's value, rate and
-    acceleration, the torque and the law's surface.
+    ``c``: the constants (:func:`attitude_constants`). The command filter (on in ``c``; state
+    ``filt_x``, ``filt_v`` started) on the held setpoint angles ``r`` with the fed-forward rate
+    ``rd``, its acceleration times the feed-forward fraction; the law (:func:`attitude_law`,
+    its state ``k1`` ... ``frozen``); then, unless ``stop`` and a vehicle's torque is not
+    finite (nothing is mixed then: a single vehicle's loop raises), the mixer for ``thrust``
+    (B,) with the efficiencies ``mix_eff`` (B or 1, 6) and pseudo-inverse ``mix_pinv``: the
+    pseudo-inverse allocation, the bounded solver where it does not fit, and saturation frozen
+    into the law's adaptation (but for SMC, which has none). ``out`` (22 B,) receives the
+    filter's value, rate and acceleration, the torque and the law's surface as (5, B, 3), then
+    the rotor speeds as (B, 6), then saturated (1.0) or not (0.0) per vehicle.
     """
     nb = r.shape[0]
+    rows = out[0 : 15 * nb].reshape((5, nb, 3))
+    cmd = out[15 * nb : 21 * nb].reshape((nb, 6))
+    code = int(c[_CODE])
     ed, edd, eddd = rows[0], rows[1], rows[2]
-    if filt_on:
-        _filter_step(r, rd, filt_x, filt_v, filt_coef, ed, edd, eddd)
+    if c[_FILT_ON] != 0.0:
+        _filter_step(r, rd, filt_x, filt_v, c[_COEF:_AF], ed, edd, eddd)
+        filt_ff = c[_FILT_FF]
         if filt_ff != 1.0:
             for b in range(nb):
                 for i in range(3):
@@ -94,22 +120,26 @@ def attitude_tick(  # noqa: ANN201, PLR0913
         for b in range(nb):
             for i in range(3):
                 ed[b, i], edd[b, i], eddd[b, i] = r[b, i], 0.0, 0.0
-    tau, surface = attitude_law(code, dt, eta, w, ed, edd, eddd, af, inertia, k1, k2, integral, noise, frozen, ga_gains)
+    g = c[_GA_GAINS:_MIX_M]
+    ga_gains = (g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8], g[9], g[10], g[11], g[12], g[13], g[14], g[15])
+    tau, surface = attitude_law(code, c[_DT], eta, w, ed, edd, eddd, c[_AF:_INERTIA], c[_INERTIA:_GA_GAINS], k1, k2, integral, noise, frozen, ga_gains)
     finite = True
     for b in range(nb):
         for i in range(3):
             rows[3, b, i], rows[4, b, i] = tau[b, i], surface[b, i]
             if not math.isfinite(tau[b, i]):
                 finite = False
-    if stop and not finite:
+    if c[_STOP] != 0.0 and not finite:
         return False
+    w2_min, w2_max = c[_W2_MIN], c[_W2_MAX]
+    mix_m = c[_MIX_M:_N_CONSTANTS].reshape((4, 6))
     w2 = np.empty((nb, 6))
     flagged = _allocate(mix_pinv, thrust, tau, w2_min, w2_max, w2)
-    sat = _bounded_rows(mix_m, mix_eff, mix_pinv, thrust, tau, flagged, w2_min, w2_max, w2_unit, w2)
+    sat = _bounded_rows(mix_m, mix_eff, mix_pinv, thrust, tau, flagged, w2_min, w2_max, c[_W2_UNIT], w2)
     for b in range(nb):
         for i in range(6):
             cmd[b, i] = math.sqrt(w2[b, i])
-        saturated[b] = sat[b]
+        out[21 * nb + b] = 1.0 if sat[b] else 0.0
         if code != 1:
             frozen[b] = sat[b]
     return True

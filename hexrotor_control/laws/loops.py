@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from hexrotor_control.laws.attitude_calculation import AttitudeCalculation
-from hexrotor_control.laws.attitude_kernel import attitude_law_arrays, attitude_tick
+from hexrotor_control.laws.attitude_kernel import attitude_constants, attitude_law_arrays, attitude_tick
 from hexrotor_control.laws.baselines import PidAttitude, PidPosition, SmcAttitude, SmcPosition
 from hexrotor_control.laws.command_filter import CommandFilter
 from hexrotor_control.laws.failsafe import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
@@ -27,7 +27,7 @@ from hexrotor_control.laws.ga_stsmc import GaStsmc
 from hexrotor_control.laws.governor import ReferenceGovernor
 from hexrotor_control.laws.mixer import Mixer
 from hexrotor_control.laws.params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
-from hexrotor_control.laws.position_kernel import position_law_arrays, position_tick
+from hexrotor_control.laws.position_kernel import position_constants, position_law_arrays, position_tick
 from hexrotor_control.laws.ta_smrc import TaSmrc
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.plant.airframe import Airframe
@@ -176,10 +176,10 @@ class PositionLoop:
         self.force = np.zeros(3 if batch is None else (batch, 3))
         self.bad = np.zeros(batch or 1, dtype=bool)
         # the law's and the governor's parameters and state as position_tick takes them (views: updated in place)
-        self._law_args = position_law_arrays(self.law, batch or 1)
-        g, c = self.governor, self.calc
-        self._governor_args = (bool(g.enabled), g.offset, g._started, g._clipped, g._gains)
-        self._limits = np.array([c.mass, c.tan_tilt, c.thrust_min, c.thrust_max, float(c.enabled)])
+        law_args = position_law_arrays(self.law, batch or 1)
+        g = self.governor
+        self._state = (g.offset, g._started, g._clipped, *law_args[2:4])
+        self._constants = position_constants(self.dt, g, law_args, self.calc, batch is None)
         self._surface = hasattr(self.law, "sliding_surface")
 
     def step(self, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> AttitudeSetpoint:
@@ -192,11 +192,10 @@ class PositionLoop:
         """
         single = self.batch is None
         n = 1 if single else self.batch
-        rows = np.empty((5, n, 3))  # governed position, velocity, acceleration; force; surface
-        out = np.empty((n, 8))
+        buf = np.empty(23 * n)  # governed position, velocity, acceleration; force; surface (5, n, 3); setpoints (n, 8)
         p, v, rp, rv, ra = (_rows3(x, n) for x in (position, velocity, ref.position, ref.velocity, ref.acceleration))
-        yaw = float(ref.yaw)
-        ok = position_tick(self.dt, p, v, rp, rv, ra, yaw, *self._governor_args, *self._law_args, self._limits, single, rows, out)
+        ok = position_tick(self._constants, p, v, rp, rv, ra, float(ref.yaw), *self._state, buf)
+        rows, out = buf[: 15 * n].reshape(5, n, 3), buf[15 * n :].reshape(n, 8)
         u, s = (rows[3, 0], rows[4, 0]) if single else (rows[3], rows[4])
         if self._surface:
             self.law.sliding_surface = s
@@ -236,10 +235,12 @@ class AttitudeLoop:
         self.torque = np.zeros(shape)
         self.filtered = (np.zeros(shape), np.zeros(shape), np.zeros(shape))
         self.bad = np.zeros(batch or 1, dtype=bool)
-        # the law's parameters and state as attitude_tick takes them (views of the law's arrays: updated in place)
-        self._law_args = attitude_law_arrays(self.law, batch or 1)
+        # the law's state as attitude_tick takes it (views of the law's arrays: updated in place), its constants in one array
+        law_args = attitude_law_arrays(self.law, batch or 1)
+        self._law_state = law_args[3:8]
+        self._constants = attitude_constants(self.dt, self.filter, law_args, self.mixer, batch is None)
+        self._efficiency: tuple[np.ndarray, np.ndarray] | None = None  # the mixer's efficiencies and their (-1, 6) view
         self._surface = hasattr(self.law, "sliding_surface")
-        self._mix_m = np.ascontiguousarray(self.mixer.m, dtype=float)
 
     def set_setpoint(self, sp: AttitudeSetpoint) -> None:
         """Latest setpoint from the position loop (held until the next)."""
@@ -258,22 +259,18 @@ class AttitudeLoop:
         """
         single = self.batch is None
         n = 1 if single else self.batch
-        f, m = self.filter, self.mixer
-        rows = np.empty((5, n, 3))  # filter value, rate, acceleration, torque, surface
-        cmd = np.empty((n, 6))
-        saturated = np.empty(n, dtype=bool)
+        m = self.mixer
+        out = np.empty(22 * n)  # filter value, rate, acceleration, torque, surface (5, n, 3); rotor speeds (n, 6); saturated (n,)
         if self._filter_rows is None:
-            self._filter_rows = f.rows(self._angles)
+            self._filter_rows = self.filter.rows(self._angles)
         r, rd, x, v = self._filter_rows
+        eff = self._efficiency
+        if eff is None or eff[0] is not m.efficiency:  # a rotor fault gives the mixer new efficiencies
+            eff = self._efficiency = (m.efficiency, m.efficiency.reshape(-1, 6))
         eta = np.ascontiguousarray(eta, dtype=float).reshape(-1, 3)
         omega = np.ascontiguousarray(omega, dtype=float).reshape(-1, 3)
-        ok = attitude_tick(
-            self.dt, r, rd, self._thrust, eta, omega,
-            f.enabled, x, v, f._coef, float(f.acceleration_feedforward),
-            *self._law_args,
-            self._mix_m, m.efficiency.reshape(-1, 6), m._pinv, m.w2_min, m.w2_max, m.w2_unit,
-            single, rows, cmd, saturated,
-        )  # fmt: skip
+        ok = attitude_tick(self._constants, r, rd, self._thrust, eta, omega, x, v, *self._law_state, eff[1], m._pinv, out)
+        rows = out[: 15 * n].reshape(5, n, 3)
         ed, edd, eddd, tau, s = rows[:, 0] if single else rows
         self.filtered = (ed, edd, eddd)
         if self._surface:
@@ -283,8 +280,11 @@ class AttitudeLoop:
         if not single:
             self.bad = ~np.isfinite(tau).all(axis=1)
         self.torque = tau
-        m.saturated = bool(saturated[0]) if single else saturated
-        return cmd[0] if single else cmd
+        if single:
+            m.saturated = bool(out[21] > 0.5)
+            return out[15:21]
+        m.saturated = out[21 * n :] > 0.5
+        return out[15 * n : 21 * n].reshape(n, 6)
 
 
 def warm_up(kind: type[PositionLoop] | type[AttitudeLoop], config: LoopConfig, airframe: Airframe) -> None:

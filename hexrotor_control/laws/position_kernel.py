@@ -58,41 +58,67 @@ def position_law_arrays(law: object, n: int) -> tuple:
     return (POSITION_CODES[law.name], pf, state, frozen, tuple(float(x) for x in gains))
 
 
+#: :func:`position_tick`'s constants, packed by :func:`position_constants` (offsets into one float array)
+_DT, _GOV_ON, _CODE, _STOP = range(4)
+_GOV_GAINS, _PF, _TA_GAINS, _CALC, _N_CONSTANTS = 4, 10, 21, 28, 33
+
+
+def position_constants(dt: float, governor: object, law_arrays: tuple, calc: object, stop: bool) -> np.ndarray:
+    """What :func:`position_tick` takes that does not change between periods, as one float array.
+
+    The period ``dt``, the reference governor's switch and gains (``governor``: a
+    :class:`~hexrotor_control.laws.governor.ReferenceGovernor`), the law's code, parameters and
+    gains (``law_arrays``: :func:`position_law_arrays`), the attitude calculation's limits
+    (``calc``: an :class:`~hexrotor_control.laws.attitude_calculation.AttitudeCalculation`) and
+    ``stop`` (a single vehicle: no attitude calculation after a force that is not finite), as
+    :func:`~hexrotor_control.laws.attitude_kernel.attitude_constants` packs the attitude loop's:
+    the same float64 values, so the results are the same bits.
+    """
+    code, pf, _, _, gains = law_arrays
+    c = np.zeros(_N_CONSTANTS)
+    c[_DT], c[_GOV_ON], c[_CODE], c[_STOP] = dt, float(governor.enabled), code, float(stop)
+    c[_GOV_GAINS:_PF], c[_PF:_TA_GAINS], c[_TA_GAINS:_CALC] = governor._gains, pf, gains
+    c[_CALC:] = calc.mass, calc.tan_tilt, calc.thrust_min, calc.thrust_max, float(calc.enabled)
+    return c
+
+
 @njit
-def position_tick(  # noqa: ANN201, PLR0913
-    dt, p, v, rp, rv, ra, yaw,
-    gov_on, gov_offset, gov_started, gov_clipped, gov_gains,
-    code, pf, state, frozen, ta_gains,
-    calc, stop, rows, sp,
-):  # fmt: skip
+def position_tick(c, p, v, rp, rv, ra, yaw, gov_offset, gov_started, gov_clipped, state, frozen, out):  # noqa: ANN001, ANN201
     """One position period of a batch (arrays with a leading batch axis B); False when ``stop`` and a force is not finite.
 
-    The governor (``gov_on``; its state updated in place) turns the reference ``rp``, ``rv``,
-    ``ra`` into the one the law ``code`` (:func:`position_law`) tracks; then, unless ``stop``
-    and a vehicle's force is not finite (a single vehicle's loop raises), the attitude
-    calculation with the limits ``calc`` = (mass, tan tilt, thrust min, max, enabled) at
-    ``yaw`` into ``sp`` (B, 8: roll, pitch, yaw, thrust, saturated, limited force; NaN for a
-    force that is not finite) and the saturation back into the law (but for SMC) and the
-    governor. ``rows`` (5, B, 3) receives the governed reference (position, velocity,
-    acceleration), the force and the law's surface.
+    ``c``: the constants (:func:`position_constants`). The governor (on in ``c``; its state
+    ``gov_offset``, ``gov_started``, ``gov_clipped`` updated in place) turns the reference
+    ``rp``, ``rv``, ``ra`` into the one the law (:func:`position_law`, its state ``state``,
+    ``frozen``) tracks; then, unless ``stop`` and a vehicle's force is not finite (a single
+    vehicle's loop raises), the attitude calculation with the limits (mass, tan tilt, thrust
+    min, max, enabled) at ``yaw`` and the saturation back into the law (but for SMC) and the
+    governor. ``out`` (23 B,) receives the governed reference (position, velocity,
+    acceleration), the force and the law's surface as (5, B, 3), then the setpoints as (B, 8:
+    roll, pitch, yaw, thrust, saturated, limited force; NaN for a force that is not finite).
     """
     nb = p.shape[0]
+    rows = out[0 : 15 * nb].reshape((5, nb, 3))
+    sp = out[15 * nb : 23 * nb].reshape((nb, 8))
+    code, dt = int(c[_CODE]), c[_DT]
     gp, gv, ga = rows[0], rows[1], rows[2]
-    if gov_on:
-        _governor_step(dt, p, v, rp, rv, ra, gov_offset, gov_started, gov_clipped, gov_gains, gp, gv, ga)
+    if c[_GOV_ON] != 0.0:
+        g = c[_GOV_GAINS:_PF]
+        _governor_step(dt, p, v, rp, rv, ra, gov_offset, gov_started, gov_clipped, (g[0], g[1], g[2], g[3], g[4], g[5]), gp, gv, ga)
     else:
         for b in range(nb):
             for i in range(3):
                 gp[b, i], gv[b, i], ga[b, i] = rp[b, i], rv[b, i], ra[b, i]
-    u, surface = position_law(code, dt, p, v, gp, gv, ga, pf, state, frozen, ta_gains)
+    t = c[_TA_GAINS:_CALC]
+    u, surface = position_law(code, dt, p, v, gp, gv, ga, c[_PF:_TA_GAINS], state, frozen, (t[0], t[1], t[2], t[3], t[4], t[5], t[6]))
     finite = True
     for b in range(nb):
         for i in range(3):
             rows[3, b, i], rows[4, b, i] = u[b, i], surface[b, i]
             if not math.isfinite(u[b, i]):
                 finite = False
-    if stop and not finite:
+    if c[_STOP] != 0.0 and not finite:
         return False
+    calc = c[_CALC:_N_CONSTANTS]
     for b in range(nb):
         ux, uy, uz = u[b, 0], u[b, 1], u[b, 2]
         sat = False
