@@ -28,8 +28,12 @@ from hexrotor_control.graph.series import from_msg_time, odometry_values
 from hexrotor_control.graph.timing import PeriodMonitor, process_started_at
 from hexrotor_control.laws.failsafe import INPUT_PARAMS, NOMINAL
 
+#: a node logs a dropped message at most once in this period (:meth:`GraphNode.accept`)
+DROP_LOG_PERIOD_NS = 2 * NS_PER_S
+
 
 # ------------------------------------------------------------------ counting
+
 class _CountedPublisher:
     """A publisher that counts what it publishes (for 'messages in the bag = messages published')."""
 
@@ -80,6 +84,7 @@ class GraphNode(Node):
         self.limits: dict[str, Any] = {}
         self.received: dict[str, int] = {}
         self.dropped: dict[str, dict[str, int]] = {}
+        self._warned_ns: int | None = None  # when accept() last logged a dropped message (time.monotonic_ns)
         self.diag_pub: _CountedPublisher | None = None
         self._diag_last: tuple[int, str] | None = None
 
@@ -117,13 +122,22 @@ class GraphNode(Node):
         return self.accept(topic, stamp_problem(ns, self.now_ns(), self.limits))
 
     def accept(self, topic: str, problem: str | None) -> bool:
-        """True for a good message; a bad one is counted by reason and logged (throttled)."""
+        """True for a good message; a bad one is counted by reason and logged (at most once per :data:`DROP_LOG_PERIOD_NS`).
+
+        The throttle is a time check here, before the logger: rclpy's own
+        (``throttle_duration_sec``) inspects the caller's frame on every call, throttled or not
+        (about 0.5 ms), so a flood of bad input would stall the node. The same period on the
+        steady clock, one for the node's refusals as rclpy's was for this one call site.
+        """
         if problem is None:
             return True
         kind = problem.split(" (")[0]
         per = self.dropped.setdefault(topic, {})
         per[kind] = per.get(kind, 0) + 1
-        self.get_logger().warning(f"dropped a message on {topic}: {problem} ({sum(per.values())} dropped on this topic)", throttle_duration_sec=2.0)
+        now = time.monotonic_ns()
+        if self._warned_ns is None or now - self._warned_ns >= DROP_LOG_PERIOD_NS:
+            self._warned_ns = now
+            self.get_logger().warning(f"dropped a message on {topic}: {problem} ({sum(per.values())} dropped on this topic)")
         return False
 
     def decoded(self, topic: str, read: Callable[[bytes], Any], data: bytes) -> Any | None:
