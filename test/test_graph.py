@@ -17,8 +17,11 @@ from hexrotor_sim.scenarios.schema import load  # noqa: E402
 def fly(ctx, specs, executor="events"):
     """Run the graph to the end; return the topics it had, the monitors' counts and the scores."""
     graph = InProcessGraph(specs, ctx, executor)
+    started = []  # the ticks each sim had answered when the start-up was declared over (the figure workers start then)
     try:
-        assert graph.spin_until_done(timeout=300)
+        assert graph.spin_until_done(timeout=300, started=lambda: started.append([s.vehicle.tick for s in graph.sims]))
+        assert len(started) == 1 and all(t >= 1 for t in started[0]), started
+        assert all(t < s.vehicle.tick for t, s in zip(started[0], graph.sims))  # called at the start, not at the end
         topics = {name for name, _ in graph.nodes[0].get_topic_names_and_types()}
         counts = [len(m.by_stamp["odometry"]) for m in graph.monitors]
         return topics, counts, [score(m, s.scenario, s) for m, s in zip(graph.monitors, specs)]

@@ -24,6 +24,7 @@ import shlex
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -168,6 +169,7 @@ def run_single_process(
     recorder_apart: bool = True,
     standby: subprocess.Popen | None = None,
     reap: list[subprocess.Popen] | None = None,
+    started: Callable[[], None] | None = None,
 ) -> tuple[int, RunResult | None, list[dict]]:
     """All nodes in this process on one executor; with ``recorder_apart`` the recorder in a process of its own.
 
@@ -180,6 +182,7 @@ def run_single_process(
     earlier by :func:`standby_recorder` (its imports done), is given its arguments now.
     ``reap``: once the recorder's bag is complete, its process goes in there to be waited for
     later (its interpreter exits while the caller goes on); without it, it is waited for here.
+    ``started``: called once the first tick is answered (the figure workers start then).
     """
     import rclpy
     from rclpy.context import Context
@@ -204,7 +207,7 @@ def run_single_process(
     _mark(timeline, "nodes built in this process" + (f" ({RECORDER} beside it)" if recorder else ""))
     stats: list[dict] = []
     try:
-        ok = graph.spin_until_done(timeout, alive=(lambda: recorder.poll() is None) if recorder else None)
+        ok = graph.spin_until_done(timeout, alive=(lambda: recorder.poll() is None) if recorder else None, started=started)
         if recorder is not None and recorder.poll() is not None:
             print(f"error: {RECORDER} (pid {recorder.pid}) {describe_exit(recorder.returncode)}", file=sys.stderr)
         _mark(timeline, "the monitor's backlog drained")
@@ -286,7 +289,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.record and not a.no_figures:
         from hexrotor_control.tools.figure_pool import FigureWorkers
 
-        workers = FigureWorkers()  # they import while the graph starts and flies
+        workers = FigureWorkers(start=not a.single_process)  # they import while the graph flies (one process: from its first tick)
     standby = None
     if a.record and a.single_process and not a.recorder_in_process:
         standby = standby_recorder(a.domain_id)  # it imports while this process does
@@ -352,9 +355,8 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
     t0 = time.monotonic()
     reap: list[subprocess.Popen] = []  # the recorder's process, its bag complete, exiting while the figures are drawn
     if a.single_process:
-        code, result, stats = run_single_process(
-            spec, a.domain_id, a.executor, a.timeout, timeline, recorder_apart=not a.recorder_in_process, standby=standby, reap=reap
-        )
+        figures = workers.start if workers is not None else None  # the figure workers start once the first tick is out
+        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline, not a.recorder_in_process, standby, reap, figures)
     else:
         code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace, timeline)
     wall = time.monotonic() - t0
@@ -395,7 +397,7 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
         except RuntimeError as exc:
             print(f"error: figures: {exc}", file=sys.stderr)
             code = code or 1
-        timeline.mark(f"figures ({len(MAIN_JOB_FIGURES)}, {len(workers.procs)} worker processes, from the bag)")
+        timeline.mark(f"figures ({len(MAIN_JOB_FIGURES)}, {workers.n} worker processes, from the bag)")
     if reap:
         from hexrotor_control.tools.launch import RECORDER_STOP_GRACE, stop
 

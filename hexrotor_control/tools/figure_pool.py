@@ -2,8 +2,10 @@
 
 Importing matplotlib and the analysis (and loading the compiled kernels the series needs)
 costs a process about a second; drawing a figure a few tenths. The bringup starts the
-workers at its own start, at niceness 10, so they import while the graph starts and flies
-(yielding to it) and are idle by the time the bag is closed; then (back at niceness 0 where
+workers at niceness 10, so they import while the graph flies (yielding to it) and are idle
+by the time the bag is closed: at its own start (one process per node), or, in one process
+(``--single-process``), once the first tick is out (:meth:`FigureWorkers.start`; before it,
+their imports only took CPU from the graph's start-up on two cores); then (back at niceness 0 where
 the system lets a process raise its priority again) each reads the bag with
 :func:`hexrotor_control.tools.analysis.read_bag`, as a user's ``hexrotor-analyze`` would,
 and draws its share of the figures, in parallel. The PNGs are those ``hexrotor-analyze``
@@ -28,19 +30,30 @@ WORKER_NICENESS = 10
 
 
 class FigureWorkers:
-    """``n`` figure processes, started now (see module docstring).
+    """``n`` figure processes, started now or by :meth:`start` (see module docstring).
 
     Parameters
     ----------
     n : int
         Worker processes (the figures are shared out between them).
+    start : bool
+        Start them now (else :meth:`start`, or :meth:`draw` at the latest).
     """
 
-    def __init__(self, n: int = 2) -> None:
+    def __init__(self, n: int = 2, start: bool = True) -> None:
+        self.n = n
+        self.procs: list[subprocess.Popen] = []
+        if start:
+            self.start()
+
+    def start(self) -> None:
+        """Start the workers (once; a later call does nothing)."""
         from hexrotor_control.tools.launch import start_process
 
+        if self.procs:
+            return
         cmd = [sys.executable, "-m", "hexrotor_control.tools.figure_pool"]
-        self.procs = [start_process(cmd, dict(os.environ), WORKER_NICENESS, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True) for _ in range(n)]
+        self.procs = [start_process(cmd, dict(os.environ), WORKER_NICENESS, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True) for _ in range(self.n)]
 
     def draw(self, bag: Path, namespace: str, out: Path, names: tuple[str, ...] | list[str], timeout: float = 300.0) -> list[Path]:
         """The figures ``names`` of ``bag`` (and its tables) drawn into ``out``, shared out in turn; their paths, in ``names``' order.
@@ -50,6 +63,7 @@ class FigureWorkers:
         RuntimeError
             A worker that failed (its message; the traceback went to stderr).
         """
+        self.start()
         shares = [list(names[i :: len(self.procs)]) for i in range(len(self.procs))]
         for i, (p, share) in enumerate(zip(self.procs, shares)):
             job = {"bag": str(bag), "namespace": namespace, "out": str(out), "names": share, "tables": i == 0}

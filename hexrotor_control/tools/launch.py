@@ -309,13 +309,19 @@ class InProcessGraph:
             self.executor.add_node(n)
         freeze_heap()  # as a node process does once its node is built: no full collection walks the start-up heap mid-flight
 
-    def spin_until_done(self, timeout: float = 600.0, alive: Callable[[], bool] | None = None) -> bool:
-        """Spin until every sim finished its scenario; False on timeout, or as soon as ``alive()`` (the nodes apart) is False."""
+    def spin_until_done(self, timeout: float = 600.0, alive: Callable[[], bool] | None = None, started: Callable[[], None] | None = None) -> bool:
+        """Spin until every sim finished its scenario; False on timeout, or as soon as ``alive()`` (the nodes apart) is False.
+
+        ``started``: called once, when every sim's first tick has been answered (the start-up is over).
+        """
         end = time.monotonic() + timeout
         while not all(s.finished for s in self.sims):
             if time.monotonic() > end or (alive is not None and not alive()):
                 return False
             self.executor.spin_once(timeout_sec=0.1)
+            if started is not None and all(s.vehicle.tick > 0 for s in self.sims):
+                started()
+                started = None
         drain(self.executor, self.monitors, [s.vehicle.tick for s in self.sims], idle=1.0)
         self.drain_recorders()
         return True
