@@ -87,8 +87,11 @@ def test_node_dying_stops_the_graph_nonzero(domain_id):
 
 
 @pytest.mark.parametrize("how", ["sigint", "sigkill"])
-def test_stopping_the_bringup_leaves_no_orphans(domain_id, how):
-    p = bringup(["--scenario", "helix"], domain_id)
+def test_stopping_the_bringup_leaves_no_orphans(domain_id, how, tmp_path):
+    from hexrotor_control.tools.bench_measure import scenario_file
+
+    # the helix made 300 s long: the signal lands mid-flight (the 10 s helix can be flown and the bringup ending by then)
+    p = bringup(["--scenario", scenario_file(tmp_path, 300.0)], domain_id)
     pids = wait_for_pids(p, 4)
     assert len(pids) == 4
     time.sleep(3.0)  # let the graph get going

@@ -29,10 +29,10 @@ def make_idle_priority() -> bool:
 
 def main(argv: list[str] | None = None) -> int:
     """Spin at ``SCHED_IDLE`` until interrupted (exit 0), or exit 2 where that policy does not exist."""
-    if not make_idle_priority():
-        print("[ERROR] this platform has no SCHED_IDLE: not keeping a CPU awake", file=sys.stderr)
-        return 2
-    try:
+    try:  # from before the priority changes: a stopper that waits for SCHED_IDLE and sends SIGINT then gets exit 0
+        if not make_idle_priority():
+            print("[ERROR] this platform has no SCHED_IDLE: not keeping a CPU awake", file=sys.stderr)
+            return 2
         while True:
             pass
     except KeyboardInterrupt:
