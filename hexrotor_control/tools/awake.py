@@ -16,6 +16,7 @@ graph runs. It ends with the bringup (it gets SIGTERM when its parent dies).
 from __future__ import annotations
 
 import os
+import signal
 import sys
 
 
@@ -29,6 +30,7 @@ def make_idle_priority() -> bool:
 
 def main(argv: list[str] | None = None) -> int:
     """Spin at ``SCHED_IDLE`` until interrupted (exit 0), or exit 2 where that policy does not exist."""
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # stopped by SIGINT even if started with it ignored (a background job)
     try:  # from before the priority changes: a stopper that waits for SCHED_IDLE and sends SIGINT then gets exit 0
         if not make_idle_priority():
             print("[ERROR] this platform has no SCHED_IDLE: not keeping a CPU awake", file=sys.stderr)

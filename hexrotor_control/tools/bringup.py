@@ -21,6 +21,7 @@ import json
 import math
 import os
 import shlex
+import signal
 import subprocess
 import sys
 import time
@@ -34,8 +35,7 @@ if TYPE_CHECKING:
     from hexrotor_control.runner.run import RunResult
     from hexrotor_control.tools.launch import GraphSpec
 
-# rclpy, numba's kernels, sympy and scipy come with the imports inside the functions: a
-# bringup that records starts its figure workers first (hexrotor_control.tools.figure_pool)
+# rclpy, numba's kernels and scipy are imported inside the functions: a recording bringup starts its recorder first
 FOXGLOVE_PORT = 8765  # Foxglove's default for a WebSocket connection (foxglove_node's ``port``)
 
 
@@ -283,6 +283,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--timing", action="store_true", help="print where the wall time went, phase by phase, from the command's start to its exit")
     ap.add_argument("--timing-json", metavar="FILE", help="write those phases as JSON to FILE (hexrotor-bench)")
     a = ap.parse_args(argv)
+    signal.signal(signal.SIGINT, signal.default_int_handler)  # stopped by SIGINT as ros2 launch is, even if a shell started it with SIGINT ignored
     timeline = Timeline()
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     workers = None
