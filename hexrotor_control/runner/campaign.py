@@ -63,11 +63,11 @@ def group_size(sc: Scenario, config: LoopConfig, dt: float = 1e-3) -> int:
     """How many samples of a chunk to fly as one batch at most: :data:`GROUP_BYTES` of inputs and series (:func:`run_chunk` evens the groups).
 
     A sample of ``ticks`` attitude ticks takes about ``8 ticks (54 + 12 + 18 sub)`` bytes: the
-    recorder's 54 columns (:attr:`~hexrotor_control.runner.run.Recorder.FIELDS`), 12 of noise and
+    recorder's 54 columns (:attr:`~hexrotor_control.runner.recorder.Recorder.FIELDS`), 12 of noise and
     the disturbances' 9 on the half-step grid of ``sub`` plant steps a tick (shared by the pairs).
     The samples' results do not depend on the batch they fly in.
     """
-    from hexrotor_control.runner.run import Recorder
+    from hexrotor_control.runner.recorder import Recorder
 
     sub = max(1, round(1.0 / (config.attitude_rate * dt)))
     ticks = max(1, round(sc.duration * config.attitude_rate))

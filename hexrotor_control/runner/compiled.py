@@ -46,6 +46,8 @@ from hexrotor_control.runner.loop_kernel import (
     UPSIDE_DOWN,
     fly_block,
 )
+from hexrotor_control.runner.recorder import Recorder
+from hexrotor_sim.plant.batch_vehicle import BatchVehicle
 from hexrotor_sim.plant.disturbances import fill_many
 from hexrotor_sim.plant.vehicle import known_efficiency, nominal_airframe
 from hexrotor_sim.scenarios.schema import Scenario
@@ -145,9 +147,6 @@ class _Flight:
     """What :func:`fly` hands :func:`fly_block`: the vehicles, the loops' arrays, the recorder's, and each stretch's inputs."""
 
     def __init__(self, scenarios: list[Scenario], config: LoopConfig, dt: float, divergence_error: float, single: bool, duration: float | None) -> None:
-        from hexrotor_control.runner.batch import BatchVehicle
-        from hexrotor_control.runner.run import Recorder
-
         self.scenarios = scenarios
         self.n = n = len(scenarios)
         self.sc0 = sc0 = scenarios[0]

@@ -39,6 +39,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from hexrotor_sim._jit import njit
+from hexrotor_sim.plant.airframe import Airframe
 from hexrotor_sim.plant.dynamics import Plant, rotor_wrench_step
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
 
@@ -205,8 +206,6 @@ def warm_up(model: str) -> None:
     """Load (or compile) a model's kernel now (the truthful plant's: :func:`~hexrotor_sim.plant.vehicle.warm_up_plant`)."""
     if model == RIGID_BODY:
         return
-    from hexrotor_sim.plant.vehicle import nominal_airframe
-
-    plant = PLANTS[model](nominal_airframe())
+    plant = PLANTS[model](Airframe())
     plant.set_command(plant.command)
     plant.advance(1)
