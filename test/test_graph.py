@@ -77,6 +77,7 @@ def test_two_vehicles_under_namespaces_do_not_talk(ros_context):
     topics, counts, (r1, r2) = fly(ros_context, [uav1, uav2])
     assert {"/uav1/odometry", "/uav2/odometry", "/uav1/command/motor_speed", "/uav2/command/motor_speed"} <= topics
     assert "/odometry" not in topics
+    assert "/diagnostics" in topics and "/uav1/diagnostics" not in topics  # absolute: ROS tools read /diagnostics
     assert_same_metrics(r1.metrics, simulate(load("helix"), LoopConfig.from_file("bounded", "ta_smrc", "ga_stsmc")).metrics)
     assert_same_metrics(r2.metrics, simulate(load("attitude"), LoopConfig.from_file("bounded", None, "smc")).metrics)
     # each monitor heard exactly its own vehicle: one odometry message per tick

@@ -302,9 +302,9 @@ def test_odometry_stopped_mid_flight_engages_the_failsafe(ros_context, tmp_path)
     mon, s, _ = _fly(ros_context, sc)
     fs = mon.failsafes()
     timeout = 0.1
-    ns, mode = fs["/attitude_node"]
+    ns, mode = fs["attitude_node"]
     assert mode == "odometry_lost" and 3.0 + timeout - 0.004 < ns / 1e9 <= 3.0 + timeout + 0.0041  # within the timeout (plus a tick)
-    ns_p, mode_p = fs["/position_node"]
+    ns_p, mode_p = fs["position_node"]
     assert mode_p == "odometry_lost" and 3.0 + timeout - 0.004 < ns_p / 1e9 <= 3.0 + timeout + 0.0201  # (position grid: 20 ms)
     t, w = s["t"], s["rotor_cmd"]
     assert np.all(np.isfinite(w)) and np.all((w >= 0) & (w <= W_MAX))
@@ -317,7 +317,7 @@ def test_odometry_stopped_mid_flight_engages_the_failsafe(ros_context, tmp_path)
 def test_setpoints_lost_level_hold_then_descend(ros_context, tmp_path):
     sc = _scenario_file(tmp_path, "setpoint_cut", 6.0, [{"topic": "command/attitude", "drop": 1.0, "start": 2.0}])
     mon, s, _ = _fly(ros_context, sc)
-    ns, mode = mon.failsafes()["/attitude_node"]
+    ns, mode = mon.failsafes()["attitude_node"]
     last = 2.0 - 0.02  # the last setpoint that got through
     assert mode == "setpoint_lost" and last + 0.5 < ns / 1e9 <= last + 0.5 + 0.0041  # failsafe.setpoint_timeout, plus a tick
     t = s["t"]
@@ -330,12 +330,12 @@ def test_setpoints_lost_level_hold_then_descend(ros_context, tmp_path):
 def test_reference_lost_holds_position(ros_context, tmp_path):
     sc = _scenario_file(tmp_path, "reference_cut", 7.0, [{"topic": "command/trajectory", "drop": 1.0, "start": 3.0}])
     mon, s, _ = _fly(ros_context, sc)
-    ns, mode = mon.failsafes()["/position_node"]
+    ns, mode = mon.failsafes()["position_node"]
     assert mode == "reference_lost" and 3.5 - 0.004 < ns / 1e9 <= 3.5 + 0.0201
     t, p = s["t"], s["position"]
     hold = p[np.searchsorted(t, ns / 1e9)]
     assert np.linalg.norm(p[t > 6.0] - hold, axis=1).max() < 0.1  # held where it was lost
-    assert "/attitude_node" not in mon.failsafes()
+    assert "attitude_node" not in mon.failsafes()
 
 
 def test_lossy_delayed_odometry_still_tracks(ros_context):

@@ -70,7 +70,7 @@ def test_sigkill_position_node_failsafe_report_and_closed_bag(domain_id, tmp_pat
     err = "".join(lines) + err
     assert p.returncode != 0
     assert f"position_node (pid {pids['position_node']}) was killed by SIGKILL" in err, err
-    assert re.search(r"failsafe: /attitude_node entered setpoint_lost", err), err
+    assert re.search(r"failsafe: attitude_node entered setpoint_lost", err), err
     deadline = time.monotonic() + 15
     while any(_alive(pid) for pid in pids.values()) and time.monotonic() < deadline:
         time.sleep(0.1)
@@ -83,7 +83,7 @@ def test_sigkill_position_node_failsafe_report_and_closed_bag(domain_id, tmp_pat
         assert reader.get_summary() is not None
         for _, _, _, msg in reader.iter_decoded_messages(topics=["/diagnostics"]):
             modes += [(s.name, s.message) for s in msg.status]
-    assert ("/attitude_node", "setpoint_lost") in modes
+    assert ("attitude_node", "setpoint_lost") in modes
 
 
 # ------------------------------------------------------------ files

@@ -23,7 +23,7 @@ from hexrotor_control.graph.checks import odometry_values_problem, stamp_problem
 from hexrotor_control.graph.lockstep import TickCache
 from hexrotor_control.graph.messages import NS_PER_S, to_msg_time
 from hexrotor_control.graph.parameters import declare
-from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_PERIOD_NS, DIAGNOSTICS_TOPIC, WORLD_FRAME, writer_qos
+from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_PERIOD_NS, DIAGNOSTICS_TOPIC, WORLD_FRAME, status_name, writer_qos
 from hexrotor_control.graph.series import from_msg_time, odometry_values
 from hexrotor_control.graph.timing import PeriodMonitor, process_started_at
 from hexrotor_control.laws.failsafe import INPUT_PARAMS, NOMINAL
@@ -113,7 +113,7 @@ class GraphNode(Node):
         return n if n > 0 else None
 
     def count_in(self, topic: str) -> None:
-        """Count a message received on ``topic`` (reported on ``diagnostics``)."""
+        """Count a message received on ``topic`` (reported on ``/diagnostics``)."""
         self.received[topic] = self.received.get(topic, 0) + 1
 
     def stamp_ok(self, topic: str, ns: int) -> bool:
@@ -165,7 +165,7 @@ class GraphNode(Node):
 
     def diagnostic_array(self, ns: int, mode: str, level: bytes = DiagnosticStatus.OK) -> DiagnosticArray:
         """The node's status stamped ``ns``: ``mode``, :meth:`diagnostic_values`, inputs received and dropped."""
-        st = DiagnosticStatus(level=level, name=self.get_fully_qualified_name(), message=mode, hardware_id="hexrotor")
+        st = DiagnosticStatus(level=level, name=status_name(self.get_fully_qualified_name()), message=mode, hardware_id="hexrotor")
         kv = {"mode": mode, **self.diagnostic_values(ns)}
         kv.update({f"received {t}": n for t, n in sorted(self.received.items())})
         kv.update({f"dropped {t}: {k}": n for t, per in sorted(self.dropped.items()) for k, n in sorted(per.items())})
@@ -178,7 +178,7 @@ class GraphNode(Node):
     def announce(self, summary: str) -> None:
         """Say what the node is doing from its first second (call once it is built).
 
-        ``summary`` (law, preset, rates, time mode) is logged once at INFO; ``diagnostics``
+        ``summary`` (law, preset, rates, time mode) is logged once at INFO; ``/diagnostics``
         carry :meth:`waiting_for` at 1 Hz of wall time (a steady timer: there is no sim
         clock before the first tick) until the node's ticks publish their own. Stamped with
         the node's time (0 under ``use_sim_time`` before the first ``/clock``). With

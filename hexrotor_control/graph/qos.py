@@ -24,9 +24,20 @@ LOCKSTEP_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, histo
 #: Latched topics (``recorder/ready``, ``reference_path``): a late subscriber still gets the last message.
 LATCHED_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 READY_TOPIC = "recorder/ready"
-#: Each node's input counters and failsafe mode (diagnostic_msgs/DiagnosticArray, as ``/diagnostics``).
-DIAGNOSTICS_TOPIC = "diagnostics"
+#: Each node's input counters and failsafe mode (diagnostic_msgs/DiagnosticArray). Absolute, whatever the
+#: namespace: diagnostic_aggregator, rqt_robot_monitor and Foxglove's Diagnostics panel read ``/diagnostics``.
+DIAGNOSTICS_TOPIC = "/diagnostics"
 DIAGNOSTICS_PERIOD_NS = 1_000_000_000  # every second of graph time, and on every mode change
+
+
+def status_name(fully_qualified: str) -> str:
+    """A node's status name on :data:`DIAGNOSTICS_TOPIC`: its namespace and name, ``uav1/position_node`` (every vehicle shares the topic)."""
+    return fully_qualified.lstrip("/")
+
+
+def status_namespace(name: str) -> str:
+    """The namespace of a :func:`status_name` (``uav1``; empty for the root namespace)."""
+    return name.rpartition("/")[0]
 
 
 def qos(lockstep: bool) -> QoSProfile:

@@ -4,7 +4,7 @@ Subscribes ``odometry``, ``command/attitude`` and ``command/thrust``; publishes
 ``command/motor_speed`` (sensor_msgs/JointState, ``velocity`` = six rotor speeds in rad/s)
 stamped with the tick it answers, ``debug/attitude/{sliding_surface,k1,k2,torque}`` plus
 ``debug/attitude/{euler,setpoint}`` (roll, pitch, yaw of the measurement and the setpoint, rad)
-for plotting, and ``diagnostics`` (input counters and failsafe mode).
+for plotting, and ``/diagnostics`` (input counters and failsafe mode).
 
 Every input is checked (``hexrotor_control.graph.checks``); a bad message is dropped and counted.
 The failsafe (:class:`~hexrotor_control.laws.failsafe.AttitudeFailsafe`) takes over when the

@@ -24,7 +24,7 @@ from std_msgs.msg import Header
 
 from hexrotor_control.graph.cdr import DecodeError
 from hexrotor_control.graph.messages import message_class
-from hexrotor_control.graph.qos import DIAGNOSTICS_TOPIC, LATCHED_QOS, READY_TOPIC
+from hexrotor_control.graph.qos import DIAGNOSTICS_TOPIC, LATCHED_QOS, READY_TOPIC, status_namespace
 from hexrotor_control.graph.series import BYTES_TOPICS, SERIES_TOPICS, from_msg_time, message_values, sample_values, series_from_values
 
 RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
@@ -66,8 +66,9 @@ class Monitor(Node):
             ("reference_path", message_class("nav_msgs/msg/Path"), LATCHED_QOS),
         ):
             self.create_subscription(kind, topic, self._counter(topic), q, raw=True)
-        #: (node, stamp ns, mode, level) of every diagnostics status heard, in arrival order
+        #: (status name, stamp ns, mode, level) of every status of this vehicle's nodes heard, in arrival order
         self.modes: list[tuple[str, int, str, bytes]] = []
+        self._namespace = self.get_namespace().strip("/")
         self.subs[DIAGNOSTICS_TOPIC] = self.create_subscription(DiagnosticArray, DIAGNOSTICS_TOPIC, self._on_diagnostics, RECORD_QOS)
         self.ready = False
         self._expect = list(expect or [])
@@ -84,8 +85,11 @@ class Monitor(Node):
         self._ready_timer.cancel()
 
     def _on_diagnostics(self, msg) -> None:  # noqa: ANN001
+        own = [st for st in msg.status if status_namespace(st.name) == self._namespace]  # /diagnostics carries every vehicle's
+        if not own:
+            return
         self.counts[DIAGNOSTICS_TOPIC] += 1
-        for st in msg.status:
+        for st in own:
             self.modes.append((st.name, from_msg_time(msg.header.stamp), st.message, st.level))
 
     def failsafes(self) -> dict[str, tuple[int, str]]:

@@ -4,7 +4,7 @@ Subscribes ``odometry`` and ``command/trajectory``; publishes ``command/attitude
 (geometry_msgs/QuaternionStamped) and ``command/thrust`` (geometry_msgs/Vector3Stamped,
 z = collective thrust in N), stamped with the tick they answer, the law's internals on
 ``debug/position/{sliding_surface,disturbance_estimate,force}`` (Vector3Stamped) and
-``diagnostics`` (input counters and failsafe mode).
+``/diagnostics`` (input counters and failsafe mode).
 
 Every input is checked (``hexrotor_control.graph.checks``); a bad message is dropped and counted.
 The failsafe (:class:`~hexrotor_control.laws.failsafe.PositionFailsafe`) holds the position where
