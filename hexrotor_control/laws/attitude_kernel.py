@@ -17,23 +17,24 @@ import math
 
 import numpy as np
 
-from hexrotor_control.laws import baselines, command_filter, ga_stsmc, mixer
+from hexrotor_control.laws import baselines, command_filter, ga_stsmc, mixer, registry
 from hexrotor_control.laws.baselines import _v3, pid_attitude_step, smc_attitude_step
 from hexrotor_control.laws.command_filter import _filter_step
 from hexrotor_control.laws.ga_stsmc import _ga_stsmc_step
 from hexrotor_control.laws.mixer import _allocate, _bounded_rows
 from hexrotor_sim._jit import cache_depends_on, njit
 
-#: attitude laws by kernel code
-ATTITUDE_CODES = {"ga_stsmc": 0, "smc": 1, "pid": 2}
+#: the compiled attitude laws by kernel code (:mod:`~hexrotor_control.laws.registry`)
+ATTITUDE_CODES = registry.codes(registry.ATTITUDE)
+_GA_STSMC, _SMC = registry.code(registry.ATTITUDE, "ga_stsmc"), registry.code(registry.ATTITUDE, "smc")
 
 
 @njit
 def attitude_law(code, dt, eta, w, ed, edd, eddd, af, inertia, k1, k2, integral, noise, frozen, ga_gains):  # noqa: ANN001, ANN201
     """The attitude law ``code`` on a batch: torque (B, 3), surface (B, 3) (NaN for PID)."""
-    if code == 0:
+    if code == _GA_STSMC:
         return _ga_stsmc_step(dt, eta, w, ed, edd, eddd, af[0:3], inertia, k1, k2, integral, noise, frozen, ga_gains)
-    if code == 1:
+    if code == _SMC:
         return smc_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia)
     tau = pid_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia, integral, frozen)
     return tau, np.full(tau.shape, np.nan)
@@ -51,16 +52,17 @@ def attitude_law_arrays(law: object, n: int) -> tuple:
     k1 = k2 = integral = zeros3
     noise, frozen = np.zeros((n, 6)), never
     gains = (0.0,) * 16
-    if law.name == "ga_stsmc":
+    code = registry.code(registry.ATTITUDE, law.name)
+    if code == _GA_STSMC:
         af[0:3] = law.c3
         k1, k2, integral = law.k1.reshape(n, 3), law.k2.reshape(n, 3), law.integral.reshape(n, 3)
         noise, frozen, gains = law.noise, law._frozen, law._gains
-    elif law.name == "smc":
+    elif code == _SMC:
         af[:] = [*_v3(law.c), *_v3(law.ks), *_v3(law.K), law.phi]
     else:
         af[:] = [*_v3(law.kp), *_v3(law.ki), *_v3(law.kd), law.integral_max]
         integral, frozen = law.integral.reshape(n, 3), law._frozen
-    return (ATTITUDE_CODES[law.name], af, _v3(law.inertia), k1, k2, integral, noise, frozen, tuple(float(x) for x in gains))
+    return (code, af, _v3(law.inertia), k1, k2, integral, noise, frozen, tuple(float(x) for x in gains))
 
 
 #: :func:`attitude_tick`'s constants, packed by :func:`attitude_constants` (offsets into one float array)
@@ -146,4 +148,4 @@ def attitude_tick(c, r, rd, thrust, eta, w, filt_x, filt_v, k1, k2, integral, no
 
 
 #: the modules whose kernels are compiled into these: an edit in one recompiles them
-cache_depends_on((attitude_law, attitude_tick), (baselines, command_filter, ga_stsmc, mixer))
+cache_depends_on((attitude_law, attitude_tick), (baselines, command_filter, ga_stsmc, mixer, registry))

@@ -20,20 +20,18 @@ import numpy as np
 
 from hexrotor_control.laws.attitude_calculation import AttitudeCalculation
 from hexrotor_control.laws.attitude_kernel import attitude_constants, attitude_law_arrays, attitude_tick
-from hexrotor_control.laws.baselines import PidAttitude, PidPosition, SmcAttitude, SmcPosition
 from hexrotor_control.laws.command_filter import CommandFilter
 from hexrotor_control.laws.failsafe import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
-from hexrotor_control.laws.ga_stsmc import GaStsmc
 from hexrotor_control.laws.governor import ReferenceGovernor
 from hexrotor_control.laws.mixer import Mixer
 from hexrotor_control.laws.params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
 from hexrotor_control.laws.position_kernel import position_constants, position_law_arrays, position_tick
-from hexrotor_control.laws.ta_smrc import TaSmrc
+from hexrotor_control.laws.registry import ATTITUDE, POSITION, Classes, get, names
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.plant.airframe import Airframe
 
-POSITION_CONTROLLERS = {"ta_smrc": TaSmrc, "smc": SmcPosition, "pid": PidPosition}
-ATTITUDE_CONTROLLERS = {"ga_stsmc": GaStsmc, "smc": SmcAttitude, "pid": PidAttitude}
+#: the laws' classes by name, read from :mod:`~hexrotor_control.laws.registry` at each use
+POSITION_CONTROLLERS, ATTITUDE_CONTROLLERS = Classes(POSITION), Classes(ATTITUDE)
 
 #: Loop rates, shared by every node (``/**`` in the parameter files).
 RATE_PARAMS: tuple[ParamSpec, ...] = (
@@ -49,17 +47,21 @@ ROTOR_LIMIT_PARAM = ParamSpec(
     "rad/s",
     "rotor top speed the mixer clips at and the thrust limit scales with; 0: the nominal airframe's (a model change: docs/results.md)",
 )
-POSITION_NODE_PARAMS: tuple[ParamSpec, ...] = (
-    *RATE_PARAMS,
-    ROTOR_LIMIT_PARAM,
-    ParamSpec("controller", "ta_smrc", description="position law", choices=tuple(POSITION_CONTROLLERS)),
-)
-ATTITUDE_NODE_PARAMS: tuple[ParamSpec, ...] = (
-    *RATE_PARAMS,
-    ROTOR_LIMIT_PARAM,
-    ParamSpec("controller", "ga_stsmc", description="attitude law", choices=tuple(ATTITUDE_CONTROLLERS)),
-    ParamSpec("reallocate", True, description="re-allocate over working rotors when told of a rotor fault"),
-)
+
+
+def position_node_params() -> tuple[ParamSpec, ...]:
+    """The position node's own parameters; ``controller`` one of the registered position laws."""
+    return (*RATE_PARAMS, ROTOR_LIMIT_PARAM, ParamSpec("controller", "ta_smrc", description="position law", choices=names(POSITION)))
+
+
+def attitude_node_params() -> tuple[ParamSpec, ...]:
+    """The attitude node's own parameters; ``controller`` one of the registered attitude laws."""
+    return (
+        *RATE_PARAMS,
+        ROTOR_LIMIT_PARAM,
+        ParamSpec("controller", "ga_stsmc", description="attitude law", choices=names(ATTITUDE)),
+        ParamSpec("reallocate", True, description="re-allocate over working rotors when told of a rotor fault"),
+    )
 
 
 def controller_airframe(airframe: Airframe, node_params: Mapping[str, Any]) -> Airframe:
@@ -119,8 +121,8 @@ class LoopConfig:
     @classmethod
     def from_trees(cls, position_tree: Mapping | None, attitude_tree: Mapping | None) -> LoopConfig:
         """Validate two ``ros__parameters`` trees."""
-        p, pg = _split(position_tree or {}, POSITION_NODE_PARAMS, position_groups(), "position_node")
-        a, ag = _split(attitude_tree or {}, ATTITUDE_NODE_PARAMS, attitude_groups(), "attitude_node")
+        p, pg = _split(position_tree or {}, position_node_params(), position_groups(), "position_node")
+        a, ag = _split(attitude_tree or {}, attitude_node_params(), attitude_groups(), "attitude_node")
         check_rates(p["position_rate"], p["attitude_rate"])
         check_rates(a["position_rate"], a["attitude_rate"])
         return cls(p, pg, a, ag)
@@ -167,7 +169,8 @@ class PositionLoop:
     def __init__(self, config: LoopConfig, airframe: Airframe, batch: int | None = None) -> None:
         airframe = controller_airframe(airframe, config.position)
         name = config.position["controller"]
-        self.law = POSITION_CONTROLLERS[name](config.position_groups[name], gravity=airframe.gravity, batch=batch)
+        self.entry = get(POSITION, name)
+        self.law = self.entry.cls(config.position_groups[name], gravity=airframe.gravity, batch=batch)
         self.calc = AttitudeCalculation(airframe.mass, airframe.gravity, airframe.max_thrust, config.position_groups["limits"])
         self.governor = ReferenceGovernor(config.position_groups["governor"], batch=batch)
         self.dt = 1.0 / config.position["position_rate"]
@@ -180,7 +183,7 @@ class PositionLoop:
         g = self.governor
         self._state = (g.offset, g._started, g._clipped, *law_args[2:4])
         self._constants = position_constants(self.dt, g, law_args, self.calc, batch is None)
-        self._surface = hasattr(self.law, "sliding_surface")
+        self._surface = self.entry.sliding_surface
 
     def step(self, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> AttitudeSetpoint:
         """One position period: setpoint for the attitude loop (``ref``: the scenario's reference, governed if enabled).
@@ -224,7 +227,8 @@ class AttitudeLoop:
         airframe = controller_airframe(airframe, config.attitude)
         self.airframe = airframe
         name = config.attitude["controller"]
-        self.law = ATTITUDE_CONTROLLERS[name](config.attitude_groups[name], inertia=airframe.inertia, batch=batch)
+        self.entry = get(ATTITUDE, name)
+        self.law = self.entry.cls(config.attitude_groups[name], inertia=airframe.inertia, batch=batch)
         self.dt = 1.0 / config.attitude["attitude_rate"]
         self.batch = batch
         self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"], input_period=1.0 / config.attitude["position_rate"])
@@ -240,7 +244,7 @@ class AttitudeLoop:
         self._law_state = law_args[3:8]
         self._constants = attitude_constants(self.dt, self.filter, law_args, self.mixer, batch is None)
         self._efficiency: tuple[np.ndarray, np.ndarray] | None = None  # the mixer's efficiencies and their (-1, 6) view
-        self._surface = hasattr(self.law, "sliding_surface")
+        self._surface = self.entry.sliding_surface
 
     def set_setpoint(self, sp: AttitudeSetpoint) -> None:
         """Latest setpoint from the position loop (held until the next)."""

@@ -16,23 +16,24 @@ import math
 
 import numpy as np
 
-from hexrotor_control.laws import attitude_calculation, baselines, governor, ta_smrc
+from hexrotor_control.laws import attitude_calculation, baselines, governor, registry, ta_smrc
 from hexrotor_control.laws.attitude_calculation import _setpoint
 from hexrotor_control.laws.baselines import _v3, pid_position_step, smc_position_step
 from hexrotor_control.laws.governor import _governor_step
 from hexrotor_control.laws.ta_smrc import _ta_smrc_step
 from hexrotor_sim._jit import cache_depends_on, njit
 
-#: position laws by kernel code (None: an attitude-only scenario, no position loop)
-POSITION_CODES = {None: -1, "ta_smrc": 0, "smc": 1, "pid": 2}
+#: the compiled position laws by kernel code (:mod:`~hexrotor_control.laws.registry`; None: an attitude-only scenario, no position loop)
+POSITION_CODES = {None: -1, **registry.codes(registry.POSITION)}
+_TA_SMRC, _SMC = registry.code(registry.POSITION, "ta_smrc"), registry.code(registry.POSITION, "smc")
 
 
 @njit
 def position_law(code, dt, p, v, rp, rv, ra, pf, state, frozen, ta_gains):  # noqa: ANN001, ANN201
     """The position law ``code`` on a batch: force (B, 3), surface (B, 3) (NaN for PID)."""
-    if code == 0:
+    if code == _TA_SMRC:
         return _ta_smrc_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], state, frozen, ta_gains)
-    if code == 1:
+    if code == _SMC:
         return smc_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10])
     u = pid_position_step(dt, p, v, rp, rv, ra, pf[0:3], pf[3:6], pf[6:9], pf[9], pf[10], state, frozen)
     return u, np.full(u.shape, np.nan)
@@ -47,15 +48,16 @@ def position_law_arrays(law: object, n: int) -> tuple:
     """
     pf, state, frozen = np.zeros(11), np.zeros((n, 3)), np.zeros(n, dtype=bool)
     gains = (0.5, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0)
-    if law.name == "ta_smrc":
+    code = registry.code(registry.POSITION, law.name)
+    if code == _TA_SMRC:
         pf[0:9] = np.concatenate([law.c1, law.c2, law.a])
         state, frozen, gains = law.disturbance_estimate.reshape(n, 3), law._frozen, law._gains
-    elif law.name == "smc":
+    elif code == _SMC:
         pf[:] = [*_v3(law.lam), *_v3(law.ks), *_v3(law.K), law.phi, law.g]
     else:
         pf[:] = [*_v3(law.kp), *_v3(law.ki), *_v3(law.kd), law.integral_max, law.g]
         state, frozen = law.integral.reshape(n, 3), law._frozen
-    return (POSITION_CODES[law.name], pf, state, frozen, tuple(float(x) for x in gains))
+    return (code, pf, state, frozen, tuple(float(x) for x in gains))
 
 
 #: :func:`position_tick`'s constants, packed by :func:`position_constants` (offsets into one float array)
@@ -137,4 +139,4 @@ def position_tick(c, p, v, rp, rv, ra, yaw, gov_offset, gov_started, gov_clipped
 
 
 #: the modules whose kernels are compiled into these: an edit in one recompiles them
-cache_depends_on((position_law, position_tick), (attitude_calculation, baselines, governor, ta_smrc))
+cache_depends_on((position_law, position_tick), (attitude_calculation, baselines, governor, registry, ta_smrc))

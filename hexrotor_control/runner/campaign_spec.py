@@ -31,15 +31,19 @@ from __future__ import annotations
 
 import copy
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from hexrotor_control.laws import registry
 from hexrotor_sim.scenarios.schema import Scenario, ScenarioError, _format, from_dict, scenario_dir
 
-LAWS = {"position": ("ta_smrc", "smc", "pid"), "attitude": ("ga_stsmc", "smc", "pid")}
+
+def laws() -> dict[str, tuple[str, ...]]:
+    """The law names a campaign's ``pairs`` may use, by loop (:mod:`~hexrotor_control.laws.registry`)."""
+    return {loop: registry.names(loop) for loop in registry.LOOPS}
 
 
 class _Strict(BaseModel):
@@ -110,11 +114,20 @@ class CampaignSpec(_Strict):
     samples: int = Field(0, ge=0, le=1_000_000)
     seed: int = Field(0, ge=0)
     params: str = "bounded"
-    pairs: list[tuple[Literal["ta_smrc", "smc", "pid"], Literal["ga_stsmc", "smc", "pid"]]] = [("ta_smrc", "ga_stsmc")]
+    pairs: list[tuple[str, str]] = [("ta_smrc", "ga_stsmc")]
     success: Success = Success()
     set: dict[str, Any] = {}
     vary: dict[str, Distribution] = {}
     batch_size: int = Field(250, ge=1, le=100_000)
+
+    @field_validator("pairs")
+    @classmethod
+    def _registered(cls, pairs: list[tuple[str, str]]) -> list[tuple[str, str]]:
+        for pair in pairs:
+            for loop, name in zip(registry.LOOPS, pair):
+                if name not in registry.names(loop):
+                    raise ValueError(f"unknown {loop} law {name!r} in {list(pair)}; known: {', '.join(registry.names(loop))}")
+        return pairs
 
     @model_validator(mode="after")
     def _bases(self) -> CampaignSpec:

@@ -39,13 +39,13 @@ from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import BODY_FRAME, WORLD_FRAME, qos
 from hexrotor_control.graph.series import attitude_value_arrays, from_msg_time, odometry_value_arrays, setpoint_from_msgs
 from hexrotor_control.laws.failsafe import NOMINAL, AttitudeFailsafe
-from hexrotor_control.laws.loops import ATTITUDE_NODE_PARAMS, AttitudeLoop, LoopConfig, attitude_groups, warm_up
+from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, attitude_groups, attitude_node_params, warm_up
 from hexrotor_control.laws.params import ParameterError, ParamSpec, flatten, matching_preset
 from hexrotor_sim.plant.vehicle import known_efficiency, nominal_airframe
 from hexrotor_sim.scenarios.schema import ScenarioError, load
 
+#: the node's parameters besides the loop's (:func:`~hexrotor_control.laws.loops.attitude_node_params`, read at start-up: a law registered later is a choice)
 PARAMS: tuple[ParamSpec, ...] = (
-    *ATTITUDE_NODE_PARAMS,
     ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer"),
     ParamSpec(
         "scenario", "", description="scenario whose rotor faults the mixer is told of (oracle) and whose message faults act on the inputs (empty = none)"
@@ -59,7 +59,7 @@ class AttitudeNode(ControllerNode):
 
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
         super().__init__("attitude_node", **kwargs)
-        own = declare(self, PARAMS)
+        own = declare(self, (*attitude_node_params(), *PARAMS))
         groups = declare_groups(self, attitude_groups())
         lockstep = own.pop("lockstep")
         scenario = own.pop("scenario")

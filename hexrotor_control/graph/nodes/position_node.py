@@ -38,14 +38,14 @@ from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import WORLD_FRAME, qos
 from hexrotor_control.graph.series import from_msg_time, odometry_value_arrays, trajectory_reference
 from hexrotor_control.laws.failsafe import NOMINAL, PositionFailsafe
-from hexrotor_control.laws.loops import POSITION_NODE_PARAMS, LoopConfig, PositionLoop, position_groups, warm_up
+from hexrotor_control.laws.loops import LoopConfig, PositionLoop, position_groups, position_node_params, warm_up
 from hexrotor_control.laws.params import ParameterError, ParamSpec, flatten, matching_preset
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.plant.vehicle import nominal_airframe
 from hexrotor_sim.scenarios.schema import ScenarioError, load
 
+#: the node's parameters besides the loop's (:func:`~hexrotor_control.laws.loops.position_node_params`, read at start-up: a law registered later is a choice)
 PARAMS: tuple[ParamSpec, ...] = (
-    *POSITION_NODE_PARAMS,
     ParamSpec("lockstep", True, description="answer odometry ticks instead of a timer"),
     ParamSpec("scenario", "", description="scenario whose message faults act on the inputs (empty = none)"),
 )
@@ -70,7 +70,7 @@ class PositionNode(ControllerNode):
 
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
         super().__init__("position_node", **kwargs)
-        own = declare(self, PARAMS)
+        own = declare(self, (*position_node_params(), *PARAMS))
         groups = declare_groups(self, position_groups())
         lockstep = own.pop("lockstep")
         scenario = own.pop("scenario")
