@@ -41,7 +41,7 @@ def cache_depends_on(kernels: Iterable[Callable], modules: Iterable[ModuleType])
 
     numba keys a cached kernel on its own source file only, but the kernels it calls from
     other files are compiled into it: after an edit there, it would load a stale version
-    (numba issue 6845). A kernel that calls across files (the compiled closed loop) names the
+    (numba's tracker, github.com/numba/numba/issues/6845). A kernel that calls across files (the compiled closed loop) names the
     modules it calls into here; their source joins its stamp, so an edit recompiles it.
     """
     if not HAVE_NUMBA:

@@ -1,4 +1,4 @@
-"""The paper's own statistics (issue 18): one signal (1-D array) in, numbers out (definitions in ``docs/metrics.md``).
+"""The paper's own statistics: one signal (1-D array) in, numbers out (definitions in ``docs/metrics.md``).
 
 The paper's "maximum errors" of §4.2-4.3 are read off its box plots (Figs. 6-8, 11-13), which
 MATLAB draws with Tukey's whiskers over the whole run; these reproduce that reading. The run's

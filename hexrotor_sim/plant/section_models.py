@@ -3,7 +3,7 @@
 The truthful plant (:class:`~hexrotor_sim.plant.dynamics.Plant`, ``plant: {model: rigid_body}``,
 the default) flies the whole cascade on the 6-DOF rigid body. The paper reports §4.2
 ("Position Simulation") and §4.3 ("Attitude Simulation") as separate simulations; a reading
-to test (``docs/scenarios.md``, issue 18) is that each flew one loop on a model of its own:
+to test (``docs/scenarios.md``) is that each flew one loop on a model of its own:
 
 ``point_mass_ideal_attitude`` (§4.2)
     The position loop over an ideal attitude. The vehicle is a point mass whose attitude is,

@@ -1,4 +1,4 @@
-# Paper §4.3 on its section model (issue 18): the attitude loop on the rotational dynamics alone: eq. 6 with R ~ I, position held.
+# Paper §4.3 on its section model: the attitude loop on the rotational dynamics alone: eq. 6 with R ~ I, position held.
 # Everything but the name, the description and plant.model is attitude.yaml's (test_section_models checks it).
 name: attitude_rotational_only
 description: Paper §4.3 scenario on the section model rotational_only (hexrotor_sim/section_models.py).

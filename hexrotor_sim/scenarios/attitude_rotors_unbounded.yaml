@@ -1,4 +1,4 @@
-# Paper §4.3 with the rotors' top speed removed (issue 18, docs/results.md "what the paper's numbers need"):
+# Paper §4.3 with the rotors' top speed removed (docs/results.md "what the paper's numbers need"):
 # the plant's rotors reach 5000 rad/s (the nominal 220); fly it with both control nodes' rotor_speed_max: 5000
 # so the mixer and the thrust limit do not clip either. Everything but the name, the description and vehicle is
 # attitude.yaml's (test_section_models checks it).

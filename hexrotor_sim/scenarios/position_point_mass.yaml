@@ -1,4 +1,4 @@
-# Paper §4.2 on its section model (issue 18): the position loop over an ideal attitude: the setpoint the position loop sends (attitude + thrust, 50 Hz ZOH) reaches a point mass.
+# Paper §4.2 on its section model: the position loop over an ideal attitude: the setpoint the position loop sends (attitude + thrust, 50 Hz ZOH) reaches a point mass.
 # Everything but the name, the description and plant.model is position.yaml's (test_section_models checks it).
 name: position_point_mass
 description: Paper §4.2 scenario on the section model point_mass_ideal_attitude (hexrotor_sim/section_models.py).

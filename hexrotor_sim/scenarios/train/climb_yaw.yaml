@@ -1,5 +1,5 @@
-# Training base: a climb at 0.6 m/s with a constant yaw rate of 0.4 rad/s (the reference
-# that kept GA-STSMC's gains growing in issue 17) and a slow sideways swing.
+# Training base: a climb at 0.6 m/s with a constant yaw rate of 0.4 rad/s (a reference
+# on which the paper's monotone GA-STSMC gains keep growing) and a slow sideways swing.
 name: climb_yaw
 description: Training climb at 0.6 m/s, yaw rate 0.4 rad/s, 0.5 m sideways swing.
 duration: 8.0

@@ -1,5 +1,5 @@
 # Training base: a horizontal figure-eight through the start point; the reference starts
-# moving at about 1.3 m/s while the vehicle is at rest (the overshoot case of issue 17), with
+# moving at about 1.3 m/s while the vehicle is at rest (a start that provokes overshoot), with
 # the heading swinging +-0.6 rad.
 name: figure8
 description: Training figure-eight, 1.5 m by 0.75 m, 0.6 rad/s, yaw 0.6 sin(0.6 t) rad.
