@@ -226,8 +226,8 @@ def nest(flat: dict[str, object]) -> dict[str, object]:
     """``{"a.b": 1}`` -> ``{"a": {"b": 1}}``.
 
     rcl's YAML parser does not treat a dotted key like the nested form: a flat
-    ``ta_smrc.singularity_eps`` in a later file lost against a nested ``ta_smrc:
-    singularity_eps`` of an earlier one (found by the ablation, whose override had no effect).
+    ``ta_smrc.singularity_eps`` in a later file loses against a nested ``ta_smrc:
+    singularity_eps`` of an earlier one.
     """
     out: dict[str, object] = {}
     for key, value in flat.items():

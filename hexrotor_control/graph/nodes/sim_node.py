@@ -72,10 +72,10 @@ def due_tick(elapsed: float, period: float) -> int:
     """The tick a wall-clock timer firing ``elapsed`` s of sim time after the start is for.
 
     The timer fires at start + n periods. A firing counts for its own tick from a quarter
-    period early to three quarters late: truncating turned a firing 0.1 ms early into no tick
-    and then two back to back; rounding turned one 2.5 ms late (a stalled process) into two
-    back to back, the second before its command could arrive. Only a whole tick of lag is
-    caught up, so sim time stays within one period of real time.
+    period early to three quarters late, so neither a firing slightly early nor one held up
+    by a stalled process makes two ticks back to back (the second before its command could
+    arrive). Only a whole tick of lag is caught up, so sim time stays within one period of
+    real time.
     """
     return math.floor(elapsed / period + DUE_EARLY)
 
