@@ -1,4 +1,4 @@
-"""Live Foxglove: foxglove_node serves the graph's topics over the Foxglove WebSocket protocol (issue 19, item 3)."""
+"""Live Foxglove: foxglove_node serves the graph's topics over the Foxglove WebSocket protocol."""
 
 import time
 

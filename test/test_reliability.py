@@ -1,4 +1,4 @@
-"""Issue 7: bad input, stale and lost messages, node crashes; never garbage at the motors.
+"""Reliability: bad input, stale and lost messages, node crashes; never garbage at the motors.
 
 * property tests (hypothesis) drive the real nodes' subscription callbacks with arbitrary
   messages (NaN, inf, huge values, empty and wrong-length arrays, wrong frames, any stamp);

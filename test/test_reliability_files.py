@@ -1,4 +1,4 @@
-"""Issue 7, continued: a node killed in the multi-process bringup, bad parameter and scenario files, the
+"""Reliability, continued: a node killed in the multi-process bringup, bad parameter and scenario files, the
 scenario loader fuzzed, and the ROS-free pieces (Link, frozen integrators, setpoint checks)."""
 
 import math

@@ -1,4 +1,4 @@
-"""The paper's section models (issue 18): the kernels, and the graph, the runner and the batched runner flying them alike."""
+"""The paper's section models: the kernels, and the graph, the runner and the batched runner flying them alike."""
 
 import copy
 import math

@@ -1,4 +1,4 @@
-"""Issue 7, continued: the wall clock: start, watchdog, tick cache, timer firing, late commands."""
+"""Reliability on the wall clock: start, watchdog, tick cache, timer firing, late commands."""
 
 import time
 
