@@ -55,6 +55,24 @@ def _filter_step(r, rd, x, v, coef, out, rate, acc):  # noqa: ANN001, ANN201
             out[b, i] = (xn + math.pi) % _TWO_PI - math.pi if i == 2 else xn
 
 
+@njit
+def feedforward_rate(r, last, started, f, period, rd):  # noqa: ANN001, ANN201
+    """The fed-forward rate of a new input ``r`` (B, 3 or more: its first three columns) into ``rd`` (B, 3); ``last`` (B, 3) becomes ``r``.
+
+    ``f (r - last) / period`` per axis (``f``: ``rate_feedforward``; the yaw difference wrapped
+    to [-pi, pi)); zero while not ``started``.
+    """
+    for b in range(r.shape[0]):
+        for i in range(3):
+            d = 0.0
+            if started:
+                d = r[b, i] - last[b, i]
+                if i == 2:
+                    d = (d + math.pi) % _TWO_PI - math.pi
+            last[b, i] = r[b, i]
+            rd[b, i] = f[i] * d / period
+
+
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("natural_frequency", 30.0, 0.0, 1e4, "rad/s", "command filter bandwidth wn (0 = off)"),
     ParamSpec("damping", 1.0, 0.1, 10.0, "", "command filter damping ratio zeta"),
@@ -130,13 +148,11 @@ class CommandFilter:
         if not self._feeds_rate:
             return
         r = np.array(r, dtype=float)
-        if self._x is None or self._last is None or self._last.shape != r.shape:
-            d = np.zeros_like(r)
-        else:
-            d = r - self._last
-            d[..., 2] = (d[..., 2] + np.pi) % _TWO_PI - np.pi
-        self._last = r
-        self._rd = self.rate_feedforward * d / self.input_period
+        started = self._x is not None and self._last is not None and self._last.shape == r.shape
+        last = self._last if started else np.empty_like(r)
+        self._rd = np.empty_like(r)
+        feedforward_rate(r.reshape(-1, 3), last.reshape(-1, 3), started, self.rate_feedforward, self.input_period, self._rd.reshape(-1, 3))
+        self._last = last
 
     def rows(self, r: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """:func:`_filter_step`'s inputs for input ``r``, each (n, 3): the input, the fed-forward rate, the state ``x``, ``v``.

@@ -39,16 +39,14 @@ from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoin
 from hexrotor_control.runner.loop_kernel import (
     ATTITUDE_LAW,
     MODEL_CODES,
-    NOT_FINITE,
     POSITION_LAW,
     ROTOR_COMMAND,
-    TOO_FAR,
-    UPSIDE_DOWN,
     fly_block,
 )
 from hexrotor_control.runner.recorder import Recorder
 from hexrotor_sim.plant.batch_vehicle import BatchVehicle
 from hexrotor_sim.plant.disturbances import fill_many
+from hexrotor_sim.plant.health import reason
 from hexrotor_sim.plant.vehicle import known_efficiency, nominal_airframe
 from hexrotor_sim.scenarios.schema import Scenario
 
@@ -196,7 +194,7 @@ class _Flight:
         filter_state = (np.zeros((n, 3)), np.zeros((n, 3)), np.zeros(1, dtype=bool))  # x, v, started (the first input is taken as is)
         self.attitude += (bool(filt.enabled), *filter_state, filt._coef if filt.enabled else np.zeros(10), float(filt.acceleration_feedforward))
         rff = np.ascontiguousarray(filt.rate_feedforward, dtype=float)
-        self.attitude += (bool(rff.any()), rff, float(filt.input_period), np.zeros((n, 3)), np.zeros((n, 3)))  # the rate feed-forward: last setpoint, rate
+        self.attitude += (rff, float(filt.input_period), np.zeros((n, 3)), np.zeros((n, 3)))  # the rate feed-forward: last setpoint, rate
         self.attitude += (np.ascontiguousarray(self.mixer.m, dtype=float),)
         big, live = self.rec.big, set(self.rec.live)
         fields = ("state", "ref", "force", "setpoint", "filtered", "torque", "rotor_cmd", "saturated", "att_surface", "pos_surface", "d_hat")
@@ -262,10 +260,7 @@ def _status(code: int, rows: int, vec: np.ndarray, period: float, divergence_err
             POSITION_LAW: f"position law produced non-finite output {vec[:3]}",
             ATTITUDE_LAW: f"attitude law produced non-finite torque {vec[:3]}",
             ROTOR_COMMAND: f"non-finite rotor speed command {vec}",
-            NOT_FINITE: "non-finite state",
-            TOO_FAR: f"position error above {divergence_error} m",
-            UPSIDE_DOWN: "vehicle upside down",
-        }[code]
+        }.get(code) or reason(code - ROTOR_COMMAND, divergence_error)
     return f"diverged at t={k * period:.3f} s: {why}"
 
 

@@ -16,20 +16,24 @@ import numpy as np
 from hexrotor_control.laws import attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, position_kernel, ta_smrc
 from hexrotor_control.laws.attitude_calculation import _setpoint
 from hexrotor_control.laws.attitude_kernel import attitude_law
-from hexrotor_control.laws.command_filter import _filter_step
+from hexrotor_control.laws.command_filter import _filter_step, feedforward_rate
 from hexrotor_control.laws.governor import _governor_step
 from hexrotor_control.laws.mixer import _allocate, _bounded_rows
 from hexrotor_control.laws.position_kernel import position_law
 from hexrotor_sim._jit import cache_depends_on, njit
-from hexrotor_sim.plant import dynamics, rotation, section_models
+from hexrotor_sim.plant import dynamics, odometry, rotation, section_models
+from hexrotor_sim.plant import health as health_codes
 from hexrotor_sim.plant.dynamics import rk4_advance
+from hexrotor_sim.plant.health import SANE, health
+from hexrotor_sim.plant.odometry import add_noise
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
 from hexrotor_sim.plant.section_models import POINT_MASS, RIGID_BODY, ROTATIONAL, point_mass_advance, rotational_advance
 
 MODEL_CODES = {RIGID_BODY: 0, POINT_MASS: 1, ROTATIONAL: 2}
 
-#: why a row of the batch ended early (``compiled._status`` names them); 0 while it flies
-POSITION_LAW, ATTITUDE_LAW, ROTOR_COMMAND, NOT_FINITE, TOO_FAR, UPSIDE_DOWN = 1, 2, 3, 4, 5, 6
+#: why a row of the batch ended early (``compiled._status`` names them); 0 while it flies. A health check's code ``c`` ends it with ``ROTOR_COMMAND + c``
+POSITION_LAW, ATTITUDE_LAW, ROTOR_COMMAND = 1, 2, 3
+NOT_FINITE, TOO_FAR, UPSIDE_DOWN = ROTOR_COMMAND + health_codes.NOT_FINITE, ROTOR_COMMAND + health_codes.TOO_FAR, ROTOR_COMMAND + health_codes.UPSIDE_DOWN
 
 
 @njit
@@ -78,7 +82,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
     pos_code, pf, p_state, p_frozen, ta_gains,
     gov_on, gov_offset, gov_started, gov_clipped, gov_gains, calc,
     att_code, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains,
-    filt_on, filt_x, filt_v, filt_started, filt_coef, filt_ff, filt_rff_on, filt_rff, filt_period, filt_last, filt_rd,
+    filt_on, filt_x, filt_v, filt_started, filt_coef, filt_ff, filt_rff, filt_period, filt_last, filt_rd,
     mix_m, mix_eff, mix_pinv, w2_min, w2_max, w2_unit,
     rec_state, rec_ref, rec_force, rec_sp, rec_filt, rec_torque, rec_cmd, rec_sat, rec_asurf, rec_psurf, rec_dhat, rec_gains, rec_flags,
     alive, end_tick, end_code, fail_vec,
@@ -112,24 +116,19 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
     thrust = np.empty(nb)
     w2 = np.empty((nb, 6))
     cmd = np.empty((nb, 6))
+    codes = np.zeros(nb, dtype=np.int64)
     pos_surface = np.full((nb, 3), np.nan)
     zero3 = np.zeros(3)
     attitude_only = pos_code < 0
+    feeds_rate = filt_rff[0] != 0.0 or filt_rff[1] != 0.0 or filt_rff[2] != 0.0
     rec_ref_on, rec_asurf_on, rec_psurf_on, rec_dhat_on, rec_gains_on = rec_flags[0], rec_flags[1], rec_flags[2], rec_flags[3], rec_flags[4]
     for k in range(k0, k1):
         # 1. odometry
         for b in range(nb):
-            sp_, sv, sa, sw = noise_std[b, 0], noise_std[b, 1], noise_std[b, 2], noise_std[b, 3]
             for i in range(13):
                 meas[b, i] = state[b, i]
-            if not (sp_ == 0.0 and sv == 0.0 and sa == 0.0 and sw == 0.0):
-                j = k - k0  # this tick's noise: noise_z[b, j] (indexed, not a view)
-                for i in range(3):
-                    meas[b, i] = meas[b, i] + sp_ * noise_z[b, j, i]
-                    meas[b, 3 + i] = meas[b, 3 + i] + sv * noise_z[b, j, 3 + i]
-                    meas[b, 10 + i] = meas[b, 10 + i] + sw * noise_z[b, j, 9 + i]
-                r, p, y = quat_to_euler(meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9])
-                meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9] = euler_to_quat(r + sa * noise_z[b, j, 6], p + sa * noise_z[b, j, 7], y + sa * noise_z[b, j, 8])
+        add_noise(meas, noise_std, noise_z, k - k0)
+        for b in range(nb):
             eta[b, 0], eta[b, 1], eta[b, 2] = quat_to_euler(meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9])
         # 2. position loop
         if k % every == 0:
@@ -170,16 +169,8 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                     gov_clipped[b] = sat
                 if single and not alive[0]:
                     return False
-            if filt_rff_on:  # a new setpoint: the fed-forward rate estimate (CommandFilter.new_input)
-                for b in range(nb):
-                    for i in range(3):
-                        d = 0.0
-                        if filt_started[0]:
-                            d = setpoint[b, i] - filt_last[b, i]
-                            if i == 2:
-                                d = (d + math.pi) % (2.0 * math.pi) - math.pi
-                        filt_last[b, i] = setpoint[b, i]
-                        filt_rd[b, i] = filt_rff[i] * d / filt_period
+            if feeds_rate:  # a new setpoint: its fed-forward rate
+                feedforward_rate(setpoint, filt_last, filt_started[0], filt_rff, filt_period, filt_rd)
         # 3. attitude loop
         for b in range(nb):
             angles[b, 0], angles[b, 1], angles[b, 2] = setpoint[b, 0], setpoint[b, 1], setpoint[b, 2]
@@ -269,22 +260,12 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
             j = fault_next[0]
             efficiency[fault_row[j], fault_rotor[j]] = fault_eff[j]
             fault_next[0] += 1
+        health(state, cur_ref[0], cur_ref[1], cur_ref[2], not attitude_only, divergence, codes)
         any_alive = False
-        rx, ry, rz = cur_ref[0], cur_ref[1], cur_ref[2]
         for b in range(nb):
-            if not alive[b]:
-                continue
-            finite = True
-            for i in range(13):
-                if not math.isfinite(state[b, i]):
-                    finite = False
-            if not finite:
-                _end(b, k + 1, 4, alive, end_tick, end_code)
-            elif not attitude_only and math.sqrt((state[b, 0] - rx) ** 2 + (state[b, 1] - ry) ** 2 + (state[b, 2] - rz) ** 2) > divergence:
-                _end(b, k + 1, 5, alive, end_tick, end_code)
-            elif 1.0 - 2.0 * (state[b, 6] ** 2 + state[b, 7] ** 2) < 0.0:
-                _end(b, k + 1, 6, alive, end_tick, end_code)
-            else:
+            if alive[b] and codes[b] != SANE:
+                _end(b, k + 1, ROTOR_COMMAND + codes[b], alive, end_tick, end_code)
+            elif alive[b]:
                 any_alive = True
         if not any_alive:
             return False
@@ -294,5 +275,6 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
 #: every module whose kernels are compiled into the loop: an edit in one recompiles it
 cache_depends_on(
     (_plant, _put, _put_head, _end, fly_block),
-    (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, position_kernel, ta_smrc, dynamics, rotation, section_models),
+    (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, position_kernel, ta_smrc)
+    + (dynamics, health_codes, odometry, rotation, section_models),
 )

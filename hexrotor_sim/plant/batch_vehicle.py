@@ -2,32 +2,16 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 import numpy as np
 
-from hexrotor_sim._jit import njit
 from hexrotor_sim.plant.disturbances import fill_many
 from hexrotor_sim.plant.dynamics import fault_step
-from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
+from hexrotor_sim.plant.health import health, reason
+from hexrotor_sim.plant.odometry import add_noise
 from hexrotor_sim.plant.vehicle import SimulatedVehicle
 from hexrotor_sim.scenarios.schema import Scenario, ScenarioError
-
-
-@njit
-def _add_noise(s, std, z):  # noqa: ANN001, ANN202
-    """The single vehicle's odometry noise on every noisy row of ``s`` (B, 13): position, velocity, attitude (Euler), rates."""
-    for b in range(s.shape[0]):
-        sp, sv, sa, sw = std[b, 0], std[b, 1], std[b, 2], std[b, 3]
-        if sp == 0.0 and sv == 0.0 and sa == 0.0 and sw == 0.0:
-            continue
-        for i in range(3):
-            s[b, i] = s[b, i] + sp * z[b, i]
-            s[b, 3 + i] = s[b, 3 + i] + sv * z[b, 3 + i]
-            s[b, 10 + i] = s[b, 10 + i] + sw * z[b, 9 + i]
-        r, p, y = quat_to_euler(s[b, 6], s[b, 7], s[b, 8], s[b, 9])
-        s[b, 6], s[b, 7], s[b, 8], s[b, 9] = euler_to_quat(r + sa * z[b, 6], p + sa * z[b, 7], y + sa * z[b, 8])
 
 
 class BatchVehicle:
@@ -90,7 +74,8 @@ class BatchVehicle:
                 fill_many([self._dist[b] for b in rows], j, self._buf, rows)
         return self._buf[:, :, j - self._buf_start : j - self._buf_start + n]
 
-    def _noise_row(self) -> np.ndarray:
+    def _noise_rows(self) -> tuple[np.ndarray, int]:
+        """The drawn-ahead normals (B, block, 12) and this tick's index in them."""
         k = self.tick - self._noise_start
         if k >= self._noise.shape[1]:
             block = 1024
@@ -99,13 +84,13 @@ class BatchVehicle:
             for b in self._noisy:
                 self.vehicles[b]._rng.standard_normal(out=self._noise[b])
             self._noise_start, k = self.tick, 0
-        return self._noise[:, k]
+        return self._noise, k
 
     def measure(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Odometry of this tick, (B, 3), (B, 3), (B, 4), (B, 3): truth plus each sample's noise."""
         s = self.state.copy()
         if self._noisy:
-            _add_noise(s, self._std, self._noise_row())  # a noiseless sample has std 0: unchanged
+            add_noise(s, self._std, *self._noise_rows())  # a noiseless sample has std 0: unchanged
         return s[:, 0:3], s[:, 3:6], s[:, 6:10], s[:, 10:13]
 
     def apply(self, rotor_speed: np.ndarray, attitude: tuple[np.ndarray, np.ndarray] | None = None) -> None:
@@ -136,26 +121,9 @@ class BatchVehicle:
         self.tick += 1
 
     def health(self, reference_position: np.ndarray | None) -> dict[int, str]:
-        """The samples that are not sane, each with the reason (the single vehicle's rule); empty while all are."""
-        ref = np.full(3, np.nan) if reference_position is None else np.asarray(reference_position, dtype=float)
-        codes = _health(self.state, ref, reference_position is not None, self.divergence_error)
-        reasons = ("non-finite state", f"position error above {self.divergence_error} m", "vehicle upside down")
-        return {int(b): reasons[codes[b] - 1] for b in np.flatnonzero(codes)}
-
-
-@njit
-def _health(s, ref, check_ref, limit):  # noqa: ANN001, ANN202
-    """Per row: 0 sane, 1 non-finite state, 2 too far from the reference, 3 upside down (the single vehicle's order)."""
-    codes = np.zeros(s.shape[0], dtype=np.int64)
-    for b in range(s.shape[0]):
-        finite = True
-        for i in range(13):
-            if not np.isfinite(s[b, i]):
-                finite = False
-        if not finite:
-            codes[b] = 1
-        elif check_ref and math.sqrt((s[b, 0] - ref[0]) ** 2 + (s[b, 1] - ref[1]) ** 2 + (s[b, 2] - ref[2]) ** 2) > limit:
-            codes[b] = 2
-        elif 1.0 - 2.0 * (s[b, 6] ** 2 + s[b, 7] ** 2) < 0.0:
-            codes[b] = 3
-    return codes
+        """The samples that are not sane, each with the reason (:func:`~hexrotor_sim.plant.health.health`); empty while all are."""
+        check = reference_position is not None
+        rx, ry, rz = (float(x) for x in reference_position) if check else (0.0, 0.0, 0.0)
+        codes = np.zeros(self.n, dtype=np.int64)
+        health(self.state, rx, ry, rz, check, self.divergence_error, codes)
+        return {int(b): reason(codes[b], self.divergence_error) for b in np.flatnonzero(codes)}

@@ -7,7 +7,6 @@ command and integrates the plant over the period with the command held.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import replace
 from functools import lru_cache
@@ -17,7 +16,9 @@ import numpy as np
 from hexrotor_sim.plant.airframe import Airframe
 from hexrotor_sim.plant.disturbances import SampledDisturbance
 from hexrotor_sim.plant.dynamics import Plant, RotorFault
-from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
+from hexrotor_sim.plant.health import health, reason
+from hexrotor_sim.plant.odometry import add_noise
+from hexrotor_sim.plant.rotation import euler_to_quat
 from hexrotor_sim.plant.section_models import PLANTS
 from hexrotor_sim.scenarios.schema import Scenario
 
@@ -105,9 +106,11 @@ class SimulatedVehicle:
         self.divergence_error = divergence_error
         n = sc.odometry_noise
         self._std = (n.position, n.velocity, n.attitude, n.angular_velocity)
+        self._std_row = np.array([self._std], dtype=float)
         self.noisy = any(s > 0 for s in self._std)
         self._rng = np.random.default_rng(n.seed)
         self._sample: tuple | None = None
+        self._code = np.zeros(1, dtype=np.int64)  # the health check's
 
     @property
     def t(self) -> float:
@@ -136,17 +139,11 @@ class SimulatedVehicle:
         Attitude noise is a small rotation about a random axis (std in rad per axis).
         """
         if self._sample is None:
-            p, v, q, w = self.truth()
+            s = self.plant.state.reshape(1, 13).copy()
             if self.noisy:
-                sp, sv, sa, sw = self._std
-                rng = self._rng
-                p = p + sp * rng.standard_normal(3)
-                v = v + sv * rng.standard_normal(3)
-                r, pi, y = quat_to_euler(*q)
-                dr, dp, dy = sa * rng.standard_normal(3)
-                q = np.array(euler_to_quat(r + dr, pi + dp, y + dy))
-                w = w + sw * rng.standard_normal(3)
-            self._sample = (p, v, q, w)
+                add_noise(s, self._std_row, self._rng.standard_normal((1, 1, 12)), 0)
+            s = s[0]
+            self._sample = (s[0:3], s[3:6], s[6:10], s[10:13])
         return self._sample
 
     def measure_values(self) -> tuple[list[float], list[float], list[float], list[float]]:
@@ -180,12 +177,9 @@ class SimulatedVehicle:
         return known_efficiency(self.scenario, t)
 
     def health(self, reference_position: np.ndarray | None) -> str | None:
-        """None while the flight is sane, else the reason it is not."""
-        s = self.plant.state.tolist()
-        if not all(map(math.isfinite, s)):
-            return "non-finite state"
-        if reference_position is not None and math.dist(s[0:3], np.asarray(reference_position).tolist()) > self.divergence_error:
-            return f"position error above {self.divergence_error} m"
-        if 1.0 - 2.0 * (s[6] ** 2 + s[7] ** 2) < 0.0:
-            return "vehicle upside down"
-        return None
+        """None while the flight is sane, else the reason it is not (:func:`~hexrotor_sim.plant.health.health`)."""
+        check = reference_position is not None
+        rx, ry, rz = np.asarray(reference_position, dtype=float).tolist() if check else (0.0, 0.0, 0.0)
+        health(self.plant.state.reshape(1, 13), rx, ry, rz, check, self.divergence_error, self._code)
+        code = self._code[0]
+        return reason(code, self.divergence_error) if code else None
