@@ -13,14 +13,14 @@ import pytest
 
 pytest.importorskip("rclpy")
 
-from hexrotor_control.tools.bringup import run_multiprocess  # noqa: E402
-from hexrotor_control.tools.launch import GraphSpec  # noqa: E402
+from hexrotor_control.tools.bringup.processes import run_multiprocess  # noqa: E402
+from hexrotor_control.tools.bringup.spec import GraphSpec  # noqa: E402
 
 
 def bringup(args, domain_id, **kw):
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     return subprocess.Popen(
-        [sys.executable, "-m", "hexrotor_control.tools.bringup", "--domain-id", str(domain_id), *args],
+        [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--domain-id", str(domain_id), *args],
         env=env,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
@@ -49,7 +49,7 @@ def wait_for_pids(proc, n, timeout=60):
 
 
 def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
-    from hexrotor_control.tools.analysis import MAIN_JOB_FIGURES
+    from hexrotor_control.tools.analysis.figures import MAIN_JOB_FIGURES
 
     args = ["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--record", str(tmp_path)]
     p = bringup([*args, "--timing", "--timing-json", str(tmp_path / "timing.json")], domain_id)
@@ -88,7 +88,7 @@ def test_node_dying_stops_the_graph_nonzero(domain_id):
 
 @pytest.mark.parametrize("how", ["sigint", "sigkill"])
 def test_stopping_the_bringup_leaves_no_orphans(domain_id, how, tmp_path):
-    from hexrotor_control.tools.bench_measure import scenario_file
+    from hexrotor_control.tools.bench.measuring import scenario_file
 
     # the helix made 300 s long: the signal lands mid-flight (the 10 s helix can be flown and the bringup ending by then)
     p = bringup(["--scenario", scenario_file(tmp_path, 300.0)], domain_id)
@@ -106,7 +106,7 @@ def test_stopping_the_bringup_leaves_no_orphans(domain_id, how, tmp_path):
 
 def test_parameter_overrides_reach_the_node(ros_context):
     from hexrotor_control.graph.nodes.position_node import PositionNode
-    from hexrotor_control.tools.launch import GraphSpec
+    from hexrotor_control.tools.bringup.spec import GraphSpec
 
     # a dotted override must beat the preset's nested value (rcl treats flat dotted keys differently)
     spec = GraphSpec("helix", "smc", params="bounded", parameters={"position_node": {"ta_smrc.singularity_eps": 0.01, "ta_smrc.k": 0.5}})
@@ -138,7 +138,7 @@ def test_wall_clock_places_the_250_hz_chain_on_a_cpu_of_its_own(monkeypatch):
 
 
 def test_keep_awake_loop_runs_at_idle_priority_and_stops_on_sigint():
-    from hexrotor_control.tools.launch import awake_command, start_process
+    from hexrotor_control.tools.bringup.processes import awake_command, start_process
 
     p = start_process(awake_command(), dict(os.environ))
     try:
@@ -154,7 +154,7 @@ def test_keep_awake_loop_runs_at_idle_priority_and_stops_on_sigint():
 @pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2, reason="the chain is pinned (and its CPU kept awake) only with two CPUs or more")
 def test_real_time_multiprocess_keeps_the_chain_cpu_awake_while_it_flies(domain_id, tmp_path, capfd):
     """--real-time, one process per node: the flight is answered, and the busy loop runs on the chain's CPU only while the graph does."""
-    from hexrotor_control.tools.bench_measure import scenario_file
+    from hexrotor_control.tools.bench.measuring import scenario_file
 
     spec = GraphSpec(scenario_file(tmp_path, 3.0), "ta_smrc", "ga_stsmc", lockstep=False)
     code, result, _ = run_multiprocess(spec, domain_id, timeout=120)
@@ -185,7 +185,7 @@ def test_wall_clock_start_waits_for_the_observers_as_lockstep_does():
 def test_wall_clock_summary_says_where_the_missing_ticks_went():
     from types import SimpleNamespace
 
-    from hexrotor_control.tools.bringup import wall_clock_summary
+    from hexrotor_control.tools.bringup.report import wall_clock_summary
 
     period = 4_000_000
     stamps = [k * period for k in range(500, 750) if k != 600]  # the first 2 s unheard, one tick lost later
@@ -208,8 +208,8 @@ def test_composition_records_the_multiprocess_bag_and_its_figures(domain_id, tmp
     """--single-process --record (every node on one executor, the recorder beside it or in it): the same table, series and PNGs as one process per node."""
     import numpy as np
 
-    from hexrotor_control.tools.analysis import read_bag
-    from hexrotor_control.tools.bench_measure import scenario_file
+    from hexrotor_control.tools.analysis.bag_metrics import read_bag
+    from hexrotor_control.tools.bench.measuring import scenario_file
 
     path = scenario_file(tmp_path, 2.0)
     runs = {}

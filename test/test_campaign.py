@@ -9,7 +9,7 @@ import yaml
 
 from hexrotor_control.runner import campaign as cp
 from hexrotor_control.runner import campaign_spec as cs
-from hexrotor_control.tools import campaign as cli
+from hexrotor_control.tools.analysis import campaign_outputs
 from hexrotor_sim.scenarios.schema import ScenarioError, load
 from test.campaign_files import SHORT, VEHICLE, write_campaign
 
@@ -90,7 +90,7 @@ def test_campaign_batched_equals_one_at_a_time_and_workers_and_dask(small, tmp_p
     table = cp.table(camp, on_dask)
     assert "| ta_smrc | ga_stsmc | 6 |" in table and "| pid | pid | 6 |" in table
     assert 0 < sum(r["success"] for r in serial) < len(serial)  # the draws span both outcomes: the table is not vacuous
-    written = cli.write(camp, serial, tmp_path / "out", k=1)
+    written = campaign_outputs.write(camp, serial, tmp_path / "out", k=1)
     names = {p.name for p in written}
     assert {"summary.md", "samples.csv", "error_cdf.png"} <= names
     assert len([p for p in written if p.suffix == ".yaml"]) == 2
@@ -121,14 +121,15 @@ def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_reader
     from hexrotor_control.graph.bag_read import read_metadata
     from hexrotor_control.laws.loops import LoopConfig
     from hexrotor_control.runner.run import simulate
-    from hexrotor_control.tools.bringup import score
-    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
+    from hexrotor_control.tools.bringup.composed import InProcessGraph
+    from hexrotor_control.tools.bringup.monitoring import score
+    from hexrotor_control.tools.bringup.spec import GraphSpec
 
     camp = cs.load_campaign(small)
     rows = cp.run_chunk(str(small), list(range(6)))
     mine = [r for r in rows if r["position"] == "ta_smrc"]
     worst = cp.worst(camp, mine, 1)[("ta_smrc", "ga_stsmc")][0]
-    path = next(p for p in cli.write(camp, mine, tmp_path / "out", k=1) if p.suffix == ".yaml")
+    path = next(p for p in campaign_outputs.write(camp, mine, tmp_path / "out", k=1) if p.suffix == ".yaml")
     assert path.name == f"small_{worst:05d}.yaml"
     os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     ctx = Context()
@@ -185,7 +186,7 @@ def test_multi_base_campaign_batches_by_base_and_equals_one_at_a_time(tmp_path):
             assert b[k] == pytest.approx(a[k], rel=1e-9, abs=1e-12, nan_ok=True), k
     table = cp.table(camp, batched)
     assert "| helix | ta_smrc | ga_stsmc | 3 |" in table and "| train/figure8 | pid | pid | 2 |" in table
-    written = cli.write(camp, batched, tmp_path / "out", k=1)
+    written = campaign_outputs.write(camp, batched, tmp_path / "out", k=1)
     assert (tmp_path / "out" / "samples.csv").read_text().splitlines()[0].startswith("sample,base,position,attitude,status")
     assert len([p for p in written if p.suffix == ".yaml"]) == 2
     # several presets side by side: a row per (preset, pair), the worst samples per preset
@@ -195,7 +196,7 @@ def test_multi_base_campaign_batches_by_base_and_equals_one_at_a_time(tmp_path):
     assert [(r["params"], r["position"]) for r in rows] == [("paper", "ta_smrc"), ("paper", "pid"), ("bounded", "ta_smrc"), ("bounded", "pid")]
     assert [r for r in both if r["params"] == "bounded"] == [{k: v for k, v in r.items()} | {"params": "bounded"} for r in batched]
     assert "| params | position | attitude |" in cp.table(camp, both)
-    assert {p.parent.parent.name for p in cli.write(camp, both, tmp_path / "both", k=1) if p.suffix == ".yaml"} == {"paper", "bounded"}
+    assert {p.parent.parent.name for p in campaign_outputs.write(camp, both, tmp_path / "both", k=1) if p.suffix == ".yaml"} == {"paper", "bounded"}
     with pytest.raises(FileNotFoundError, match="no parameter file"):
         cp.run(path, progress=False, params=["nonexistent.yaml"])
 
@@ -230,7 +231,7 @@ def test_campaign_on_a_local_ray_cluster_equals_the_local_pool(small, tmp_path):
     pooled = cp.run(small, workers=2, progress=False)
     on_ray = cp.run(small, workers=2, backend="ray", progress=False)
     assert on_ray == pooled
-    cli.write(camp, pooled, tmp_path / "local", k=1)
-    cli.write(camp, on_ray, tmp_path / "ray", k=1)
+    campaign_outputs.write(camp, pooled, tmp_path / "local", k=1)
+    campaign_outputs.write(camp, on_ray, tmp_path / "ray", k=1)
     assert (tmp_path / "ray" / "samples.csv").read_bytes() == (tmp_path / "local" / "samples.csv").read_bytes()
     assert (tmp_path / "ray" / "summary.md").read_text() == (tmp_path / "local" / "summary.md").read_text()

@@ -3,7 +3,7 @@ import pytest
 
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.runner import run as runner
-from hexrotor_control.tools import run as cli
+from hexrotor_control.tools.cli import run as cli
 from hexrotor_sim.scenarios.schema import from_dict, load
 
 PAIRS = [("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid")]

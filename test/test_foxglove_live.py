@@ -14,7 +14,7 @@ from hexrotor_control.graph.bag import schema_text  # noqa: E402
 from hexrotor_control.graph.messages import odometry_bytes  # noqa: E402
 from hexrotor_control.graph.process import make_executor  # noqa: E402
 from hexrotor_control.graph.qos import LOCKSTEP_QOS  # noqa: E402
-from hexrotor_control.tools.foxglove_client import FoxgloveClient as Client  # noqa: E402
+from hexrotor_control.tools.bench.foxglove_client import FoxgloveClient as Client  # noqa: E402
 
 from .layout_paths import plotted_value  # noqa: E402
 
@@ -83,11 +83,11 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
     import sys
     import threading
 
-    from hexrotor_control.tools.bench_measure import scenario_file
-    from hexrotor_control.tools.foxglove import layout, plotted_paths
+    from hexrotor_control.tools.analysis.foxglove_layout import layout, plotted_paths
+    from hexrotor_control.tools.bench.measuring import scenario_file
 
     path = scenario_file(tmp_path, 3.0)
-    cmd = [sys.executable, "-m", "hexrotor_control.tools.bringup", "--scenario", path, "--real-time", "--foxglove", "0", "--domain-id", str(domain_id)]
+    cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--scenario", path, "--real-time", "--foxglove", "0", "--domain-id", str(domain_id)]
     cmd.append("--no-pin-cpus")  # a test beside others: leave the CPUs to the scheduler
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     url = []
@@ -149,9 +149,10 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
 
 def test_lockstep_graph_with_foxglove_records_every_message_and_serves_them(ros_context, tmp_path):
     """A viewer beside the recorder: the bag still holds every published message (the writers wait for both readers)."""
-    from hexrotor_control.tools.bench_measure import scenario_file
-    from hexrotor_control.tools.bringup import traffic
-    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
+    from hexrotor_control.tools.bench.measuring import scenario_file
+    from hexrotor_control.tools.bringup.composed import InProcessGraph
+    from hexrotor_control.tools.bringup.report import traffic
+    from hexrotor_control.tools.bringup.spec import GraphSpec
 
     spec = GraphSpec(scenario_file(tmp_path, 2.0), record=str(tmp_path / "bags"), bag_name="b", foxglove=0)
     assert spec.nodes()[-1] == "foxglove_node" and spec.overrides("position_node")["viewers"] == 1

@@ -9,8 +9,9 @@ import pytest
 pytest.importorskip("rclpy")
 from hexrotor_control.laws.loops import LoopConfig  # noqa: E402
 from hexrotor_control.runner.run import simulate  # noqa: E402
-from hexrotor_control.tools.bringup import score  # noqa: E402
-from hexrotor_control.tools.launch import GraphSpec, InProcessGraph  # noqa: E402
+from hexrotor_control.tools.bringup.composed import InProcessGraph  # noqa: E402
+from hexrotor_control.tools.bringup.monitoring import score  # noqa: E402
+from hexrotor_control.tools.bringup.spec import GraphSpec  # noqa: E402
 from hexrotor_sim.scenarios.schema import load  # noqa: E402
 
 

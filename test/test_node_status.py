@@ -12,7 +12,7 @@ from nav_msgs.msg import Odometry  # noqa: E402
 from hexrotor_control.graph.messages import odometry_bytes  # noqa: E402
 from hexrotor_control.graph.process import make_executor  # noqa: E402
 from hexrotor_control.graph.qos import LOCKSTEP_QOS  # noqa: E402
-from hexrotor_control.tools.launch import GraphSpec  # noqa: E402
+from hexrotor_control.tools.bringup.spec import GraphSpec  # noqa: E402
 
 
 def _spin_until(executor, cond, timeout=15.0):
@@ -26,7 +26,7 @@ def _spin_until(executor, cond, timeout=15.0):
 def test_controller_started_alone_logs_its_law_and_reports_what_it_waits_for(node_name, ros_context, capfd):
     from rclpy.node import Node
 
-    from hexrotor_control.tools.launch import node_class
+    from hexrotor_control.tools.bringup.composed import node_class
 
     # the bringup's parameters without the bringup: no sim, no observers (as `ros2 run` with the preset files)
     spec = GraphSpec("helix", params="bounded", parameters={node_name: {"observers": 0}})
@@ -61,7 +61,7 @@ def test_controller_started_alone_logs_its_law_and_reports_what_it_waits_for(nod
 def test_trajectory_and_sim_say_what_they_wait_for(ros_context, capfd):
     from rclpy.node import Node
 
-    from hexrotor_control.tools.launch import node_class
+    from hexrotor_control.tools.bringup.composed import node_class
 
     spec = GraphSpec("helix", params="bounded", parameters={"sim_node": {"observers": 0}, "trajectory_node": {"observers": 0}})
     sim = node_class("sim_node")(context=ros_context, cli_args=spec.ros_args("sim_node"))
@@ -90,7 +90,8 @@ def test_trajectory_and_sim_say_what_they_wait_for(ros_context, capfd):
 
 def test_status_goes_to_absolute_diagnostics_named_with_the_namespace(ros_context):
     from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
-    from hexrotor_control.tools.launch import namespace_args, node_class
+    from hexrotor_control.tools.bringup.composed import node_class
+    from hexrotor_control.tools.bringup.spec import namespace_args
 
     spec = GraphSpec("helix", params="bounded", namespace="uav1", parameters={"position_node": {"observers": 0}})
     node = node_class("position_node")(context=ros_context, cli_args=spec.ros_args("position_node"))

@@ -2,8 +2,10 @@
 
 import math
 
-from hexrotor_control.tools import paper_claims as pc
-from hexrotor_control.tools import reproduce, reproduce_report
+from hexrotor_control.tools.reproduce import claim_rules as rules
+from hexrotor_control.tools.reproduce import claims as pc
+from hexrotor_control.tools.reproduce import jobs as reproduce
+from hexrotor_control.tools.reproduce import report as reproduce_report
 
 
 def _row(header, rows, claim_start):
@@ -31,8 +33,8 @@ def test_the_tuned_column_appears_only_when_a_tuned_run_exists():
 
 
 def test_needs_names_the_smallest_change_that_reproduces():
-    settle = {f"att_settle_{a}_s": 1.6 for a in pc.RPY}
-    fast = {f"att_settle_{a}_s": 0.9 for a in pc.RPY}
+    settle = {f"att_settle_{a}_s": 1.6 for a in rules.RPY}
+    fast = {f"att_settle_{a}_s": 0.9 for a in rules.RPY}
     res = {"paper__attitude__ta_smrc_ga_stsmc": settle, "need_eswitch__attitude__ta_smrc_ga_stsmc": settle, "section__attitude__ta_smrc_ga_stsmc": fast}
     header, rows = pc.needs_table(res)
     r = _row(header, rows, "§4.3 GA-STSMC settles within 1 s")
@@ -44,11 +46,11 @@ def test_needs_names_the_smallest_change_that_reproduces():
 
 
 def test_two_sided_and_qualified_verdicts():
-    assert pc.close(0.33, 0.33) == "reproduced" and pc.close(0.2, 0.33).startswith("different (1.6")
-    assert pc.close(-0.33, 0.33) == "different"
-    assert pc.verdict(-0.11, -0.1) == "reproduced"  # magnitudes
-    assert pc.ok("reproduced; TA-SMRC faster") and not pc.ok("reproduced; TA-SMRC not faster") and not pc.ok("worse (2.0x)")
-    assert math.isnan(pc._get(None, "x"))
+    assert rules.close(0.33, 0.33) == "reproduced" and rules.close(0.2, 0.33).startswith("different (1.6")
+    assert rules.close(-0.33, 0.33) == "different"
+    assert rules.verdict(-0.11, -0.1) == "reproduced"  # magnitudes
+    assert rules.ok("reproduced; TA-SMRC faster") and not rules.ok("reproduced; TA-SMRC not faster") and not rules.ok("worse (2.0x)")
+    assert math.isnan(rules._get(None, "x"))
 
 
 def test_reproduce_flies_the_section_models_and_the_model_changes():
@@ -63,7 +65,7 @@ def test_reproduce_flies_the_section_models_and_the_model_changes():
             assert names[j].scenario.endswith("_rotors_unbounded") and names[j].parameters["attitude_node"]["rotor_speed_max"] == 5000.0
     for variants in pc.NEEDS.values():
         for _, _, name in variants:
-            for p, _, _ in pc.PAIRS:
+            for p, _, _ in rules.PAIRS:
                 assert name(p) in names, name(p)
 
 

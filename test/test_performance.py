@@ -51,8 +51,8 @@ def test_period_monitor_counts_jitter_and_skipped_ticks():
 
 def test_floor_sends_the_graphs_messages_per_tick(ros_context, domain_id):
     """The floor and the graph publish the same topics with the same counts per tick, in the same process."""
-    from hexrotor_control.tools import bench_graph as bench
-    from hexrotor_control.tools.floor import run_in_process
+    from hexrotor_control.tools.bench import graph_sections as bench
+    from hexrotor_control.tools.bench.transport_floor import run_in_process
 
     floor = run_in_process(ros_context, "events", 300)
     graph = bench.graph_in_process("helix", "events", domain_id, context=ros_context)
@@ -67,8 +67,8 @@ def test_floor_sends_the_graphs_messages_per_tick(ros_context, domain_id):
 
 def test_bench_refuses_domain_ids_fast_dds_cannot_take():
     """Domain ids past 232 make Fast DDS exit(1) with its message on stdout only (the bench's bare 'sim process exited with code 1')."""
-    from hexrotor_control.tools import bench
-    from hexrotor_control.tools.bench_graph import DOMAIN_SPAN, MAX_DOMAIN_ID, check_domains
+    from hexrotor_control.tools.bench.graph_sections import DOMAIN_SPAN, MAX_DOMAIN_ID, check_domains
+    from hexrotor_control.tools.cli import bench
 
     assert check_domains(150) is None and check_domains(MAX_DOMAIN_ID - DOMAIN_SPAN + 1) is None
     why = check_domains(210)
@@ -80,7 +80,7 @@ def test_bench_refuses_domain_ids_fast_dds_cannot_take():
 
 def test_floor_child_that_exits_1_is_reported_with_what_it_printed(tmp_path):
     """A bench child's stdout and stderr are both kept: Fast DDS's fatal port error goes to stdout."""
-    from hexrotor_control.tools.bench_graph import _processes
+    from hexrotor_control.tools.bench.graph_sections import _processes
 
     stats = {"sim": tmp_path / "sim.json"}
     cmd = [sys.executable, "-c", "import sys; print('Calculated port number is too high', flush=True); sys.exit(1)"]
@@ -89,7 +89,7 @@ def test_floor_child_that_exits_1_is_reported_with_what_it_printed(tmp_path):
 
 
 def test_main_job_report_rows():
-    from hexrotor_control.tools.bench_main_job import MAIN_JOB_LAYOUTS, main_job_section, main_job_summary
+    from hexrotor_control.tools.bench.main_job import MAIN_JOB_LAYOUTS, main_job_section, main_job_summary
 
     def run(wall, first):
         phases = [{"phase": "start-up", "from_s": 0.0, "took_s": first}, {"phase": "flight", "from_s": first, "took_s": 2.0}]
@@ -108,7 +108,7 @@ def test_main_job_report_rows():
 
 
 def test_the_runner_rows_of_the_report_state_the_targets_and_the_ratios():
-    from hexrotor_control.tools.bench import _campaign_lines, _whole_run_lines, runner_summary
+    from hexrotor_control.tools.bench.report import _campaign_lines, _whole_run_lines, runner_summary
 
     m = {
         "core": {"runner_rtf": 600.0, "runner_python_rtf": 100.0},
@@ -127,11 +127,11 @@ def test_the_main_job_bench_compiles_the_package_first():
     import importlib.util
     from pathlib import Path
 
-    from hexrotor_control.tools import launch
-    from hexrotor_control.tools.bench_main_job import compile_package
+    from hexrotor_control.tools.bench.main_job import compile_package
+    from hexrotor_control.tools.bringup import spec
     from hexrotor_sim.scenarios import expression_cache
 
-    cached = [Path(importlib.util.cache_from_source(m.__file__)) for m in (launch, expression_cache)]
+    cached = [Path(importlib.util.cache_from_source(m.__file__)) for m in (spec, expression_cache)]
     for f in cached:
         f.unlink(missing_ok=True)
     compile_package()

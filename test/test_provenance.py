@@ -11,10 +11,10 @@ import yaml
 from hexrotor_control.graph.bag import BagWriter
 from hexrotor_control.graph.bag_read import bag_records, readable_records, recover
 from hexrotor_control.graph.provenance import provenance, read_origin, reflight
-from hexrotor_control.tools import analysis
-from hexrotor_control.tools import run as runner
-from hexrotor_control.tools.bag import main as bag_main
-from hexrotor_control.tools.bench_measure import scenario_file
+from hexrotor_control.tools.bench.measuring import scenario_file
+from hexrotor_control.tools.cli import analyze
+from hexrotor_control.tools.cli import run as runner
+from hexrotor_control.tools.cli.bag import main as bag_main
 
 
 def _table(text):
@@ -66,7 +66,8 @@ def test_user_scenario_file_flown_recorded_then_analysed_alone_elsewhere(tmp_pat
     mine = tmp_path / "mine"
     mine.mkdir()
     path = Path(scenario_file(mine, 3.0))
-    cmd = [sys.executable, "-m", "hexrotor_control.tools.bringup", "--scenario", str(path), "--record", str(tmp_path / "bags"), "--domain-id", str(domain_id)]
+    cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--scenario", str(path), "--record", str(tmp_path / "bags")]
+    cmd += ["--domain-id", str(domain_id)]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=400)
     assert p.returncode == 0, p.stderr
     printed = _table(p.stdout)
@@ -80,7 +81,7 @@ def test_user_scenario_file_flown_recorded_then_analysed_alone_elsewhere(tmp_pat
     moved.parent.mkdir()
     shutil.move(bag, moved)
     capsys.readouterr()
-    assert analysis.main([str(moved), "--out", str(tmp_path / "an")]) == 0
+    assert analyze.main([str(moved), "--out", str(tmp_path / "an")]) == 0
     out = capsys.readouterr().out
     assert _table(out) == printed  # the metrics table the bringup printed, from the bag alone
     assert (tmp_path / "an" / "disturbance.png").exists()
@@ -129,7 +130,7 @@ def test_bringup_takes_a_bag_as_scenario_with_its_parameters(tmp_path):
     pytest.importorskip("rclpy")
     from hexrotor_control.graph.provenance import scenario_argument
     from hexrotor_control.laws.loops import LoopConfig
-    from hexrotor_control.tools.launch import GraphSpec
+    from hexrotor_control.tools.bringup.spec import GraphSpec
 
     w = BagWriter(tmp_path, "b", min_free_bytes=0)
     w.add_attachment("scenario/hover.yaml", b"name: hover_1s\nduration: 1.0\nreference: {kind: position, position: [0, 0, 1]}\n")

@@ -16,9 +16,11 @@ pytest.importorskip("rclpy")
 
 from hexrotor_control.graph.bag_read import read_metadata, readable_messages, recover  # noqa: E402
 from hexrotor_control.graph.provenance import read_origin  # noqa: E402
-from hexrotor_control.tools import analysis  # noqa: E402
-from hexrotor_control.tools.bringup import traffic  # noqa: E402
-from hexrotor_control.tools.launch import GraphSpec, InProcessGraph  # noqa: E402
+from hexrotor_control.tools.analysis import bag_metrics  # noqa: E402
+from hexrotor_control.tools.bringup.composed import InProcessGraph  # noqa: E402
+from hexrotor_control.tools.bringup.report import traffic  # noqa: E402
+from hexrotor_control.tools.bringup.spec import GraphSpec  # noqa: E402
+from hexrotor_control.tools.cli import analyze  # noqa: E402
 from hexrotor_sim import paper_statistics as ps  # noqa: E402
 from hexrotor_sim.scenarios.schema import scenario_dir  # noqa: E402
 
@@ -60,7 +62,7 @@ def test_nothing_lost_whole_helix_run(helix_bag):
     # a tick that waited past the re-send threshold is sent again (and answered again): those
     # copies are published messages too, so the counts above include them; distinct ticks are 2500
     assert counts["/odometry"] >= 2500 and counts["/tf"] == counts["/odometry"]
-    run = analysis.read_bag(bag)
+    run = bag_metrics.read_bag(bag)
     assert len(run.series["t"]) == 2500 and len(np.unique(run.series["t"])) == 2500
 
 
@@ -85,7 +87,7 @@ def test_two_independent_readers_decode_everything(helix_bag):
 
 
 def test_the_fast_reader_gives_mcaps_messages(helix_bag):
-    """analysis.read_bag's record walk (bag_read.raw_messages): the messages, bytes, channels and schemas of mcap's own reader, in its order."""
+    """bag_metrics.read_bag's record walk (bag_read.raw_messages): the messages, bytes, channels and schemas of mcap's own reader, in its order."""
     from mcap.reader import make_reader
 
     from hexrotor_control.graph.bag_read import raw_messages
@@ -136,11 +138,11 @@ def test_mcap_layout_is_rosbag2s(helix_bag):
 
 def test_analyze_makes_tables_and_figures(helix_bag, tmp_path):
     bag, _ = helix_bag
-    assert analysis.main([str(bag), "--out", str(tmp_path)]) == 0
+    assert analyze.main([str(bag), "--out", str(tmp_path)]) == 0
     figs = ("tracking.png", "error_box.png", "attitude_error_box.png", "attitude.png", "gains.png", "trajectory_3d.png")
     for name in ("metrics.md", "metrics.csv", "metrics.json", *figs):
         assert (tmp_path / name).stat().st_size > 0, name
-    run = analysis.read_bag(bag)
+    run = bag_metrics.read_bag(bag)
     assert run.metrics["pos_max_x"] < 0.05 and run.position_controller == "ta_smrc"
     # the paper's statistics, from the bag's whole run
     ex = run.series["pos_error"][:, 0]
@@ -174,7 +176,7 @@ def test_recorder_stopped_mid_run(sig, domain_id, tmp_path):
         fixed = recover(bag)
         meta = read_metadata(fixed)
         assert sum(meta.counts.values()) == len(messages)
-        assert analysis.read_bag(fixed).series["t"].size > 0
+        assert bag_metrics.read_bag(fixed).series["t"].size > 0
         # what made the bag was written at the start, outside the chunks: the kill kept it
         origin = read_origin(fixed)
         assert origin.scenario_text == (scenario_dir() / "helix.yaml").read_text()
@@ -243,7 +245,7 @@ def test_sigint_ends_a_node_between_callbacks_never_inside_one(domain_id):
 
 def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(domain_id, tmp_path):
     """--real-time: the recorder stopped for 0.4 s mid-flight (a disk stall) is re-sent what it missed from the writers' history."""
-    from hexrotor_control.tools.bench_measure import scenario_file
+    from hexrotor_control.tools.bench.measuring import scenario_file
 
     out = tmp_path / "bags"
     p = bringup(["--scenario", scenario_file(tmp_path, 3.0), "--real-time", "--record", str(out), "--bag-name", "stall", "--no-figures"], domain_id)
@@ -293,7 +295,7 @@ def test_bad_output_is_a_clear_error_at_start(setup, message, tmp_path, domain_i
 def test_foxglove_layout_paths_resolve_on_a_bag(helix_bag):
     from mcap_ros2.reader import read_ros2_messages
 
-    from hexrotor_control.tools.foxglove import layout, plotted_paths
+    from hexrotor_control.tools.analysis.foxglove_layout import layout, plotted_paths
 
     bag, _ = helix_bag
     first = {}

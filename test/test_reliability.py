@@ -29,8 +29,9 @@ from trajectory_msgs.msg import MultiDOFJointTrajectory, MultiDOFJointTrajectory
 
 from hexrotor_control.graph.messages import odometry_msg, to_msg_time, trajectory_msg  # noqa: E402
 from hexrotor_control.laws.trajectory import ScenarioReference  # noqa: E402
-from hexrotor_control.tools.bringup import score  # noqa: E402
-from hexrotor_control.tools.launch import GraphSpec, InProcessGraph, node_class  # noqa: E402
+from hexrotor_control.tools.bringup.composed import InProcessGraph, node_class  # noqa: E402
+from hexrotor_control.tools.bringup.monitoring import score  # noqa: E402
+from hexrotor_control.tools.bringup.spec import GraphSpec  # noqa: E402
 from hexrotor_sim.plant.airframe import Airframe  # noqa: E402
 from hexrotor_sim.plant.vehicle import SimulatedVehicle  # noqa: E402
 from hexrotor_sim.scenarios.schema import load, scenario_dir  # noqa: E402

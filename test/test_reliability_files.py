@@ -42,7 +42,7 @@ def test_sigkill_position_node_failsafe_report_and_closed_bag(domain_id, tmp_pat
     cmd = [
         sys.executable,
         "-m",
-        "hexrotor_control.tools.bringup",
+        "hexrotor_control.tools.cli.bringup",
         "--domain-id",
         str(domain_id),
         "--scenario",
@@ -107,7 +107,7 @@ def test_parameter_file_errors_name_the_file_and_exit_2(domain_id, tmp_path):
 
 def test_bad_scenario_file_names_field_and_file_exit_2(tmp_path):
     path = _scenario_file(tmp_path, "bad_fault", 5.0, [{"topic": "odometry", "drop": 1.5}])
-    r = subprocess.run([sys.executable, "-m", "hexrotor_control.tools.bringup", "--scenario", path], capture_output=True, text=True, timeout=60)
+    r = subprocess.run([sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--scenario", path], capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and path in r.stderr and "message_faults.0.drop" in r.stderr, r.stderr
 
 

@@ -43,7 +43,8 @@ def test_noise_is_deterministic_per_seed():
 
 def test_reproduce_job_through_the_graph(tmp_path):
     pytest.importorskip("rclpy")
-    from hexrotor_control.tools import reproduce
+    from hexrotor_control.tools.cli.reproduce import main as reproduce_main
+    from hexrotor_control.tools.reproduce import jobs as reproduce
 
     names = [j.name for j in reproduce.jobs()]
     assert len(names) == len(set(names))
@@ -51,14 +52,14 @@ def test_reproduce_job_through_the_graph(tmp_path):
         for sc in ("position", "attitude", "helix"):
             for pc, ac in reproduce.PAIRS:
                 assert f"{preset}__{sc}__{pc}_{ac}" in names
-    assert reproduce.main(["--out", str(tmp_path / "r"), "--only", "bounded__helix__ta_smrc_ga_stsmc", "--workers", "1", "--domain-base", "170"]) == 0
+    assert reproduce_main(["--out", str(tmp_path / "r"), "--only", "bounded__helix__ta_smrc_ga_stsmc", "--workers", "1", "--domain-base", "170"]) == 0
     (run,) = json.loads((tmp_path / "r" / "runs.json").read_text())
     assert run["status"] == "ok" and run["metrics"]["pos_max_x"] < 0.05
     assert (tmp_path / "r" / "bags" / run["bag"] / "metadata.yaml").exists()
 
 
 def test_verdict_rule():
-    from hexrotor_control.tools.reproduce_report import verdict
+    from hexrotor_control.tools.reproduce.claim_rules import verdict
 
     assert verdict(0.05, 0.1) == "better"
     assert verdict(0.11, 0.1) == "reproduced"

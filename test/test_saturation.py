@@ -124,8 +124,9 @@ def test_dominant_oscillation_tells_a_cycle_from_noise():
 
 def test_governor_and_shtessel_law_same_in_the_node_graph(ros_context, tmp_path):
     pytest.importorskip("rclpy")
-    from hexrotor_control.tools.bringup import score
-    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
+    from hexrotor_control.tools.bringup.composed import InProcessGraph
+    from hexrotor_control.tools.bringup.monitoring import score
+    from hexrotor_control.tools.bringup.spec import GraphSpec
 
     d = yaml.safe_load((scenario_dir() / "robustness" / "figure8_start_mismatch.yaml").read_text())
     d.update(duration=2.0, odometry_noise={"angular_velocity": 0.01, "seed": 5})  # the noise makes the dead band estimate work

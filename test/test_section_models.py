@@ -168,8 +168,9 @@ def test_batch_equals_single_runner_on_a_section_model(name, pc):
 )
 def test_graph_equals_runner_on_a_section_model(ros_context, tmp_path, name, pc, limits):
     pytest.importorskip("rclpy")
-    from hexrotor_control.tools.bringup import score
-    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
+    from hexrotor_control.tools.bringup.composed import InProcessGraph
+    from hexrotor_control.tools.bringup.monitoring import score
+    from hexrotor_control.tools.bringup.spec import GraphSpec
 
     path = short(name, 1.0, tmp_path)
     spec = GraphSpec(str(path), pc, "ga_stsmc", "paper", parameters={} if limits else {"position_node": {"limits.enabled": False}})

@@ -5,7 +5,10 @@ import yaml
 
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.laws.params import config_dir, load_ros_params, preset_paths
-from hexrotor_control.tools import tune, tune_objective, tune_space
+from hexrotor_control.tools.cli import tune as tune_cli
+from hexrotor_control.tools.tuning import objective as tune_objective
+from hexrotor_control.tools.tuning import space as tune_space
+from hexrotor_control.tools.tuning import study as tune
 from test.campaign_files import SHORT, write_campaign
 
 optuna = pytest.importorskip("optuna")
@@ -153,7 +156,7 @@ def test_tuner_on_a_small_budget_improves_on_the_preset_and_a_rerun_resumes(tiny
 
 
 def test_cli_refuses_a_missing_preset_pair_and_a_bad_pair(tiny, capsys):
-    assert tune.main(["--pair", "smc", "--space", str(tiny), "--no-progress"]) == 2
+    assert tune_cli.main(["--pair", "smc", "--space", str(tiny), "--no-progress"]) == 2
     assert "position,attitude" in capsys.readouterr().err
 
 
@@ -182,7 +185,7 @@ def test_every_shipped_overlay_loads_in_the_runner_and_in_the_nodes(path, ros_co
     from hexrotor_control.graph.nodes.attitude_node import AttitudeNode
     from hexrotor_control.graph.nodes.position_node import PositionNode
     from hexrotor_control.laws.params import flatten
-    from hexrotor_control.tools.launch import GraphSpec
+    from hexrotor_control.tools.bringup.spec import GraphSpec
 
     doc = yaml.safe_load(path.read_text())
     pair = (doc["/**/position_node"]["ros__parameters"]["controller"], doc["/**/attitude_node"]["ros__parameters"]["controller"])
@@ -212,8 +215,9 @@ def test_the_graph_flies_with_tuned_as_the_runner_does(ros_context, tmp_path):
     import numpy as np
 
     from hexrotor_control.runner.run import simulate
-    from hexrotor_control.tools.bringup import score
-    from hexrotor_control.tools.launch import GraphSpec, InProcessGraph
+    from hexrotor_control.tools.bringup.composed import InProcessGraph
+    from hexrotor_control.tools.bringup.monitoring import score
+    from hexrotor_control.tools.bringup.spec import GraphSpec
     from hexrotor_sim.scenarios.schema import load, scenario_dir
 
     doc = yaml.safe_load((scenario_dir() / "helix.yaml").read_text())

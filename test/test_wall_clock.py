@@ -12,8 +12,9 @@ from sensor_msgs.msg import JointState  # noqa: E402
 
 from hexrotor_control.graph.messages import setpoint_msgs, to_msg_time  # noqa: E402
 from hexrotor_control.laws.types import AttitudeSetpoint  # noqa: E402
-from hexrotor_control.tools.bringup import score  # noqa: E402
-from hexrotor_control.tools.launch import GraphSpec, InProcessGraph  # noqa: E402
+from hexrotor_control.tools.bringup.composed import InProcessGraph  # noqa: E402
+from hexrotor_control.tools.bringup.monitoring import score  # noqa: E402
+from hexrotor_control.tools.bringup.spec import GraphSpec  # noqa: E402
 from test.test_reliability import TICK, Bus, _scenario_file, hover_odometry  # noqa: E402
 
 

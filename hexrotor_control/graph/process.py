@@ -30,7 +30,7 @@ def freeze_heap() -> None:
     What a node builds at start-up (sympy, pydantic, the node) lives for the whole run; frozen,
     a full collection no longer walks it mid-flight (a pause of several ms otherwise). Called
     once the nodes are built: by a node process (:func:`spin_process`) and by an in-process
-    graph (:class:`hexrotor_control.tools.launch.InProcessGraph`).
+    graph (:class:`hexrotor_control.tools.bringup.composed.InProcessGraph`).
     """
     gc.collect()
     gc.freeze()

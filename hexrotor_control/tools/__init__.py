@@ -1,1 +1,1 @@
-"""Front ends: bringup, analysis, reproduction, benchmarks, campaign and runner command lines, Foxglove layout. Nothing imports them but themselves."""
+"""The edge: console scripts' front ends (:mod:`.cli`) and the libraries they call, by command family. Nothing below imports them."""

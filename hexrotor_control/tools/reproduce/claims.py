@@ -18,10 +18,9 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping
 
-from hexrotor_control.tools.claim_rules import (  # noqa: F401  (re-exported: the report and the tests read the rules here)
+from hexrotor_control.tools.reproduce.claim_rules import (
     MEDIAN_NEAR_ZERO,
     PAIR_NAMES,
-    PAIRS,
     PID,
     PROP,
     RPY,

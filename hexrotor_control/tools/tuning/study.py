@@ -1,31 +1,15 @@
-"""hexrotor-tune: tune one controller pair's gains on the training campaign, with Optuna.
+"""One pair's Optuna study on the training campaign (:func:`run_study`) and what it leaves: the overlay, the best-so-far plot, the gains table.
 
-Every pair is tuned by the same procedure (``docs/tuning.md``): the same training campaign
-(``campaigns/train.yaml``) flown by the batched runner, the same objective
-(:func:`~hexrotor_control.tools.tune_objective.objective`), the same trial budget and the same
-TPE sampler seed. What is tuned, and within which bounds, is data
-(``hexrotor_control/config/tuning_space.yaml``, read by :mod:`~hexrotor_control.tools.tune_space`):
-per law, the parameters with ``[lo, hi]`` and log or linear scale, each range checked against
-the parameter's declared :class:`~hexrotor_control.laws.params.ParamSpec` range, so a law that
-declares a new parameter is tuned by naming it there.
-
-The study lives in an Optuna storage (SQLite by default), so a re-run resumes it and
-``--workers N`` processes share it. The result is one ROS parameter overlay per pair,
-``hexrotor_control/config/tuned/<position>_<attitude>.yaml``, layered after the preset the
-pair was tuned on (``bounded``): the ``tuned`` preset (:data:`hexrotor_control.laws.params.PRESETS`).
-
-Usage::
-
-    hexrotor-tune --all --trials 120 --seed 17 --workers 2
-    hexrotor-tune --pair smc,smc --trials 120 --seed 17 --storage sqlite:///runs/tune/tune.db
+The study lives in an Optuna storage (SQLite by default), so a re-run resumes it and several
+processes share it (:func:`run_study`'s ``workers``). The objective is
+:func:`hexrotor_control.tools.tuning.objective.evaluate`'s; what is tuned, and within which bounds,
+:mod:`hexrotor_control.tools.tuning.space`'s. The result is one ROS parameter overlay per pair,
+``hexrotor_control/config/tuned/<position>_<attitude>.yaml`` (:func:`write_overlay`).
 """
-
 from __future__ import annotations
 
 import datetime
 import math
-import shlex
-import sys
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -33,10 +17,8 @@ from typing import Any
 import numpy as np
 import yaml
 
-from hexrotor_control.runner.campaign_spec import load_campaign
-from hexrotor_control.tools.tune_objective import INFEASIBLE, TERMS, _campaign, evaluate
-from hexrotor_control.tools.tune_space import NODES, Space, SpaceError, _specs, base_trees, load_space, overrides, start_values
-from hexrotor_sim.scenarios.schema import ScenarioError
+from hexrotor_control.tools.tuning.objective import INFEASIBLE, TERMS, _campaign, evaluate
+from hexrotor_control.tools.tuning.space import NODES, Space, SpaceError, _specs, base_trees, overrides, start_values
 
 PAIRS: tuple[tuple[str, str], ...] = (("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid"))
 
@@ -314,84 +296,3 @@ def gains_table(space: Space, values: Mapping[str, Any]) -> list[str]:
     return out
 
 
-def _pairs(text: str) -> list[tuple[str, str]]:
-    out = []
-    for item in text.split("|") if "|" in text else [text]:
-        parts = [p.strip() for p in item.replace("+", ",").split(",") if p.strip()]
-        if len(parts) != 2:
-            raise SpaceError(f"--pair wants position,attitude (e.g. ta_smrc,ga_stsmc), got {item!r}")
-        out.append((parts[0], parts[1]))
-    return out
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Entry point ``hexrotor-tune``."""
-    import argparse
-
-    ap = argparse.ArgumentParser(prog="hexrotor-tune", description=__doc__.split("\n\n")[0])
-    which = ap.add_mutually_exclusive_group(required=True)
-    which.add_argument("--pair", help="position,attitude laws, e.g. ta_smrc,ga_stsmc (several: 'smc,smc|pid,pid')")
-    which.add_argument("--all", action="store_true", help="the three pairs ta_smrc,ga_stsmc, smc,smc and pid,pid, one after the other")
-    ap.add_argument("--trials", type=int, default=100, help="trial budget per pair, the start trial (the preset's gains) included")
-    ap.add_argument("--seed", type=int, default=17, help="TPE sampler seed (the same for every pair)")
-    ap.add_argument("--space", help="search space file (default: hexrotor_control/config/tuning_space.yaml)")
-    ap.add_argument("--campaign", help="training campaign (default: the space file's, 'train')")
-    ap.add_argument("--storage", default="sqlite:///runs/tune/tune.db", help="Optuna storage URL (SQLite by default; any RDB or journal URL Optuna takes)")
-    ap.add_argument("--study-name", default="{position}_{attitude}", help="study name; {position} and {attitude} are the pair's laws")
-    ap.add_argument("--workers", type=int, default=1, help="processes sharing each study (trials in parallel)")
-    ap.add_argument("--out", help="folder of the overlays (default: hexrotor_control/config/tuned)")
-    ap.add_argument("--plots", default="runs/tune", help="folder of the best-so-far plots and summary.md")
-    ap.add_argument("--no-progress", action="store_true")
-    a = ap.parse_args(argv)
-    if a.trials < 1:
-        ap.error("--trials must be >= 1")
-    command = "hexrotor-tune " + " ".join(shlex.quote(x) for x in (sys.argv[1:] if argv is None else argv))
-    try:
-        pairs = list(PAIRS) if a.all else _pairs(a.pair)
-        spaces = [load_space(p, a.space) for p in pairs]
-        from hexrotor_control.laws.params import TUNED_BASE
-
-        for s in spaces:
-            if a.campaign:
-                s.campaign = a.campaign
-            load_campaign(s.campaign)
-            base_trees(s)  # the preset must exist for the pair
-            if a.out is None and s.preset != TUNED_BASE:
-                raise SpaceError(f"the tuned preset layers its overlays on {TUNED_BASE!r} (params.TUNED_BASE), the space on {s.preset!r}: give --out")
-        rows = []
-        for s in spaces:
-            name = a.study_name.format(position=s.pair[0], attitude=s.pair[1])
-            if len(spaces) > 1 and "{" not in a.study_name:
-                name = f"{name}_{s.pair[0]}_{s.pair[1]}"
-            study = run_study(s, a.storage, name, a.seed, a.trials, a.workers, not a.no_progress)
-            path, info = write_overlay(s, study, a.trials, a.seed, command, a.out)
-            plot = plot_history(s, study, a.trials, Path(a.plots))
-            best = info["best"]
-            success = best.user_attrs.get("success", math.nan)
-            print(f"{s.pair[0]} + {s.pair[1]}: objective {info['start']:.4f} ({s.preset} preset) -> {best.value:.4f} (trial {best.number} of {a.trials})")
-            print(f"training success {success:.1%}")
-            print(f"written: {path}\nwritten: {plot}")
-            rows.append((s, best, info["start"], path))
-        summary = Path(a.plots) / "summary.md"
-        lines = [
-            "# hexrotor-tune",
-            "",
-            f"Command: `{command}`",
-            "",
-            "| position | attitude | objective, preset's gains | objective, tuned | " + " | ".join(TERMS) + " | training success | best trial | overlay |",
-            "|---" * (7 + len(TERMS)) + "|",
-        ]
-        for s, best, start, path in rows:
-            u = best.user_attrs
-            terms = " | ".join(f"{u.get(k, math.nan):.3f}" for k in TERMS)
-            head = f"| {s.pair[0]} | {s.pair[1]} | {start:.3f} | {best.value:.3f} | {terms}"
-            lines.append(f"{head} | {u.get('success', math.nan):.1%} | {best.number} | `{path.name}` |")
-        for s, best, _, _ in rows:
-            lines += ["", f"## {s.pair[0]} + {s.pair[1]}: tuned values against the {s.preset} preset's", "", *gains_table(s, best.params)]
-        summary.parent.mkdir(parents=True, exist_ok=True)
-        summary.write_text("\n".join(lines) + "\n", encoding="utf-8")
-        print(f"written: {summary}")
-    except (SpaceError, ScenarioError, FileNotFoundError, RuntimeError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    return 0

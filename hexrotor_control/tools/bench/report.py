@@ -1,43 +1,11 @@
-"""hexrotor-bench: performance of the core and of the node graph, as ratios measured in one run.
+"""The benchmark's report (``docs/performance.md``, :func:`report`) from one run's measurements, and its summary rows.
 
-Writes ``docs/performance.md`` (``--out``) from what it measures; nothing in that file is
-typed in. Sections (the same letters as in the file):
-
-a. ROS-free runner: the 10 s helix with the proposed pair, and the plant alone.
-b. Node graph, lockstep: step rate, real-time factor and per-step latency (odometry out ->
-   that tick's motor command back at the sim), in one process (EventsExecutor and
-   SingleThreadedExecutor) and one process per node.
-c. The floor (:mod:`hexrotor_control.tools.floor`): a bare rclpy ping-pong with the graph's
-   messages, same layout, same run; b / c is the graph's share of the ROS floor.
-d. Wall clock: period jitter of the attitude and position loops and steps missed, 30 s.
-e. Scaling: run time against scenario length (10, 60, 600 s) and memory after 60 s and
-   600 s of the node graph (no recorder, no monitor).
-
-The graph here is the four flight nodes (sim, trajectory, position, attitude); the bringup's
-monitor and the recorder are left out, because they are measurement and logging, not flight.
+Every figure in the file comes from the measurements; the sections' letters are
+:mod:`hexrotor_control.tools.cli.bench`'s.
 """
-
 from __future__ import annotations
 
-import argparse
-import json
-import os
-import sys
-import tempfile
-import time
-from pathlib import Path
-
-from hexrotor_control.tools.bench_graph import (
-    bench_foxglove,
-    bench_lockstep,
-    bench_scaling,
-    bench_wall_clock,
-    check_domains,
-    memory_probe,
-)
-from hexrotor_control.tools.bench_main_job import bench_main_job, main_job_section, main_job_summary
-from hexrotor_control.tools.bench_measure import bench_batch, bench_campaign, bench_core, bench_whole_run, machine
-from hexrotor_sim.scenarios.schema import ScenarioError
+from hexrotor_control.tools.bench.main_job import main_job_section, main_job_summary
 
 TARGETS = {
     "runner_rtf": 50.0,
@@ -168,7 +136,7 @@ def report(m: dict) -> str:
         "",
         "The 10 s helix through sim, trajectory, position and attitude nodes, lockstep. Step rate counts the ticks after the first "
         "one is answered (start-up and discovery excluded); latency is per tick, from the odometry leaving the sim to the motor "
-        "command for that tick arriving back at it. The floor (`hexrotor_control/tools/floor.py`) sends the same topics, types and "
+        "command for that tick arriving back at it. The floor (`hexrotor_control/tools/bench/transport_floor.py`) sends the same topics, types and "
         f"messages per tick ({rows[0]['messages_per_step']:.2f} published per tick; checked equal to the graph's in each run, "
         f"but for the re-sends of tick 0 until every node is up and the answers replayed to them: "
         f"{'yes' if all(r['same_messages'] for r in rows) else '**no**'}, largest difference "
@@ -295,7 +263,7 @@ def runner_summary(m: dict) -> list[tuple[str, str, bool]]:
 
 
 def _whole_run_lines(m: dict) -> list[str]:
-    """Section a's whole-process runs (:func:`~hexrotor_control.tools.bench_measure.bench_whole_run`)."""
+    """Section a's whole-process runs (:func:`~hexrotor_control.tools.bench.runner_sections.bench_whole_run`)."""
     if "whole_run" not in m:
         return []
     wr = m["whole_run"]
@@ -312,7 +280,7 @@ def _whole_run_lines(m: dict) -> list[str]:
 
 
 def _campaign_lines(m: dict) -> list[str]:
-    """Section f's campaign on a process pool (:func:`~hexrotor_control.tools.bench_measure.bench_campaign`)."""
+    """Section f's campaign on a process pool (:func:`~hexrotor_control.tools.bench.runner_sections.bench_campaign`)."""
     if "campaign" not in m:
         return []
     cm = m["campaign"]
@@ -329,86 +297,3 @@ def _campaign_lines(m: dict) -> list[str]:
         f"| Python (`--loop python`) | {cm['python_s']:.1f} | {cm['python_vs']:,.0f} |",
     ]
 
-
-def main(argv: list[str] | None = None) -> int:
-    """Entry point ``hexrotor-bench``."""
-    ap = argparse.ArgumentParser(prog="hexrotor-bench", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--out", help="write the report here (docs/performance.md)")
-    ap.add_argument("--json", help="write the raw measurements here")
-    ap.add_argument("--domain-id", type=int, default=150, help="first ROS domain id to use (each run takes its own)")
-    ap.add_argument("--quick", action="store_true", help="short scaling runs (10/60 s) and a 10 s wall-clock run: a smoke test, not the report")
-    ap.add_argument("--notes", help="markdown file appended to the report (what changed and why)")
-    ap.add_argument("--memory-probe", type=float, help=argparse.SUPPRESS)
-    ap.add_argument(
-        "--foxglove", action="store_true", help="only: the lockstep graph with a live Foxglove viewer against without (bench_foxglove), the ratio"
-    )
-    ap.add_argument("--main-job", action="store_true", help="only: the README's main job from its start to its exit, in each layout (section g), its table")
-    a = ap.parse_args(argv)
-    if a.memory_probe is None and (why := check_domains(a.domain_id)):
-        ap.error(why)
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    if a.foxglove:
-        with tempfile.TemporaryDirectory() as tmp:
-            fx = bench_foxglove(a.domain_id, Path(tmp), 5.0 if a.quick else 10.0)
-        print(json.dumps(fx, indent=1))
-        print(f"lockstep flight with a live Foxglove viewer / without: {fx['with_s']:.2f} s / {fx['without_s']:.2f} s = {fx['ratio']:.3f}")
-        return 0
-    if a.memory_probe:
-        print(json.dumps(memory_probe(a.memory_probe, a.domain_id)))
-        return 0
-    if a.main_job:
-        with tempfile.TemporaryDirectory() as tmp:
-            mj = bench_main_job(a.domain_id + 30, Path(tmp), 1 if a.quick else 3)
-        if a.json:
-            Path(a.json).write_text(json.dumps(mj, indent=1), encoding="utf-8")
-        rows = main_job_summary(mj)
-        print("\n".join([*(f"| {t} | {v} | {_verdict(ok)} |" for t, v, ok in rows), *main_job_section(mj)]))
-        return 0
-    t0 = time.monotonic()
-    m: dict = {"machine": machine(), "date": time.strftime("%Y-%m-%d")}
-    try:
-        print("a. core", flush=True)
-        m["core"] = bench_core()
-        print(f"  runner {m['core']['runner_rtf']:.0f}x real time, plant alone {m['core']['plant_rtf']:.0f}x", flush=True)
-        with tempfile.TemporaryDirectory() as tmp:
-            print("b, c. lockstep graph and floor", flush=True)
-            m["lockstep"] = bench_lockstep(a.domain_id, Path(tmp))
-            print("g. the main job, start to exit", flush=True)
-            m["main_job"] = bench_main_job(a.domain_id + 30, Path(tmp), 1 if a.quick else 3)
-            print("d. wall clock", flush=True)
-            m["wall_idle"] = bench_wall_clock(a.domain_id + 11, Path(tmp), 10.0 if a.quick else 30.0, keep_awake=False)
-            m["wall"] = bench_wall_clock(a.domain_id + 10, Path(tmp), 10.0 if a.quick else 30.0)
-        print("f. campaigns", flush=True)
-        m["batch"] = bench_batch(200 if a.quick else 1000)
-        print(f"  batched {m['batch']['batched_vs']:.0f} vehicle-s/s, one at a time {m['batch']['single_vs']:.0f} ({m['batch']['ratio']:.1f}x)", flush=True)
-        m["campaign"] = bench_campaign(2)
-        print(f"  on 2 workers {m['campaign']['compiled_vs']:.0f} vehicle-s/s, the Python loop {m['campaign']['python_vs']:.0f}", flush=True)
-        m["whole_run"] = bench_whole_run(60.0 if a.quick else 600.0)
-        print(f"  hexrotor-run whole process {m['whole_run']['compiled_rtf']:.0f}x real time, --loop python {m['whole_run']['python_rtf']:.0f}x", flush=True)
-        print("e. scaling", flush=True)
-        m["scaling"] = bench_scaling(a.domain_id + 20, (10.0, 60.0) if a.quick else (10.0, 60.0, 600.0), (10.0, 60.0) if a.quick else (60.0, 600.0))
-    except (RuntimeError, ScenarioError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 1
-    # the core once more at the end: on a shared machine a slow spell at the start would otherwise decide section a
-    late = bench_core()
-    for key in ("runner", "plant"):
-        if late[f"{key}_s"] < m["core"][f"{key}_s"]:
-            for k in [k for k in late if k.startswith(key)]:
-                m["core"][k] = late[k]
-    m["bench_s"] = time.monotonic() - t0
-    if a.notes:
-        m["notes"] = Path(a.notes).read_text(encoding="utf-8")
-    text = report(m)
-    print(text)
-    if a.json:
-        Path(a.json).write_text(json.dumps(m, indent=1), encoding="utf-8")
-    if a.out:
-        Path(a.out).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.out).write_text(text, encoding="utf-8")
-        print(f"written: {a.out}")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

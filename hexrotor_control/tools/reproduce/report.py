@@ -1,6 +1,6 @@
 """The reproduction's runs and report: the claims of the paper against ours, ablations, robustness -> ``docs/results.md``.
 
-The jobs are flown by :mod:`hexrotor_control.tools.reproduce`.
+The jobs are flown by :mod:`hexrotor_control.tools.reproduce.jobs`.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import platform
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from hexrotor_control.tools.paper_claims import claims_table, needs_table, verdict  # noqa: F401  (verdict: the rule, re-exported)
+from hexrotor_control.tools.reproduce.claims import claims_table, needs_table
 
 PAIRS = (("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid"))
 SCENARIOS = ("position", "attitude", "helix")
@@ -115,7 +115,7 @@ def report(outcomes: list[Outcome], out: Path, wall: float, figure_groups: dict[
         "ends are Tukey's (1.5 IQR, quartiles as MATLAB's `prctile`) over the whole run, as the paper's box plots",
         "(Figs. 6-8, 11-13) show them; the attitude box-plot figures print 'm' and are read as degrees (the pitch whisker",
         "range -1.03 .. 0.1 only fits a 30 deg step in degrees). Kurtosis is Pearson's (normal = 3), per axis.",
-        "Definitions: [`metrics.md`](metrics.md); the claims and their rules: `hexrotor_control/tools/paper_claims.py`.",
+        "Definitions: [`metrics.md`](metrics.md); the claims and their rules: `hexrotor_control/tools/reproduce/claims.py`.",
         "",
         _table(*claims_table(metrics, columns, status)),
         "",

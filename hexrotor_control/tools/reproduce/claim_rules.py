@@ -1,4 +1,4 @@
-"""The verdict rules and helpers of the paper's claims (:mod:`hexrotor_control.tools.paper_claims`).
+"""The verdict rules and helpers of the paper's claims (:mod:`hexrotor_control.tools.reproduce.claims`).
 
 Verdict rule (lower-is-better figures): ours / paper <= 0.8 better, <= 1.25 reproduced,
 otherwise worse by the ratio (:func:`verdict`); :class:`Claim` is one row of the claims

@@ -7,14 +7,14 @@ by the time the bag is closed: at its own start (one process per node), or, in o
 (``--single-process``), once the first tick is out (:meth:`FigureWorkers.start`; before it,
 their imports only took CPU from the graph's start-up on two cores); then (back at niceness 0 where
 the system lets a process raise its priority again) each reads the bag with
-:func:`hexrotor_control.tools.analysis.read_bag`, as a user's ``hexrotor-analyze`` would,
+:func:`hexrotor_control.tools.analysis.bag_metrics.read_bag`, as a user's ``hexrotor-analyze`` would,
 and draws its share of the figures, in parallel. The PNGs are those ``hexrotor-analyze``
-draws from the same bag, byte for byte (:func:`~hexrotor_control.tools.analysis.figures`
+draws from the same bag, byte for byte (:func:`~hexrotor_control.tools.analysis.figures.figures`
 draws each figure alone).
 
 One job per worker, as a JSON line on its stdin; the answer is a JSON line on its stdout::
 
-    python -m hexrotor_control.tools.figure_pool   # {"bag": ..., "namespace": "", "out": ..., "names": [...], "tables": true}
+    python -m hexrotor_control.tools.bringup.figure_workers   # {"bag": ..., "namespace": "", "out": ..., "names": [...], "tables": true}
 """
 
 from __future__ import annotations
@@ -48,11 +48,11 @@ class FigureWorkers:
 
     def start(self) -> None:
         """Start the workers (once; a later call does nothing)."""
-        from hexrotor_control.tools.launch import start_process
+        from hexrotor_control.tools.bringup.processes import start_process
 
         if self.procs:
             return
-        cmd = [sys.executable, "-m", "hexrotor_control.tools.figure_pool"]
+        cmd = [sys.executable, "-m", "hexrotor_control.tools.bringup.figure_workers"]
         self.procs = [start_process(cmd, dict(os.environ), WORKER_NICENESS, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True) for _ in range(self.n)]
 
     def draw(self, bag: Path, namespace: str, out: Path, names: tuple[str, ...] | list[str], timeout: float = 300.0) -> list[Path]:
@@ -99,7 +99,7 @@ def _warm() -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot  # noqa: F401
 
-    from hexrotor_control.tools import analysis  # noqa: F401
+    from hexrotor_control.tools.analysis import bag_metrics, figures  # noqa: F401
     from hexrotor_sim.plant.rotation import quat_to_euler, rotate
 
     quat_to_euler(0.0, 0.0, 0.0, 1.0)
@@ -110,7 +110,7 @@ def _warm() -> None:
 def _first_drawing() -> None:
     """A throwaway figure drawn and saved (into memory) as the figures are: a process's first drawing loads the fonts, the 3-D axes and the PNG writer.
 
-    Nothing of it reaches a figure of the job (each is a figure of its own, :func:`~hexrotor_control.tools.analysis.figures`):
+    Nothing of it reaches a figure of the job (each is a figure of its own, :func:`~hexrotor_control.tools.analysis.figures.figures`):
     the PNGs are the same bytes (``test_provenance`` compares them with ``hexrotor-analyze``'s).
     """
     import io
@@ -145,7 +145,8 @@ def main() -> int:
     except OSError:
         pass
     try:
-        from hexrotor_control.tools.analysis import figures, read_bag, write_tables
+        from hexrotor_control.tools.analysis.bag_metrics import read_bag, write_tables
+        from hexrotor_control.tools.analysis.figures import figures
 
         out = Path(job["out"])
         out.mkdir(parents=True, exist_ok=True)

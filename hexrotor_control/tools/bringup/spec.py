@@ -1,31 +1,22 @@
-"""Starting the node graph: :class:`GraphSpec` (what to start), node processes, :class:`InProcessGraph`.
+"""What to start: :class:`GraphSpec` (scenario, laws, parameter files, namespace, time mode) and the node names.
 
-Used by the bringup (:mod:`hexrotor_control.tools.bringup`), the reproduction, the benchmarks and the tests.
+The bringup (:mod:`hexrotor_control.tools.cli.bringup`), the reproduction, the benchmarks and the
+tests start a graph from it, one process per node (:mod:`.processes`) or composed in one
+(:mod:`.composed`).
 """
 
 from __future__ import annotations
 
-import ctypes
-import json
 import os
-import signal
-import subprocess
-import sys
 import tempfile
-import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
 
 import yaml
 
-from hexrotor_control.laws.params import nest, preset_paths  # noqa: F401 (nest: re-exported, the layout map names it here)
+from hexrotor_control.laws.params import nest, preset_paths
 
-if TYPE_CHECKING:
-    from rclpy.context import Context
-
-# rclpy, the laws (numba, scipy) and the scenarios (sympy) are imported where they are used: a
+# the laws (numba, scipy) and the scenarios (sympy) are imported where they are used: a
 # process that only starts others (the bringup's first moments, its figure workers) stays light
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
@@ -124,7 +115,7 @@ class GraphSpec:
         return {avail[0]} if node in FAST_NODES else set(avail[1:])
 
     def awake_cpus(self) -> set[int] | None:
-        """The CPU a ``SCHED_IDLE`` busy loop keeps out of idle while the graph runs (:mod:`hexrotor_control.tools.awake`), None for none.
+        """The CPU a ``SCHED_IDLE`` busy loop keeps out of idle while the graph runs (:mod:`hexrotor_control.tools.bringup.keep_awake`), None for none.
 
         On the wall clock with the 250 Hz chain pinned (:meth:`cpus`) and ``keep_awake``
         (``--no-keep-cpu-awake`` turns it off): the chain's CPU. On this benchmark machine, a
@@ -140,7 +131,7 @@ class GraphSpec:
         return self._dir() / f"{node}.stats.json"
 
     def stop_counts_file(self) -> Path:
-        """Where the bringup writes what the graph published before it stops the recorder (:func:`stop_recorder`)."""
+        """Where the bringup writes what the graph published before it stops the recorder (:func:`.processes.stop_recorder`)."""
         return self._dir() / f"{RECORDER}.stop.json"
 
     def _dir(self) -> Path:
@@ -210,194 +201,3 @@ def namespace_args(namespace: str) -> list[str]:
     return ["--ros-args", "-r", f"__ns:=/{namespace.strip('/')}"] if namespace.strip("/") else []
 
 
-def _pdeathsig() -> None:  # runs in the child before exec
-    try:
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-    except OSError:
-        pass
-
-
-def start_process(cmd: list[str], env: dict[str, str], nice: int = 0, cpus: set[int] | None = None, **kwargs) -> subprocess.Popen:  # noqa: ANN003
-    """Start a node process that dies with this one, at niceness ``nice``, on ``cpus`` (None: any)."""
-
-    def pre() -> None:
-        _pdeathsig()
-        if nice:
-            os.nice(nice)
-        if cpus:
-            os.sched_setaffinity(0, cpus)
-
-    return subprocess.Popen(cmd, env=env, preexec_fn=pre, **kwargs)
-
-
-def awake_command() -> list[str]:
-    """The command of the busy loop that keeps the chain's CPU out of idle (:meth:`GraphSpec.awake_cpus`)."""
-    return [sys.executable, "-m", "hexrotor_control.tools.awake"]
-
-
-def node_class(name: str):  # noqa: ANN201
-    """The node class of a node module (for in-process graphs)."""
-    from hexrotor_control.graph.nodes import attitude_node, position_node, recorder_node, sim_node, trajectory_node
-
-    if name == FOXGLOVE:
-        from hexrotor_control.graph.nodes.foxglove_node import FoxgloveNode
-
-        return FoxgloveNode
-    return {
-        RECORDER: recorder_node.RecorderNode,
-        "sim_node": sim_node.SimNode,
-        "trajectory_node": trajectory_node.TrajectoryNode,
-        "position_node": position_node.PositionNode,
-        "attitude_node": attitude_node.AttitudeNode,
-    }[name]
-
-
-def drain(executor, monitors: list, expected: list[int | None], idle: float = 3.0, cap: float = 120.0) -> None:  # noqa: ANN001
-    """Spin until every monitor holds its expected ticks, or nothing new arrived for ``idle`` s.
-
-    Lockstep topics are KEEP_ALL: a monitor that falls behind slows the graph instead of
-    losing messages, so after the sim stops there can be a backlog. Its size depends on the
-    machine's load, so the wait is on progress, not on a fixed time (``cap`` bounds it).
-    """
-    end = time.monotonic() + cap
-    last = [-1] * len(monitors)
-    last_change = time.monotonic()
-    while time.monotonic() < end:
-        counts = [m.ticks() for m in monitors]
-        if all(e is not None and c >= e for c, e in zip(counts, expected)):
-            break
-        if counts != last:
-            last, last_change = counts, time.monotonic()
-        elif time.monotonic() - last_change > idle:
-            break
-        executor.spin_once(timeout_sec=0.05)
-
-
-class InProcessGraph:
-    """Every node of one or more vehicles in this process, on one executor (tests, --single-process).
-
-    ``apart``: nodes of the specs that run elsewhere (``--single-process`` starts the recorder
-    as a process of its own) and are not built here.
-    """
-
-    def __init__(self, specs: list[GraphSpec], context: Context, executor: str = "events", monitor: bool = True, apart: tuple[str, ...] = ()) -> None:
-        from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
-        from hexrotor_control.graph.process import freeze_heap, make_executor
-
-        self.context = context
-        self.executor = make_executor(executor, context)
-        self.nodes = []
-        self.sims = []
-        self.monitors = []
-        for spec in specs:
-            for name in spec.nodes():
-                if name in apart:
-                    continue
-                if name == "sim_node":
-                    spec.parameters.setdefault(name, {})["exit_at_end"] = False  # this process keeps running
-                node = node_class(name)(context=context, cli_args=spec.ros_args(name))
-                node.built_at = time.monotonic()
-                self.nodes.append(node)
-                if name == "sim_node":
-                    self.sims.append(node)
-            if monitor:
-                ns = namespace_args(spec.namespace)
-                mon = Monitor(expected_topics(spec.loaded_scenario().is_attitude_only), context=context, cli_args=ns)
-                self.monitors.append(mon)
-                self.nodes.append(mon)
-        for n in self.nodes:
-            self.executor.add_node(n)
-        freeze_heap()  # as a node process does once its node is built: no full collection walks the start-up heap mid-flight
-
-    def spin_until_done(self, timeout: float = 600.0, alive: Callable[[], bool] | None = None, started: Callable[[], None] | None = None) -> bool:
-        """Spin until every sim finished its scenario; False on timeout, or as soon as ``alive()`` (the nodes apart) is False.
-
-        ``started``: called once, when every sim's first tick has been answered (the start-up is over).
-        """
-        end = time.monotonic() + timeout
-        while not all(s.finished for s in self.sims):
-            if time.monotonic() > end or (alive is not None and not alive()):
-                return False
-            self.executor.spin_once(timeout_sec=0.1)
-            if started is not None and all(s.vehicle.tick > 0 for s in self.sims):
-                started()
-                started = None
-        drain(self.executor, self.monitors, [s.vehicle.tick for s in self.sims], idle=1.0)
-        self.drain_recorders()
-        return True
-
-    def drain_recorders(self, idle: float = 1.0, cap: float = 60.0) -> None:
-        """Spin until each recorder in this process holds every message published here, or none arrived for ``idle`` s.
-
-        On one executor the recorder's callbacks take turns with everyone else's: once the
-        monitors hold every tick, a loaded recorder can still have messages of other topics
-        on their way (the monitors do not wait for it), and closing it then lost them.
-        """
-        from hexrotor_control.tools.bringup_report import traffic
-
-        if not any(hasattr(n, "recorded") for n in self.nodes):
-            return
-        end = time.monotonic() + cap
-        last, last_change = -1, time.monotonic()
-        while time.monotonic() < end:
-            stats = self.stats()
-            if traffic(stats)[1]:
-                return
-            got = sum(sum(st.get("recorded", {}).values()) for st in stats)
-            if got != last:
-                last, last_change = got, time.monotonic()
-            elif time.monotonic() - last_change > idle:
-                return
-            self.executor.spin_once(timeout_sec=0.05)
-
-    def stats(self) -> list[dict]:
-        """Per-node publication (and recording) counts so far."""
-        return [n.stats() for n in self.nodes if hasattr(n, "stats")]
-
-    def close(self) -> None:
-        """Destroy every node and the executor."""
-        self.executor.shutdown()
-        for n in self.nodes:
-            n.destroy_node()
-
-
-def stop_recorder(spec: GraphSpec, recorder: subprocess.Popen, published: dict[str, int], grace: float = RECORDER_STOP_GRACE) -> bool:
-    """Stop the recorder's process once the bag holds ``published`` (messages per topic); True as soon as the bag is complete.
-
-    The counts go to :meth:`GraphSpec.stop_counts_file` first: the recorder then finishes the
-    bag the moment it holds them all instead of after a quiet spell, and writes its stats
-    file once the bag is complete. That file is waited for, not the process's exit (its
-    interpreter's teardown): the caller reaps the process later (``recorder.wait()``). False
-    when the process ended without that file, or was killed after ``grace`` s.
-    """
-    path = spec.stop_counts_file()
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(published), encoding="utf-8")
-    os.replace(tmp, path)
-    stats = spec.stats_file(RECORDER)
-    if recorder.poll() is None:
-        recorder.send_signal(signal.SIGINT)
-    end = time.monotonic() + grace
-    while not stats.exists():
-        if recorder.poll() is not None:
-            return stats.exists()
-        if time.monotonic() > end:
-            recorder.kill()
-            recorder.wait()
-            return False
-        time.sleep(0.002)  # the recorder finishes the bag on the other CPU
-    return True
-
-
-def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0, signal_first: bool = True) -> None:
-    """SIGINT every live child (unless not ``signal_first``: they are ending already), then SIGKILL what is still alive after ``grace`` seconds."""
-    for p in procs.values():
-        if signal_first and p.poll() is None:
-            p.send_signal(signal.SIGINT)
-    end = time.monotonic() + grace
-    for p in procs.values():
-        try:
-            p.wait(timeout=max(0.0, end - time.monotonic()))
-        except subprocess.TimeoutExpired:
-            p.kill()
-            p.wait()

@@ -13,7 +13,7 @@ import numpy as np
 
 from hexrotor_control.runner.campaign import tasks
 from hexrotor_control.runner.campaign_spec import Campaign, load_campaign
-from hexrotor_control.tools.tune_space import Space, _merged, _specs, base_trees, holds, overrides
+from hexrotor_control.tools.tuning.space import Space, _merged, _specs, base_trees, holds, overrides
 
 #: Normalisation of the error terms: 0.1 m of position error and 5 deg of attitude error count 1.
 POS_SCALE, ATT_SCALE = 0.1, 5.0

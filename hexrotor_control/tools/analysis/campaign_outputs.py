@@ -1,7 +1,7 @@
-"""hexrotor-campaign: run a campaign file (:mod:`hexrotor_control.runner.campaign_spec`), print its table, write its files.
+"""A campaign's files (:func:`write`): its table, its rows, its error CDFs and its worst samples as scenario files.
 
-Under ``--out``: ``summary.md`` (the table), ``samples.csv`` (one row per sample and pair),
-``error_cdf.png`` and the worst samples as scenario files (``worst/<pair>/``).
+Under the output folder: ``summary.md`` (the table), ``samples.csv`` (one row per sample and
+pair), ``error_cdf.png`` and the worst samples as scenario files (``worst/<pair>/``).
 """
 
 from __future__ import annotations
@@ -11,9 +11,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from hexrotor_control.runner.campaign import groups, rows_of, run, table, worst
-from hexrotor_control.runner.campaign_spec import Campaign, load_campaign
-from hexrotor_sim.scenarios.schema import ScenarioError
+from hexrotor_control.runner.campaign import groups, rows_of, table, worst
+from hexrotor_control.runner.campaign_spec import Campaign
 
 
 def write(camp: Campaign, rows: list[dict], out: Path, k: int = 3) -> list[Path]:
@@ -75,39 +74,3 @@ def plots(camp: Campaign, rows: list[dict], out: Path) -> list[Path]:
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return [path]
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Entry point ``hexrotor-campaign``."""
-    import argparse
-    import sys
-    import time
-
-    ap = argparse.ArgumentParser(prog="hexrotor-campaign", description=__doc__.split("\n\n")[0])
-    ap.add_argument("campaign", help="campaign file (YAML)")
-    ap.add_argument("--workers", type=int, default=1, help="processes (local), Dask workers or Ray CPUs")
-    ap.add_argument("--backend", choices=("local", "dask", "ray"), default="local")
-    ap.add_argument("--address", help="an existing Dask scheduler or Ray cluster to use instead of a local one")
-    ap.add_argument("--out", help="write summary.md, samples.csv, plots and the worst samples' scenario files here")
-    ap.add_argument("--worst", type=int, default=3, help="worst samples per pair written as scenario files")
-    ap.add_argument("--params", help="comma-separated presets (or parameter files) flown side by side, e.g. paper,bounded,tuned (default: the campaign's)")
-    ap.add_argument("--no-progress", action="store_true")
-    ap.add_argument("--loop", choices=("compiled", "python"), default="compiled", help="the runners' loop: compiled (default) or from Python (same rows)")
-    a = ap.parse_args(argv)
-    try:
-        camp = load_campaign(a.campaign)
-        params = [p.strip() for p in a.params.split(",") if p.strip()] if a.params else None
-        t0 = time.monotonic()
-        rows = run(a.campaign, a.workers, a.backend, not a.no_progress, a.address, params, a.loop == "compiled")
-        wall = time.monotonic() - t0
-    except (ScenarioError, ValueError, FileNotFoundError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    print(table(camp, rows))
-    n = len(rows)
-    vs = sum(camp.scenario(first).duration * count for _, first, count, _, _ in camp.bases) * n / camp.spec.samples
-    print(f"\n{n} runs ({vs:.0f} vehicle-seconds) in {wall:.1f} s wall with {a.workers} {a.backend} worker(s): {vs / wall:.0f} vehicle-s/s")
-    if a.out:
-        for p in write(camp, rows, Path(a.out), a.worst):
-            print(f"written: {p}")
-    return 0

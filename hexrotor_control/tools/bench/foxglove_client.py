@@ -100,8 +100,8 @@ def connect_when_up(url: str, timeout: float = 120.0, keep_payloads: bool = Fals
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``python -m hexrotor_control.tools.foxglove_client URL``: watch every channel until the server stops; print the counts (JSON)."""
-    ap = argparse.ArgumentParser(prog="python -m hexrotor_control.tools.foxglove_client", description=main.__doc__)
+    """``python -m hexrotor_control.tools.bench.foxglove_client URL``: watch every channel until the server stops; print the counts (JSON)."""
+    ap = argparse.ArgumentParser(prog="python -m hexrotor_control.tools.bench.foxglove_client", description=main.__doc__)
     ap.add_argument("url")
     ap.add_argument("--timeout", type=float, default=1800.0, help="give up after this many seconds")
     a = ap.parse_args(argv)

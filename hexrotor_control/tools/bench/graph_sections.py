@@ -14,7 +14,7 @@ import numpy as np
 
 from hexrotor_control.graph.process import freeze_heap
 from hexrotor_control.laws.loops import LoopConfig
-from hexrotor_control.tools.bench_measure import START_UP_MESSAGES, best_of, rss_mb, scenario_file
+from hexrotor_control.tools.bench.measuring import START_UP_MESSAGES, best_of, rss_mb, scenario_file
 from hexrotor_sim.scenarios.schema import load
 
 #: The largest ROS domain id Fast DDS takes: its ports are 7400 + 250 x domain + a few, past 65535 above 232.
@@ -38,7 +38,7 @@ def check_domains(first: int, span: int = DOMAIN_SPAN) -> str | None:
 
 # --------------------------------------------------------- b, c. node graph
 def _graph_spec(scenario: str, lockstep: bool = True):  # noqa: ANN202
-    from hexrotor_control.tools.launch import GraphSpec
+    from hexrotor_control.tools.bringup.spec import GraphSpec
 
     return GraphSpec(scenario, "ta_smrc", "ga_stsmc", "bounded", lockstep=lockstep, monitor=False)
 
@@ -48,7 +48,7 @@ def graph_in_process(scenario: str, executor: str, domain_id: int, lockstep: boo
     import rclpy
     from rclpy.context import Context
 
-    from hexrotor_control.tools.launch import InProcessGraph
+    from hexrotor_control.tools.bringup.composed import InProcessGraph
 
     ctx = context
     if ctx is None:
@@ -81,7 +81,7 @@ def _processes(
     stall a chatty child); when the sim fails, the error names the exit and both tails of every
     child that said something (Fast DDS reports some fatal errors on stdout only).
     """
-    from hexrotor_control.tools.launch import start_process, stop
+    from hexrotor_control.tools.bringup.processes import start_process, stop
 
     nice, cpus = nice or {}, cpus or {}
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
@@ -97,7 +97,7 @@ def _processes(
             finally:
                 stop(procs)
             if rc != 0:
-                from hexrotor_control.tools.bringup import describe_exit
+                from hexrotor_control.tools.bringup.report import describe_exit
 
                 said = []
                 for name, f in out.items():
@@ -115,7 +115,7 @@ def _processes(
 
 def graph_multiprocess(scenario: str, domain_id: int, lockstep: bool = True, timeout: float = 1800.0, keep_awake: bool = True) -> list[dict]:
     """The four flight nodes, one process each (as ``ros2 run`` starts them, placed as the bringup places them); their stats."""
-    from hexrotor_control.tools.launch import awake_command
+    from hexrotor_control.tools.bringup.processes import awake_command
 
     spec = _graph_spec(scenario, lockstep)
     spec.keep_awake = keep_awake
@@ -131,10 +131,10 @@ def graph_multiprocess(scenario: str, domain_id: int, lockstep: bool = True, tim
 
 def floor_multiprocess(ticks: int, domain_id: int, folder: Path, timeout: float = 600.0) -> list[dict]:
     """The floor, one process per role."""
-    from hexrotor_control.tools.floor import ROLES
+    from hexrotor_control.tools.bench.transport_floor import ROLES
 
     stats = {r: folder / f"floor_{r}.json" for r in ROLES}
-    commands = {r: [sys.executable, "-m", "hexrotor_control.tools.floor", r, "--ticks", str(ticks), "--stats", str(stats[r])] for r in ROLES}
+    commands = {r: [sys.executable, "-m", "hexrotor_control.tools.bench.transport_floor", r, "--ticks", str(ticks), "--stats", str(stats[r])] for r in ROLES}
     return _processes(commands, domain_id, stats, timeout)
 
 
@@ -143,7 +143,7 @@ def floor_in_process(ticks: int, executor: str, domain_id: int) -> list[dict]:
     import rclpy
     from rclpy.context import Context
 
-    from hexrotor_control.tools.floor import run_in_process
+    from hexrotor_control.tools.bench.transport_floor import run_in_process
 
     freeze_heap()
     ctx = Context()
@@ -155,7 +155,7 @@ def floor_in_process(ticks: int, executor: str, domain_id: int) -> list[dict]:
 
 
 def _sim_timing(stats: list[dict]) -> dict:
-    from hexrotor_control.tools.bringup_report import sim_timing
+    from hexrotor_control.tools.bringup.report import sim_timing
 
     timing = sim_timing(stats)
     if not timing:
@@ -254,7 +254,7 @@ def bench_wall_clock(domain: int, folder: Path, duration: float = 30.0, keep_awa
     """The graph on the wall clock (one process per node, as the bringup runs it) for ``duration`` s.
 
     ``keep_awake``: with the chain's CPU kept out of idle (the bringup's default,
-    :meth:`~hexrotor_control.tools.launch.GraphSpec.awake_cpus`), or not (``--no-keep-cpu-awake``).
+    :meth:`~hexrotor_control.tools.bringup.spec.GraphSpec.awake_cpus`), or not (``--no-keep-cpu-awake``).
     Also the share of the machine's CPU time the hypervisor took (``steal``) during the run: on
     a shared virtual machine it stops a process for milliseconds at a time, which no code can hide.
     """
@@ -279,7 +279,6 @@ def memory_probe(duration: float, domain_id: int) -> dict:
         path = scenario_file(Path(tmp), duration)
         import rclpy  # noqa: F401 - import cost is not part of the flight
 
-        from hexrotor_control.tools.launch import InProcessGraph  # noqa: F401
 
         before = rss_mb()
         t = time.perf_counter()
@@ -307,7 +306,7 @@ def bench_scaling(domain: int, lengths: tuple[float, ...], memory_lengths: tuple
     memory = []
     for i, d in enumerate(memory_lengths):
         out = subprocess.run(
-            [sys.executable, "-m", "hexrotor_control.tools.bench", "--memory-probe", str(d), "--domain-id", str(domain + i)],
+            [sys.executable, "-m", "hexrotor_control.tools.cli.bench", "--memory-probe", str(d), "--domain-id", str(domain + i)],
             capture_output=True,
             text=True,
             check=False,
@@ -331,12 +330,12 @@ def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: in
     """The lockstep graph (one process per node) with a live Foxglove viewer against without, in turns: the ratio.
 
     Each pair of runs flies the same ``duration`` s helix; with ``--foxglove`` a viewer process
-    (``python -m hexrotor_control.tools.foxglove_client``) subscribes to every channel, as a user
+    (``python -m hexrotor_control.tools.bench.foxglove_client``) subscribes to every channel, as a user
     watching (at niceness 19, as foxglove_node runs). The figure is the sim's flight time (tick 0 to the last tick, start-up left out),
     best of ``repeats`` each; ``ratio`` = with / without (the issue's bound: 1.10).
     """
-    from hexrotor_control.tools.bringup import run_multiprocess
-    from hexrotor_control.tools.launch import GraphSpec
+    from hexrotor_control.tools.bringup.processes import run_multiprocess
+    from hexrotor_control.tools.bringup.spec import GraphSpec
 
     path = scenario_file(folder, duration)
     times: dict[str, list[float]] = {"without": [], "with": []}
@@ -346,7 +345,7 @@ def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: in
             port = _free_port() if kind == "with" else None
             viewer = None
             if port:
-                cmd = [sys.executable, "-m", "hexrotor_control.tools.foxglove_client", f"ws://127.0.0.1:{port}"]
+                cmd = [sys.executable, "-m", "hexrotor_control.tools.bench.foxglove_client", f"ws://127.0.0.1:{port}"]
                 viewer = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, preexec_fn=lambda: os.nice(19))  # a viewer yields, as foxglove_node does
             try:
                 code, result, stats = run_multiprocess(GraphSpec(path, foxglove=port), domain, timeout=1800)  # one run at a time: one domain

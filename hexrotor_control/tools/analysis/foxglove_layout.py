@@ -1,6 +1,6 @@
 """The Foxglove layout for hexrotor bags, generated (``docs/foxglove_layout.json``).
 
-    python -m hexrotor_control.tools.foxglove --out docs/foxglove_layout.json
+    python -m hexrotor_control.tools.analysis.foxglove_layout --out docs/foxglove_layout.json
 
 Open a bag in Foxglove, then *Layout -> Import from file*. The layout has a 3-D panel
 (``/tf`` world -> base_link and ``/reference_path``) and plots of each axis against its
@@ -93,7 +93,7 @@ def plotted_paths(doc: dict) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     """Write the layout JSON."""
-    ap = argparse.ArgumentParser(prog="python -m hexrotor_control.tools.foxglove")
+    ap = argparse.ArgumentParser(prog="python -m hexrotor_control.tools.analysis.foxglove_layout")
     ap.add_argument("--out", default="docs/foxglove_layout.json")
     ap.add_argument("--namespace", default="")
     a = ap.parse_args(argv)

@@ -22,7 +22,7 @@ MAIN_JOB_RTF, MAIN_JOB_FIRST_TICK_S = 1.5, 1.5
 def main_job_command(layout: str, record: Path, domain: int, timing: Path) -> list[str]:
     """The README's main job in ``layout`` (``hexrotor-bringup``, the console script a user runs), recording into ``record``, its phases to ``timing``."""
     script = Path(sys.executable).with_name("hexrotor-bringup")
-    head = [str(script)] if script.exists() else [sys.executable, "-m", "hexrotor_control.tools.bringup"]
+    head = [str(script)] if script.exists() else [sys.executable, "-m", "hexrotor_control.tools.cli.bringup"]
     return [*head, *MAIN_JOB, *MAIN_JOB_LAYOUTS[layout], "--record", str(record), "--domain-id", str(domain), "--timing-json", str(timing)]
 
 
@@ -38,7 +38,7 @@ def compile_package() -> None:
     import compileall
 
     for pkg in ("hexrotor_control", "hexrotor_sim"):
-        compileall.compile_dir(str(Path(__file__).resolve().parents[2] / pkg), quiet=1)
+        compileall.compile_dir(str(Path(__file__).resolve().parents[3] / pkg), quiet=1)
 
 
 def bench_main_job(domain: int, folder: Path, repeats: int = 3) -> dict:

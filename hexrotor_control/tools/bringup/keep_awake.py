@@ -1,7 +1,7 @@
 """Keep a CPU out of idle for the wall-clock loops: a busy loop at ``SCHED_IDLE`` priority.
 
-``python -m hexrotor_control.tools.awake`` (started by the bringup on the CPU of the 250 Hz chain,
-see :meth:`hexrotor_control.tools.launch.GraphSpec.awake_cpus`).
+``python -m hexrotor_control.tools.bringup.keep_awake`` (started by the bringup on the CPU of the 250 Hz chain,
+see :meth:`hexrotor_control.tools.bringup.spec.GraphSpec.awake_cpus`).
 
 A CPU with nothing to run halts. On a virtual machine a halted vCPU gives its physical CPU
 back to the host. When its timer fires, the host has to schedule it again, and on a busy host

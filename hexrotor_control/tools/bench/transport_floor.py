@@ -13,7 +13,7 @@ leaves to ROS. ``hexrotor-bench`` runs it next to the graph, in the same process
 
 Run one role per process (what the benchmark's multi-process layout does)::
 
-    python -m hexrotor_control.tools.floor sim --ticks 2500 --stats /tmp/sim.json
+    python -m hexrotor_control.tools.bench.transport_floor sim --ticks 2500 --stats /tmp/sim.json
 """
 
 from __future__ import annotations
@@ -234,8 +234,8 @@ def run_in_process(context: Context, executor: str, ticks: int, timeout: float =
 
 
 def main(argv: list[str] | None = None) -> int:
-    """One floor node in this process (``python -m hexrotor_control.tools.floor ROLE``)."""
-    ap = argparse.ArgumentParser(prog="python -m hexrotor_control.tools.floor", description=__doc__.split("\n\n")[0])
+    """One floor node in this process (``python -m hexrotor_control.tools.bench.transport_floor ROLE``)."""
+    ap = argparse.ArgumentParser(prog="python -m hexrotor_control.tools.bench.transport_floor", description=__doc__.split("\n\n")[0])
     ap.add_argument("role", choices=ROLES)
     ap.add_argument("--ticks", type=int, default=2500)
     ap.add_argument("--stats", help="write publication counts and timing here (JSON) at the end")

@@ -1,0 +1,1 @@
+"""What recorded runs and campaigns give: bag metrics tables, figures, campaign outputs, the Foxglove layout."""
