@@ -1,7 +1,8 @@
-"""Shared fixtures: isolated ROS graphs (own Context, own domain id, localhost discovery)."""
+"""Shared fixtures: isolated ROS graphs (own Context, own domain id, localhost discovery); the `ray` tests left out by default."""
 
 import itertools
 import os
+import re
 
 import pytest
 
@@ -31,3 +32,13 @@ def ros_context(domain_id):
     rclpy.init(context=ctx, domain_id=domain_id)
     yield ctx
     rclpy.shutdown(context=ctx)
+
+
+def pytest_collection_modifyitems(config, items):
+    """Leave the `ray` tests out unless ``-m`` names them: an addopts ``-m`` would be replaced by the user's (``-m "not slow"``)."""
+    if re.search(r"\bray\b", config.getoption("markexpr", "") or ""):
+        return
+    ray = [item for item in items if item.get_closest_marker("ray")]
+    if ray:
+        config.hook.pytest_deselected(items=ray)
+        items[:] = [item for item in items if not item.get_closest_marker("ray")]

@@ -48,6 +48,7 @@ def wait_for_pids(proc, n, timeout=60):
     return pids
 
 
+@pytest.mark.slow
 def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
     from hexrotor_control.tools.analysis.figures import MAIN_JOB_FIGURES
 
@@ -78,6 +79,7 @@ def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
     assert "timing (wall, s from the command's start):" in out and "start-up to the first tick" in out
 
 
+@pytest.mark.slow
 def test_node_dying_stops_the_graph_nonzero(domain_id):
     spec = GraphSpec("helix", parameters={"attitude_node": {"ga_stsmc.gamma1": -1.0}})
     t0 = time.monotonic()
@@ -86,6 +88,7 @@ def test_node_dying_stops_the_graph_nonzero(domain_id):
     assert time.monotonic() - t0 < 60
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("how", ["sigint", "sigkill"])
 def test_stopping_the_bringup_leaves_no_orphans(domain_id, how, tmp_path):
     from hexrotor_control.tools.bench.measuring import scenario_file
@@ -151,6 +154,7 @@ def test_keep_awake_loop_runs_at_idle_priority_and_stops_on_sigint():
         assert p.wait(timeout=10) == 0
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(len(os.sched_getaffinity(0)) < 2, reason="the chain is pinned (and its CPU kept awake) only with two CPUs or more")
 def test_real_time_multiprocess_keeps_the_chain_cpu_awake_while_it_flies(domain_id, tmp_path, capfd):
     """--real-time, one process per node: the flight is answered, and the busy loop runs on the chain's CPU only while the graph does."""
@@ -203,6 +207,7 @@ def _bag_of(stdout):
     return Path(next(line for line in stdout.splitlines() if line.startswith("bag: ")).split(" ", 1)[1])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("recorder", ["beside", "in the process"])
 def test_composition_records_the_multiprocess_bag_and_its_figures(domain_id, tmp_path, recorder):
     """--single-process --record (every node on one executor, the recorder beside it or in it): the same table, series and PNGs as one process per node."""

@@ -72,6 +72,7 @@ def test_bad_campaigns_are_refused_naming_the_field(tmp_path, key, value, messag
         cs.load_campaign(path)
 
 
+@pytest.mark.slow
 def test_campaign_batched_equals_one_at_a_time_and_workers_and_dask(small, tmp_path):
     camp = cs.load_campaign(small)
     one_by_one = cp.run_chunk(str(small), list(range(6)), batched=False)
@@ -110,6 +111,7 @@ def test_a_chunk_flown_in_groups_gives_the_rows_of_one_batch(small, monkeypatch)
     assert repr(cp.run_chunk(str(small), [0, 1, 2, 3, 4])) == repr(whole)
 
 
+@pytest.mark.slow
 def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_readers(small, tmp_path, domain_id):
     """Must-show 5: a worst sample written by the campaign is an ordinary scenario for the bringup."""
     import rclpy
@@ -169,6 +171,7 @@ MULTI = {
 }
 
 
+@pytest.mark.slow
 def test_multi_base_campaign_batches_by_base_and_equals_one_at_a_time(tmp_path):
     path = write_campaign(tmp_path / "multi.yaml", MULTI)
     camp = cs.load_campaign(path)

@@ -76,6 +76,7 @@ def test_foxglove_node_serves_odometry_with_the_bags_schema_and_sim_time(ros_con
         probe.destroy_node()
 
 
+@pytest.mark.slow
 def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, tmp_path):
     """``hexrotor-bringup --real-time --foxglove PORT``: a client sees the flight's odometry, every tick, as it flies."""
     import re
@@ -147,6 +148,7 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
         assert isinstance(plotted_value(first, path_), float), path_
 
 
+@pytest.mark.slow
 def test_lockstep_graph_with_foxglove_records_every_message_and_serves_them(ros_context, tmp_path):
     """A viewer beside the recorder: the bag still holds every published message (the writers wait for both readers)."""
     from hexrotor_control.tools.bench.measuring import scenario_file

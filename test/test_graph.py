@@ -6,6 +6,7 @@ import struct
 import numpy as np
 import pytest
 
+pytestmark = pytest.mark.slow  # every test flies the helix through the node graph
 pytest.importorskip("rclpy")
 from hexrotor_control.laws.loops import LoopConfig  # noqa: E402
 from hexrotor_control.runner.run import simulate  # noqa: E402

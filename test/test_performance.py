@@ -49,6 +49,7 @@ def test_period_monitor_counts_jitter_and_skipped_ticks():
     assert s["jitter"]["n"] == 3 and s["jitter"]["max_us"] == pytest.approx(300.0)
 
 
+@pytest.mark.slow
 def test_floor_sends_the_graphs_messages_per_tick(ros_context, domain_id):
     """The floor and the graph publish the same topics with the same counts per tick, in the same process."""
     from hexrotor_control.tools.bench import graph_sections as bench

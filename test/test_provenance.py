@@ -58,6 +58,7 @@ def test_metadata_written_at_start_survives_a_kill_and_recover_keeps_it(tmp_path
     assert info["scenario"] == "my_case" and info["position_controller"] == "pid"
 
 
+@pytest.mark.slow
 def test_user_scenario_file_flown_recorded_then_analysed_alone_elsewhere(tmp_path, domain_id, capsys):
     """A user's scenario file through the multi-process bringup with --record; the bag, moved and its file deleted, gives the same table."""
     pytest.importorskip("rclpy")

@@ -48,6 +48,7 @@ def helix_bag(tmp_path_factory):
     return out / "helix_run", stats
 
 
+@pytest.mark.slow
 def test_nothing_lost_whole_helix_run(helix_bag):
     bag, stats = helix_bag
     text, same, path = traffic(stats)
@@ -66,6 +67,7 @@ def test_nothing_lost_whole_helix_run(helix_bag):
     assert len(run.series["t"]) == 2500 and len(np.unique(run.series["t"])) == 2500
 
 
+@pytest.mark.slow
 def test_two_independent_readers_decode_everything(helix_bag):
     from mcap_ros2.reader import read_ros2_messages
     from rosbags.highlevel import AnyReader
@@ -86,6 +88,7 @@ def test_two_independent_readers_decode_everything(helix_bag):
     assert dict(decoded) == meta.counts
 
 
+@pytest.mark.slow
 def test_the_fast_reader_gives_mcaps_messages(helix_bag):
     """bag_metrics.read_bag's record walk (bag_read.raw_messages): the messages, bytes, channels and schemas of mcap's own reader, in its order."""
     from mcap.reader import make_reader
@@ -102,6 +105,7 @@ def test_the_fast_reader_gives_mcaps_messages(helix_bag):
     assert len(ours) > 5000 and {t[1] for t in ours} <= topics and ours == theirs
 
 
+@pytest.mark.slow
 def test_mcap_layout_is_rosbag2s(helix_bag):
     from mcap.reader import make_reader
 
@@ -136,6 +140,7 @@ def test_mcap_layout_is_rosbag2s(helix_bag):
         assert ch.message_encoding == "cdr" and "offered_qos_profiles" in ch.metadata and ch.metadata["topic_type_hash"].startswith("RIHS01_")
 
 
+@pytest.mark.slow
 def test_analyze_makes_tables_and_figures(helix_bag, tmp_path):
     bag, _ = helix_bag
     assert analyze.main([str(bag), "--out", str(tmp_path)]) == 0
@@ -151,6 +156,7 @@ def test_analyze_makes_tables_and_figures(helix_bag, tmp_path):
     assert run.metrics["att_median_pitch_deg"] == ps.quartiles(np.degrees(run.series["att_error"][:, 1]))[1]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
 def test_recorder_stopped_mid_run(sig, domain_id, tmp_path):
     out = tmp_path / "bags"
@@ -243,6 +249,7 @@ def test_sigint_ends_a_node_between_callbacks_never_inside_one(domain_id):
     assert "KeyboardInterrupt" not in r.stderr, r.stderr
 
 
+@pytest.mark.slow
 def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(domain_id, tmp_path):
     """--real-time: the recorder stopped for 0.4 s mid-flight (a disk stall) is re-sent what it missed from the writers' history."""
     from hexrotor_control.tools.bench.measuring import scenario_file
@@ -292,6 +299,7 @@ def test_bad_output_is_a_clear_error_at_start(setup, message, tmp_path, domain_i
     assert message in r.stderr and "Traceback" not in r.stderr, r.stderr
 
 
+@pytest.mark.slow
 def test_foxglove_layout_paths_resolve_on_a_bag(helix_bag):
     from mcap_ros2.reader import read_ros2_messages
 

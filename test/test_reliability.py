@@ -298,6 +298,7 @@ def _fly(ros_context, scenario):
         graph.close()
 
 
+@pytest.mark.slow
 def test_odometry_stopped_mid_flight_engages_the_failsafe(ros_context, tmp_path):
     sc = _scenario_file(tmp_path, "odometry_cut", 6.0, [{"topic": "odometry", "drop": 1.0, "start": 3.0}])
     mon, s, _ = _fly(ros_context, sc)
@@ -315,6 +316,7 @@ def test_odometry_stopped_mid_flight_engages_the_failsafe(ros_context, tmp_path)
     assert np.abs(s["pos_error"][(t > 2.0) & (t < 3.0)]).max() < 0.05  # tracked before the loss
 
 
+@pytest.mark.slow
 def test_setpoints_lost_level_hold_then_descend(ros_context, tmp_path):
     sc = _scenario_file(tmp_path, "setpoint_cut", 6.0, [{"topic": "command/attitude", "drop": 1.0, "start": 2.0}])
     mon, s, _ = _fly(ros_context, sc)
@@ -328,6 +330,7 @@ def test_setpoints_lost_level_hold_then_descend(ros_context, tmp_path):
     assert -0.65 < vz.min() and vz.max() < -0.35  # descending at about failsafe.descent_rate (P loop: the 0.2 m/s^2 disturbance shifts it)
 
 
+@pytest.mark.slow
 def test_reference_lost_holds_position(ros_context, tmp_path):
     sc = _scenario_file(tmp_path, "reference_cut", 7.0, [{"topic": "command/trajectory", "drop": 1.0, "start": 3.0}])
     mon, s, _ = _fly(ros_context, sc)
@@ -339,6 +342,7 @@ def test_reference_lost_holds_position(ros_context, tmp_path):
     assert "attitude_node" not in mon.failsafes()
 
 
+@pytest.mark.slow
 def test_lossy_delayed_odometry_still_tracks(ros_context):
     """Shipped scenario robustness/helix_lossy_odometry: 10 % of the samples lost, the rest 20 ms late."""
     sc = load("helix_lossy_odometry")

@@ -34,6 +34,7 @@ def _alive(pid):
         return False
 
 
+@pytest.mark.slow
 def test_sigkill_position_node_failsafe_report_and_closed_bag(domain_id, tmp_path):
     from mcap.reader import make_reader
     from mcap_ros2.decoder import DecoderFactory

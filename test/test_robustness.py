@@ -41,6 +41,7 @@ def test_noise_is_deterministic_per_seed():
     np.testing.assert_array_equal(a.series["position"], b.series["position"])
 
 
+@pytest.mark.slow
 def test_reproduce_job_through_the_graph(tmp_path):
     pytest.importorskip("rclpy")
     from hexrotor_control.tools.cli.reproduce import main as reproduce_main

@@ -46,6 +46,7 @@ def ros2_run_path(env, package, executable):
     return Path(prefix) / "lib" / package / executable
 
 
+@pytest.mark.slow
 def test_colcon_install_layout(workspace):
     prefix = workspace / "install" / "hexrotor_control"
     for exe in ("sim_node", "trajectory_node", "position_node", "attitude_node"):
@@ -55,6 +56,7 @@ def test_colcon_install_layout(workspace):
     assert (prefix / "share" / "hexrotor_control" / "config" / "paper.yaml").is_file()
 
 
+@pytest.mark.slow
 def test_ros2_run_position_node_advertises_and_stops_on_sigint(workspace, ros_context, domain_id):
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.node import Node

@@ -122,6 +122,7 @@ def test_dominant_oscillation_tells_a_cycle_from_noise():
     assert not mt.limit_cycle(0.0, 0.9, 0.1, rates[0]) and mt.limit_cycle(0.0, 0.3, 0.1, rates[1])
 
 
+@pytest.mark.slow
 def test_governor_and_shtessel_law_same_in_the_node_graph(ros_context, tmp_path):
     pytest.importorskip("rclpy")
     from hexrotor_control.tools.bringup.composed import InProcessGraph

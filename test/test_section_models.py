@@ -163,6 +163,7 @@ def test_batch_equals_single_runner_on_a_section_model(name, pc):
     assert not np.allclose(single[0].series["quaternion"], single[1].series["quaternion"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "name,pc,limits", [("position_point_mass", "ta_smrc", True), ("position_point_mass", "ta_smrc", False), ("attitude_rotational_only", None, True)]
 )

@@ -116,6 +116,7 @@ def test_objective_counts_divergence_and_caps_each_sample():
     assert np.isfinite(bad["objective"])
 
 
+@pytest.mark.slow
 def test_tuner_on_a_small_budget_improves_on_the_preset_and_a_rerun_resumes(tiny, tmp_path):
     space = tune_space.load_space(("ta_smrc", "ga_stsmc"), tiny)
     assert [d.name for d in space.dims] == [
@@ -210,6 +211,7 @@ def test_every_shipped_overlay_loads_in_the_runner_and_in_the_nodes(path, ros_co
 PROPOSED = config_dir() / "tuned" / "ta_smrc_ga_stsmc.yaml"
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not PROPOSED.exists(), reason="no overlay of the proposed pair shipped yet (hexrotor-tune --all writes it)")
 def test_the_graph_flies_with_tuned_as_the_runner_does(ros_context, tmp_path):
     import numpy as np

@@ -19,6 +19,7 @@ from test.test_reliability import TICK, Bus, _scenario_file, hover_odometry  # n
 
 
 # ------------------------------------------------------------ wall clock
+@pytest.mark.slow
 def test_wall_clock_starts_with_the_controllers_and_tracks(ros_context, tmp_path):
     """Wall clock: time starts once the controllers listen, and every tick gets a control update."""
     sc = _scenario_file(tmp_path, "helix_short", 4.0, [])
