@@ -8,6 +8,8 @@ README = ROOT / "README.md"
 #: The Quick start's second command; .ci/run runs it as it stands.
 TEST_COMMAND = "python3 -m venv .venv && .venv/bin/pip install -q -r requirements-dev.txt -e . && .venv/bin/python -m pytest -q"
 LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)\)")
+PATH = re.compile(r"`((?:hexrotor_control|hexrotor_sim|test|launch|docs)/[\w./-]+)`")
+DOTTED = re.compile(r"\bhexrotor_(?:control|sim)\.[\w.]*\w")
 FENCE = re.compile(r"^```.*?^```", re.S | re.M)
 
 
@@ -61,3 +63,28 @@ def test_license_is_apache_2_as_declared():
     assert "END OF TERMS AND CONDITIONS" in text  # the full text, not a notice
     assert "<license>Apache-2.0</license>" in (ROOT / "package.xml").read_text(encoding="utf-8")
     assert 'license="Apache-2.0"' in (ROOT / "setup.py").read_text(encoding="utf-8")
+
+
+def _defined(dotted: str) -> bool:
+    """A dotted name a doc cites resolves: a module of the repository, or a name its source defines or imports."""
+    parts = dotted.split(".")
+    for i in range(len(parts), 0, -1):
+        base = ROOT.joinpath(*parts[:i])
+        for f in (base.with_suffix(".py"), base / "__init__.py"):
+            if f.exists():
+                if i == len(parts):
+                    return True
+                name = parts[i]
+                return re.search(rf"^\s*(def|class)\s+{name}\b|^\s*{name}\s*[:=]|^\s*(from|import) .*\b{name}\b", f.read_text(encoding="utf-8"), re.M) is not None
+    return False
+
+
+def test_code_the_docs_name_exists():
+    bad = []
+    for md in markdown_files():
+        if md.parent != ROOT / "docs" and md != README:
+            continue  # the generated reports under docs/*/ name what their generator knew
+        text = md.read_text(encoding="utf-8")
+        bad += [f"{md.relative_to(ROOT)}: {p}" for p in PATH.findall(text) if not (ROOT / p).exists()]
+        bad += [f"{md.relative_to(ROOT)}: {d}" for d in sorted(set(DOTTED.findall(text))) if not _defined(d)]
+    assert not bad, "\n".join(bad)
