@@ -75,7 +75,8 @@ def _defined(dotted: str) -> bool:
                 if i == len(parts):
                     return True
                 name = parts[i]
-                return re.search(rf"^\s*(def|class)\s+{name}\b|^\s*{name}\s*[:=]|^\s*(from|import) .*\b{name}\b", f.read_text(encoding="utf-8"), re.M) is not None
+                defines = rf"^\s*(def|class)\s+{name}\b|^\s*{name}\s*[:=]|^\s*(from|import) .*\b{name}\b"
+                return re.search(defines, f.read_text(encoding="utf-8"), re.M) is not None
     return False
 
 
@@ -88,3 +89,21 @@ def test_code_the_docs_name_exists():
         bad += [f"{md.relative_to(ROOT)}: {p}" for p in PATH.findall(text) if not (ROOT / p).exists()]
         bad += [f"{md.relative_to(ROOT)}: {d}" for d in sorted(set(DOTTED.findall(text))) if not _defined(d)]
     assert not bad, "\n".join(bad)
+
+
+def test_no_outside_tracker_issue_numbers():
+    """Docs and code say what a thing is and why, never an issue number of a tracker the repository does not hold."""
+    issue = re.compile(r"\b[Ii]ssues? #?[0-9]+\b")
+    files = [README, *(p for d in ("docs", "hexrotor_control", "hexrotor_sim") for p in (ROOT / d).rglob("*") if p.suffix in (".md", ".py", ".yaml", ".json"))]
+    bad = [f"{p.relative_to(ROOT)}:{i}" for p in files for i, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1) if issue.search(line)]
+    assert not bad, bad
+
+
+def test_performance_links_its_decision_records():
+    from hexrotor_control.tools.bench.report import NOTES_HEADING, notes_section
+
+    text = (ROOT / "docs" / "performance.md").read_text(encoding="utf-8")
+    assert text.endswith("\n".join(["", *notes_section("performance_notes.md"), ""]))  # as hexrotor-bench --notes writes it
+    assert text.count(NOTES_HEADING) == 1
+    assert "**Tried**" in (ROOT / "docs" / "performance_notes.md").read_text(encoding="utf-8")  # the records themselves stay there
+    assert "**Tried**" not in text

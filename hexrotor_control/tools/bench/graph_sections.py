@@ -332,7 +332,7 @@ def bench_foxglove(domain: int, folder: Path, duration: float = 5.0, repeats: in
     Each pair of runs flies the same ``duration`` s helix; with ``--foxglove`` a viewer process
     (``python -m hexrotor_control.tools.bench.foxglove_client``) subscribes to every channel, as a user
     watching (at niceness 19, as foxglove_node runs). The figure is the sim's flight time (tick 0 to the last tick, start-up left out),
-    best of ``repeats`` each; ``ratio`` = with / without (the issue's bound: 1.10).
+    best of ``repeats`` each; ``ratio`` = with / without (the target: at most 1.10).
     """
     from hexrotor_control.tools.bringup.processes import run_multiprocess
     from hexrotor_control.tools.bringup.spec import GraphSpec

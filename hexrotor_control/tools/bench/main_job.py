@@ -15,7 +15,7 @@ MAIN_JOB = ("--scenario", "helix", "--position-controller", "ta_smrc", "--attitu
 #: The layouts the main job is timed in: all nodes in one process on one executor (the README's, like a ROS 2
 #: component container), and one process per node
 MAIN_JOB_LAYOUTS: dict[str, tuple[str, ...]] = {"single process": ("--single-process",), "multi-process": ()}
-#: The issue's bounds for the main job: simulated time / wall time from its start to its exit, start-up to the first tick (s)
+#: The targets for the main job: simulated time / wall time from its start to its exit, start-up to the first tick (s)
 MAIN_JOB_RTF, MAIN_JOB_FIRST_TICK_S = 1.5, 1.5
 
 

@@ -42,13 +42,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--json", help="write the raw measurements here")
     ap.add_argument("--domain-id", type=int, default=150, help="first ROS domain id to use (each run takes its own)")
     ap.add_argument("--quick", action="store_true", help="short scaling runs (10/60 s) and a 10 s wall-clock run: a smoke test, not the report")
-    ap.add_argument("--notes", help="markdown file appended to the report (what changed and why)")
+    ap.add_argument("--notes", help="the decision records behind the figures, linked at the end of the report (docs/performance_notes.md)")
     ap.add_argument("--memory-probe", type=float, help=argparse.SUPPRESS)
     ap.add_argument(
         "--foxglove", action="store_true", help="only: the lockstep graph with a live Foxglove viewer against without (bench_foxglove), the ratio"
     )
     ap.add_argument("--main-job", action="store_true", help="only: the README's main job from its start to its exit, in each layout (section g), its table")
     a = ap.parse_args(argv)
+    if a.notes and not Path(a.notes).is_file():
+        ap.error(f"--notes: no file {a.notes}")
     if a.memory_probe is None and (why := check_domains(a.domain_id)):
         ap.error(why)
     os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
@@ -102,8 +104,8 @@ def main(argv: list[str] | None = None) -> int:
             for k in [k for k in late if k.startswith(key)]:
                 m["core"][k] = late[k]
     m["bench_s"] = time.monotonic() - t0
-    if a.notes:
-        m["notes"] = Path(a.notes).read_text(encoding="utf-8")
+    if a.notes:  # linked from the report's folder
+        m["notes"] = os.path.relpath(a.notes, Path(a.out).resolve().parent if a.out else Path.cwd())
     text = report(m)
     print(text)
     if a.json:

@@ -1,4 +1,4 @@
-"""The paper's quantitative claims, each with its own statistic, against our bags (issue 18).
+"""The paper's quantitative claims, each with its own statistic, against our bags.
 
 :func:`claims_table` builds the report's claims table from scored bags (a job name -> its
 metrics): one row per claim, in columns the paper; ours on the paper's section model with
