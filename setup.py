@@ -23,6 +23,7 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
+        ("share/" + package_name + "/launch", glob("launch/*.launch.py")),
         ("share/" + package_name + "/config", glob("hexrotor_control/config/*.yaml")),
         ("share/" + package_name + "/config/tuned", glob("hexrotor_control/config/tuned/*.yaml")),
         ("share/" + package_name + "/scenarios", glob("hexrotor_sim/scenarios/*.yaml")),

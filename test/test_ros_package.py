@@ -54,6 +54,7 @@ def test_colcon_install_layout(workspace):
     assert (prefix / "share" / "ament_index" / "resource_index" / "packages" / "hexrotor_control").is_file()
     assert (prefix / "share" / "hexrotor_control" / "package.xml").is_file()
     assert (prefix / "share" / "hexrotor_control" / "config" / "paper.yaml").is_file()
+    assert (prefix / "share" / "hexrotor_control" / "launch" / "hexrotor.launch.py").is_file()  # ros2 launch hexrotor_control hexrotor.launch.py
 
 
 @pytest.mark.slow

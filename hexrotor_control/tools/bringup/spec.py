@@ -12,9 +12,7 @@ import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
-from hexrotor_control.laws.params import nest, preset_paths
+from hexrotor_control.tools.bringup.launch_entries import node_entry, overrides_yaml
 
 # the laws (numba, scipy) and the scenarios (sympy) are imported where they are used: a
 # process that only starts others (the bringup's first moments, its figure workers) stays light
@@ -178,22 +176,15 @@ class GraphSpec:
         return sets
 
     def ros_args(self, node: str) -> list[str]:
-        """``--ros-args ...`` for one node: namespace, the preset's files, then the overrides file.
+        """``--ros-args ...`` for one node, as the launch file has it (:func:`.launch_entries.node_entry`).
 
-        Overrides go in a generated parameter file keyed ``/**/<node>`` and passed last: in
-        rclpy a node-specific entry of a file beats a global ``-p name:=value``, so ``-p``
-        would silently lose against the preset (e.g. ``controller``).
+        Namespace, the preset's files, then the overrides in a generated file keyed
+        ``/**/<node>`` and passed last (:func:`.launch_entries.overrides_yaml`).
         """
-        args = namespace_args(self.namespace) or ["--ros-args"]
-        for f in preset_paths(self.params, self.position_controller, self.attitude_controller):
-            args += ["--params-file", str(f)]
-        args += ["--params-file", str(self._overrides_file(node))]
-        return args
-
-    def _overrides_file(self, node: str) -> Path:
+        entry = node_entry(self, node)
         path = self._dir() / f"{node}.yaml"
-        path.write_text(yaml.safe_dump({f"/**/{node}": {"ros__parameters": nest(self.overrides(node))}}), encoding="utf-8")
-        return path
+        path.write_text(overrides_yaml(entry), encoding="utf-8")
+        return entry.ros_args(path)
 
 
 def namespace_args(namespace: str) -> list[str]:

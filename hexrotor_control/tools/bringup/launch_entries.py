@@ -1,0 +1,107 @@
+"""What a launcher starts for a graph, per node: executable, name, namespace, parameter files, overrides, remappings.
+
+One description of the node processes of a :class:`GraphSpec`, used by ``hexrotor-bringup``
+(each node's ``--ros-args``) and by the ROS 2 launch file ``launch/hexrotor.launch.py``
+(its ``Node`` actions), so both start the same nodes with the same parameters.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import yaml
+
+from hexrotor_control.laws.params import DEFAULT_PRESET, nest, preset_paths
+
+if TYPE_CHECKING:
+    from hexrotor_control.tools.bringup.spec import GraphSpec
+
+PACKAGE = "hexrotor_control"
+#: Overrides only the bringup sets: where a node writes its counts and where the recorder reads the stopper's.
+BRINGUP_ONLY = ("stats_file", "stop_counts_file")
+#: The launch file's arguments (``ros2 launch ... name:=value``): the bringup's, with their defaults and help.
+LAUNCH_ARGUMENTS: tuple[tuple[str, str, str], ...] = (
+    ("scenario", "helix", "shipped scenario name or path to a scenario YAML"),
+    ("position_controller", "", "position law (empty: the preset's)"),
+    ("attitude_controller", "", "attitude law (empty: the preset's)"),
+    ("params", DEFAULT_PRESET, "preset (bounded, paper, settling, tuned: the pair's overlay) or a params YAML"),
+    ("namespace", "", "namespace of every node and topic, e.g. uav1"),
+    ("record", "", "record a rosbag2 MCAP bag of every topic into this folder (empty: no recording)"),
+    ("real_time", "false", "true: 1x wall clock instead of lockstep"),
+)
+
+
+@dataclass(frozen=True)
+class NodeEntry:
+    """One node process of a graph, as a launcher starts it."""
+
+    executable: str  # the console script in lib/hexrotor_control (``ros2 run hexrotor_control <executable>``)
+    name: str
+    namespace: str  # "" or "/uav1"
+    parameter_files: tuple[Path, ...]  # the preset's files, each on top of the one before
+    parameters: dict[str, object] = field(default_factory=dict)  # on top of the files (dotted names)
+    remappings: tuple[tuple[str, str], ...] = ()
+    niceness: int = 0
+    cpus: tuple[int, ...] | None = None  # None: wherever the scheduler puts it
+
+    def ros_args(self, overrides_file: Path) -> list[str]:
+        """``--ros-args ...``: namespace, remappings, the parameter files, then ``overrides_file`` (:func:`overrides_yaml`)."""
+        args = ["--ros-args"]
+        if self.namespace:
+            args += ["-r", f"__ns:={self.namespace}"]
+        for src, dst in self.remappings:
+            args += ["-r", f"{src}:={dst}"]
+        for f in self.parameter_files:
+            args += ["--params-file", str(f)]
+        return [*args, "--params-file", str(overrides_file)]
+
+
+def overrides_yaml(entry: NodeEntry) -> str:
+    """The overrides as a params file keyed ``/**/<node>``, to be passed last.
+
+    In rclpy a node-specific entry of a file beats a global ``-p name:=value`` (or a launch
+    file's ``/**`` dictionary), so an override must be a node-specific entry of a later file.
+    """
+    return yaml.safe_dump({f"/**/{entry.name}": {"ros__parameters": nest(entry.parameters)}})
+
+
+def node_entry(spec: GraphSpec, node: str, launcher: bool = False) -> NodeEntry:
+    """One node process of ``spec``: the preset's files, :meth:`GraphSpec.overrides`, niceness and CPUs.
+
+    ``launcher``: for a launcher other than the bringup (``ros2 launch``), without the
+    bringup's own plumbing (:data:`BRINGUP_ONLY`).
+    """
+    ns = f"/{spec.namespace.strip('/')}" if spec.namespace.strip("/") else ""
+    files = tuple(preset_paths(spec.params, spec.position_controller, spec.attitude_controller))
+    params = spec.overrides(node)
+    if launcher:
+        params = {k: v for k, v in params.items() if k not in BRINGUP_ONLY}
+    cpus = spec.cpus(node)
+    return NodeEntry(node, node, ns, files, params, (), spec.niceness(node), tuple(sorted(cpus)) if cpus else None)
+
+
+def node_entries(spec: GraphSpec, launcher: bool = False) -> list[NodeEntry]:
+    """Every node process of ``spec`` (:meth:`GraphSpec.nodes`), in start order (:func:`node_entry`)."""
+    return [node_entry(spec, node, launcher) for node in spec.nodes()]
+
+
+def launch_spec(arguments: Mapping[str, str]) -> GraphSpec:
+    """The :class:`GraphSpec` of the launch file's arguments (:data:`LAUNCH_ARGUMENTS`, as text); no monitor: the bringup's own."""
+    from hexrotor_control.tools.bringup.spec import GraphSpec
+
+    a = {name: str(arguments.get(name, default)) for name, default, _ in LAUNCH_ARGUMENTS}
+    real_time = a["real_time"].strip().lower() in ("true", "1", "yes", "on")
+    return GraphSpec(
+        a["scenario"],
+        a["position_controller"] or None,
+        a["attitude_controller"] or None,
+        a["params"],
+        a["namespace"],
+        lockstep=not real_time,
+        record=a["record"] or None,
+        monitor=False,
+        command_line="ros2 launch hexrotor_control hexrotor.launch.py " + " ".join(f"{k}:={v}" for k, v in arguments.items()),
+    )
