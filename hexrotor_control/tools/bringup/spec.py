@@ -100,9 +100,8 @@ class GraphSpec:
         On the wall clock, with two CPUs or more, the 250 Hz chain (sim and attitude node) runs
         on the first CPU this process may use and every other node (and the bringup's
         monitor) on the rest, so the 50 Hz nodes' bursts on the position grid never stand
-        between a tick's odometry and its rotor command. On the 2-core benchmark machine this
-        halved the attitude loop's jitter p99 (docs/performance.md). Lockstep, a single CPU
-        and ``pin_cpus=False`` (``--no-pin-cpus``: several graphs on one machine) leave it to
+        between a tick's odometry and its rotor command (measured: ``docs/performance_notes.md``,
+        item 6). Lockstep, a single CPU and ``pin_cpus=False`` (``--no-pin-cpus``: several graphs on one machine) leave it to
         the scheduler.
         """
         if self.lockstep or not self.pin_cpus:
@@ -116,11 +115,10 @@ class GraphSpec:
         """The CPU a ``SCHED_IDLE`` busy loop keeps out of idle while the graph runs (:mod:`hexrotor_control.tools.bringup.keep_awake`), None for none.
 
         On the wall clock with the 250 Hz chain pinned (:meth:`cpus`) and ``keep_awake``
-        (``--no-keep-cpu-awake`` turns it off): the chain's CPU. On this benchmark machine, a
-        virtual machine, a halted vCPU took up to a millisecond or more to wake for its timer
-        when the host was busy. The loop keeps the CPU busy, so the attitude loop's jitter
-        p99 went from 1.1-1.3 ms to 0.33-0.5 ms in those spells (docs/performance.md). It
-        costs one CPU's worth of CPU time for as long as the graph runs.
+        (``--no-keep-cpu-awake`` turns it off): the chain's CPU, so that a virtual machine's
+        halted vCPU need not wait for the host to wake it for the tick's timer (measured:
+        ``docs/performance_notes.md``, item 6). It costs one CPU's worth of CPU time for as
+        long as the graph runs.
         """
         return self.cpus("sim_node") if self.keep_awake else None
 
