@@ -12,9 +12,9 @@ ROTOR_NAMES = [f"rotor_{i}" for i in range(1, 7)]
 CONTROL_QOS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST)
 #: Wall-clock writers keep more than their readers: the last second at the attitude rate.
 #: A reliable observer (monitor, recorder) that stalls, for a disk flush or a full garbage
-#: collection, has what it missed re-sent from this history instead of losing it (with 10,
-#: a 0.3 s stop of the recorder lost 22 samples per 250 Hz topic). KEEP_LAST never blocks
-#: the writer, and a controller's own reader still keeps only its last 10.
+#: collection, has what it missed re-sent from this history instead of losing it (10 samples
+#: are 40 ms at 250 Hz). KEEP_LAST never blocks the writer, and a controller's own reader
+#: still keeps only its last 10.
 CONTROL_WRITER_DEPTH = 250
 #: Lockstep traffic: reliable and KEEP_ALL, so nothing is dropped for a slow subscriber
 #: (the recorder included): the graph runs at the pace of its slowest member instead.
