@@ -1,4 +1,4 @@
-"""The batched runner against the single-vehicle runner, sample by sample (must-show 1 of the campaign issue)."""
+"""The batched runner against the single-vehicle runner, sample by sample."""
 
 import copy
 

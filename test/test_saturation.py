@@ -69,7 +69,7 @@ def test_start_mismatch_no_metre_scale_overshoot_with_the_governor():
     without, with_ = _fly("figure8_start_mismatch", "bounded"), _fly("figure8_start_mismatch", "settling")
     assert without.ok and with_.ok
     tilt = {k: mt.tilt_limit_fraction(r.series["setpoint"], slice(None)) for k, r in (("without", without), ("with", with_))}
-    assert without.metrics["pos_max_all_norm"] > 0.7 and tilt["without"] > 0.1  # the overshoot the issue reports, tilt pinned
+    assert without.metrics["pos_max_all_norm"] > 0.7 and tilt["without"] > 0.1  # the overshoot without the governor, tilt pinned
     assert with_.metrics["pos_max_all_norm"] < 0.45 and tilt["with"] < 0.03
     # the paper's position scenario: x went past the reference by 2 m (to 3 m at 2.2 s); now by centimetres
     pos_without, pos_with = _fly("position", "bounded"), _fly("position", "settling")

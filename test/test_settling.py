@@ -78,7 +78,7 @@ def _growth(series: dict, last: float = 30.0) -> float:
 
 
 def assert_settles(run) -> None:  # noqa: ANN001
-    """The issue's checks: k1, k2 grow < 25 % over the last 30 s, rotors saturated < 5 %, attitude error < 2 deg."""
+    """Settled: k1, k2 grow < 25 % over the last 30 s, rotors saturated < 5 %, attitude error < 2 deg."""
     assert run.ok, run.status
     s = run.series
     assert _growth(s) < 1.25  # k1, k2 grow by less than 25 % over the last 30 s
