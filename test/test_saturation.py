@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import yaml
 
-from hexrotor_control.laws.governor import ReferenceGovernor
 from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.laws.trajectory import ReferenceGovernor
 from hexrotor_control.laws.types import PositionReference
 from hexrotor_control.runner.batch import simulate_batch
 from hexrotor_control.runner.run import simulate

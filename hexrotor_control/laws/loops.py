@@ -22,11 +22,11 @@ from hexrotor_control.laws.attitude_calculation import AttitudeCalculation
 from hexrotor_control.laws.attitude_kernel import attitude_constants, attitude_law_arrays, attitude_tick
 from hexrotor_control.laws.command_filter import CommandFilter
 from hexrotor_control.laws.failsafe import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
-from hexrotor_control.laws.governor import ReferenceGovernor
 from hexrotor_control.laws.mixer import Mixer
 from hexrotor_control.laws.params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
 from hexrotor_control.laws.position_kernel import position_constants, position_law_arrays, position_tick
 from hexrotor_control.laws.registry import ATTITUDE, POSITION, Classes, get, names
+from hexrotor_control.laws.trajectory import ReferenceGovernor
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
 from hexrotor_sim.plant.airframe import Airframe
 
@@ -170,7 +170,7 @@ class PositionLoop:
         airframe = controller_airframe(airframe, config.position)
         name = config.position["controller"]
         self.entry = get(POSITION, name)
-        self.law = self.entry.cls(config.position_groups[name], gravity=airframe.gravity, batch=batch)
+        self.law = self.entry.law_class(config.position_groups[name], gravity=airframe.gravity, batch=batch)
         self.calc = AttitudeCalculation(airframe.mass, airframe.gravity, airframe.max_thrust, config.position_groups["limits"])
         self.governor = ReferenceGovernor(config.position_groups["governor"], batch=batch)
         self.dt = 1.0 / config.position["position_rate"]
@@ -228,7 +228,7 @@ class AttitudeLoop:
         self.airframe = airframe
         name = config.attitude["controller"]
         self.entry = get(ATTITUDE, name)
-        self.law = self.entry.cls(config.attitude_groups[name], inertia=airframe.inertia, batch=batch)
+        self.law = self.entry.law_class(config.attitude_groups[name], inertia=airframe.inertia, batch=batch)
         self.dt = 1.0 / config.attitude["attitude_rate"]
         self.batch = batch
         self.filter = CommandFilter(self.dt, config.attitude_groups["command_filter"], input_period=1.0 / config.attitude["position_rate"])

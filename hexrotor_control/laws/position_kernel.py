@@ -3,7 +3,7 @@
 :class:`~hexrotor_control.laws.loops.PositionLoop` runs :func:`position_tick` once per
 position period, in a node (50 Hz) and in the runner's Python loop, as
 :mod:`hexrotor_control.laws.attitude_kernel` does for the attitude loop: the kernels every
-path runs (:func:`~hexrotor_control.laws.governor._governor_step`, the laws' through
+path runs (:func:`~hexrotor_control.laws.trajectory._governor_step`, the laws' through
 :func:`position_law`, :func:`~hexrotor_control.laws.attitude_calculation._setpoint`), in the
 same order, in one call instead of three with small arrays between them, so the results are
 the same bits (``test_compiled``, ``test_kernels``). The runner's compiled loop
@@ -16,11 +16,11 @@ import math
 
 import numpy as np
 
-from hexrotor_control.laws import attitude_calculation, baselines, governor, registry, ta_smrc
+from hexrotor_control.laws import attitude_calculation, baselines, registry, ta_smrc, trajectory
 from hexrotor_control.laws.attitude_calculation import _setpoint
 from hexrotor_control.laws.baselines import _v3, pid_position_step, smc_position_step
-from hexrotor_control.laws.governor import _governor_step
 from hexrotor_control.laws.ta_smrc import _ta_smrc_step
+from hexrotor_control.laws.trajectory import _governor_step
 from hexrotor_sim._jit import cache_depends_on, njit
 
 #: the compiled position laws by kernel code (:mod:`~hexrotor_control.laws.registry`; None: an attitude-only scenario, no position loop)
@@ -69,7 +69,7 @@ def position_constants(dt: float, governor: object, law_arrays: tuple, calc: obj
     """What :func:`position_tick` takes that does not change between periods, as one float array.
 
     The period ``dt``, the reference governor's switch and gains (``governor``: a
-    :class:`~hexrotor_control.laws.governor.ReferenceGovernor`), the law's code, parameters and
+    :class:`~hexrotor_control.laws.trajectory.ReferenceGovernor`), the law's code, parameters and
     gains (``law_arrays``: :func:`position_law_arrays`), the attitude calculation's limits
     (``calc``: an :class:`~hexrotor_control.laws.attitude_calculation.AttitudeCalculation`) and
     ``stop`` (a single vehicle: no attitude calculation after a force that is not finite), as
@@ -139,4 +139,4 @@ def position_tick(c, p, v, rp, rv, ra, yaw, gov_offset, gov_started, gov_clipped
 
 
 #: the modules whose kernels are compiled into these: an edit in one recompiles them
-cache_depends_on((position_law, position_tick), (attitude_calculation, baselines, governor, registry, ta_smrc))
+cache_depends_on((position_law, position_tick), (attitude_calculation, baselines, registry, ta_smrc, trajectory))

@@ -13,13 +13,24 @@ import math
 
 import numpy as np
 
-from hexrotor_control.laws import attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, position_kernel, ta_smrc
+from hexrotor_control.laws import (
+    attitude_calculation,
+    attitude_kernel,
+    baselines,
+    command_filter,
+    ga_stsmc,
+    mixer,
+    position_kernel,
+    registry,
+    ta_smrc,
+    trajectory,
+)
 from hexrotor_control.laws.attitude_calculation import _setpoint
 from hexrotor_control.laws.attitude_kernel import attitude_law
 from hexrotor_control.laws.command_filter import _filter_step, feedforward_rate
-from hexrotor_control.laws.governor import _governor_step
 from hexrotor_control.laws.mixer import _allocate, _bounded_rows
 from hexrotor_control.laws.position_kernel import position_law
+from hexrotor_control.laws.trajectory import _governor_step
 from hexrotor_sim._jit import cache_depends_on, njit
 from hexrotor_sim.plant import dynamics, odometry, rotation, section_models
 from hexrotor_sim.plant import health as health_codes
@@ -275,6 +286,6 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
 #: every module whose kernels are compiled into the loop: an edit in one recompiles it
 cache_depends_on(
     (_plant, _put, _put_head, _end, fly_block),
-    (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, governor, mixer, position_kernel, ta_smrc)
+    (attitude_calculation, attitude_kernel, baselines, command_filter, ga_stsmc, mixer, position_kernel, registry, ta_smrc, trajectory)
     + (dynamics, health_codes, odometry, rotation, section_models),
 )
