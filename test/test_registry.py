@@ -21,7 +21,7 @@ def _compiled(loop):
 
 @pytest.mark.parametrize("law", _compiled(registry.POSITION), ids=lambda law: law.name)
 def test_each_compiled_position_law_code_runs_its_own_class(law):
-    kernel, own = law.cls(batch=N), law.cls(batch=N)
+    kernel, own = law.law_class(batch=N), law.law_class(batch=N)
     code, pf, state, frozen, gains = position_law_arrays(kernel, N)
     assert code == law.code
     for _ in range(20):
@@ -32,7 +32,7 @@ def test_each_compiled_position_law_code_runs_its_own_class(law):
 
 @pytest.mark.parametrize("law", _compiled(registry.ATTITUDE), ids=lambda law: law.name)
 def test_each_compiled_attitude_law_code_runs_its_own_class(law):
-    kernel, own = law.cls(batch=N), law.cls(batch=N)
+    kernel, own = law.law_class(batch=N), law.law_class(batch=N)
     code, af, inertia, k1, k2, integral, noise, frozen, gains = attitude_law_arrays(kernel, N)
     assert code == law.code
     for _ in range(20):
@@ -44,18 +44,18 @@ def test_each_compiled_attitude_law_code_runs_its_own_class(law):
 @pytest.mark.parametrize("loop", registry.LOOPS)
 def test_capabilities_match_the_classes(loop):
     for law in registry.laws(loop).values():
-        inst = law.cls()
+        inst = law.law_class()
         debug = inst.debug()
         assert hasattr(inst, "sliding_surface") == law.sliding_surface, law.name
         assert law.adaptive == any(k in debug for k in ("disturbance_estimate", "k1")), law.name
         assert law.anti_windup == (law.adaptive or "integral" in debug), law.name
-        assert law.description and law.citation and law.params is law.cls.PARAMS
+        assert law.description and law.citation and law.params is law.law_class.PARAMS
 
 
 def test_what_lists_laws_reads_the_registry():
     for loop, classes, groups in ((registry.POSITION, POSITION_CONTROLLERS, position_groups()), (registry.ATTITUDE, ATTITUDE_CONTROLLERS, attitude_groups())):
         names = registry.names(loop)
-        assert tuple(classes) == names and all(classes[n] is registry.get(loop, n).cls for n in names)
+        assert tuple(classes) == names and all(classes[n] is registry.get(loop, n).law_class for n in names)
         assert set(names) <= set(groups)
         assert campaign_spec.laws()[loop] == names
         assert all(n in registry.help_text(loop) for n in names)

@@ -33,13 +33,11 @@ eta_d_dot, eta_d_ddot)`` -> torque (attitude), arrays (3,) or (B, 3) for a batch
 from __future__ import annotations
 
 import enum
+import importlib
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 
-from hexrotor_control.laws.baselines import PidAttitude, PidPosition, SmcAttitude, SmcPosition
-from hexrotor_control.laws.ga_stsmc import GaStsmc
 from hexrotor_control.laws.params import ParameterError, ParamSpec
-from hexrotor_control.laws.ta_smrc import TaSmrc
 
 POSITION, ATTITUDE = "position", "attitude"
 LOOPS = (POSITION, ATTITUDE)
@@ -68,8 +66,10 @@ class Law:
     loop : str
         ``position`` (state and reference -> specific force) or ``attitude`` (attitude and
         filtered setpoint -> torque).
-    cls : type
-        The law's class (the contract in the module docstring).
+    cls : type or str
+        The law's class (the contract in the module docstring), or where it is,
+        ``"module:Class"``: imported at its first use, so a command lists the laws without
+        loading their compiled kernels.
     code : int or None
         Its branch in the tick kernels' dispatch (``position_law`` / ``attitude_law``); None:
         no compiled kernel, flown from Python between the kernels' two phases.
@@ -81,7 +81,7 @@ class Law:
 
     name: str
     loop: str
-    cls: type
+    cls: type | str
     code: int | None = None
     can: Can = Can.NOTHING
     description: str = ""
@@ -103,9 +103,17 @@ class Law:
         return bool(self.can & Can.ADAPTIVE)
 
     @property
+    def law_class(self) -> type:
+        """The law's class (imported on first use when ``cls`` says where it is)."""
+        if isinstance(self.cls, str):
+            module, name = self.cls.split(":")
+            return getattr(importlib.import_module(module), name)
+        return self.cls
+
+    @property
     def params(self) -> tuple[ParamSpec, ...]:
         """The law's parameters (its class's ``PARAMS``)."""
-        return self.cls.PARAMS
+        return self.law_class.PARAMS
 
     @property
     def compiled(self) -> bool:
@@ -181,7 +189,7 @@ class Classes(Mapping):
         self.loop = loop
 
     def __getitem__(self, name: str) -> type:
-        return _LAWS[self.loop][name].cls
+        return _LAWS[self.loop][name].law_class
 
     def __iter__(self) -> Iterator[str]:
         return iter(_LAWS[self.loop])
@@ -192,9 +200,13 @@ class Classes(Mapping):
 
 _PAPER, _SMC = "Han et al., Actuators 2025", "conventional sliding mode, linear surface and boundary layer"
 _AW, _SURF, _ADAPT = Can.ANTI_WINDUP, Can.SLIDING_SURFACE, Can.ADAPTIVE
-register(Law("ta_smrc", POSITION, TaSmrc, 0, _AW | _SURF | _ADAPT, "terminal sliding mode, adaptive disturbance estimate", f"{_PAPER}, eqs. 16-20"))
-register(Law("smc", POSITION, SmcPosition, 1, _SURF, _SMC, "baseline"))
-register(Law("pid", POSITION, PidPosition, 2, _AW, "PID with acceleration feed-forward, integral held while limited", "baseline"))
-register(Law("ga_stsmc", ATTITUDE, GaStsmc, 0, _AW | _SURF | _ADAPT, "gain-adaptive super-twisting sliding mode", f"{_PAPER}, eqs. 33-36"))
-register(Law("smc", ATTITUDE, SmcAttitude, 1, _SURF, _SMC, "baseline"))
-register(Law("pid", ATTITUDE, PidAttitude, 2, _AW, "PID in angular-acceleration units, integral held while saturated", "baseline"))
+_TA, _GA, _BASE = "hexrotor_control.laws.ta_smrc:TaSmrc", "hexrotor_control.laws.ga_stsmc:GaStsmc", "hexrotor_control.laws.baselines:"
+register(Law("ta_smrc", POSITION, _TA, 0, _AW | _SURF | _ADAPT, "terminal sliding mode, adaptive disturbance estimate", f"{_PAPER}, eqs. 16-20"))
+register(Law("smc", POSITION, _BASE + "SmcPosition", 1, _SURF, _SMC, "baseline"))
+register(Law("pid", POSITION, _BASE + "PidPosition", 2, _AW, "PID with acceleration feed-forward, integral held while limited", "baseline"))
+register(Law("ga_stsmc", ATTITUDE, _GA, 0, _AW | _SURF | _ADAPT, "gain-adaptive super-twisting sliding mode", f"{_PAPER}, eqs. 33-36"))
+register(Law("smc", ATTITUDE, _BASE + "SmcAttitude", 1, _SURF, _SMC, "baseline"))
+register(Law("pid", ATTITUDE, _BASE + "PidAttitude", 2, _AW, "PID in angular-acceleration units, integral held while saturated", "baseline"))
+
+#: the paper's comparison: the proposed pair and the two baselines' (the pairs compared, tuned and reproduced)
+PAPER_PAIRS: tuple[tuple[str, str], ...] = (("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid"))

@@ -28,6 +28,7 @@ import time
 from pathlib import Path
 
 from hexrotor_control.tools.bringup.report import Timeline, describe_exit, sim_timing, traffic
+from hexrotor_control.tools.cli import add_law_arguments
 
 # rclpy, numba's kernels and scipy are imported inside the functions: a recording bringup starts its recorder first
 FOXGLOVE_PORT = 8765  # Foxglove's default for a WebSocket connection (foxglove_node's ``port``)
@@ -37,9 +38,7 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point ``hexrotor-bringup``."""
     ap = argparse.ArgumentParser(prog="hexrotor-bringup", description=__doc__.split("\n\n")[0])
     ap.add_argument("--scenario", default="helix", help="shipped scenario name, path to a scenario YAML, or a bag (its scenario and parameters flown again)")
-    ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
-    ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
-    ap.add_argument("--params", help="preset (bounded, paper, settling, tuned: the pair's overlay) or a params YAML (default: bounded, or a bag's own)")
+    add_law_arguments(ap)
     ap.add_argument("--namespace", default="", help="namespace of every node and topic, e.g. uav1")
     ap.add_argument(
         "--single-process",

@@ -15,6 +15,7 @@ from hexrotor_control.graph.provenance import scenario_argument
 from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.laws.params import DEFAULT_PRESET
 from hexrotor_control.runner.run import format_table, simulate
+from hexrotor_control.tools.cli import add_law_arguments
 from hexrotor_sim.scenarios.schema import ScenarioError, load
 
 DEFAULT_PARAMS = DEFAULT_PRESET
@@ -24,13 +25,7 @@ def main(argv: list[str] | None = None) -> int:
     """Command-line entry point; returns the process exit code."""
     ap = argparse.ArgumentParser(prog="hexrotor-run", description=__doc__.split("\n\n")[0])
     ap.add_argument("--scenario", default="helix", help="shipped scenario name, path to a scenario YAML, or a bag (its scenario and parameters flown again)")
-    ap.add_argument("--position-controller", choices=("ta_smrc", "smc", "pid"))
-    ap.add_argument("--attitude-controller", choices=("ga_stsmc", "smc", "pid"))
-    ap.add_argument(
-        "--params",
-        help="parameter preset (paper = Table 3 as printed, bounded = Table 3 + bounded local gain; default) or a ROS params YAML path"
-        " (default: bounded, or a --scenario bag's own parameters)",
-    )
+    add_law_arguments(ap)
     ap.add_argument("--dt", type=float, default=1e-3, help="plant step, s (default 1 ms)")
     ap.add_argument("--duration", type=float, help="fly this long instead of the scenario's duration, s (its references and disturbances go on)")
     ap.add_argument("--loop", choices=("compiled", "python"), default="compiled", help="the loop compiled end to end (default) or from Python (same samples)")

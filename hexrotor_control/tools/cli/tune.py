@@ -28,6 +28,7 @@ import shlex
 import sys
 from pathlib import Path
 
+from hexrotor_control.laws import registry
 from hexrotor_control.runner.campaign_spec import load_campaign
 from hexrotor_control.tools.tuning.objective import TERMS
 from hexrotor_control.tools.tuning.space import SpaceError, base_trees, load_space
@@ -41,6 +42,9 @@ def _pairs(text: str) -> list[tuple[str, str]]:
         parts = [p.strip() for p in item.replace("+", ",").split(",") if p.strip()]
         if len(parts) != 2:
             raise SpaceError(f"--pair wants position,attitude (e.g. ta_smrc,ga_stsmc), got {item!r}")
+        for loop, name in zip(registry.LOOPS, parts):
+            if name not in registry.names(loop):
+                raise SpaceError(f"--pair: unknown {loop} law {name!r}; known: {', '.join(registry.names(loop))}")
         out.append((parts[0], parts[1]))
     return out
 
@@ -51,8 +55,9 @@ def main(argv: list[str] | None = None) -> int:
 
     ap = argparse.ArgumentParser(prog="hexrotor-tune", description=__doc__.split("\n\n")[0])
     which = ap.add_mutually_exclusive_group(required=True)
-    which.add_argument("--pair", help="position,attitude laws, e.g. ta_smrc,ga_stsmc (several: 'smc,smc|pid,pid')")
-    which.add_argument("--all", action="store_true", help="the three pairs ta_smrc,ga_stsmc, smc,smc and pid,pid, one after the other")
+    laws = "; ".join(f"{loop}: {', '.join(registry.names(loop))}" for loop in registry.LOOPS)
+    which.add_argument("--pair", help=f"position,attitude laws, e.g. ta_smrc,ga_stsmc (several: 'smc,smc|pid,pid'); {laws}")
+    which.add_argument("--all", action="store_true", help=f"the pairs {', '.join(f'{p},{a}' for p, a in PAIRS)}, one after the other")
     ap.add_argument("--trials", type=int, default=100, help="trial budget per pair, the start trial (the preset's gains) included")
     ap.add_argument("--seed", type=int, default=17, help="TPE sampler seed (the same for every pair)")
     ap.add_argument("--space", help="search space file (default: hexrotor_control/config/tuning_space.yaml)")

@@ -11,12 +11,14 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
+from hexrotor_control.laws.registry import PAPER_PAIRS
+
 Metrics = Mapping[str, float]
 #: pair -> that pair's metrics in one column (None: not flown)
 Getter = Callable[[str], "Metrics | None"]
 
-PROP, SMC, PID = "ta_smrc_ga_stsmc", "smc_smc", "pid_pid"
-PAIRS = ((PROP, "ta_smrc", "ga_stsmc"), (SMC, "smc", "smc"), (PID, "pid", "pid"))
+PAIRS = tuple((f"{p}_{a}", p, a) for p, a in PAPER_PAIRS)
+PROP, SMC, PID = (key for key, _, _ in PAIRS)
 PAIR_NAMES = {PROP: "TA-SMRC+GA-STSMC", SMC: "SMC+SMC", PID: "PID+PID"}
 XYZ, RPY = ("x", "y", "z"), ("roll", "pitch", "yaw")
 #: |median| at or below this is "near zero" (m); the paper gives no threshold

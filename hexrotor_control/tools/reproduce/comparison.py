@@ -5,11 +5,12 @@ from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
 
 from hexrotor_control.laws.loops import LoopConfig
+from hexrotor_control.laws.registry import PAPER_PAIRS
 from hexrotor_control.runner.run import RunResult, format_table, simulate
 from hexrotor_sim.scenarios.schema import load
 
 SCENARIOS = ("position", "attitude", "helix")
-PAIRS = (("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid"))
+PAIRS = PAPER_PAIRS
 PRESETS = ("bounded", "paper")
 
 POSITION_KEYS = [

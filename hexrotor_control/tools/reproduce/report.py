@@ -11,9 +11,10 @@ import platform
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from hexrotor_control.laws.registry import PAPER_PAIRS
 from hexrotor_control.tools.reproduce.claims import claims_table, needs_table
 
-PAIRS = (("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid"))
+PAIRS = PAPER_PAIRS
 SCENARIOS = ("position", "attitude", "helix")
 ROBUSTNESS = (
     "helix",

@@ -88,9 +88,9 @@ def _specs() -> dict[str, dict[str, dict[str, Any]]]:
 
 def _applies(node: str, group: str, pair: tuple[str, str]) -> bool:
     """A law's group is tuned for the pairs that fly that law; a group that is not a law's (``command_filter``) for every pair."""
-    from hexrotor_control.laws.loops import ATTITUDE_CONTROLLERS, POSITION_CONTROLLERS
+    from hexrotor_control.laws import registry
 
-    laws = POSITION_CONTROLLERS if node == "position_node" else ATTITUDE_CONTROLLERS
+    laws = registry.names(registry.POSITION if node == "position_node" else registry.ATTITUDE)
     own = pair[0] if node == "position_node" else pair[1]
     return group not in laws or group == own
 

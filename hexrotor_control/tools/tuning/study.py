@@ -17,10 +17,11 @@ from typing import Any
 import numpy as np
 import yaml
 
+from hexrotor_control.laws.registry import PAPER_PAIRS
 from hexrotor_control.tools.tuning.objective import INFEASIBLE, TERMS, _campaign, evaluate
 from hexrotor_control.tools.tuning.space import NODES, Space, SpaceError, _specs, base_trees, overrides, start_values
 
-PAIRS: tuple[tuple[str, str], ...] = (("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid"))
+PAIRS: tuple[tuple[str, str], ...] = PAPER_PAIRS
 
 
 # ----------------------------------------------------------------------------- the study
