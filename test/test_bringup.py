@@ -1,4 +1,4 @@
-"""hexrotor-bringup as a user runs it: multi-process, to the end, and when things go wrong."""
+"""hexrotor-bringup as a user runs it: all nodes in one process (the default) or one per node, to the end, and when things go wrong."""
 
 import json
 import os
@@ -52,7 +52,7 @@ def wait_for_pids(proc, n, timeout=60):
 def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
     from hexrotor_control.tools.analysis.figures import MAIN_JOB_FIGURES
 
-    args = ["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--record", str(tmp_path)]
+    args = ["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--multi-process", "--record", str(tmp_path)]
     p = bringup([*args, "--timing", "--timing-json", str(tmp_path / "timing.json")], domain_id)
     out, err = p.communicate(timeout=240)
     assert p.returncode == 0, err
@@ -80,6 +80,27 @@ def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
 
 
 @pytest.mark.slow
+def test_readme_main_job_flies_the_proposed_pair_composed_by_default(domain_id, tmp_path):
+    """``hexrotor-bringup --params tuned --record DIR``: the helix, TA-SMRC + GA-STSMC, every node in one process, the bag and its figures."""
+    from hexrotor_control.tools.analysis.figures import MAIN_JOB_FIGURES
+
+    p = bringup(["--params", "tuned", "--record", str(tmp_path)], domain_id)
+    out, err = p.communicate(timeout=240)
+    assert p.returncode == 0, err
+    row = next(line for line in out.splitlines() if line.startswith("| helix |"))
+    assert [c.strip() for c in row.strip("|").split("|")][:4] == ["helix", "ta_smrc", "ga_stsmc", "ok"]
+    assert "single process, lockstep" in out and "started sim_node" not in err
+    bag = _bag_of(out)
+    assert sorted(f.name for f in (tmp_path / "figures" / bag.name).glob("*.png")) == sorted(MAIN_JOB_FIGURES)
+
+
+def test_one_layout_at_a_time():
+    cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--single-process", "--multi-process"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "not allowed with argument" in r.stderr, r.stderr
+
+
+@pytest.mark.slow
 def test_node_dying_stops_the_graph_nonzero(domain_id):
     spec = GraphSpec("helix", parameters={"attitude_node": {"ga_stsmc.gamma1": -1.0}})
     t0 = time.monotonic()
@@ -94,7 +115,7 @@ def test_stopping_the_bringup_leaves_no_orphans(domain_id, how, tmp_path):
     from hexrotor_control.tools.bench.measuring import scenario_file
 
     # the helix made 300 s long: the signal lands mid-flight (the 10 s helix can be flown and the bringup ending by then)
-    p = bringup(["--scenario", scenario_file(tmp_path, 300.0)], domain_id)
+    p = bringup(["--scenario", scenario_file(tmp_path, 300.0), "--multi-process"], domain_id)
     pids = wait_for_pids(p, 4)
     assert len(pids) == 4
     time.sleep(3.0)  # let the graph get going
@@ -219,7 +240,7 @@ def test_composition_records_the_multiprocess_bag_and_its_figures(domain_id, tmp
     path = scenario_file(tmp_path, 2.0)
     runs = {}
     extra = ["--recorder-in-process"] if recorder == "in the process" else []
-    for layout, args in (("multi", []), ("single", ["--single-process", *extra])):
+    for layout, args in (("multi", ["--multi-process"]), ("single", ["--single-process", *extra])):
         p = bringup(["--scenario", path, "--record", str(tmp_path / layout), *args, "--timing"], domain_id)
         out, err = p.communicate(timeout=300)
         assert p.returncode == 0, err

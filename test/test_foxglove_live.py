@@ -89,6 +89,7 @@ def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, t
 
     path = scenario_file(tmp_path, 3.0)
     cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--scenario", path, "--real-time", "--foxglove", "0", "--domain-id", str(domain_id)]
+    cmd.append("--multi-process")
     cmd.append("--no-pin-cpus")  # a test beside others: leave the CPUs to the scheduler
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     url = []

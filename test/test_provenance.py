@@ -68,7 +68,7 @@ def test_user_scenario_file_flown_recorded_then_analysed_alone_elsewhere(tmp_pat
     mine.mkdir()
     path = Path(scenario_file(mine, 3.0))
     cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--scenario", str(path), "--record", str(tmp_path / "bags")]
-    cmd += ["--domain-id", str(domain_id)]
+    cmd += ["--domain-id", str(domain_id), "--multi-process"]
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=400)
     assert p.returncode == 0, p.stderr
     printed = _table(p.stdout)

@@ -52,6 +52,7 @@ def test_sigkill_position_node_failsafe_report_and_closed_bag(domain_id, tmp_pat
         str(tmp_path),
         "--failsafe-grace",
         "5",
+        "--multi-process",
     ]
     p = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     pids, lines, end = {}, [], time.monotonic() + 90

@@ -10,11 +10,11 @@ import time
 from pathlib import Path
 
 # ------------------------------------------------------------- g. the main job
-#: The README's main job (Quick start 1) after set-up, as its bringup command has it, less the layout and where it records
-MAIN_JOB = ("--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--params", "tuned")
-#: The layouts the main job is timed in: all nodes in one process on one executor (the README's, like a ROS 2
-#: component container), and one process per node
-MAIN_JOB_LAYOUTS: dict[str, tuple[str, ...]] = {"single process": ("--single-process",), "multi-process": ()}
+#: The README's main job (Quick start 1) after set-up, as its bringup command has it, less where it records
+MAIN_JOB = ("--params", "tuned")
+#: The layouts the main job is timed in: all nodes in one process on one executor (the default and the README's, like a
+#: ROS 2 component container), and one process per node
+MAIN_JOB_LAYOUTS: dict[str, tuple[str, ...]] = {"single process": (), "multi-process": ("--multi-process",)}
 #: The targets for the main job: simulated time / wall time from its start to its exit, start-up to the first tick (s)
 MAIN_JOB_RTF, MAIN_JOB_FIRST_TICK_S = 1.5, 1.5
 
@@ -93,7 +93,7 @@ def main_job_section(main_job: dict) -> list[str]:
         "",
         "## g. The main job, from its start to its exit",
         "",
-        f"The README's main job after set-up (`{cmd}`, with `--single-process` in the README), run as a user runs it: "
+        f"The README's main job after set-up (`{cmd}`: every node in one process; `--multi-process`: one process per node), run as a user runs it: "
         "the console script started, the 10 s helix flown in lockstep, recorded, the metrics table printed, the figures drawn from the bag, "
         "the process exited. The wall time is taken from outside the command; the phases are the bringup's own (`--timing`). "
         f"The layouts alternate, {len(main_job[layouts[0]]['runs'])} runs each; the figures are each layout's fastest run.",

@@ -39,9 +39,9 @@ def node_class(name: str):  # noqa: ANN201
 
 
 class InProcessGraph:
-    """Every node of one or more vehicles in this process, on one executor (tests, --single-process).
+    """Every node of one or more vehicles in this process, on one executor (the bringup's default, the tests).
 
-    ``apart``: nodes of the specs that run elsewhere (``--single-process`` starts the recorder
+    ``apart``: nodes of the specs that run elsewhere (the bringup starts the recorder
     as a process of its own) and are not built here.
     """
 

@@ -3,8 +3,8 @@
 Importing matplotlib and the analysis (and loading the compiled kernels the series needs)
 costs a process about a second; drawing a figure a few tenths. The bringup starts the
 workers at niceness 10, so they import while the graph flies (yielding to it) and are idle
-by the time the bag is closed: at its own start (one process per node), or, in one process
-(``--single-process``), once the first tick is out (:meth:`FigureWorkers.start`; before it,
+by the time the bag is closed: at its own start (``--multi-process``), or, in one process
+(the default), once the first tick is out (:meth:`FigureWorkers.start`; before it,
 their imports only took CPU from the graph's start-up on two cores); then (back at niceness 0 where
 the system lets a process raise its priority again) each reads the bag with
 :func:`hexrotor_control.tools.analysis.bag_metrics.read_bag`, as a user's ``hexrotor-analyze`` would,

@@ -2,11 +2,14 @@
 
 There is no ``launch`` package off a ROS machine, so this is plain Python::
 
-    hexrotor-bringup --scenario helix --position-controller ta_smrc --attitude-controller ga_stsmc
+    hexrotor-bringup --params tuned --record bags/
 
-* each node in its own process by default (``python -m hexrotor_control.graph.nodes.<node>``,
-  the same modules ``ros2 run hexrotor_control <node>`` starts), or all in one process with
-  one executor (``--single-process``, ``--executor events|single``);
+* the helix with the proposed pair (TA-SMRC + GA-STSMC) by default;
+* every node in this process on one executor by default (a component container; with
+  ``--record`` the recorder beside it, in a process of its own; ``--executor events|single``),
+  or each node in its own process (``--multi-process``: ``python -m
+  hexrotor_control.graph.nodes.<node>``, the same modules ``ros2 run hexrotor_control <node>``
+  starts);
 * lockstep sim time by default, ``--real-time`` for 1x wall clock;
 * the scenario runs to its end, then every node is stopped and the bringup exits 0;
   Ctrl-C stops everything; a node that dies makes the bringup stop the others and exit
@@ -40,13 +43,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--scenario", default="helix", help="shipped scenario name, path to a scenario YAML, or a bag (its scenario and parameters flown again)")
     add_law_arguments(ap)
     ap.add_argument("--namespace", default="", help="namespace of every node and topic, e.g. uav1")
-    ap.add_argument(
+    layout = ap.add_mutually_exclusive_group()
+    layout.add_argument(
+        "--multi-process",
+        action="store_true",
+        help="each node in a process of its own (default: all nodes in this process, one executor, a component container)",
+    )
+    layout.add_argument(
         "--single-process",
         action="store_true",
-        help="all nodes in this process, one executor (a component container); with --record the recorder runs beside it, in a process of its own",
+        help="all nodes in this process, one executor (the default, spelled out); with --record the recorder runs beside it, in a process of its own",
     )
-    ap.add_argument("--recorder-in-process", action="store_true", help="--single-process --record: the recorder in the graph's process too")
-    ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor for --single-process")
+    ap.add_argument("--recorder-in-process", action="store_true", help="--record: the recorder in the graph's process too (not with --multi-process)")
+    ap.add_argument("--executor", choices=("events", "single"), default="events", help="executor of the one-process graph (not with --multi-process)")
     ap.add_argument("--real-time", action="store_true", help="1x wall clock instead of lockstep")
     ap.add_argument(
         "--no-pin-cpus", action="store_true", help="--real-time: leave every process to the scheduler (default: the 250 Hz chain on a CPU of its own)"
@@ -59,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--domain-id", type=int, default=int(os.environ.get("ROS_DOMAIN_ID", "0")), help="ROS domain id")
     ap.add_argument("--timeout", type=float, default=600.0, help="give up after this many seconds of wall time")
     ap.add_argument("--no-figures", action="store_true", help="with --record: no figures from the bag")
-    ap.add_argument("--failsafe-grace", type=float, default=3.0, help="when a node dies, keep the rest up this long (s) before stopping")
+    ap.add_argument("--failsafe-grace", type=float, default=3.0, help="--multi-process: when a node dies, keep the rest up this long (s) before stopping")
     ap.add_argument("--record", metavar="DIR", help="record a rosbag2 MCAP bag of every topic into DIR")
     ap.add_argument(
         "--foxglove",
@@ -80,9 +89,9 @@ def main(argv: list[str] | None = None) -> int:
     if a.record and not a.no_figures:
         from hexrotor_control.tools.bringup.figure_workers import FigureWorkers
 
-        workers = FigureWorkers(start=not a.single_process)  # they import while the graph flies (one process: from its first tick)
+        workers = FigureWorkers(start=a.multi_process)  # they import while the graph flies (one process: from its first tick)
     standby = None
-    if a.record and a.single_process and not a.recorder_in_process:
+    if a.record and not a.multi_process and not a.recorder_in_process:
         from hexrotor_control.tools.bringup.processes import standby_recorder
 
         standby = standby_recorder(a.domain_id)  # it imports while this process does
@@ -139,7 +148,7 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
     timeline.mark("interpreter, imports, arguments, scenario and parameters")
     t0 = time.monotonic()
     reap: list[subprocess.Popen] = []  # the recorder's process, its bag complete, exiting while the figures are drawn
-    if a.single_process:
+    if not a.multi_process:
         figures = workers.start if workers is not None else None  # the figure workers start once the first tick is out
         code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline, not a.recorder_in_process, standby, reap, figures)
     else:
@@ -150,7 +159,7 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
         print(format_table([result]))
         rate = cfg.attitude_rate
         sim_s = result.series["t"][-1] + 1.0 / rate if len(result.series["t"]) else 0.0
-        mode = "single process" if a.single_process else "multi-process"
+        mode = "multi-process" if a.multi_process else "single process"
         flight = sim_timing(stats).get("wall_s", math.nan)  # the sim's own: tick 0 out to the last tick
         kind = f"{mode}, {'wall clock' if a.real_time else 'lockstep'}"
         if flight > 0:
@@ -196,7 +205,7 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
         if a.timing:
             print("\ntiming (wall, s from the command's start):\n" + text)
         if a.timing_json:
-            doc["mode"] = "single process" if a.single_process else "multi-process"
+            doc["mode"] = "multi-process" if a.multi_process else "single process"
             Path(a.timing_json).write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
     return code
 
