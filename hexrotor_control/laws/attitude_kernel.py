@@ -8,7 +8,7 @@ costs a few. The kernels are the ones every path runs (:func:`~hexrotor_control.
 the laws' through :func:`attitude_law`, :func:`~hexrotor_control.laws.mixer._allocate` and
 :func:`~hexrotor_control.laws.mixer._bounded_rows`), in the same order, so the results are the
 same bits (``test_kernels``, ``test_compiled``). The runner's compiled loop
-(:mod:`hexrotor_control.runner.loop_kernel`) calls :func:`attitude_law` too.
+(:mod:`hexrotor_control.runner.loop_kernel`) calls :func:`attitude_tick` too.
 """
 
 from __future__ import annotations
@@ -135,7 +135,7 @@ def attitude_tick(c, r, rd, thrust, eta, w, filt_x, filt_v, k1, k2, integral, no
         return False
     w2_min, w2_max = c[_W2_MIN], c[_W2_MAX]
     mix_m = c[_MIX_M:_N_CONSTANTS].reshape((4, 6))
-    w2 = np.empty((nb, 6))
+    w2 = cmd  # the squared speeds where the speeds go, then their roots in place
     flagged = _allocate(mix_pinv, thrust, tau, w2_min, w2_max, w2)
     sat = _bounded_rows(mix_m, mix_eff, mix_pinv, thrust, tau, flagged, w2_min, w2_max, c[_W2_UNIT], w2)
     for b in range(nb):

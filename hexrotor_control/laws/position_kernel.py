@@ -7,7 +7,7 @@ path runs (:func:`~hexrotor_control.laws.trajectory._governor_step`, the laws' t
 :func:`position_law`, :func:`~hexrotor_control.laws.attitude_calculation._setpoint`), in the
 same order, in one call instead of three with small arrays between them, so the results are
 the same bits (``test_compiled``, ``test_kernels``). The runner's compiled loop
-(:mod:`hexrotor_control.runner.loop_kernel`) calls :func:`position_law` too.
+(:mod:`hexrotor_control.runner.loop_kernel`) calls :func:`position_tick` too.
 """
 
 from __future__ import annotations

@@ -32,9 +32,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from hexrotor_control.laws.attitude_kernel import ATTITUDE_CODES, attitude_law_arrays
+from hexrotor_control.laws.attitude_kernel import ATTITUDE_CODES
 from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, check_rates
-from hexrotor_control.laws.position_kernel import POSITION_CODES, position_law_arrays
+from hexrotor_control.laws.position_kernel import POSITION_CODES
 from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
 from hexrotor_control.runner.loop_kernel import (
     ATTITUDE_LAW,
@@ -68,24 +68,6 @@ def supported(scenarios: Sequence[Scenario], config: LoopConfig) -> str | None:
         if sc.plant.model not in MODEL_CODES:
             return f"plant model {sc.plant.model!r} is not in the compiled loop"
     return None
-
-
-def _v3(x: object) -> np.ndarray:
-    return np.ascontiguousarray(np.broadcast_to(np.asarray(x, dtype=float), (3,)))
-
-
-def _law_arrays(pos_loop: PositionLoop | None, att_loop: AttitudeLoop, n: int) -> dict:
-    """The loops' parameters and state in the kernel's layout: views of the loop objects' arrays where they have state."""
-    ta_gains = (0.5, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0)
-    pf, p_state, p_frozen = np.zeros(11), np.zeros((n, 3)), np.zeros(n, dtype=bool)
-    if pos_loop is not None:
-        _, pf, p_state, p_frozen, ta_gains = position_law_arrays(pos_loop.law, n)
-    _, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains = attitude_law_arrays(att_loop.law, n)
-    return {
-        "pf": pf, "p_state": p_state, "p_frozen": p_frozen, "ta_gains": tuple(float(x) for x in ta_gains),
-        "af": af, "inertia": inertia, "a_k1": a_k1, "a_k2": a_k2, "a_int": a_int, "a_noise": a_noise, "a_frozen": a_frozen,
-        "ga_gains": ga_gains,
-    }  # fmt: skip
 
 
 def _efficiency_ticks(scenarios: Sequence[Scenario], period: float) -> list[int]:
@@ -169,7 +151,7 @@ class _Flight:
         self.end_code = np.zeros(n, dtype=np.int64)
         self.fail_vec = np.zeros((n, 6))
         aux = veh.aux if veh.aux is not None else np.zeros((n, 1))
-        self.head = (every, veh.sub, veh.dt, pos_loop.dt if pos_loop else 0.0, att_loop.dt, single, float(divergence_error), MODEL_CODES[sc0.plant.model])
+        self.head = (every, veh.sub, veh.dt, single, pos_loop is None, float(divergence_error), MODEL_CODES[sc0.plant.model])
         self.head += (veh.state, veh.rotor, veh.command, veh.efficiency, veh.alloc, veh.phys, aux, veh.lo, veh.hi)
         f = veh._faults
         self.faulting = (
@@ -180,22 +162,17 @@ class _Flight:
         setpoint = np.zeros((n, 4))
         setpoint[:, 3] = af.mass * af.gravity  # the attitude loop's setpoint before the first position tick: hover
         self.held = (np.zeros(11), setpoint, np.zeros((n, 3)))  # the reference, setpoint and force held between position ticks
-        law = _law_arrays(pos_loop, att_loop, n)
-        self.position = (POSITION_CODES[None if pos_loop is None else pos_loop.law.name], law["pf"], law["p_state"], law["p_frozen"], law["ta_gains"])
-        no_b = np.zeros(n, dtype=bool)
+        # the loops' packed constants (one vehicle's stop at a law output that is not finite) and state (views of the loops' arrays)
         if pos_loop is None:
-            self.position += (False, np.zeros((n, 6)), no_b, no_b.copy(), (0.0,) * 6, np.zeros(5))
+            no_b = np.zeros(n, dtype=bool)
+            self.position = (np.zeros(1), np.zeros((n, 6)), no_b, no_b.copy(), np.zeros((n, 3)), no_b.copy())
         else:
-            gov, calc = pos_loop.governor, pos_loop.calc
-            limits = np.array([calc.mass, calc.tan_tilt, calc.thrust_min, calc.thrust_max, float(calc.enabled)])
-            self.position += (bool(gov.enabled), gov.offset, gov._started, gov._clipped, gov._gains, limits)
+            self.position = (pos_loop._constants, *pos_loop._state)
         filt = att_loop.filter
-        self.attitude = (ATTITUDE_CODES[att_loop.law.name], *(law[k] for k in ("af", "inertia", "a_k1", "a_k2", "a_int", "a_noise", "a_frozen", "ga_gains")))
         filter_state = (np.zeros((n, 3)), np.zeros((n, 3)), np.zeros(1, dtype=bool))  # x, v, started (the first input is taken as is)
-        self.attitude += (bool(filt.enabled), *filter_state, filt._coef if filt.enabled else np.zeros(10), float(filt.acceleration_feedforward))
         rff = np.ascontiguousarray(filt.rate_feedforward, dtype=float)
+        self.attitude = (att_loop._constants, *att_loop._law_state, bool(filt.enabled), *filter_state)
         self.attitude += (rff, float(filt.input_period), np.zeros((n, 3)), np.zeros((n, 3)))  # the rate feed-forward: last setpoint, rate
-        self.attitude += (np.ascontiguousarray(self.mixer.m, dtype=float),)
         big, live = self.rec.big, set(self.rec.live)
         fields = ("state", "ref", "force", "setpoint", "filtered", "torque", "rotor_cmd", "saturated", "att_surface", "pos_surface", "d_hat")
         flags = np.array([k in live for k in ("ref", "att_surface", "pos_surface", "d_hat", "gains")])
@@ -214,9 +191,9 @@ class _Flight:
                 self._known[b] = eff
 
     def mixing(self) -> tuple:
-        """The mixer's efficiencies and pseudo-inverse now (told of a fault, it has new ones) and its bounds."""
+        """The mixer's efficiencies and pseudo-inverse now (told of a fault, it has new ones)."""
         m = self.mixer
-        return np.ascontiguousarray(m.efficiency, dtype=float).reshape(-1, 6), m._pinv, m.w2_min, m.w2_max, m.w2_unit
+        return np.ascontiguousarray(m.efficiency, dtype=float).reshape(-1, 6), m._pinv
 
     def block_inputs(self, k0: int, k1: int, noise: np.ndarray, shared: dict | None = None) -> tuple:
         """Ticks ``k0 .. k1 - 1``'s disturbances (half-step grid), odometry noise and references at their position ticks.

@@ -1,8 +1,10 @@
 """The closed loop's kernel: :func:`fly_block` flies a stretch of ticks for a batch of vehicles.
 
-One numba kernel for odometry noise, the position loop (governor, law, attitude calculation),
-the command filter, the attitude law, the mixer, the recorder's fields, the plant (with its
-rotor faults) and the health check, calling the kernels the node graph calls. The Python
+One numba kernel for odometry noise, the position loop's period
+(:func:`~hexrotor_control.laws.position_kernel.position_tick`: governor, law, attitude
+calculation), the attitude loop's (:func:`~hexrotor_control.laws.attitude_kernel.attitude_tick`:
+command filter, law, mixer), the recorder's fields, the plant (with its rotor faults) and the
+health check: the tick functions the nodes call, with the loops' packed constants. The Python
 driver that prepares its arrays and runs it stretch by stretch is
 :mod:`hexrotor_control.runner.compiled`.
 """
@@ -25,12 +27,9 @@ from hexrotor_control.laws import (
     ta_smrc,
     trajectory,
 )
-from hexrotor_control.laws.attitude_calculation import _setpoint
-from hexrotor_control.laws.attitude_kernel import attitude_law
-from hexrotor_control.laws.command_filter import _filter_step, feedforward_rate
-from hexrotor_control.laws.mixer import _allocate, _bounded_rows
-from hexrotor_control.laws.position_kernel import position_law
-from hexrotor_control.laws.trajectory import _governor_step
+from hexrotor_control.laws.attitude_kernel import attitude_tick
+from hexrotor_control.laws.command_filter import feedforward_rate
+from hexrotor_control.laws.position_kernel import position_tick
 from hexrotor_sim._jit import cache_depends_on, njit
 from hexrotor_sim.plant import dynamics, odometry, rotation, section_models
 from hexrotor_sim.plant import health as health_codes
@@ -85,16 +84,15 @@ def _end(b, k, code, alive, end_tick, end_code):  # noqa: ANN001, ANN202
 
 @njit
 def fly_block(  # noqa: ANN201, PLR0913, PLR0915
-    k0, k1, every, sub, h, dt_pos, dt_att, single, divergence, model,
+    k0, k1, every, sub, h, single, attitude_only, divergence, model,
     state, rotor, command, efficiency, alloc, phys, aux, lo, hi, dist, dist_j0,
     fault_step, fault_row, fault_rotor, fault_eff, fault_next,
     noise_z, noise_std,
     refs, ref_base, cur_ref, setpoint, force,
-    pos_code, pf, p_state, p_frozen, ta_gains,
-    gov_on, gov_offset, gov_started, gov_clipped, gov_gains, calc,
-    att_code, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains,
-    filt_on, filt_x, filt_v, filt_started, filt_coef, filt_ff, filt_rff, filt_period, filt_last, filt_rd,
-    mix_m, mix_eff, mix_pinv, w2_min, w2_max, w2_unit,
+    pos_c, gov_offset, gov_started, gov_clipped, p_state, p_frozen,
+    att_c, a_k1, a_k2, a_int, a_noise, a_frozen,
+    filt_on, filt_x, filt_v, filt_started, filt_rff, filt_period, filt_last, filt_rd,
+    mix_eff, mix_pinv,
     rec_state, rec_ref, rec_force, rec_sp, rec_filt, rec_torque, rec_cmd, rec_sat, rec_asurf, rec_psurf, rec_dhat, rec_gains, rec_flags,
     alive, end_tick, end_code, fail_vec,
 ):  # fmt: skip
@@ -105,32 +103,36 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
 
     1. odometry: the true ``state`` plus ``noise_std`` (B, 4) times ``noise_z[:, k - k0]`` (12 per row);
     2. on a position tick, the reference ``refs[k // every - ref_base]`` (p, v, a, yaw, yaw rate;
-       an attitude-only scenario: roll, pitch, yaw, thrust) into ``cur_ref``, then governor,
-       position law ``pos_code``, attitude calculation ``calc`` = (mass, tan tilt, thrust min,
-       max, enabled) into ``setpoint`` (B, 4) and ``force``, saturation back to the law and governor;
-    3. command filter, attitude law ``att_code``, mixer, saturation back to the law;
+       an attitude-only scenario: roll, pitch, yaw, thrust) into ``cur_ref``, then the position
+       loop's period (:func:`~hexrotor_control.laws.position_kernel.position_tick` with its
+       constants ``pos_c``: governor, law, attitude calculation, saturation back to both) into
+       ``setpoint`` (B, 4) and ``force``, and the setpoint's fed-forward rate;
+    3. the attitude loop's period (:func:`~hexrotor_control.laws.attitude_kernel.attitude_tick`
+       with its constants ``att_c``: command filter, law, mixer, saturation back to the law);
     4. the recorder's fields of tick ``k`` into ``rec_*`` (tick-major, ``rec_flags``: which are recorded);
     5. the command clamped to ``[lo, hi]`` and held over ``sub`` plant steps of ``h`` (the plant model
        ``model``; rotor faults ``fault_*`` from their step on; disturbances ``dist`` on the half-step grid from
        ``dist_j0``), then the health check against ``cur_ref``'s position.
 
     A row whose law output is not finite ends at ``k`` (``end_code`` 1, 2), one that fails the
-    health check at ``k + 1`` (4, 5, 6); ``single``: a non-finite rotor command ends it too
-    (3, at ``k + 1``) instead of flying 0. ``fail_vec`` keeps the output that ended it.
+    health check at ``k + 1`` (4, 5, 6); ``single`` (the loops' constants stop at a law output
+    that is not finite): a non-finite rotor command ends it too (3, at ``k + 1``) instead of
+    flying 0. ``fail_vec`` keeps the output that ended it.
     """
     nb = state.shape[0]
     meas = np.empty((nb, 13))
-    rows3 = np.empty((11, nb, 3))  # scratch: (B, 3) each
+    rows3 = np.empty((4, nb, 3))  # scratch: (B, 3) each
     eta, ref_p, ref_v, ref_a = rows3[0], rows3[1], rows3[2], rows3[3]
-    gp, gv, ga, angles = rows3[4], rows3[5], rows3[6], rows3[7]
-    ed, edd, eddd = rows3[8], rows3[9], rows3[10]
+    angles = np.empty((nb, 3))
     thrust = np.empty(nb)
-    w2 = np.empty((nb, 6))
-    cmd = np.empty((nb, 6))
     codes = np.zeros(nb, dtype=np.int64)
-    pos_surface = np.full((nb, 3), np.nan)
+    pos_out = np.full(23 * nb, np.nan)  # position_tick's outputs; the surface NaN until the block's first position tick
+    pos_rows, pos_sp = pos_out[0 : 15 * nb].reshape((5, nb, 3)), pos_out[15 * nb :].reshape((nb, 8))
+    u, pos_surface = pos_rows[3], pos_rows[4]
+    att_out = np.empty(22 * nb)  # attitude_tick's outputs
+    att_rows, cmd, saturated = att_out[0 : 15 * nb].reshape((5, nb, 3)), att_out[15 * nb : 21 * nb].reshape((nb, 6)), att_out[21 * nb :]
+    ed, tau, att_surface = att_rows[0], att_rows[3], att_rows[4]
     zero3 = np.zeros(3)
-    attitude_only = pos_code < 0
     feeds_rate = filt_rff[0] != 0.0 or filt_rff[1] != 0.0 or filt_rff[2] != 0.0
     rec_ref_on, rec_asurf_on, rec_psurf_on, rec_dhat_on, rec_gains_on = rec_flags[0], rec_flags[1], rec_flags[2], rec_flags[3], rec_flags[4]
     for k in range(k0, k1):
@@ -154,30 +156,16 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
                 for b in range(nb):
                     for i in range(3):
                         ref_p[b, i], ref_v[b, i], ref_a[b, i] = cur_ref[i], cur_ref[3 + i], cur_ref[6 + i]
-                if gov_on:
-                    _governor_step(dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, gov_offset, gov_started, gov_clipped, gov_gains, gp, gv, ga)
-                    u, pos_surface = position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], gp, gv, ga, pf, p_state, p_frozen, ta_gains)
-                else:
-                    u, pos_surface = position_law(pos_code, dt_pos, meas[:, 0:3], meas[:, 3:6], ref_p, ref_v, ref_a, pf, p_state, p_frozen, ta_gains)
-                yaw = cur_ref[9]
+                p, v = meas[:, 0:3], meas[:, 3:6]
+                position_tick(pos_c, p, v, ref_p, ref_v, ref_a, cur_ref[9], gov_offset, gov_started, gov_clipped, p_state, p_frozen, pos_out)
                 for b in range(nb):
-                    ux, uy, uz = u[b, 0], u[b, 1], u[b, 2]
                     for i in range(3):
                         force[b, i] = u[b, i]
-                    sat = False
-                    if math.isfinite(ux) and math.isfinite(uy) and math.isfinite(uz):
-                        res = _setpoint(ux, uy, uz, yaw, calc[0], calc[1], calc[2], calc[3], calc[4] > 0.5)
-                        setpoint[b, 0], setpoint[b, 1], setpoint[b, 2], setpoint[b, 3] = res[0], res[1], res[2], res[3]
-                        sat = res[4]
-                    else:
-                        for i in range(4):
-                            setpoint[b, i] = np.nan
-                        if alive[b]:
-                            fail_vec[b, 0], fail_vec[b, 1], fail_vec[b, 2] = ux, uy, uz
-                            _end(b, k, 1, alive, end_tick, end_code)
-                    if pos_code != 1:
-                        p_frozen[b] = sat
-                    gov_clipped[b] = sat
+                    for i in range(4):
+                        setpoint[b, i] = pos_sp[b, i]
+                    if alive[b] and not (math.isfinite(u[b, 0]) and math.isfinite(u[b, 1]) and math.isfinite(u[b, 2])):
+                        fail_vec[b, 0], fail_vec[b, 1], fail_vec[b, 2] = u[b, 0], u[b, 1], u[b, 2]
+                        _end(b, k, POSITION_LAW, alive, end_tick, end_code)
                 if single and not alive[0]:
                     return False
             if feeds_rate:  # a new setpoint: its fed-forward rate
@@ -186,34 +174,17 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
         for b in range(nb):
             angles[b, 0], angles[b, 1], angles[b, 2] = setpoint[b, 0], setpoint[b, 1], setpoint[b, 2]
             thrust[b] = setpoint[b, 3]
-        if filt_on:
-            if not filt_started[0]:
-                filt_x[:] = angles
-                filt_v[:] = 0.0
-                filt_started[0] = True
-            _filter_step(angles, filt_rd, filt_x, filt_v, filt_coef, ed, edd, eddd)
-            if filt_ff != 1.0:
-                for b in range(nb):
-                    for i in range(3):
-                        eddd[b, i] *= filt_ff
-        else:
-            ed[:] = angles
-            edd[:] = 0.0
-            eddd[:] = 0.0
-        tau, att_surface = attitude_law(att_code, dt_att, eta, meas[:, 10:13], ed, edd, eddd, af, inertia, a_k1, a_k2, a_int, a_noise, a_frozen, ga_gains)
+        if filt_on and not filt_started[0]:  # the filter starts at rest at its first input
+            filt_x[:] = angles
+            filt_v[:] = 0.0
+            filt_started[0] = True
+        attitude_tick(att_c, angles, filt_rd, thrust, eta, meas[:, 10:13], filt_x, filt_v, a_k1, a_k2, a_int, a_noise, a_frozen, mix_eff, mix_pinv, att_out)
         for b in range(nb):
             if alive[b] and not (math.isfinite(tau[b, 0]) and math.isfinite(tau[b, 1]) and math.isfinite(tau[b, 2])):
                 fail_vec[b, 0], fail_vec[b, 1], fail_vec[b, 2] = tau[b, 0], tau[b, 1], tau[b, 2]
-                _end(b, k, 2, alive, end_tick, end_code)
+                _end(b, k, ATTITUDE_LAW, alive, end_tick, end_code)
         if single and not alive[0]:
             return False
-        flagged = _allocate(mix_pinv, thrust, tau, w2_min, w2_max, w2)
-        saturated = _bounded_rows(mix_m, mix_eff, mix_pinv, thrust, tau, flagged, w2_min, w2_max, w2_unit, w2)
-        for b in range(nb):
-            for i in range(6):
-                cmd[b, i] = math.sqrt(w2[b, i])
-            if att_code != 1:
-                a_frozen[b] = saturated[b]
         # 4. the recorder's fields
         for b in range(nb):
             _put(rec_state, k, b, state, 0)
@@ -221,7 +192,7 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
             _put(rec_filt, k, b, ed, 0)
             _put(rec_torque, k, b, tau, 0)
             _put(rec_cmd, k, b, cmd, 0)
-            rec_sat[k, b] = 1.0 if saturated[b] else 0.0
+            rec_sat[k, b] = saturated[b]
             if attitude_only:
                 _put_head(rec_force, k, b, zero3, 3)
             else:
