@@ -139,7 +139,7 @@ class SimulatedVehicle:
         Attitude noise is a small rotation about a random axis (std in rad per axis).
         """
         if self._sample is None:
-            s = self.plant.state.reshape(1, 13).copy()
+            s = self.plant._s.copy()
             if self.noisy:
                 add_noise(s, self._std_row, self._rng.standard_normal((1, 1, 12)), 0)
             s = s[0]
@@ -180,6 +180,6 @@ class SimulatedVehicle:
         """None while the flight is sane, else the reason it is not (:func:`~hexrotor_sim.plant.health.health`)."""
         check = reference_position is not None
         rx, ry, rz = np.asarray(reference_position, dtype=float).tolist() if check else (0.0, 0.0, 0.0)
-        health(self.plant.state.reshape(1, 13), rx, ry, rz, check, self.divergence_error, self._code)
+        health(self.plant._s, rx, ry, rz, check, self.divergence_error, self._code)
         code = self._code[0]
         return reason(code, self.divergence_error) if code else None
