@@ -39,7 +39,7 @@ from hexrotor_control.graph.cdr import stamp_ns
 from hexrotor_control.graph.lockstep import TickCache
 from hexrotor_control.graph.messages import NS_PER_S, motor_bytes, odometry_bytes, setpoint_bytes, to_msg_time, trajectory_msg, vector_bytes
 from hexrotor_control.graph.process import make_executor, spin_process
-from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_TOPIC, WORLD_FRAME, qos
+from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_TOPIC, WORLD_FRAME, qos, status_name
 from hexrotor_control.graph.series import from_msg_time
 from hexrotor_control.graph.timing import Histogram
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
@@ -51,7 +51,7 @@ _HOVER = [138.8] * 6
 
 
 def _diagnostics(node: Node, ns: int) -> DiagnosticArray:
-    st = DiagnosticStatus(level=DiagnosticStatus.OK, name=node.get_fully_qualified_name(), message="nominal", hardware_id="hexrotor")
+    st = DiagnosticStatus(level=DiagnosticStatus.OK, name=status_name(node.get_fully_qualified_name()), message="nominal", hardware_id="hexrotor")
     st.values = [KeyValue(key=k, value="0") for k in ("mode", "odometry age [s]", "setpoint age [s]", "lost by message faults", "received odometry")]
     arr = DiagnosticArray(status=[st])
     arr.header.stamp = to_msg_time(ns)
