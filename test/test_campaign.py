@@ -140,7 +140,7 @@ def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_reader
     graph = InProcessGraph([spec], ctx)
     try:
         graph.spin_until_done(timeout=300)
-        result = score(graph.monitors[0], str(path), spec)
+        result = score(graph.monitors[0], spec)
     finally:
         graph.close()
         rclpy.shutdown(context=ctx)

@@ -26,7 +26,7 @@ def fly(ctx, specs, executor="events"):
         assert all(t < s.vehicle.tick for t, s in zip(started[0], graph.sims))  # called at the start, not at the end
         topics = {name for name, _ in graph.nodes[0].get_topic_names_and_types()}
         counts = [len(m.by_stamp["odometry"]) for m in graph.monitors]
-        return topics, counts, [score(m, s.scenario, s) for m, s in zip(graph.monitors, specs)]
+        return topics, counts, [score(m, s) for m, s in zip(graph.monitors, specs)]
     finally:
         graph.close()
 

@@ -348,7 +348,7 @@ def test_lossy_delayed_odometry_still_tracks(ros_context):
     sc = load("helix_lossy_odometry")
     assert sc.message_faults[0].drop == 0.1 and sc.message_faults[0].delay == 0.02
     mon, s, nodes = _fly(ros_context, "helix_lossy_odometry")
-    res = score(mon, "helix_lossy_odometry", GraphSpec("helix_lossy_odometry"))
+    res = score(mon, GraphSpec("helix_lossy_odometry"))
     assert res.ok and max(res.metrics[f"pos_max_{a}"] for a in "xyz") < 0.15
     lost = nodes["attitude_node"].odom_link.dropped / 2500
     assert 0.07 < lost < 0.13  # the fault really acted

@@ -137,7 +137,7 @@ def test_governor_and_shtessel_law_same_in_the_node_graph(ros_context, tmp_path)
     graph = InProcessGraph([spec], ros_context, "events")
     try:
         assert graph.spin_until_done(timeout=300)
-        (res,) = [score(m, s.scenario, s) for m, s in zip(graph.monitors, [spec])]
+        (res,) = [score(m, s) for m, s in zip(graph.monitors, [spec])]
     finally:
         graph.close()
     runner = simulate(load(path), LoopConfig.from_file("settling", "ta_smrc", "ga_stsmc"))

@@ -178,7 +178,7 @@ def test_graph_equals_runner_on_a_section_model(ros_context, tmp_path, name, pc,
     graph = InProcessGraph([spec], ros_context, "events")
     try:
         assert graph.spin_until_done(timeout=300)
-        res = score(graph.monitors[0], str(path), spec)
+        res = score(graph.monitors[0], spec)
     finally:
         graph.close()
     runner = simulate(load(path), config("paper", pc, "ga_stsmc", None if limits else {"limits": {"enabled": False}}))

@@ -230,7 +230,7 @@ def test_the_graph_flies_with_tuned_as_the_runner_does(ros_context, tmp_path):
     graph = InProcessGraph([spec], ros_context)
     try:
         assert graph.spin_until_done(timeout=300)
-        res = score(graph.monitors[0], str(path), spec)
+        res = score(graph.monitors[0], spec)
     finally:
         graph.close()
     runner = simulate(load(path), LoopConfig.from_file("tuned", "ta_smrc", "ga_stsmc"))

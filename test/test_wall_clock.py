@@ -28,7 +28,7 @@ def test_wall_clock_starts_with_the_controllers_and_tracks(ros_context, tmp_path
     try:
         assert graph.spin_until_done(60)
         mon = graph.monitors[0]
-        res = score(mon, sc, spec)
+        res = score(mon, spec)
         assert mon.ticks() >= 0.95 * 1000 and not mon.failsafes()
         assert res.ok and max(res.metrics[f"pos_max_{a}"] for a in "xyz") < 0.15 and res.metrics["att_max_deg"] < 10.0, res.metrics
     finally:

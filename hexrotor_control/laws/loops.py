@@ -12,8 +12,9 @@ passes with ``--params-file``.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -139,11 +140,17 @@ class LoopConfig:
 
     @classmethod
     def from_file(cls, path_or_name: str, position_controller: str | None = None, attitude_controller: str | None = None) -> LoopConfig:
-        """Read a parameter preset (``paper``, ``bounded``, ``tuned``) or file, optionally overriding the laws.
+        """Read a parameter preset (``paper``, ``bounded``, ``tuned``) or file by name, optionally overriding the laws.
 
+        A convenience for notebooks and tests: the commands resolve a run's files once
+        (:func:`hexrotor_control.tools.run_config.resolve_run`) and call :meth:`from_files`.
         ``tuned`` layers the pair's own overlay (:func:`~hexrotor_control.laws.params.preset_paths`).
         """
-        paths = preset_paths(path_or_name, position_controller, attitude_controller)
+        return cls.from_files(preset_paths(path_or_name, position_controller, attitude_controller), position_controller, attitude_controller)
+
+    @classmethod
+    def from_files(cls, paths: Sequence[str | Path], position_controller: str | None = None, attitude_controller: str | None = None) -> LoopConfig:
+        """Validate the parameters of ROS parameter files ``paths`` (each on top of the one before), optionally overriding the laws."""
         pt = load_ros_params(paths, "position_node")
         at = load_ros_params(paths, "attitude_node")
         if position_controller:

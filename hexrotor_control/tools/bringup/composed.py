@@ -174,7 +174,7 @@ def run_single_process(
         if recorder is not None and recorder.poll() is not None:
             print(f"error: {RECORDER} (pid {recorder.pid}) {describe_exit(recorder.returncode)}", file=sys.stderr)
         _mark(timeline, "the monitor's backlog drained")
-        result = score(graph.monitors[0], spec.scenario, spec)
+        result = score(graph.monitors[0], spec)
         _mark(timeline, "series and metrics from the monitor")
         failure = graph.sims[0].failure
         if failure:

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import yaml
 
-from hexrotor_control.laws.params import DEFAULT_PRESET, nest, preset_paths
+from hexrotor_control.laws.params import DEFAULT_PRESET, nest
 
 if TYPE_CHECKING:
     from hexrotor_control.tools.bringup.spec import GraphSpec
@@ -75,7 +75,7 @@ def node_entry(spec: GraphSpec, node: str, launcher: bool = False) -> NodeEntry:
     bringup's own plumbing (:data:`BRINGUP_ONLY`).
     """
     ns = f"/{spec.namespace.strip('/')}" if spec.namespace.strip("/") else ""
-    files = tuple(preset_paths(spec.params, spec.position_controller, spec.attitude_controller))
+    files = spec.resolved().params_files
     params = spec.overrides(node)
     if launcher:
         params = {k: v for k, v in params.items() if k not in BRINGUP_ONLY}

@@ -32,15 +32,12 @@ def drain(executor, monitors: list, expected: list[int | None], idle: float = 3.
 
 
 
-def score(monitor, scenario_name: str, spec: GraphSpec) -> RunResult:  # noqa: ANN001
-    """Metrics of a monitored run, in the runner's result type."""
-    from hexrotor_control.laws.loops import LoopConfig
+def score(monitor, spec: GraphSpec) -> RunResult:  # noqa: ANN001
+    """Metrics of a monitored run of ``spec``, in the runner's result type."""
     from hexrotor_control.runner.run import RunResult, score_series
-    from hexrotor_sim.scenarios.schema import load
 
-    sc = spec.loaded_scenario() if scenario_name == spec.scenario else load(scenario_name)
-    cfg = LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller)
+    run = spec.resolved()
     series = monitor.series()
-    res = RunResult(sc.name, cfg.position["controller"] if not sc.is_attitude_only else "-", cfg.attitude["controller"], "ok", series)
-    res.metrics = score_series(series, sc)
+    res = RunResult(run.scenario.name, run.position_law, run.attitude_law, "ok", series)
+    res.metrics = score_series(series, run.scenario)
     return res

@@ -108,7 +108,6 @@ def run_multiprocess(
 
     from hexrotor_control.graph.nodes.monitor import Monitor, expected_topics
     from hexrotor_control.graph.process import make_executor
-    from hexrotor_control.laws.loops import LoopConfig
 
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
@@ -165,7 +164,7 @@ def run_multiprocess(
                 print(f"error: scenario did not finish within {timeout} s", file=sys.stderr)
                 code = 1
                 break
-        expected = spec.loaded_scenario().duration * LoopConfig.from_file(spec.params, spec.position_controller, spec.attitude_controller).attitude_rate
+        expected = spec.resolved().scenario.duration * spec.resolved().loops.attitude_rate
         if code == 0:
             drain(ex, [mon], [round(expected) if spec.lockstep else None])
         _mark(timeline, "the monitor's backlog drained")
@@ -183,7 +182,7 @@ def run_multiprocess(
         f = spec.stats_file(name)
         if f.exists():
             stats.append(json.loads(f.read_text(encoding="utf-8")))
-    result = score(mon, spec.scenario, spec) if code == 0 else None
+    result = score(mon, spec) if code == 0 else None
     _mark(timeline, "series and metrics from the monitor")
     if result is not None:
         if spec.lockstep:  # every tick is answered in lockstep; anything less is a fault

@@ -11,8 +11,13 @@ import os
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from hexrotor_control.tools.bringup.launch_entries import node_entry, overrides_yaml
+
+if TYPE_CHECKING:
+    from hexrotor_control.tools.run_config import RunConfig
+    from hexrotor_sim.scenarios.schema import Scenario
 
 # the laws (numba, scipy) and the scenarios (sympy) are imported where they are used: a
 # process that only starts others (the bringup's first moments, its figure workers) stays light
@@ -48,8 +53,34 @@ class GraphSpec:
     command_line: str = ""  # stored in the bag (empty: the recorder's own)
     preset: str = ""  # the preset's name for the bag's summary (empty: ``params``)
     foxglove: int | None = None  # port of a live Foxglove WebSocket server (foxglove_node; 0: any free port), None = none
+    run: RunConfig | None = field(default=None, repr=False, compare=False)  # the fields above resolved (see resolved())
     _tmp: tempfile.TemporaryDirectory | None = field(default=None, init=False, repr=False)
-    _scenario: tuple | None = field(default=None, init=False, repr=False, compare=False)
+    _resolved_from: tuple | None = field(default=None, init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if self.run is not None:  # the command resolved the run: the fields name what it holds
+            r = self.run
+            self.scenario, self.params = r.scenario_source, r.params
+            self.position_controller, self.attitude_controller = r.position_controller, r.attitude_controller
+            self.preset = self.preset or r.preset_label
+            self._resolved_from = self._inputs()
+
+    @classmethod
+    def from_run(cls, run: RunConfig, namespace: str = "", **layout) -> GraphSpec:  # noqa: ANN003
+        """The graph of a resolved run (:func:`hexrotor_control.tools.run_config.resolve_run`); ``layout``: the other fields."""
+        return cls(namespace=namespace, run=run, **layout)
+
+    def _inputs(self) -> tuple:
+        return (self.scenario, self.params, self.position_controller, self.attitude_controller, self.preset)
+
+    def resolved(self) -> RunConfig:
+        """The run: the one given, or the fields resolved once (again only if they change)."""
+        if self.run is None or self._resolved_from != self._inputs():
+            from hexrotor_control.tools.run_config import resolve
+
+            self.run = resolve(self.scenario, self.params, self.position_controller, self.attitude_controller, self.preset)
+            self._resolved_from = self._inputs()
+        return self.run
 
     @property
     def preset_label(self) -> str:
@@ -60,13 +91,9 @@ class GraphSpec:
         """The nodes' ``scenario`` parameter: a shipped name as is, a file as an absolute path (the nodes may run elsewhere)."""
         return str(Path(self.scenario).resolve()) if Path(self.scenario).suffix else self.scenario
 
-    def loaded_scenario(self):  # noqa: ANN201
-        """The scenario, loaded once per value of ``scenario`` (the bringup asks for it several times)."""
-        if self._scenario is None or self._scenario[0] != self.scenario:
-            from hexrotor_sim.scenarios.schema import load
-
-            self._scenario = (self.scenario, load(self.scenario))
-        return self._scenario[1]
+    def loaded_scenario(self) -> Scenario:
+        """The run's scenario (:meth:`resolved`)."""
+        return self.resolved().scenario
 
     def control_nodes(self) -> list[str]:
         """Nodes of the control graph (no position node when the position loop is off)."""
@@ -147,11 +174,8 @@ class GraphSpec:
             sets["stop_counts_file"] = str(self.stop_counts_file())
             sc = self.loaded_scenario()
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
-            from hexrotor_control.laws.loops import LoopConfig
-
-            cfg = LoopConfig.from_file(self.params, self.position_controller, self.attitude_controller)
-            pc = "-" if sc.is_attitude_only else cfg.position["controller"]
-            info = {"scenario": sc.name, "position_controller": pc, "attitude_controller": cfg.attitude["controller"], "params": self.preset_label}
+            run = self.resolved()
+            info = {"scenario": sc.name, "position_controller": run.position_law, "attitude_controller": run.attitude_law, "params": self.preset_label}
             sets["run_info"] = ",".join(f"{k}={v}" for k, v in info.items())
             sets["scenario"] = self.scenario_param()
             sets["command_line"] = self.command_line

@@ -107,44 +107,33 @@ def main(argv: list[str] | None = None) -> int:
 
 def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, workers, standby=None) -> int:  # noqa: ANN001
     from hexrotor_control.graph.bag import BagError, check_output
-    from hexrotor_control.graph.provenance import scenario_argument
-    from hexrotor_control.laws.loops import LoopConfig
     from hexrotor_control.runner.run import format_table
     from hexrotor_control.tools.bringup.composed import run_single_process
     from hexrotor_control.tools.bringup.processes import run_multiprocess
     from hexrotor_control.tools.bringup.spec import GraphSpec
+    from hexrotor_control.tools.run_config import resolve_run
     from hexrotor_sim.scenarios.schema import ScenarioError
 
     try:
-        a.scenario, a.params, preset = scenario_argument(a.scenario, a.params)
-    except (BagError, ScenarioError, OSError) as exc:
+        run = resolve_run(a.scenario, a.params, a.position_controller, a.attitude_controller)
+        if a.record:
+            check_output(Path(a.record), 50 * 2**20)
+    except (ScenarioError, OSError, BagError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    spec = GraphSpec(
-        a.scenario,
-        a.position_controller,
-        a.attitude_controller,
-        a.params,
+    spec = GraphSpec.from_run(
+        run,
         a.namespace,
         lockstep=not a.real_time,
         record=a.record,
         pin_cpus=not a.no_pin_cpus,
         keep_awake=not a.no_keep_cpu_awake,
         command_line=shlex.join(["hexrotor-bringup", *(sys.argv[1:] if argv is None else argv)]),
-        preset=preset,
         foxglove=a.foxglove,
     )
-    try:
-        spec.nodes()
-        cfg = LoopConfig.from_file(a.params, a.position_controller, a.attitude_controller)
-        if a.record:
-            check_output(Path(a.record), 50 * 2**20)
-    except (ScenarioError, FileNotFoundError, BagError, ValueError) as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
     if a.record:
-        pc = "-" if spec.loaded_scenario().is_attitude_only else cfg.position["controller"]
-        spec.bag_name = a.bag_name or f"{Path(a.scenario).stem}_{pc}_{cfg.attitude['controller']}_{time.strftime('%Y%m%d_%H%M%S')}".replace("-_", "")
+        law = f"{run.position_law}_{run.attitude_law}"
+        spec.bag_name = a.bag_name or f"{Path(run.scenario_source).stem}_{law}_{time.strftime('%Y%m%d_%H%M%S')}".replace("-_", "")
     timeline.mark("interpreter, imports, arguments, scenario and parameters")
     t0 = time.monotonic()
     reap: list[subprocess.Popen] = []  # the recorder's process, its bag complete, exiting while the figures are drawn
@@ -157,7 +146,7 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
     sim_s = 0.0
     if result is not None:
         print(format_table([result]))
-        rate = cfg.attitude_rate
+        rate = run.loops.attitude_rate
         sim_s = result.series["t"][-1] + 1.0 / rate if len(result.series["t"]) else 0.0
         mode = "multi-process" if a.multi_process else "single process"
         flight = sim_timing(stats).get("wall_s", math.nan)  # the sim's own: tick 0 out to the last tick

@@ -11,12 +11,11 @@ import argparse
 import sys
 
 from hexrotor_control.graph.bag import BagError
-from hexrotor_control.graph.provenance import scenario_argument
-from hexrotor_control.laws.loops import LoopConfig
 from hexrotor_control.laws.params import DEFAULT_PRESET
 from hexrotor_control.runner.run import format_table, simulate
 from hexrotor_control.tools.cli import add_law_arguments
-from hexrotor_sim.scenarios.schema import ScenarioError, load
+from hexrotor_control.tools.run_config import resolve_run
+from hexrotor_sim.scenarios.schema import ScenarioError
 
 DEFAULT_PARAMS = DEFAULT_PRESET
 
@@ -33,10 +32,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--all-metrics", action="store_true", help="print every metric, not the summary")
     a = ap.parse_args(argv)
     try:
-        scenario, params, _ = scenario_argument(a.scenario, a.params)
-        sc = load(scenario)
-        cfg = LoopConfig.from_file(params, a.position_controller, a.attitude_controller)
-        res = simulate(sc, cfg, dt=a.dt, duration=a.duration, compiled=a.loop == "compiled")
+        run = resolve_run(a.scenario, a.params, a.position_controller, a.attitude_controller)
+        res = simulate(run.scenario, run.loops, dt=a.dt, duration=a.duration, compiled=a.loop == "compiled")
     except (ScenarioError, ValueError, OSError, BagError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
