@@ -13,8 +13,10 @@ from pathlib import Path
 import pytest
 import yaml
 
-from hexrotor_control.tools.bringup.launch_entries import BRINGUP_ONLY
-from hexrotor_control.tools.bringup.spec import GraphSpec
+pytest.importorskip("rclpy")  # the recorder's overrides name the monitor's topics
+
+from hexrotor_control.tools.bringup.launch_entries import BRINGUP_ONLY  # noqa: E402
+from hexrotor_control.tools.bringup.spec import GraphSpec  # noqa: E402
 
 LAUNCH_FILE = Path(__file__).resolve().parents[1] / "launch" / "hexrotor.launch.py"
 
