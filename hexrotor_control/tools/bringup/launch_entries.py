@@ -69,7 +69,7 @@ def overrides_yaml(entry: NodeEntry) -> str:
 
 
 def node_entry(spec: GraphSpec, node: str, launcher: bool = False) -> NodeEntry:
-    """One node process of ``spec``: the preset's files, :meth:`GraphSpec.overrides`, niceness and CPUs.
+    """One node process of ``spec``: the run's parameter files (resolved once), :meth:`GraphSpec.overrides`, niceness and CPUs.
 
     ``launcher``: for a launcher other than the bringup (``ros2 launch``), without the
     bringup's own plumbing (:data:`BRINGUP_ONLY`).
