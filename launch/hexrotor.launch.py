@@ -24,7 +24,8 @@ from launch import LaunchDescription
 from launch.actions import DeclareLaunchArgument, OpaqueFunction, Shutdown
 from launch_ros.actions import Node
 
-from hexrotor_control.tools.bringup.launch_entries import LAUNCH_ARGUMENTS, PACKAGE, launch_spec, node_entries, overrides_yaml
+from hexrotor_control.tools.bringup.launch_entries import LAUNCH_ARGUMENTS, PACKAGE, node_entries, overrides_yaml
+from hexrotor_control.tools.bringup.spec import launch_spec
 
 
 def _prefix(niceness: int, cpus: tuple[int, ...] | None) -> str | None:

@@ -9,8 +9,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-import pytest
-
 from test.test_layers import imports, modules
 
 
@@ -105,7 +103,6 @@ def test_no_import_cycles():
     assert not found, "import circles:\n" + "\n".join(found)
 
 
-@pytest.mark.xfail(reason="tools/bringup: launch_entries imports spec inside a function and spec imports launch_entries; tools/ is its owner's to fix")
 def test_no_import_cycles_in_tools():
     found = _found(True)
     assert not found, "import circles:\n" + "\n".join(found)

@@ -7,17 +7,38 @@ One description of the node processes of a :class:`GraphSpec`, used by ``hexroto
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Protocol
 
 import yaml
 
 from hexrotor_control.laws.params import DEFAULT_PRESET, nest
 
 if TYPE_CHECKING:
-    from hexrotor_control.tools.bringup.spec import GraphSpec
+    from hexrotor_control.tools.run_config import RunConfig
+
+
+class GraphSpec(Protocol):
+    """What :func:`node_entry` reads of a :class:`~hexrotor_control.tools.bringup.spec.GraphSpec` (which builds its nodes' arguments here)."""
+
+    namespace: str
+
+    def resolved(self) -> RunConfig:
+        """The run: scenario, parameter files, loop configuration."""
+
+    def nodes(self) -> list[str]:
+        """Every node to start, in order."""
+
+    def overrides(self, node: str) -> dict[str, object]:
+        """A node's parameters on top of the preset's files."""
+
+    def niceness(self, node: str) -> int:
+        """A node's scheduling niceness."""
+
+    def cpus(self, node: str) -> set[int] | None:
+        """The CPUs a node may run on (None: any)."""
+
 
 PACKAGE = "hexrotor_control"
 #: Overrides only the bringup sets: where a node writes its counts and where the recorder reads the stopper's.
@@ -88,20 +109,3 @@ def node_entries(spec: GraphSpec, launcher: bool = False) -> list[NodeEntry]:
     return [node_entry(spec, node, launcher) for node in spec.nodes()]
 
 
-def launch_spec(arguments: Mapping[str, str]) -> GraphSpec:
-    """The :class:`GraphSpec` of the launch file's arguments (:data:`LAUNCH_ARGUMENTS`, as text); no monitor: the bringup's own."""
-    from hexrotor_control.tools.bringup.spec import GraphSpec
-
-    a = {name: str(arguments.get(name, default)) for name, default, _ in LAUNCH_ARGUMENTS}
-    real_time = a["real_time"].strip().lower() in ("true", "1", "yes", "on")
-    return GraphSpec(
-        a["scenario"],
-        a["position_controller"] or None,
-        a["attitude_controller"] or None,
-        a["params"],
-        a["namespace"],
-        lockstep=not real_time,
-        record=a["record"] or None,
-        monitor=False,
-        command_line="ros2 launch hexrotor_control hexrotor.launch.py " + " ".join(f"{k}:={v}" for k, v in arguments.items()),
-    )

@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from hexrotor_control.tools.bringup.launch_entries import node_entry, overrides_yaml
+from hexrotor_control.tools.bringup.launch_entries import LAUNCH_ARGUMENTS, node_entry, overrides_yaml
 
 if TYPE_CHECKING:
     from hexrotor_control.tools.run_config import RunConfig
@@ -214,3 +215,18 @@ def namespace_args(namespace: str) -> list[str]:
     return ["--ros-args", "-r", f"__ns:=/{namespace.strip('/')}"] if namespace.strip("/") else []
 
 
+def launch_spec(arguments: Mapping[str, str]) -> GraphSpec:
+    """The :class:`GraphSpec` of the launch file's arguments (:data:`LAUNCH_ARGUMENTS`, as text); no monitor: the bringup's own."""
+    a = {name: str(arguments.get(name, default)) for name, default, _ in LAUNCH_ARGUMENTS}
+    real_time = a["real_time"].strip().lower() in ("true", "1", "yes", "on")
+    return GraphSpec(
+        a["scenario"],
+        a["position_controller"] or None,
+        a["attitude_controller"] or None,
+        a["params"],
+        a["namespace"],
+        lockstep=not real_time,
+        record=a["record"] or None,
+        monitor=False,
+        command_line="ros2 launch hexrotor_control hexrotor.launch.py " + " ".join(f"{k}:={v}" for k, v in arguments.items()),
+    )
