@@ -10,6 +10,7 @@ import yaml
 from hexrotor_control.runner import campaign as cp
 from hexrotor_control.runner import campaign_spec as cs
 from hexrotor_control.tools.analysis import campaign_outputs
+from hexrotor_control.tools.run_config import resolve_campaign
 from hexrotor_sim.scenarios.schema import ScenarioError, load
 from test.campaign_files import SHORT, VEHICLE, write_campaign
 
@@ -40,6 +41,16 @@ SMALL = {
 def small(tmp_path):
     return write_campaign(tmp_path / "small.yaml", SMALL)
 
+
+
+def _run(path, params=None, **kw):
+    """``cp.run`` of a campaign file, its presets resolved as ``hexrotor-campaign`` resolves them."""
+    return cp.run(*resolve_campaign(path, params), **kw)
+
+
+def _chunk(path, indices, **kw):
+    """``cp.run_chunk`` of a campaign file with its own preset."""
+    return cp.run_chunk(str(path), indices, resolve_campaign(path)[1], **kw)
 
 def test_samples_are_reproducible_valid_scenarios(small, tmp_path):
     camp = cs.load_campaign(small)
@@ -75,18 +86,18 @@ def test_bad_campaigns_are_refused_naming_the_field(tmp_path, key, value, messag
 @pytest.mark.slow
 def test_campaign_batched_equals_one_at_a_time_and_workers_and_dask(small, tmp_path):
     camp = cs.load_campaign(small)
-    one_by_one = cp.run_chunk(str(small), list(range(6)), batched=False)
-    serial = cp.run(small, workers=1, progress=False)
+    one_by_one = _chunk(small, list(range(6)), batched=False)
+    serial = _run(small, workers=1, progress=False)
     assert len(serial) == 12
     key = lambda r: (r["position"], r["sample"])  # noqa: E731
     for a, b in zip(sorted(one_by_one, key=key), sorted(serial, key=key)):
         assert a["status"].split(":")[0] == b["status"].split(":")[0]
         for k in cp.KEPT:
             assert b[k] == pytest.approx(a[k], rel=1e-9, abs=1e-12, nan_ok=True), k
-    pooled = cp.run(small, workers=2, progress=False)
+    pooled = _run(small, workers=2, progress=False)
     assert cp.table(camp, pooled) == cp.table(camp, serial)
     pytest.importorskip("distributed")
-    on_dask = cp.run(small, workers=2, backend="dask", progress=False)
+    on_dask = _run(small, workers=2, backend="dask", progress=False)
     assert on_dask == serial  # the same rows, so the same table
     table = cp.table(camp, on_dask)
     assert "| ta_smrc | ga_stsmc | 6 |" in table and "| pid | pid | 6 |" in table
@@ -103,12 +114,12 @@ def test_a_chunk_flown_in_groups_gives_the_rows_of_one_batch(small, monkeypatch)
 
     camp = cs.load_campaign(small)
     sc, cfg = camp.scenario(0), LoopConfig.from_file(camp.spec.params, "pid", "pid")
-    whole = cp.run_chunk(str(small), [0, 1, 2, 3, 4])
+    whole = _chunk(small, [0, 1, 2, 3, 4])
     assert cp.group_size(sc, cfg) >= 5  # one group
     per_sample = cp.GROUP_BYTES // cp.group_size(sc, cfg)
     monkeypatch.setattr(cp, "GROUP_BYTES", 2 * per_sample + 1)
     assert cp.group_size(sc, cfg) == 2  # five samples: groups of 2, 2, 1
-    assert repr(cp.run_chunk(str(small), [0, 1, 2, 3, 4])) == repr(whole)
+    assert repr(_chunk(small, [0, 1, 2, 3, 4])) == repr(whole)
 
 
 @pytest.mark.slow
@@ -128,7 +139,7 @@ def test_worst_sample_replays_through_the_graph_and_its_bag_opens_in_both_reader
     from hexrotor_control.tools.bringup.spec import GraphSpec
 
     camp = cs.load_campaign(small)
-    rows = cp.run_chunk(str(small), list(range(6)))
+    rows = _chunk(small, list(range(6)))
     mine = [r for r in rows if r["position"] == "ta_smrc"]
     worst = cp.worst(camp, mine, 1)[("ta_smrc", "ga_stsmc")][0]
     path = next(p for p in campaign_outputs.write(camp, mine, tmp_path / "out", k=1) if p.suffix == ".yaml")
@@ -179,8 +190,8 @@ def test_multi_base_campaign_batches_by_base_and_equals_one_at_a_time(tmp_path):
     assert cp.tasks(camp) == [[0, 1], [2], [3, 4]]  # a batch never mixes two references
     assert camp.sample_dict(1)["constants"]["r"] == 0.8 and "r" not in camp.sample_dict(3).get("constants", {})  # the base's own set
     assert "base train/figure8" in camp.sample_dict(4)["description"]
-    one_by_one = cp.run_chunk(str(path), list(range(5)), batched=False)
-    batched = cp.run(path, progress=False)
+    one_by_one = _chunk(path, list(range(5)), batched=False)
+    batched = _run(path, progress=False)
     key = lambda r: (r["position"], r["sample"])  # noqa: E731
     for a, b in zip(sorted(one_by_one, key=key), sorted(batched, key=key)):
         assert a["base"] == b["base"] == camp.base_of(a["sample"])
@@ -193,7 +204,7 @@ def test_multi_base_campaign_batches_by_base_and_equals_one_at_a_time(tmp_path):
     assert (tmp_path / "out" / "samples.csv").read_text().splitlines()[0].startswith("sample,base,position,attitude,status")
     assert len([p for p in written if p.suffix == ".yaml"]) == 2
     # several presets side by side: a row per (preset, pair), the worst samples per preset
-    both = cp.run(path, progress=False, params=["paper", "bounded"])
+    both = _run(path, progress=False, params=["paper", "bounded"])
     assert len(both) == 20 and [r["params"] for r in both[::5]] == ["paper", "paper", "bounded", "bounded"]
     rows = cp.summary(camp, both)
     assert [(r["params"], r["position"]) for r in rows] == [("paper", "ta_smrc"), ("paper", "pid"), ("bounded", "ta_smrc"), ("bounded", "pid")]
@@ -201,7 +212,7 @@ def test_multi_base_campaign_batches_by_base_and_equals_one_at_a_time(tmp_path):
     assert "| params | position | attitude |" in cp.table(camp, both)
     assert {p.parent.parent.name for p in campaign_outputs.write(camp, both, tmp_path / "both", k=1) if p.suffix == ".yaml"} == {"paper", "bounded"}
     with pytest.raises(FileNotFoundError, match="no parameter file"):
-        cp.run(path, progress=False, params=["nonexistent.yaml"])
+        _run(path, progress=False, params=["nonexistent.yaml"])
 
 
 @pytest.mark.parametrize(
@@ -231,8 +242,8 @@ def test_campaign_on_a_local_ray_cluster_equals_the_local_pool(small, tmp_path):
     """``--backend ray`` on a local cluster (``ray.init``: random ports) gives the local pool's rows, and its samples.csv byte for byte."""
     pytest.importorskip("ray")
     camp = cs.load_campaign(small)
-    pooled = cp.run(small, workers=2, progress=False)
-    on_ray = cp.run(small, workers=2, backend="ray", progress=False)
+    pooled = _run(small, workers=2, progress=False)
+    on_ray = _run(small, workers=2, backend="ray", progress=False)
     assert on_ray == pooled
     campaign_outputs.write(camp, pooled, tmp_path / "local", k=1)
     campaign_outputs.write(camp, on_ray, tmp_path / "ray", k=1)

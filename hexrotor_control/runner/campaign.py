@@ -26,23 +26,28 @@ KEPT = ("pos_max_x", "pos_max_y", "pos_max_z", "pos_rms_x", "pos_rms_y", "pos_rm
 KEPT += ("att_max_roll_deg", "att_max_pitch_deg", "att_max_yaw_deg", "rotor_saturated_frac", "limit_cycle")
 
 
-def run_chunk(path: str, indices: list[int], batched: bool = True, params: Sequence[str] | None = None, compiled: bool | None = None) -> list[dict]:
-    """Fly samples ``indices`` of the campaign file ``path`` with every law pair; one row per sample, pair (and preset).
+#: One law pair's parameters, resolved (:func:`hexrotor_control.tools.run_config.resolve_campaign`): the preset's name in
+#: the rows (None: the campaign's own preset, rows without a ``params`` column), the pair, its parameter files in order.
+Flown = tuple[str | None, Sequence[str], tuple[Path, ...]]
+
+
+def run_chunk(path: str, indices: list[int], flown: Sequence[Flown], batched: bool = True, compiled: bool | None = None) -> list[dict]:
+    """Fly samples ``indices`` of the campaign file ``path`` with every pair of ``flown``; one row per sample, pair (and preset).
 
     The scenarios are built once for all pairs, and flown in groups of at most :func:`group_size`
     samples, each group with every pair (its disturbances, noise and references computed once
     for them): a sample's row does not depend on its group. Module-level and taking only plain arguments,
     so a process pool, Dask or Ray can call it; ``batched=False`` flies them one at a time
     with :func:`~hexrotor_control.runner.run.simulate` (the reference the batch is checked against).
-    ``params``: fly each of these presets (or parameter files) instead of the campaign's
-    ``params``; each row then says which (a ``params`` column). ``compiled``: the runners' loop
+    ``flown``: the pairs and their parameter files, each pair under each preset flown (a
+    row names its preset when it has one, a ``params`` column). ``compiled``: the runners' loop
     (:func:`~hexrotor_control.runner.batch.simulate_batch`; False: the Python loop, the same rows).
     """
     from hexrotor_control.laws.loops import LoopConfig
 
     camp = load_campaign(path)
     scenarios = [camp.scenario(i) for i in indices]
-    configs = [(preset, pair, LoopConfig.from_file(preset, *pair)) for preset in params or [camp.spec.params] for pair in camp.spec.pairs]
+    configs = [(label, pair, LoopConfig.from_files(files, *pair)) for label, pair, files in flown]
     most = group_size(scenarios[0], configs[0][2]) if batched and scenarios else max(len(indices), 1)
     size = -(-len(indices) // -(-len(indices) // most)) if indices else 1  # groups of equal size, none above ``most``
     out: list[list[dict]] = [[] for _ in configs]  # per preset and pair, in that order
@@ -51,7 +56,7 @@ def run_chunk(path: str, indices: list[int], batched: bool = True, params: Seque
         shared: dict = {}  # the compiled loop's disturbances, noise and references, computed for the first pair, flown by all
         for rows, (preset, pair, cfg) in zip(out, configs):
             for i, res in zip(indices[a : a + size], fly(group, cfg, batched, compiled, shared, KEPT)):  # a row keeps KEPT only
-                rows.append(_row(camp, i, pair, res, preset if params else None))
+                rows.append(_row(camp, i, pair, res, preset))
     return [r for rows in out for r in rows]
 
 
@@ -118,41 +123,38 @@ def tasks(camp: Campaign) -> list[list[int]]:
 
 
 def run(
-    path: str | Path,
+    camp: Campaign,
+    flown: Sequence[Flown],
     workers: int = 1,
     backend: str = "local",
     progress: bool = True,
     address: str | None = None,
-    params: Sequence[str] | None = None,
     compiled: bool | None = None,
 ) -> list[dict]:
-    """Every sample of the campaign with every pair; rows sorted by preset, pair and sample.
+    """Every sample of the campaign with every pair of ``flown``; rows sorted by preset, pair and sample.
 
-    ``backend``: ``local`` (a process pool of ``workers``), ``dask`` (a ``distributed``
-    LocalCluster of ``workers``, or the scheduler at ``address``) or ``ray`` (``ray.init``
-    with ``workers`` CPUs, or the cluster at ``address``). ``params``: presets to fly side
-    by side instead of the campaign's ``params`` (rows then carry a ``params`` column).
-    ``compiled``: as :func:`run_chunk`'s.
+    ``flown``: the pairs' parameter files, resolved (:data:`Flown`; several presets side by
+    side give rows with a ``params`` column). ``backend``: ``local`` (a process pool of
+    ``workers``), ``dask`` (a ``distributed`` LocalCluster of ``workers``, or the scheduler at
+    ``address``) or ``ray`` (``ray.init`` with ``workers`` CPUs, or the cluster at
+    ``address``). ``compiled``: as :func:`run_chunk`'s. The workers read the campaign from its
+    file (plain arguments travel to any backend).
     """
-    camp = load_campaign(path)
     path = str(camp.path)
-    params = list(params) if params else None
-    for preset in params or [camp.spec.params]:
-        for pair in camp.spec.pairs:
-            _check_preset(preset, pair)  # refuse a missing overlay before flying anything
+    flown = list(flown)
     jobs = tasks(camp)
-    bar = _progress(camp.spec.samples * len(camp.spec.pairs) * len(params or [0]), progress)
+    bar = _progress(camp.spec.samples * len(flown), progress)
     rows: list[dict] = []
     if backend == "local" and workers <= 1:
         for idx in jobs:
-            out = run_chunk(path, idx, True, params, compiled)
+            out = run_chunk(path, idx, flown, True, compiled)
             rows += out
             bar.update(len(out))
     elif backend == "local":
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
         with ProcessPoolExecutor(max_workers=workers) as pool:
-            futures = [pool.submit(run_chunk, path, idx, True, params, compiled) for idx in jobs]
+            futures = [pool.submit(run_chunk, path, idx, flown, True, compiled) for idx in jobs]
             for f in as_completed(futures):
                 out = f.result()
                 rows += out
@@ -163,7 +165,7 @@ def run(
         cluster = None if address else LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
         try:
             with Client(address or cluster) as client:
-                futures = [client.submit(run_chunk, path, idx, True, params, compiled, pure=False) for idx in jobs]
+                futures = [client.submit(run_chunk, path, idx, flown, True, compiled, pure=False) for idx in jobs]
                 for f in as_completed(futures):
                     out = f.result()
                     rows += out
@@ -177,7 +179,7 @@ def run(
         ray.init(address=address, num_cpus=None if address else workers, include_dashboard=False, ignore_reinit_error=True)
         try:
             remote = ray.remote(run_chunk)
-            pending = [remote.remote(path, idx, True, params, compiled) for idx in jobs]
+            pending = [remote.remote(path, idx, flown, True, compiled) for idx in jobs]
             while pending:
                 done, pending = ray.wait(pending, num_returns=1)
                 out = ray.get(done[0])
@@ -189,14 +191,8 @@ def run(
         raise ValueError(f"unknown backend {backend!r} (local, dask, ray)")
     bar.close()
     order = {tuple(p): k for k, p in enumerate(camp.spec.pairs)}
-    porder = {p: k for k, p in enumerate(params or [])}
+    porder = {label: k for k, label in enumerate(dict.fromkeys(label for label, _, _ in flown if label is not None))}
     return sorted(rows, key=lambda r: (porder.get(r.get("params"), 0), order[(r["position"], r["attitude"])], r["sample"]))
-
-
-def _check_preset(preset: str, pair: tuple[str, str]) -> None:
-    from hexrotor_control.laws.params import preset_paths
-
-    preset_paths(preset, *pair)
 
 
 def _progress(total: int, enabled: bool):  # noqa: ANN202

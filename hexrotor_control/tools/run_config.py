@@ -1,4 +1,4 @@
-"""A run's configuration, resolved once at the edge: :class:`RunConfig`, :func:`resolve_run`.
+"""A run's configuration, resolved once at the edge: :class:`RunConfig`, :func:`resolve_run`; a campaign's, :func:`resolve_campaign`.
 
 A command's ``--scenario``, ``--params`` and law choices become one immutable object: the
 loaded scenario, the ordered parameter files, the law overrides and the validated loop
@@ -8,12 +8,15 @@ nodes, ROS entry points, still read their own parameters.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     from hexrotor_control.laws.loops import LoopConfig
+    from hexrotor_control.runner.campaign import Flown
+    from hexrotor_control.runner.campaign_spec import Campaign
     from hexrotor_sim.scenarios.schema import Scenario
 
 
@@ -72,3 +75,18 @@ def resolve(scenario: str, params: str, position_controller: str | None = None, 
     files = tuple(preset_paths(params, position_controller, attitude_controller))
     loops = LoopConfig.from_files(files, position_controller, attitude_controller)
     return RunConfig(sc, scenario, params, files, position_controller, attitude_controller, loops, preset_label)
+
+
+def resolve_campaign(campaign: str | Path, params: Sequence[str] | None = None) -> tuple[Campaign, list[Flown]]:
+    """A campaign file (or shipped name) loaded, and each of its pairs' parameter files under each preset, resolved.
+
+    ``params``: presets (or parameter files) flown side by side instead of the campaign's own
+    (rows then carry a ``params`` column). A missing overlay is refused here, before anything flies.
+    """
+    from hexrotor_control.laws.params import preset_paths
+    from hexrotor_control.runner.campaign_spec import load_campaign
+
+    camp = load_campaign(campaign)
+    presets = list(params) if params else [camp.spec.params]
+    flown = [(preset if params else None, pair, tuple(preset_paths(preset, *pair))) for preset in presets for pair in camp.spec.pairs]
+    return camp, flown

@@ -91,13 +91,15 @@ def bench_campaign(workers: int = 2) -> dict:
     """
     from hexrotor_control.runner import campaign as cp
     from hexrotor_control.runner.campaign_spec import load_campaign
+    from hexrotor_control.tools.run_config import resolve_campaign
 
     camp = load_campaign("helix_uncertainty")
     vs = camp.spec.samples * len(camp.spec.pairs) * camp.scenario(0).duration
 
     def timed(compiled: bool) -> tuple[float, list[str]]:
         t = time.perf_counter()
-        rows = cp.run(str(camp.path), workers, "local", False, None, None, compiled)
+        loaded, flown = resolve_campaign(camp.path)  # as hexrotor-campaign does, in the timed run
+        rows = cp.run(loaded, flown, workers, "local", False, None, compiled)
         return time.perf_counter() - t, [repr(r) for r in rows]
 
     a, rows_a = timed(True)

@@ -9,8 +9,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from hexrotor_control.runner.campaign import run, table
-from hexrotor_control.runner.campaign_spec import load_campaign
 from hexrotor_control.tools.analysis.campaign_outputs import write
+from hexrotor_control.tools.run_config import resolve_campaign
 from hexrotor_sim.scenarios.schema import ScenarioError
 
 
@@ -32,10 +32,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--loop", choices=("compiled", "python"), default="compiled", help="the runners' loop: compiled (default) or from Python (same rows)")
     a = ap.parse_args(argv)
     try:
-        camp = load_campaign(a.campaign)
         params = [p.strip() for p in a.params.split(",") if p.strip()] if a.params else None
+        camp, flown = resolve_campaign(a.campaign, params)
         t0 = time.monotonic()
-        rows = run(a.campaign, a.workers, a.backend, not a.no_progress, a.address, params, a.loop == "compiled")
+        rows = run(camp, flown, a.workers, a.backend, not a.no_progress, a.address, a.loop == "compiled")
         wall = time.monotonic() - t0
     except (ScenarioError, ValueError, FileNotFoundError) as exc:
         print(f"error: {exc}", file=sys.stderr)
