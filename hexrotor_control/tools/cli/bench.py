@@ -24,14 +24,12 @@ import json
 import os
 import sys
 import tempfile
-import time
 from pathlib import Path
 
-from hexrotor_control.tools.bench.graph_sections import bench_foxglove, bench_lockstep, bench_scaling, bench_wall_clock, check_domains, memory_probe
+from hexrotor_control.tools.bench.graph_sections import bench_foxglove, check_domains, memory_probe
 from hexrotor_control.tools.bench.main_job import bench_main_job, main_job_section, main_job_summary
-from hexrotor_control.tools.bench.measuring import machine
 from hexrotor_control.tools.bench.report import _verdict, report
-from hexrotor_control.tools.bench.runner_sections import bench_batch, bench_campaign, bench_core, bench_whole_run
+from hexrotor_control.tools.bench.suite import measure
 from hexrotor_sim.scenarios.schema import ScenarioError
 
 
@@ -71,39 +69,11 @@ def main(argv: list[str] | None = None) -> int:
         rows = main_job_summary(mj)
         print("\n".join([*(f"| {t} | {v} | {_verdict(ok)} |" for t, v, ok in rows), *main_job_section(mj)]))
         return 0
-    t0 = time.monotonic()
-    m: dict = {"machine": machine(), "date": time.strftime("%Y-%m-%d")}
     try:
-        print("a. core", flush=True)
-        m["core"] = bench_core()
-        print(f"  runner {m['core']['runner_rtf']:.0f}x real time, plant alone {m['core']['plant_rtf']:.0f}x", flush=True)
-        with tempfile.TemporaryDirectory() as tmp:
-            print("b, c. lockstep graph and floor", flush=True)
-            m["lockstep"] = bench_lockstep(a.domain_id, Path(tmp))
-            print("g. the main job, start to exit", flush=True)
-            m["main_job"] = bench_main_job(a.domain_id + 30, Path(tmp), 1 if a.quick else 3)
-            print("d. wall clock", flush=True)
-            m["wall_idle"] = bench_wall_clock(a.domain_id + 11, Path(tmp), 10.0 if a.quick else 30.0, keep_awake=False)
-            m["wall"] = bench_wall_clock(a.domain_id + 10, Path(tmp), 10.0 if a.quick else 30.0)
-        print("f. campaigns", flush=True)
-        m["batch"] = bench_batch(200 if a.quick else 1000)
-        print(f"  batched {m['batch']['batched_vs']:.0f} vehicle-s/s, one at a time {m['batch']['single_vs']:.0f} ({m['batch']['ratio']:.1f}x)", flush=True)
-        m["campaign"] = bench_campaign(2)
-        print(f"  on 2 workers {m['campaign']['compiled_vs']:.0f} vehicle-s/s, the Python loop {m['campaign']['python_vs']:.0f}", flush=True)
-        m["whole_run"] = bench_whole_run(60.0 if a.quick else 600.0)
-        print(f"  hexrotor-run whole process {m['whole_run']['compiled_rtf']:.0f}x real time, --loop python {m['whole_run']['python_rtf']:.0f}x", flush=True)
-        print("e. scaling", flush=True)
-        m["scaling"] = bench_scaling(a.domain_id + 20, (10.0, 60.0) if a.quick else (10.0, 60.0, 600.0), (10.0, 60.0) if a.quick else (60.0, 600.0))
+        m = measure(a.domain_id, a.quick)
     except (RuntimeError, ScenarioError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 1
-    # the core once more at the end: on a shared machine a slow spell at the start would otherwise decide section a
-    late = bench_core()
-    for key in ("runner", "plant"):
-        if late[f"{key}_s"] < m["core"][f"{key}_s"]:
-            for k in [k for k in late if k.startswith(key)]:
-                m["core"][k] = late[k]
-    m["bench_s"] = time.monotonic() - t0
     if a.notes:  # linked from the report's folder
         m["notes"] = os.path.relpath(a.notes, Path(a.out).resolve().parent if a.out else Path.cwd())
     text = report(m)
@@ -115,7 +85,6 @@ def main(argv: list[str] | None = None) -> int:
         Path(a.out).write_text(text, encoding="utf-8")
         print(f"written: {a.out}")
     return 0
-
 
 
 if __name__ == "__main__":

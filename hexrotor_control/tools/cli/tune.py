@@ -20,7 +20,6 @@ Usage::
     hexrotor-tune --pair smc,smc --trials 120 --seed 17 --storage sqlite:///runs/tune/tune.db
 """
 
-
 from __future__ import annotations
 
 import math
@@ -30,9 +29,8 @@ from pathlib import Path
 
 from hexrotor_control.laws import registry
 from hexrotor_control.runner.campaign_spec import load_campaign
-from hexrotor_control.tools.tuning.objective import TERMS
 from hexrotor_control.tools.tuning.space import SpaceError, base_trees, load_space
-from hexrotor_control.tools.tuning.study import PAIRS, gains_table, plot_history, run_study, write_overlay
+from hexrotor_control.tools.tuning.study import PAIRS, plot_history, run_study, write_overlay, write_summary
 from hexrotor_sim.scenarios.schema import ScenarioError
 
 
@@ -98,30 +96,11 @@ def main(argv: list[str] | None = None) -> int:
             print(f"training success {success:.1%}")
             print(f"written: {path}\nwritten: {plot}")
             rows.append((s, best, info["start"], path))
-        summary = Path(a.plots) / "summary.md"
-        lines = [
-            "# hexrotor-tune",
-            "",
-            f"Command: `{command}`",
-            "",
-            "| position | attitude | objective, preset's gains | objective, tuned | " + " | ".join(TERMS) + " | training success | best trial | overlay |",
-            "|---" * (7 + len(TERMS)) + "|",
-        ]
-        for s, best, start, path in rows:
-            u = best.user_attrs
-            terms = " | ".join(f"{u.get(k, math.nan):.3f}" for k in TERMS)
-            head = f"| {s.pair[0]} | {s.pair[1]} | {start:.3f} | {best.value:.3f} | {terms}"
-            lines.append(f"{head} | {u.get('success', math.nan):.1%} | {best.number} | `{path.name}` |")
-        for s, best, _, _ in rows:
-            lines += ["", f"## {s.pair[0]} + {s.pair[1]}: tuned values against the {s.preset} preset's", "", *gains_table(s, best.params)]
-        summary.parent.mkdir(parents=True, exist_ok=True)
-        summary.write_text("\n".join(lines) + "\n", encoding="utf-8")
-        print(f"written: {summary}")
+        print(f"written: {write_summary(rows, command, Path(a.plots))}")
     except (SpaceError, ScenarioError, FileNotFoundError, RuntimeError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0
-
 
 
 if __name__ == "__main__":

@@ -297,3 +297,24 @@ def gains_table(space: Space, values: Mapping[str, Any]) -> list[str]:
     return out
 
 
+def write_summary(rows: Sequence[tuple[Space, Any, float, Path]], command: str, folder: Path) -> Path:
+    """``summary.md`` in ``folder``: per pair (space, best trial, the preset's objective, overlay) the objectives, terms and tuned gains."""
+    lines = [
+        "# hexrotor-tune",
+        "",
+        f"Command: `{command}`",
+        "",
+        "| position | attitude | objective, preset's gains | objective, tuned | " + " | ".join(TERMS) + " | training success | best trial | overlay |",
+        "|---" * (7 + len(TERMS)) + "|",
+    ]
+    for s, best, start, path in rows:
+        u = best.user_attrs
+        terms = " | ".join(f"{u.get(k, math.nan):.3f}" for k in TERMS)
+        head = f"| {s.pair[0]} | {s.pair[1]} | {start:.3f} | {best.value:.3f} | {terms}"
+        lines.append(f"{head} | {u.get('success', math.nan):.1%} | {best.number} | `{path.name}` |")
+    for s, best, _, _ in rows:
+        lines += ["", f"## {s.pair[0]} + {s.pair[1]}: tuned values against the {s.preset} preset's", "", *gains_table(s, best.params)]
+    summary = folder / "summary.md"
+    summary.parent.mkdir(parents=True, exist_ok=True)
+    summary.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return summary
