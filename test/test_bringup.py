@@ -4,8 +4,6 @@ import json
 import os
 import re
 import signal
-import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -16,44 +14,15 @@ pytest.importorskip("rclpy")
 from hexrotor_control.tools.bringup.processes import run_multiprocess  # noqa: E402
 from hexrotor_control.tools.bringup.spec import GraphSpec  # noqa: E402
 
-
-def bringup(args, domain_id, **kw):
-    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    return subprocess.Popen(
-        [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--domain-id", str(domain_id), *args],
-        env=env,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-        **kw,
-    )
-
-
-def alive(pid):
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().split()[2]
-    except FileNotFoundError:
-        return False
-    return state != "Z"
-
-
-def wait_for_pids(proc, n, timeout=60):
-    """Read stderr until n 'started ... (pid N)' lines are seen."""
-    pids, end = [], time.monotonic() + timeout
-    while len(pids) < n and time.monotonic() < end:
-        line = proc.stderr.readline()
-        m = re.search(r"started \w+ \(pid (\d+)", line)
-        if m:
-            pids.append(int(m.group(1)))
-    return pids
+from .processes import alive, wait_for_pids  # noqa: E402
 
 
 @pytest.mark.slow
-def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
+def test_readme_main_command_runs_helix_multiprocess(start_bringup, tmp_path):
     from hexrotor_control.tools.analysis.figures import MAIN_JOB_FIGURES
 
     args = ["--scenario", "helix", "--position-controller", "ta_smrc", "--attitude-controller", "ga_stsmc", "--multi-process", "--record", str(tmp_path)]
-    p = bringup([*args, "--timing", "--timing-json", str(tmp_path / "timing.json")], domain_id)
+    p = start_bringup([*args, "--timing", "--timing-json", str(tmp_path / "timing.json")])
     out, err = p.communicate(timeout=240)
     assert p.returncode == 0, err
     row = next(line for line in out.splitlines() if line.startswith("| helix |"))
@@ -80,11 +49,11 @@ def test_readme_main_command_runs_helix_multiprocess(domain_id, tmp_path):
 
 
 @pytest.mark.slow
-def test_readme_main_job_flies_the_proposed_pair_composed_by_default(domain_id, tmp_path):
+def test_readme_main_job_flies_the_proposed_pair_composed_by_default(start_bringup, tmp_path):
     """``hexrotor-bringup --params tuned --record DIR``: the helix, TA-SMRC + GA-STSMC, every node in one process, the bag and its figures."""
     from hexrotor_control.tools.analysis.figures import MAIN_JOB_FIGURES
 
-    p = bringup(["--params", "tuned", "--record", str(tmp_path)], domain_id)
+    p = start_bringup(["--params", "tuned", "--record", str(tmp_path)])
     out, err = p.communicate(timeout=240)
     assert p.returncode == 0, err
     row = next(line for line in out.splitlines() if line.startswith("| helix |"))
@@ -94,9 +63,8 @@ def test_readme_main_job_flies_the_proposed_pair_composed_by_default(domain_id, 
     assert sorted(f.name for f in (tmp_path / "figures" / bag.name).glob("*.png")) == sorted(MAIN_JOB_FIGURES)
 
 
-def test_one_layout_at_a_time():
-    cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--single-process", "--multi-process"]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=60)
+def test_one_layout_at_a_time(run_bringup):
+    r = run_bringup(["--single-process", "--multi-process"])
     assert r.returncode == 2 and "not allowed with argument" in r.stderr, r.stderr
 
 
@@ -111,11 +79,11 @@ def test_node_dying_stops_the_graph_nonzero(domain_id):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("how", ["sigint", "sigkill"])
-def test_stopping_the_bringup_leaves_no_orphans(domain_id, how, tmp_path):
+def test_stopping_the_bringup_leaves_no_orphans(start_bringup, how, tmp_path):
     from hexrotor_control.tools.bench.measuring import scenario_file
 
     # the helix made 300 s long: the signal lands mid-flight (the 10 s helix can be flown and the bringup ending by then)
-    p = bringup(["--scenario", scenario_file(tmp_path, 300.0), "--multi-process"], domain_id)
+    p = start_bringup(["--scenario", scenario_file(tmp_path, 300.0), "--multi-process"])
     pids = wait_for_pids(p, 4)
     assert len(pids) == 4
     time.sleep(3.0)  # let the graph get going
@@ -230,7 +198,7 @@ def _bag_of(stdout):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("recorder", ["beside", "in the process"])
-def test_composition_records_the_multiprocess_bag_and_its_figures(domain_id, tmp_path, recorder):
+def test_composition_records_the_multiprocess_bag_and_its_figures(start_bringup, tmp_path, recorder):
     """--single-process --record (every node on one executor, the recorder beside it or in it): the same table, series and PNGs as one process per node."""
     import numpy as np
 
@@ -241,7 +209,7 @@ def test_composition_records_the_multiprocess_bag_and_its_figures(domain_id, tmp
     runs = {}
     extra = ["--recorder-in-process"] if recorder == "in the process" else []
     for layout, args in (("multi", ["--multi-process"]), ("single", ["--single-process", *extra])):
-        p = bringup(["--scenario", path, "--record", str(tmp_path / layout), *args, "--timing"], domain_id)
+        p = start_bringup(["--scenario", path, "--record", str(tmp_path / layout), *args, "--timing"])
         out, err = p.communicate(timeout=300)
         assert p.returncode == 0, err
         # published == recorded, whichever process recorded; a loaded machine can make the lockstep sim resend a tick

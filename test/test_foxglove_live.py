@@ -77,21 +77,19 @@ def test_foxglove_node_serves_odometry_with_the_bags_schema_and_sim_time(ros_con
 
 
 @pytest.mark.slow
-def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(domain_id, tmp_path):
+def test_bringup_real_time_with_foxglove_streams_odometry_at_250_hz(start_bringup, tmp_path):
     """``hexrotor-bringup --real-time --foxglove PORT``: a client sees the flight's odometry, every tick, as it flies."""
     import re
-    import subprocess
-    import sys
     import threading
 
     from hexrotor_control.tools.analysis.foxglove_layout import layout, plotted_paths
     from hexrotor_control.tools.bench.measuring import scenario_file
 
     path = scenario_file(tmp_path, 3.0)
-    cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--scenario", path, "--real-time", "--foxglove", "0", "--domain-id", str(domain_id)]
-    cmd.append("--multi-process")
-    cmd.append("--no-pin-cpus")  # a test beside others: leave the CPUs to the scheduler
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    args = ["--scenario", path, "--real-time", "--foxglove", "0"]
+    args.append("--multi-process")
+    args.append("--no-pin-cpus")  # a test beside others: leave the CPUs to the scheduler
+    p = start_bringup(args)
     url = []
     lines = []
 

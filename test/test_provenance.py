@@ -1,8 +1,6 @@
 """Bags that describe themselves: what made a bag is in it, a bag alone is analysed and flown again."""
 
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -59,7 +57,7 @@ def test_metadata_written_at_start_survives_a_kill_and_recover_keeps_it(tmp_path
 
 
 @pytest.mark.slow
-def test_user_scenario_file_flown_recorded_then_analysed_alone_elsewhere(tmp_path, domain_id, capsys):
+def test_user_scenario_file_flown_recorded_then_analysed_alone_elsewhere(tmp_path, run_bringup, capsys):
     """A user's scenario file through the multi-process bringup with --record; the bag, moved and its file deleted, gives the same table."""
     pytest.importorskip("rclpy")
     from mcap.reader import make_reader
@@ -67,9 +65,7 @@ def test_user_scenario_file_flown_recorded_then_analysed_alone_elsewhere(tmp_pat
     mine = tmp_path / "mine"
     mine.mkdir()
     path = Path(scenario_file(mine, 3.0))
-    cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--scenario", str(path), "--record", str(tmp_path / "bags")]
-    cmd += ["--domain-id", str(domain_id), "--multi-process"]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=400)
+    p = run_bringup(["--scenario", str(path), "--record", str(tmp_path / "bags"), "--multi-process"], timeout=400)
     assert p.returncode == 0, p.stderr
     printed = _table(p.stdout)
     assert printed[2].startswith("| helix_3s | ta_smrc | ga_stsmc | ok |") and "- |" not in printed[2]

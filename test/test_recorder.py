@@ -3,7 +3,6 @@
 import collections
 import os
 import signal
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -25,18 +24,18 @@ from hexrotor_sim import paper_statistics as ps  # noqa: E402
 from hexrotor_sim.scenarios.schema import scenario_dir  # noqa: E402
 
 from .layout_paths import plotted_value  # noqa: E402
-from .test_bringup import alive, bringup, wait_for_pids  # noqa: E402
+from .processes import alive, wait_for_pids  # noqa: E402
 
 
 @pytest.fixture(scope="module")
-def helix_bag(tmp_path_factory):
+def helix_bag(tmp_path_factory, module_domain_id):
     """One whole helix run through the real nodes, recorded (module scope: several tests read it)."""
     import rclpy
     from rclpy.context import Context
 
     out = tmp_path_factory.mktemp("bags")
     ctx = Context()
-    rclpy.init(context=ctx, domain_id=90 + os.getpid() % 10)
+    rclpy.init(context=ctx, domain_id=module_domain_id)
     spec = GraphSpec("helix", record=str(out), bag_name="helix_run")
     graph = InProcessGraph([spec], ctx)
     try:
@@ -158,9 +157,9 @@ def test_analyze_makes_tables_and_figures(helix_bag, tmp_path):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
-def test_recorder_stopped_mid_run(sig, domain_id, tmp_path):
+def test_recorder_stopped_mid_run(sig, start_bringup, tmp_path):
     out = tmp_path / "bags"
-    p = bringup(["--scenario", "helix", "--record", str(out), "--bag-name", "cut"], domain_id)
+    p = start_bringup(["--scenario", "helix", "--record", str(out), "--bag-name", "cut"])
     pids = wait_for_pids(p, 5)
     recorder = pids[-1]
     bag = out / "cut"
@@ -233,29 +232,27 @@ sys.exit(run_node(Probe, [sys.argv[0]]))
 """
 
 
-def test_sigint_during_start_up_is_a_clean_stop(domain_id):
+def test_sigint_during_start_up_is_a_clean_stop(processes):
     """SIGINT while a node is still being built (ros2 run, then Ctrl-C at once) exits 0 without a traceback."""
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    r = subprocess.run([sys.executable, "-c", SIGINT_IN_CONSTRUCTOR_PROBE], env=env, capture_output=True, text=True, timeout=60)
+    r = processes.run([sys.executable, "-c", SIGINT_IN_CONSTRUCTOR_PROBE])
     assert r.returncode == 0, r.stdout + r.stderr
     assert "constructed" not in r.stdout and "Traceback" not in r.stderr, r.stdout + r.stderr
 
 
-def test_sigint_ends_a_node_between_callbacks_never_inside_one(domain_id):
+def test_sigint_ends_a_node_between_callbacks_never_inside_one(processes):
     """A node process takes SIGINT through rclpy's shutdown: the callback it lands in runs to its end (the recorder's write and count)."""
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    r = subprocess.run([sys.executable, "-c", SIGINT_PROBE], env=env, capture_output=True, text=True, timeout=60)
+    r = processes.run([sys.executable, "-c", SIGINT_PROBE])
     assert r.returncode == 0 and "callback finished" in r.stdout, r.stdout + r.stderr
     assert "KeyboardInterrupt" not in r.stderr, r.stderr
 
 
 @pytest.mark.slow
-def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(domain_id, tmp_path):
+def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(start_bringup, tmp_path):
     """--real-time: the recorder stopped for 0.4 s mid-flight (a disk stall) is re-sent what it missed from the writers' history."""
     from hexrotor_control.tools.bench.measuring import scenario_file
 
     out = tmp_path / "bags"
-    p = bringup(["--scenario", scenario_file(tmp_path, 3.0), "--real-time", "--record", str(out), "--bag-name", "stall", "--no-figures"], domain_id)
+    p = start_bringup(["--scenario", scenario_file(tmp_path, 3.0), "--real-time", "--record", str(out), "--bag-name", "stall", "--no-figures"])
     recorder = wait_for_pids(p, 5)[-1]
     err = []
     while not any("flying" in line for line in err) and p.poll() is None:
@@ -278,7 +275,7 @@ def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(domain_id, tmp_pat
         ("full", "not enough free space"),
     ],
 )
-def test_bad_output_is_a_clear_error_at_start(setup, message, tmp_path, domain_id):
+def test_bad_output_is_a_clear_error_at_start(setup, message, tmp_path, run_node):
     target = tmp_path / "out"
     args = []
     if setup == "unwritable":
@@ -292,9 +289,7 @@ def test_bad_output_is_a_clear_error_at_start(setup, message, tmp_path, domain_i
         target.write_text("")
     else:
         args = ["-p", "min_free_mb:=1e9"]
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    r = subprocess.run([sys.executable, "-m", "hexrotor_control.graph.nodes.recorder_node", "--ros-args", "-p", f"output_dir:={target}", *args],
-                       env=env, capture_output=True, text=True, timeout=60)  # fmt: skip
+    r = run_node("recorder_node", ["--ros-args", "-p", f"output_dir:={target}", *args])
     assert r.returncode == 2
     assert message in r.stderr and "Traceback" not in r.stderr, r.stderr
 
@@ -315,11 +310,9 @@ def test_foxglove_layout_paths_resolve_on_a_bag(helix_bag):
         assert isinstance(plotted_value(first, path), float), path
 
 
-def test_a_node_started_ahead_of_need_exits_cleanly_without_its_arguments(domain_id):
+def test_a_node_started_ahead_of_need_exits_cleanly_without_its_arguments(run_node):
     """``--args-on-stdin`` (the bringup's early recorder): no arguments on stdin (the bringup stopped first) is a clean exit, nothing recorded."""
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    cmd = [sys.executable, "-m", "hexrotor_control.graph.nodes.recorder_node", "--args-on-stdin"]
-    r = subprocess.run(cmd, env=env, input="", capture_output=True, text=True, timeout=120)
+    r = run_node("recorder_node", ["--args-on-stdin"], timeout=120, input="")
     assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr
 
 

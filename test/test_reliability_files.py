@@ -5,10 +5,7 @@ import math
 import os
 import re
 import signal
-import subprocess
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -25,36 +22,16 @@ from hexrotor_control.laws.types import AttitudeSetpoint  # noqa: E402
 from hexrotor_sim.scenarios.schema import ScenarioError, from_dict, load  # noqa: E402
 from test.test_reliability import HELIX, TICK, _scenario_file, wild  # noqa: E402
 
+from .processes import alive as _alive  # noqa: E402
+
 
 # ------------------------------------------------------------ node crash (multi-process)
-def _alive(pid):
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
-    except FileNotFoundError:
-        return False
-
-
 @pytest.mark.slow
-def test_sigkill_position_node_failsafe_report_and_closed_bag(domain_id, tmp_path):
+def test_sigkill_position_node_failsafe_report_and_closed_bag(start_bringup, tmp_path):
     from mcap.reader import make_reader
     from mcap_ros2.decoder import DecoderFactory
 
-    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    cmd = [
-        sys.executable,
-        "-m",
-        "hexrotor_control.tools.cli.bringup",
-        "--domain-id",
-        str(domain_id),
-        "--scenario",
-        "helix",
-        "--record",
-        str(tmp_path),
-        "--failsafe-grace",
-        "5",
-        "--multi-process",
-    ]
-    p = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = start_bringup(["--scenario", "helix", "--record", str(tmp_path), "--failsafe-grace", "5", "--multi-process"])
     pids, lines, end = {}, [], time.monotonic() + 90
     while time.monotonic() < end:
         line = p.stderr.readline()
@@ -89,27 +66,20 @@ def test_sigkill_position_node_failsafe_report_and_closed_bag(domain_id, tmp_pat
 
 
 # ------------------------------------------------------------ files
-def test_parameter_file_errors_name_the_file_and_exit_2(domain_id, tmp_path):
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
+def test_parameter_file_errors_name_the_file_and_exit_2(run_node, tmp_path):
     broken = tmp_path / "broken.yaml"
     broken.write_text("/**:\n  ros__parameters:\n    position_rate: [1,\n")
     bad = tmp_path / "range.yaml"
     bad.write_text("/**/position_node:\n  ros__parameters:\n    failsafe:\n      reference_timeout: -1.0\n")
     for path, name in ((broken, None), (bad, "failsafe.reference_timeout")):
-        r = subprocess.run(
-            [sys.executable, "-m", "hexrotor_control.graph.nodes.position_node", "--ros-args", "--params-file", str(path)],
-            env=env,
-            capture_output=True,
-            text=True,
-            timeout=60,
-        )
+        r = run_node("position_node", ["--ros-args", "--params-file", str(path)])
         assert r.returncode == 2 and str(path) in r.stderr, r.stderr
         assert name is None or name in r.stderr
 
 
-def test_bad_scenario_file_names_field_and_file_exit_2(tmp_path):
+def test_bad_scenario_file_names_field_and_file_exit_2(tmp_path, run_bringup):
     path = _scenario_file(tmp_path, "bad_fault", 5.0, [{"topic": "odometry", "drop": 1.5}])
-    r = subprocess.run([sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--scenario", path], capture_output=True, text=True, timeout=60)
+    r = run_bringup(["--scenario", path])
     assert r.returncode == 2 and path in r.stderr and "message_faults.0.drop" in r.stderr, r.stderr
 
 

@@ -58,14 +58,14 @@ def test_colcon_install_layout(workspace):
 
 
 @pytest.mark.slow
-def test_ros2_run_position_node_advertises_and_stops_on_sigint(workspace, ros_context, domain_id):
+def test_ros2_run_position_node_advertises_and_stops_on_sigint(workspace, ros_context, domain_id, processes):
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.node import Node
 
     env = ros_env(workspace, domain_id)
     exe = ros2_run_path(env, "hexrotor_control", "position_node")
     assert exe.is_file()
-    proc = subprocess.Popen([str(exe), "--ros-args", "-p", "use_sim_time:=true"], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = processes.start([str(exe), "--ros-args", "-p", "use_sim_time:=true"], env=env)
     probe = Node("probe", context=ros_context)
     ex = SingleThreadedExecutor(context=ros_context)
     ex.add_node(probe)
@@ -100,10 +100,7 @@ def test_ros2_run_position_node_advertises_and_stops_on_sigint(workspace, ros_co
         ("sim_node", "scenario:=no_such_scenario", "scenario"),
     ],
 )
-def test_bad_parameter_exits_nonzero_naming_it(node, override, name, domain_id):
-    env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    r = subprocess.run(
-        [sys.executable, "-m", f"hexrotor_control.graph.nodes.{node}", "--ros-args", "-p", override], env=env, capture_output=True, text=True, timeout=60
-    )
+def test_bad_parameter_exits_nonzero_naming_it(node, override, name, run_node):
+    r = run_node(node, ["--ros-args", "-p", override])
     assert r.returncode != 0
     assert name in r.stderr, r.stderr
