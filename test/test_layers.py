@@ -242,3 +242,23 @@ def test_the_architecture_table_names_every_module_of_tools():
     cli = [p.stem for p in (tools / "cli").glob("*.py") if p.name != "__init__.py"]
     unnamed += [f"cli/{c}.py" for c in cli if tools / "cli" / f"{c}.py" not in named]
     assert not unnamed, f"modules of tools/ missing from docs/architecture.md's table: {unnamed}"
+
+
+#: What loads a parameter preset by its name; only the edge (tools/) calls it, and the laws that define it.
+BY_NAME = {"from_file", "preset_paths"}
+PRESET_OWNERS = {"hexrotor_control.laws.params", "hexrotor_control.laws.loops"}
+
+
+def test_nothing_below_tools_resolves_a_preset_by_name():
+    """A run's configuration is resolved once, at the edge (``tools/run_config.py``); the layers below take the result."""
+    bad = []
+    for name, path in modules().items():
+        if (layer_of(name) or "").startswith("tools") or name in PRESET_OWNERS:
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Call):
+                f = node.func
+                called = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", None)
+                if called in BY_NAME:
+                    bad.append(f"{name}:{node.lineno} calls {called}")
+    assert not bad, "\n".join(bad)

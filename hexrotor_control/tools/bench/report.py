@@ -3,6 +3,7 @@
 Every figure in the file comes from the measurements; the sections' letters are
 :mod:`hexrotor_control.tools.cli.bench`'s.
 """
+
 from __future__ import annotations
 
 from pathlib import Path

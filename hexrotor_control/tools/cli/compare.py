@@ -9,7 +9,6 @@ preset (``bounded`` and ``paper``, see ``docs/controllers.md``) with the ROS-fre
 and writes one markdown file. The file is the command's output; it is never edited by hand.
 """
 
-
 from __future__ import annotations
 
 import argparse

@@ -1,4 +1,5 @@
 """The paper's scenarios with every controller pair through the ROS-free runner (:func:`run_all`), and their tables (:func:`report`): ``hexrotor-compare``'s."""
+
 from __future__ import annotations
 
 from concurrent.futures import ProcessPoolExecutor

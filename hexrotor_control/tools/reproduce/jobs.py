@@ -5,6 +5,7 @@ in one process with the EventsExecutor, is recorded to a rosbag2 MCAP bag, and i
 *from the bag* with :mod:`hexrotor_control.tools.analysis.bag_metrics`. Two worker processes,
 each with its own ROS domain id, share the runs.
 """
+
 from __future__ import annotations
 
 import json

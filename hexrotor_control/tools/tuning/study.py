@@ -6,6 +6,7 @@ processes share it (:func:`run_study`'s ``workers``). The objective is
 :mod:`hexrotor_control.tools.tuning.space`'s. The result is one ROS parameter overlay per pair,
 ``hexrotor_control/config/tuned/<position>_<attitude>.yaml`` (:func:`write_overlay`).
 """
+
 from __future__ import annotations
 
 import datetime
