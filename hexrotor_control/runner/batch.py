@@ -29,6 +29,7 @@ from hexrotor_control.runner.compiled import fly, supported
 from hexrotor_control.runner.recorder import Recorder
 from hexrotor_control.runner.run import RunResult, score_series, score_series_batch
 from hexrotor_sim.plant.batch_vehicle import BatchVehicle
+from hexrotor_sim.plant.health import DIVERGENCE_ERROR
 from hexrotor_sim.plant.rotation import euler_to_quat_batch, quat_to_euler_batch
 from hexrotor_sim.plant.vehicle import known_efficiency, nominal_airframe
 from hexrotor_sim.scenarios.schema import Scenario, ScenarioError
@@ -52,7 +53,7 @@ def simulate_batch(
     scenarios: Sequence[Scenario],
     config: LoopConfig,
     dt: float = 1e-3,
-    divergence_error: float = 50.0,
+    divergence_error: float = DIVERGENCE_ERROR,
     compiled: bool | None = None,
     shared: dict | None = None,
     metrics: Collection[str] | None = None,

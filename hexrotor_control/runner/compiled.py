@@ -46,7 +46,7 @@ from hexrotor_control.runner.loop_kernel import (
 from hexrotor_control.runner.recorder import Recorder
 from hexrotor_sim.plant.batch_vehicle import BatchVehicle
 from hexrotor_sim.plant.disturbances import fill_many
-from hexrotor_sim.plant.health import reason
+from hexrotor_sim.plant.health import DIVERGENCE_ERROR, reason
 from hexrotor_sim.plant.vehicle import known_efficiency, nominal_airframe
 from hexrotor_sim.scenarios.schema import Scenario
 
@@ -90,7 +90,7 @@ def fly(
     scenarios: Sequence[Scenario],
     config: LoopConfig,
     dt: float = 1e-3,
-    divergence_error: float = 50.0,
+    divergence_error: float = DIVERGENCE_ERROR,
     single: bool = False,
     duration: float | None = None,
     block_bytes: int = 1 << 24,

@@ -34,6 +34,7 @@ from hexrotor_control.laws.types import AttitudeSetpoint
 from hexrotor_control.runner.compiled import fly, supported
 from hexrotor_control.runner.recorder import Recorder, _errors  # noqa: F401 (_errors: the recorder's compiled pass, tested from here)
 from hexrotor_sim import metrics as mt
+from hexrotor_sim.plant.health import DIVERGENCE_ERROR
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
 from hexrotor_sim.plant.vehicle import SimulatedVehicle, nominal_airframe
 from hexrotor_sim.scenarios.schema import Scenario, ScenarioError
@@ -108,7 +109,7 @@ def simulate(
     config: LoopConfig,
     dt: float = 1e-3,
     duration: float | None = None,
-    divergence_error: float = 50.0,
+    divergence_error: float = DIVERGENCE_ERROR,
     compiled: bool | None = None,
 ) -> RunResult:
     """Run one scenario closed-loop without ROS.

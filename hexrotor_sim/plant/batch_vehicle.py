@@ -8,7 +8,7 @@ import numpy as np
 
 from hexrotor_sim.plant.disturbances import fill_many
 from hexrotor_sim.plant.dynamics import fault_step
-from hexrotor_sim.plant.health import health, reason
+from hexrotor_sim.plant.health import DIVERGENCE_ERROR, health, reason
 from hexrotor_sim.plant.odometry import add_noise
 from hexrotor_sim.plant.vehicle import SimulatedVehicle
 from hexrotor_sim.scenarios.schema import Scenario, ScenarioError
@@ -22,7 +22,9 @@ class BatchVehicle:
     then stacked along a batch axis.
     """
 
-    def __init__(self, scenarios: Sequence[Scenario], attitude_rate: float, dt: float = 1e-3, divergence_error: float = 50.0, block: int = 512) -> None:
+    def __init__(
+        self, scenarios: Sequence[Scenario], attitude_rate: float, dt: float = 1e-3, divergence_error: float = DIVERGENCE_ERROR, block: int = 512
+    ) -> None:
         self.vehicles = [SimulatedVehicle(sc, attitude_rate, dt, divergence_error) for sc in scenarios]
         v0 = self.vehicles[0]
         if any(v.ticks != v0.ticks for v in self.vehicles):

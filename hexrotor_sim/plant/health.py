@@ -14,6 +14,9 @@ from hexrotor_sim._jit import njit
 #: :func:`health`'s codes
 SANE, NOT_FINITE, TOO_FAR, UPSIDE_DOWN = 0, 1, 2, 3
 
+#: Position error from the reference (m) beyond which a flight has diverged: the runner's and the graph's sim's default
+DIVERGENCE_ERROR = 50.0
+
 
 @njit
 def health(s, rx, ry, rz, check_ref, limit, codes):  # noqa: ANN001, ANN201

@@ -16,7 +16,7 @@ import numpy as np
 from hexrotor_sim.plant.airframe import Airframe
 from hexrotor_sim.plant.disturbances import SampledDisturbance
 from hexrotor_sim.plant.dynamics import Plant, RotorFault
-from hexrotor_sim.plant.health import health, reason
+from hexrotor_sim.plant.health import DIVERGENCE_ERROR, health, reason
 from hexrotor_sim.plant.odometry import add_noise
 from hexrotor_sim.plant.rotation import euler_to_quat
 from hexrotor_sim.plant.section_models import PLANTS
@@ -83,7 +83,7 @@ class SimulatedVehicle:
         Distance (m) from ``reference_position`` beyond which :meth:`health` reports divergence.
     """
 
-    def __init__(self, sc: Scenario, attitude_rate: float, dt: float = 1e-3, divergence_error: float = 50.0) -> None:
+    def __init__(self, sc: Scenario, attitude_rate: float, dt: float = 1e-3, divergence_error: float = DIVERGENCE_ERROR) -> None:
         c = sc.compile()
         self.scenario = sc
         self.plant = PLANTS[sc.plant.model](
