@@ -5,7 +5,10 @@ odometry stamped ``t_k``, then waits for the motor command stamped ``t_k``; when
 arrives, it integrates the plant over the tick and moves on. While waiting it re-sends the
 current tick every ``resend_period`` seconds of wall time, so nodes that start late catch
 up and no start-up order is needed. At the end of the scenario the node exits with code 0;
-if the vehicle diverges (non-finite state, upside down) it stops there and exits with code 3.
+if the vehicle diverges it stops there and exits with code 3: on the ROS-free runner's rule
+(:func:`~hexrotor_sim.plant.health.health`: a non-finite state, farther than
+``divergence_error`` from the scenario's reference at the last position tick, or upside down),
+in the runner's words.
 
 A scenario's ``plant.model`` selects the plant (:mod:`hexrotor_sim.plant.section_models`); the
 ideal-attitude point mass also takes ``command/attitude`` + ``command/thrust`` and, in
@@ -44,8 +47,10 @@ from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import LATCHED_QOS, READY_TOPIC, qos
 from hexrotor_control.graph.series import from_msg_time
 from hexrotor_control.graph.timing import Histogram
-from hexrotor_control.laws.loops import RATE_PARAMS
+from hexrotor_control.laws.loops import RATE_PARAMS, check_rates
 from hexrotor_control.laws.params import ParamSpec
+from hexrotor_control.laws.trajectory import ScenarioReference
+from hexrotor_sim.plant.health import DIVERGENCE_ERROR
 from hexrotor_sim.plant.section_models import warm_up as warm_up_model
 from hexrotor_sim.plant.vehicle import SimulatedVehicle, warm_up_plant
 from hexrotor_sim.scenarios.schema import ScenarioError, load
@@ -61,6 +66,7 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("command_grace", 0.5, 0.0, 0.7, "", "wall-clock mode: periods a tick waits past its timer for a late command before the plant holds the last"),
     ParamSpec("exit_at_end", True, description="exit (code 0) when the scenario's duration is reached"),
     ParamSpec("min_subscribers", 0, 0, 1000, "", "lockstep: wait for this many odometry subscribers before tick 0"),
+    ParamSpec("divergence_error", DIVERGENCE_ERROR, 0.01, 1e9, "m", "end the flight as diverged beyond this position error from the scenario's reference"),
 )
 
 
@@ -90,7 +96,14 @@ class SimNode(GraphNode):
             sc = load(p["scenario"])
         except ScenarioError as exc:
             raise StartupError(f"parameter 'scenario': {exc}") from None
-        self.vehicle = SimulatedVehicle(sc, p["attitude_rate"], p["plant_dt"])
+        self.vehicle = SimulatedVehicle(sc, p["attitude_rate"], p["plant_dt"], p["divergence_error"])
+        # the health check's reference, as the runner takes it: the scenario's, at the last position tick
+        self._reference = None if sc.is_attitude_only else ScenarioReference(sc.compile())
+        try:
+            self._ref_every = check_rates(p["position_rate"], p["attitude_rate"])
+        except ValueError as exc:
+            raise StartupError(str(exc)) from None
+        self._ref_position: np.ndarray | None = None
         warm_up_plant()  # load the compiled kernels now, not in the middle of the first tick
         warm_up_model(sc.plant.model)
         self.lockstep = p["lockstep"]
@@ -240,10 +253,13 @@ class SimNode(GraphNode):
     def _integrate(self, command: np.ndarray) -> bool:
         """Hold ``command`` over the current tick and step to the next (its odometry filled in); False when the run ends there."""
         v = self.vehicle
+        t = v.t
+        if self._reference is not None and v.tick % self._ref_every == 0:
+            self._ref_position = self._reference(t).position
         v.apply(command, self._held)
-        reason = v.health(None)
-        if reason:  # a run that diverges ends with a clear status, never with NaN on the wire
-            self.failure = f"diverged at t={v.t:.3f} s: {reason}"
+        reason = v.health(self._ref_position)
+        if reason:  # a run that diverges ends with a clear status (the runner's, at the tick it flew), never with NaN on the wire
+            self.failure = f"diverged at t={t:.3f} s: {reason}"
             self.get_logger().error(self.failure)
             self._finish()
             return False
