@@ -338,8 +338,8 @@ class RecorderNode(GraphNode):
     def _make_callback(self, entry, tf: bool):  # noqa: ANN001, ANN202
         def cb(data: bytes) -> None:
             now = time.time_ns()
+            self.recorded[entry.name] += 1  # received: the bag's own count (``written``) says what it holds
             self.bag.write(entry, data, now)
-            self.recorded[entry.name] += 1
             if tf:
                 self._write_tf(entry.name, data, now)
             self._last_message = time.monotonic()
@@ -357,8 +357,9 @@ class RecorderNode(GraphNode):
         self.recorded["/tf"] += 1
 
     def stats(self) -> dict:
-        """Publication counts plus what was recorded, per topic, and the bag's path."""
-        return {**super().stats(), "recorded": dict(self.recorded), "bag": str(self.bag.path)}
+        """Publication counts plus, per topic, the messages received (``recorded``) and written to the bag (``written``), and the bag's path."""
+        written = {name: t.count for name, t in self.bag.topics.items()}
+        return {**super().stats(), "recorded": dict(self.recorded), "written": written, "bag": str(self.bag.path)}
 
     def write_stats(self) -> None:
         """Keep :meth:`stats` to write once the bag is complete (:meth:`destroy_node`): the file's appearance tells the bringup it can read the bag."""
