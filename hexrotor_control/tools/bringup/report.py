@@ -82,33 +82,62 @@ class Timeline:
         return "\n".join(lines), doc
 
 
+def _counts(stats: list[dict]) -> tuple[dict[str, int], dict[str, int] | None, dict[str, int] | None, str | None]:
+    """Per topic: published (every node's sum), received by the recorder, written to the bag (None when unknown); the bag's path."""
+    published: dict[str, int] = {}
+    received = written = bag = None
+    for st in stats:
+        for topic, n in st.get("published", {}).items():
+            published[topic] = published.get(topic, 0) + n
+        if "recorded" in st:
+            received, written, bag = st["recorded"], st.get("written"), st.get("bag")
+    return published, received, written, bag
+
+
 def traffic(stats: list[dict]) -> tuple[str, bool, str | None]:
     """Published vs recorded per topic as a markdown table; True when they are all equal.
 
     Returns the table, the verdict and the bag path (None when nothing was recorded).
     ``/tf`` is derived by the recorder from odometry and is listed apart.
     """
-    published: dict[str, int] = {}
-    recorded: dict[str, int] | None = None
-    bag = None
-    for st in stats:
-        for topic, n in st.get("published", {}).items():
-            published[topic] = published.get(topic, 0) + n
-        if "recorded" in st:
-            recorded, bag = st["recorded"], st.get("bag")
+    published, recorded, written, bag = _counts(stats)
     if recorded is None:
         return "", True, None
     rows = ["| topic | published | in the bag |", "|---|---|---|"]
-    ok = True
+    ok = not mismatches(published, recorded, written)
     for topic in sorted(set(published) | set(recorded)):
         if topic == "/tf":
             continue
         pub, rec = published.get(topic, 0), recorded.get(topic, 0)
-        ok &= pub == rec
         rows.append(f"| {topic} | {pub} | {rec}{'' if pub == rec else '  <- MISMATCH'} |")
     if "/tf" in recorded:
         rows.append(f"| /tf (derived from odometry) | - | {recorded['/tf']} |")
     return "\n".join(rows), ok, bag
+
+
+def mismatches(published: dict[str, int], received: dict[str, int], written: dict[str, int] | None = None) -> list[str]:
+    """One line per topic whose counts differ: published, received by the recorder and written to the bag.
+
+    ``written`` (the bag's own per-topic counts) is left out of the lines when unknown (a
+    recorder's stats without it). ``/tf`` is the recorder's own, published by no node.
+    """
+    lines = []
+    for topic in sorted(set(published) | set(received) | set(written or ())):
+        if topic == "/tf":
+            continue
+        pub, rec = published.get(topic, 0), received.get(topic, 0)
+        wrote = None if written is None else written.get(topic, 0)
+        if pub != rec or (wrote is not None and wrote != pub):
+            parts = [f"published {pub}", f"received by the recorder {rec}"] + ([] if wrote is None else [f"written to the bag {wrote}"])
+            lines.append(f"{topic}: {', '.join(parts)}")
+    return lines
+
+
+def traffic_error(stats: list[dict]) -> str:
+    """The bringup's error when the bag does not hold every published message, naming each topic that differs and its counts."""
+    published, received, written, _ = _counts(stats)
+    lines = mismatches(published, received or {}, written)
+    return "\n".join(["error: the bag does not hold every published message" + (":" if lines else ""), *(f"  {line}" for line in lines)])
 
 
 def describe_exit(code: int) -> str:

@@ -30,7 +30,7 @@ import sys
 import time
 from pathlib import Path
 
-from hexrotor_control.tools.bringup.report import Timeline, describe_exit, sim_timing, traffic
+from hexrotor_control.tools.bringup.report import Timeline, describe_exit, sim_timing, traffic, traffic_error
 from hexrotor_control.tools.cli import add_law_arguments
 
 # rclpy, numba's kernels and scipy are imported inside the functions: a recording bringup starts its recorder first
@@ -166,7 +166,7 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
         print("\nmessages per topic, published and recorded:\n" + table)
         print(f"\nbag: {bag}")
         if not same:
-            print("error: the bag does not hold every published message", file=sys.stderr)
+            print(traffic_error(stats), file=sys.stderr)
             code = code or 1
     timeline.mark("metrics table, messages per topic")
     if bag and workers is not None and code == 0:
