@@ -49,7 +49,6 @@ from hexrotor_control.graph.series import from_msg_time
 from hexrotor_control.graph.timing import Histogram
 from hexrotor_control.laws.loops import RATE_PARAMS, check_rates
 from hexrotor_control.laws.params import ParamSpec
-from hexrotor_control.laws.trajectory import ScenarioReference
 from hexrotor_sim.plant.health import DIVERGENCE_ERROR
 from hexrotor_sim.plant.section_models import warm_up as warm_up_model
 from hexrotor_sim.plant.vehicle import SimulatedVehicle, warm_up_plant
@@ -97,13 +96,13 @@ class SimNode(GraphNode):
         except ScenarioError as exc:
             raise StartupError(f"parameter 'scenario': {exc}") from None
         self.vehicle = SimulatedVehicle(sc, p["attitude_rate"], p["plant_dt"], p["divergence_error"])
-        # the health check's reference, as the runner takes it: the scenario's, at the last position tick
-        self._reference = None if sc.is_attitude_only else ScenarioReference(sc.compile())
+        # the health check's reference, as the runner takes it: the scenario's position at the last position tick
+        self._reference = None if sc.is_attitude_only else sc.compile().position
         try:
             self._ref_every = check_rates(p["position_rate"], p["attitude_rate"])
         except ValueError as exc:
             raise StartupError(str(exc)) from None
-        self._ref_position: np.ndarray | None = None
+        self._ref_position: list[float] | None = None
         warm_up_plant()  # load the compiled kernels now, not in the middle of the first tick
         warm_up_model(sc.plant.model)
         self.lockstep = p["lockstep"]
@@ -255,7 +254,7 @@ class SimNode(GraphNode):
         v = self.vehicle
         t = v.t
         if self._reference is not None and v.tick % self._ref_every == 0:
-            self._ref_position = self._reference(t).position
+            self._ref_position = self._reference(t, 0)  # what ScenarioReference(t).position is in the runner
         v.apply(command, self._held)
         reason = v.health(self._ref_position)
         if reason:  # a run that diverges ends with a clear status (the runner's, at the tick it flew), never with NaN on the wire
