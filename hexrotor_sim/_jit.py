@@ -24,11 +24,17 @@ except ImportError:  # pragma: no cover - numba is a declared dependency
 _warned = False
 
 
-def njit(fn: Callable) -> Callable:
-    """Compile ``fn`` with numba (cached on disk, no fast-math: IEEE results), or return it as is."""
+def njit(fn: Callable | None = None, *, inline: bool = False) -> Callable:
+    """Compile ``fn`` with numba (cached on disk, no fast-math: IEEE results), or return it as is.
+
+    ``@njit(inline=True)``: numba inlines it into every kernel that calls it (a phase of a
+    kernel that is called on its own too, at no cost of a call inside the kernel).
+    """
     global _warned
+    if fn is None:
+        return lambda f: njit(f, inline=inline)
     if HAVE_NUMBA:
-        return _njit(cache=True, fastmath=False, nogil=True)(fn)
+        return _njit(cache=True, fastmath=False, nogil=True, inline="always" if inline else "never")(fn)
     if not _warned:
         warnings.warn("numba is not installed: the plant and the laws run as plain Python, about 100x slower (pip install numba)", RuntimeWarning, stacklevel=2)
         _warned = True

@@ -66,3 +66,89 @@ def test_what_lists_laws_reads_the_registry():
     with pytest.raises(ValueError, match="taken"):
         registry.register(registry.Law("other", registry.POSITION, object, code=registry.code(registry.POSITION, "smc")))
     assert "other" not in registry.names(registry.POSITION)
+
+
+TOY_YAML = """\
+/**/position_node:
+  ros__parameters:
+    controller: toy_pd
+    toy_pd: {kp: [4.0, 4.0, 6.0], kd: [4.0, 4.0, 5.0]}
+/**/attitude_node:
+  ros__parameters:
+    controller: toy_pd
+    toy_pd: {kp: [25.0, 25.0, 49.0], kd: [10.0, 10.0, 14.0]}
+"""
+
+
+@pytest.fixture
+def toy_pd(tmp_path):
+    """The toy pair registered (a line per law) and its YAML: the parameter preset that flies it."""
+    from test.toy_law import ToyPdAttitude, ToyPdPosition
+
+    registry.register(registry.Law("toy_pd", registry.POSITION, ToyPdPosition, description="toy PD", citation="test_registry"))
+    registry.register(registry.Law("toy_pd", registry.ATTITUDE, ToyPdAttitude, description="toy PD", citation="test_registry"))
+    path = tmp_path / "toy_pd.yaml"
+    path.write_text(TOY_YAML, encoding="utf-8")
+    try:
+        yield f"bounded+{path}"
+    finally:
+        for loop in registry.LOOPS:
+            registry.unregister(loop, "toy_pd")
+
+
+def _tracked(res):
+    """The helix tracked about as well as the PID pair does (0.16 m, 1.5 deg at most after the transient)."""
+    assert res.ok, res.status
+    assert res.metrics["pos_max_norm"] < 0.25, res.metrics
+    assert res.metrics["att_max_deg"] < 2.0, res.metrics
+
+
+def test_a_toy_law_added_by_a_module_a_line_and_its_yaml_flies_in_the_runner(toy_pd):
+    from hexrotor_control.runner.compiled import supported
+    from hexrotor_control.runner.run import simulate
+    from hexrotor_sim.scenarios.schema import load
+
+    cfg = LoopConfig.from_file(toy_pd)
+    assert (cfg.position["controller"], cfg.attitude["controller"]) == ("toy_pd", "toy_pd")
+    assert "toy_pd" in registry.help_text(registry.POSITION) and "toy_pd" in campaign_spec.laws()["attitude"]
+    sc = load("helix")
+    assert "no kernel" in supported([sc], cfg)  # the Python loop flies it, through the ticks' two phases
+    _tracked(simulate(sc, cfg))
+
+
+def test_a_toy_law_flies_through_the_graph_as_in_the_runner(toy_pd, ros_context):
+    pytest.importorskip("rclpy")
+    from hexrotor_control.runner.run import simulate
+    from hexrotor_control.tools.bringup.spec import GraphSpec
+    from hexrotor_sim.scenarios.schema import load
+    from test.test_graph import fly
+
+    _, _, (res,) = fly(ros_context, [GraphSpec("helix", params=toy_pd)])
+    assert (res.position_controller, res.attitude_controller) == ("toy_pd", "toy_pd")
+    _tracked(res)
+    runner = simulate(load("helix"), LoopConfig.from_file(toy_pd))
+    np.testing.assert_allclose(res.series["position"], runner.series["position"], atol=1e-9)
+
+
+@pytest.mark.parametrize("pair", [("ta_smrc", "ga_stsmc"), ("smc", "smc"), ("pid", "pid")])
+def test_a_law_flown_between_the_ticks_phases_equals_its_compiled_kernel(pair):
+    """The same class registered without a kernel code (as a Python law) flies the same bits as through the one-call tick."""
+    from dataclasses import replace
+
+    from hexrotor_control.runner.run import simulate
+    from hexrotor_sim.scenarios.schema import load
+
+    aliases = [registry.register(replace(registry.get(loop, name), name=f"{name}_py", code=None)) for loop, name in zip(registry.LOOPS, pair)]
+    try:
+        runs = [
+            simulate(load("helix"), LoopConfig.from_trees({"controller": p}, {"controller": a}), duration=3.0, compiled=False)
+            for p, a in (pair, [law.name for law in aliases])
+        ]
+    finally:
+        for law in aliases:
+            registry.unregister(law.loop, law.name)
+    kernel, python = (r.series for r in runs)
+    assert kernel.keys() == python.keys()
+    for k in kernel:
+        np.testing.assert_array_equal(python[k], kernel[k], err_msg=k)
+    assert runs[0].metrics["rotor_saturated_frac"] > 0.0 or pair[0] != "ta_smrc"  # Table 3's pair saturates: the anti-windup is in it

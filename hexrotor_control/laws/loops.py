@@ -20,12 +20,12 @@ from typing import Any
 import numpy as np
 
 from hexrotor_control.laws.attitude_calculation import AttitudeCalculation
-from hexrotor_control.laws.attitude_kernel import attitude_constants, attitude_law_arrays, attitude_tick
+from hexrotor_control.laws.attitude_kernel import attitude_constants, attitude_law_arrays, attitude_output, attitude_reference, attitude_tick
 from hexrotor_control.laws.command_filter import CommandFilter
 from hexrotor_control.laws.failsafe import ATTITUDE_FAILSAFE_PARAMS, INPUT_PARAMS, POSITION_FAILSAFE_PARAMS
 from hexrotor_control.laws.mixer import Mixer
 from hexrotor_control.laws.params import ParameterError, ParamSpec, load_ros_params, preset_paths, resolve
-from hexrotor_control.laws.position_kernel import position_constants, position_law_arrays, position_tick
+from hexrotor_control.laws.position_kernel import position_constants, position_law_arrays, position_output, position_reference, position_tick
 from hexrotor_control.laws.registry import ATTITUDE, POSITION, Classes, get, names
 from hexrotor_control.laws.trajectory import ReferenceGovernor
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
@@ -189,7 +189,7 @@ class PositionLoop:
         law_args = position_law_arrays(self.law, batch or 1)
         g = self.governor
         self._state = (g.offset, g._started, g._clipped, *law_args[2:4])
-        self._constants = position_constants(self.dt, g, law_args, self.calc, batch is None)
+        self._constants = position_constants(self.dt, g, law_args, self.calc, batch is None, self.entry.anti_windup)
         self._surface = self.entry.sliding_surface
 
     def step(self, position: np.ndarray, velocity: np.ndarray, ref: PositionReference) -> AttitudeSetpoint:
@@ -204,7 +204,10 @@ class PositionLoop:
         n = 1 if single else self.batch
         buf = np.empty(23 * n)  # governed position, velocity, acceleration; force; surface (5, n, 3); setpoints (n, 8)
         p, v, rp, rv, ra = (_rows3(x, n) for x in (position, velocity, ref.position, ref.velocity, ref.acceleration))
-        ok = position_tick(self._constants, p, v, rp, rv, ra, float(ref.yaw), *self._state, buf)
+        if self.entry.compiled:
+            ok = position_tick(self._constants, p, v, rp, rv, ra, float(ref.yaw), *self._state, buf)
+        else:
+            ok = self._python_tick(p, v, rp, rv, ra, ref, buf)
         rows, out = buf[: 15 * n].reshape(5, n, 3), buf[15 * n :].reshape(n, 8)
         u, s = (rows[3, 0], rows[4, 0]) if single else (rows[3], rows[4])
         if self._surface:
@@ -221,6 +224,19 @@ class PositionLoop:
             sp = AttitudeSetpoint(out[:, 0], out[:, 1], out[:, 2], out[:, 3], out[:, 4] > 0.5, out[:, 5:8])
         self.last = sp
         return sp
+
+    def _python_tick(self, p: np.ndarray, v: np.ndarray, rp: np.ndarray, rv: np.ndarray, ra: np.ndarray, ref: PositionReference, buf: np.ndarray) -> bool:
+        """:func:`~hexrotor_control.laws.position_kernel.position_tick` for a law without a compiled kernel: its phases around the law's ``update``."""
+        c, (offset, started, clipped, _, frozen), n, one = self._constants, self._state, p.shape[0], self.batch is None
+        position_reference(c, p, v, rp, rv, ra, offset, started, clipped, buf)
+        rows = buf[: 15 * n].reshape(5, n, 3)
+        governed = PositionReference(*(rows[i, 0].copy() if one else rows[i].copy() for i in range(3)), ref.yaw, ref.yaw_rate)
+        u = self.law.update(self.dt, p[0] if one else p, v[0] if one else v, governed)
+        s = self.law.sliding_surface if self._surface else np.nan
+        ok = position_output(c, _rows3(u, n), _rows3(s, n), float(ref.yaw), frozen, clipped, buf)
+        if self.entry.anti_windup:
+            self.law.freeze_adaptation(frozen[0] if one else frozen)
+        return ok
 
 
 class AttitudeLoop:
@@ -249,7 +265,7 @@ class AttitudeLoop:
         # the law's state as attitude_tick takes it (views of the law's arrays: updated in place), its constants in one array
         law_args = attitude_law_arrays(self.law, batch or 1)
         self._law_state = law_args[3:8]
-        self._constants = attitude_constants(self.dt, self.filter, law_args, self.mixer, batch is None)
+        self._constants = attitude_constants(self.dt, self.filter, law_args, self.mixer, batch is None, self.entry.anti_windup)
         self._efficiency: tuple[np.ndarray, np.ndarray] | None = None  # the mixer's efficiencies and their (-1, 6) view
         self._surface = self.entry.sliding_surface
 
@@ -280,7 +296,10 @@ class AttitudeLoop:
             eff = self._efficiency = (m.efficiency, m.efficiency.reshape(-1, 6))
         eta = np.ascontiguousarray(eta, dtype=float).reshape(-1, 3)
         omega = np.ascontiguousarray(omega, dtype=float).reshape(-1, 3)
-        ok = attitude_tick(self._constants, r, rd, self._thrust, eta, omega, x, v, *self._law_state, eff[1], m._pinv, out)
+        if self.entry.compiled:
+            ok = attitude_tick(self._constants, r, rd, self._thrust, eta, omega, x, v, *self._law_state, eff[1], m._pinv, out)
+        else:
+            ok = self._python_tick(r, rd, eta, omega, x, v, eff[1], out)
         rows = out[: 15 * n].reshape(5, n, 3)
         ed, edd, eddd, tau, s = rows[:, 0] if single else rows
         self.filtered = (ed, edd, eddd)
@@ -296,6 +315,21 @@ class AttitudeLoop:
             return out[15:21]
         m.saturated = out[21 * n :] > 0.5
         return out[15 * n : 21 * n].reshape(n, 6)
+
+    def _python_tick(
+        self, r: np.ndarray, rd: np.ndarray, eta: np.ndarray, omega: np.ndarray, x: np.ndarray, v: np.ndarray, eff: np.ndarray, out: np.ndarray
+    ) -> bool:
+        """:func:`~hexrotor_control.laws.attitude_kernel.attitude_tick` for a law without a compiled kernel: its phases around the law's ``update``."""
+        c, frozen, n, one = self._constants, self._law_state[4], r.shape[0], self.batch is None
+        attitude_reference(c, r, rd, x, v, out)
+        rows = out[: 15 * n].reshape(5, n, 3)
+        args = (eta, omega, rows[0], rows[1], rows[2])
+        tau = self.law.update(self.dt, *(a[0].copy() if one else a.copy() for a in args))
+        s = self.law.sliding_surface if self._surface else np.nan
+        ok = attitude_output(c, _rows3(tau, n), _rows3(s, n), self._thrust, frozen, eff, self.mixer._pinv, out)
+        if self.entry.anti_windup:
+            self.law.freeze_adaptation(frozen[0] if one else frozen)
+        return ok
 
 
 def warm_up(kind: type[PositionLoop] | type[AttitudeLoop], config: LoopConfig, airframe: Airframe) -> None:

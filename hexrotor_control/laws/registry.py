@@ -41,6 +41,8 @@ from hexrotor_control.laws.params import ParameterError, ParamSpec
 
 POSITION, ATTITUDE = "position", "attitude"
 LOOPS = (POSITION, ATTITUDE)
+#: the kernel code packed for a law without a compiled kernel (the ticks' dispatch gives NaN for it)
+NO_KERNEL = -2
 
 
 class Can(enum.Flag):
