@@ -1,8 +1,5 @@
 """A vehicle carried away from its reference ends ``diverged``, in the runner's words, in the graph and the bringup alike."""
 
-import os
-import subprocess
-import sys
 
 import pytest
 import yaml
@@ -53,10 +50,8 @@ def test_graph_and_runner_end_a_carried_away_flight_alike(ros_context, pushed):
 
 
 @pytest.mark.parametrize("layout", ["--single-process", "--multi-process"])
-def test_bringup_exits_nonzero_and_never_calls_it_ok(domain_id, pushed, layout):
-    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--domain-id", str(domain_id), "--scenario", pushed, "--params", "bounded", layout]
-    p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
+def test_bringup_exits_nonzero_and_never_calls_it_ok(run_bringup, pushed, layout):
+    p = run_bringup(["--scenario", pushed, "--params", "bounded", layout], timeout=600)
     assert p.returncode != 0, p.stdout + p.stderr
     assert "diverged at t=" in p.stderr and "position error above 50.0 m" in p.stderr, p.stderr
     rows = [line for line in p.stdout.splitlines() if line.startswith("|") and "pushed" in line]

@@ -116,6 +116,7 @@ def test_a_toy_law_added_by_a_module_a_line_and_its_yaml_flies_in_the_runner(toy
     _tracked(simulate(sc, cfg))
 
 
+@pytest.mark.slow
 def test_a_toy_law_flies_through_the_graph_as_in_the_runner(toy_pd, ros_context):
     pytest.importorskip("rclpy")
     from hexrotor_control.runner.run import simulate
