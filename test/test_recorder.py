@@ -159,7 +159,7 @@ def test_analyze_makes_tables_and_figures(helix_bag, tmp_path):
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
 def test_recorder_stopped_mid_run(sig, start_bringup, tmp_path):
     out = tmp_path / "bags"
-    p = start_bringup(["--scenario", "helix", "--record", str(out), "--bag-name", "cut"])
+    p = start_bringup(["--scenario", "helix", "--record", str(out), "--bag-name", "cut", "--multi-process"])
     pids = wait_for_pids(p, 5)
     recorder = pids[-1]
     bag = out / "cut"
@@ -252,7 +252,8 @@ def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(start_bringup, tmp
     from hexrotor_control.tools.bench.measuring import scenario_file
 
     out = tmp_path / "bags"
-    p = start_bringup(["--scenario", scenario_file(tmp_path, 3.0), "--real-time", "--record", str(out), "--bag-name", "stall", "--no-figures"])
+    args = ["--scenario", scenario_file(tmp_path, 3.0), "--real-time", "--record", str(out), "--bag-name", "stall", "--no-figures"]
+    p = start_bringup([*args, "--multi-process"])
     recorder = wait_for_pids(p, 5)[-1]
     err = []
     while not any("flying" in line for line in err) and p.poll() is None:
