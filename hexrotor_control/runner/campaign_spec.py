@@ -216,6 +216,9 @@ class Campaign:
         d["description"] = f"sample {i} of campaign {self.spec.name} (seed {self.spec.seed})" + (f", base {name}" if self.multi_base else "")
         if "odometry_noise" in d and "odometry_noise.seed" not in self.spec.vary:
             d["odometry_noise"] = {**d["odometry_noise"], "seed": int(rng.integers(2**31))}
+        dryden = d.get("wind", {}).get("dryden") if isinstance(d.get("wind"), dict) else None
+        if isinstance(dryden, dict) and "wind.dryden.seed" not in self.spec.vary:  # each sample its own turbulence
+            d["wind"]["dryden"] = {**dryden, "seed": int(rng.integers(2**31))}
         return d
 
     def scenario(self, i: int) -> Scenario:

@@ -13,6 +13,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from hexrotor_sim.plant.turbulence import DrydenTurbulence
 from hexrotor_sim.scenarios.expressions import VectorFunction, sample_many
 
 
@@ -27,10 +28,13 @@ class SampledDisturbance:
         Plant step; samples are cached on the grid ``dt / 2``.
     block : int
         Number of grid points evaluated at once.
+    turbulence : DrydenTurbulence, optional
+        Gust velocity added to the last function's value (the wind), on the same grid.
     """
 
-    def __init__(self, *functions: VectorFunction, dt: float, block: int = 4096) -> None:
+    def __init__(self, *functions: VectorFunction, dt: float, block: int = 4096, turbulence: DrydenTurbulence | None = None) -> None:
         self.functions = functions
+        self.turbulence = turbulence
         self.half = dt / 2.0
         self.block = block
         self._start = 0
@@ -55,7 +59,7 @@ class SampledDisturbance:
         """Every function's value at time ``t``."""
         x = t / self.half
         j = int(round(x))
-        if abs(x - j) > 1e-6:
+        if abs(x - j) > 1e-6 and self.turbulence is None:  # turbulence exists on the grid only: off it, the nearest point
             return tuple(tuple(f(t)) for f in self.functions)
         row = self.grid(j, 1)[:, 0].tolist()
         out, i = [], 0
@@ -92,3 +96,7 @@ def fill_many(disturbances: Sequence[SampledDisturbance], start: int, out: np.nd
             sample_many(fns, t, block)
             out[dest, col : col + k] = block
         col += k
+    n = out.shape[2]
+    for i, d in enumerate(disturbances):  # turbulence on top of the wind (the last slot)
+        if d.turbulence is not None:
+            out[rows[i], col - 3 : col] += d.turbulence.values(start, n)

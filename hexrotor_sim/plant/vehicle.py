@@ -20,6 +20,7 @@ from hexrotor_sim.plant.health import DIVERGENCE_ERROR, health, reason
 from hexrotor_sim.plant.odometry import add_noise
 from hexrotor_sim.plant.rotation import euler_to_quat
 from hexrotor_sim.plant.section_models import PLANTS
+from hexrotor_sim.plant.turbulence import W20, DrydenTurbulence, low_altitude
 from hexrotor_sim.scenarios.schema import Scenario
 
 
@@ -61,6 +62,17 @@ def known_efficiency(sc: Scenario, t: float) -> list[float] | None:
     return eff
 
 
+def turbulence(sc: Scenario, dt: float) -> DrydenTurbulence | None:
+    """The scenario's Dryden turbulence on the plant's half-step grid, or None."""
+    d = sc.wind.dryden
+    if d is None:
+        return None
+    w20 = W20[d.intensity] if d.intensity is not None else (d.w20 or 0.0)
+    sigma, length = low_altitude(w20, d.altitude)
+    sigma, length = tuple(d.sigma or sigma), tuple(d.length_scale or length)
+    return DrydenTurbulence(sigma, length, d.airspeed, d.heading, d.seed, 0.5 * dt)
+
+
 def warm_up_plant() -> None:
     """Load (or compile) the plant's numba kernels now (about 0.1 s, otherwise lost in a wall-clock flight's first tick)."""
     plant = Plant(nominal_airframe())
@@ -89,7 +101,7 @@ class SimulatedVehicle:
         self.plant = PLANTS[sc.plant.model](
             true_airframe(sc),
             dt=dt,
-            disturbance=SampledDisturbance(c.acceleration, c.angular_acceleration, c.wind, dt=dt),
+            disturbance=SampledDisturbance(c.acceleration, c.angular_acceleration, c.wind, dt=dt, turbulence=turbulence(sc, dt)),
             motor_time_constant=sc.vehicle.motor_time_constant,
             faults=[RotorFault(f.rotor, f.time, f.efficiency) for f in sc.faults],
             drag_coefficient=c.drag_coefficient,

@@ -57,15 +57,48 @@ class DisturbanceSpec(_Strict):
     angular_acceleration: Expr3 = [0.0, 0.0, 0.0]
 
 
+class DrydenSpec(_Strict):
+    """Dryden turbulence added to the wind velocity (:mod:`hexrotor_sim.plant.turbulence`).
+
+    Give one of ``intensity`` (MIL-F-8785C low altitude: the wind speed at 20 ft of 15, 30,
+    45 knots), ``w20`` (that wind speed, m/s) or ``sigma`` (u, v, w, m/s). The length scales
+    follow the low-altitude model at ``altitude`` unless given.
+    """
+
+    intensity: Literal["light", "moderate", "severe"] | None = None
+    w20: float | None = Field(None, ge=0.0, le=100.0)  # m/s at 20 ft
+    sigma: Annotated[list[Annotated[float, Field(ge=0.0, le=50.0)]], Field(min_length=3, max_length=3)] | None = None
+    length_scale: Annotated[list[Annotated[float, Field(gt=0.0, le=10000.0)]], Field(min_length=3, max_length=3)] | None = None
+    altitude: float = Field(10.0, gt=0.0, le=304.8)  # m, below 1000 ft
+    airspeed: float = Field(5.0, gt=0.0, le=200.0)  # m/s through the frozen field
+    heading: float = 0.0  # rad, direction of u from the world x axis
+    seed: int = Field(0, ge=0, le=2**63 - 1)
+
+    @model_validator(mode="after")
+    def _one(self) -> DrydenSpec:
+        given = [k for k in ("intensity", "w20", "sigma") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(f"give exactly one of intensity, w20, sigma (got {given or 'none'})")
+        return self
+
+
 class WindSpec(_Strict):
     """Wind velocity field (m/s, world) and the linear drag that couples it to the vehicle.
 
     The plant adds ``drag_coefficient / m * (v_wind(t) - v)`` to the acceleration: gusts
-    are written as expressions of ``t`` (e.g. ``2 + 1.5*exp(-(t-4)**2)``).
+    are written as expressions of ``t`` (e.g. ``2 + 1.5*exp(-(t-4)**2)``), turbulence as
+    ``dryden`` (added to the velocity).
     """
 
     velocity: Expr3 = [0.0, 0.0, 0.0]
     drag_coefficient: float = Field(0.0, ge=0.0, le=100.0)  # N s/m
+    dryden: DrydenSpec | None = None
+
+    @model_validator(mode="after")
+    def _drag(self) -> WindSpec:
+        if self.dryden is not None and self.drag_coefficient == 0.0:
+            raise ValueError("dryden: turbulence acts through the drag; set wind.drag_coefficient > 0")
+        return self
 
 
 class InitialState(_Strict):
@@ -246,6 +279,7 @@ class CompiledScenario:
         self.angular_acceleration = vector(sc.disturbance.angular_acceleration, c, "disturbance.angular_acceleration", fold=False)
         self.wind = vector(sc.wind.velocity, c, "wind.velocity", fold=False)
         self.drag_coefficient = sc.wind.drag_coefficient
+        self.dryden = sc.wind.dryden
 
     def check_finite(self, duration: float, samples: int = 201) -> None:
         """Refuse an expression (or a derivative the reference needs) that is not finite over the run."""
