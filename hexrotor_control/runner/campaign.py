@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from hexrotor_control.runner.campaign_spec import Campaign, load_campaign
+from hexrotor_control.runner.statistics import compare, p_value, rate, wilson
 
 if TYPE_CHECKING:
     from hexrotor_control.laws.loops import LoopConfig
@@ -218,9 +219,14 @@ def _stats(mine: list[dict]) -> dict:
     pos = np.array([r["pos_max"] for r in ok])
     att = np.array([r["att_max_deg"] for r in ok])
     pct = lambda a, q: float(np.percentile(a, q)) if len(a) else float("nan")  # noqa: E731
+    k = sum(r["success"] for r in mine)
+    lo, hi = wilson(k, len(mine))
     return {
         "samples": len(mine),
-        "success": sum(r["success"] for r in mine) / max(len(mine), 1),
+        "success": k / max(len(mine), 1),
+        "successes": k,
+        "success_lo": lo,
+        "success_hi": hi,
         "diverged": len(mine) - len(ok),
         **{f"pos_p{q}": pct(pos, q) for q in (50, 90, 99)},
         "pos_worst": float(pos.max()) if len(pos) else float("nan"),
@@ -230,7 +236,7 @@ def _stats(mine: list[dict]) -> dict:
 
 
 def summary(camp: Campaign, rows: list[dict]) -> list[dict]:
-    """Per pair (and preset, when the rows have one): samples, success rate, diverged, error percentiles (of the samples that did not diverge)."""
+    """Per pair (and preset, when the rows have one): samples, success rate (and its Wilson 95 % interval), diverged, error percentiles (of the samples that did not diverge)."""
     out = []
     for preset, pair in groups(camp, rows):
         head = {"position": pair[0], "attitude": pair[1]} if preset is None else {"params": preset, "position": pair[0], "attitude": pair[1]}
@@ -244,12 +250,13 @@ def table(camp: Campaign, rows: list[dict]) -> str:
     transients = sorted({camp.scenario(first).metrics.transient for _, first, _, _, _ in camp.bases})
     lines = [
         f"Success: did not diverge, max position error <= {s.pos_max:g} m and max attitude error <= {s.att_max_deg:g} deg "
-        f"(after the {' / '.join(f'{t:g}' for t in transients)} s transient). Percentiles over the samples that did not diverge.",
+        f"(after the {' / '.join(f'{t:g}' for t in transients)} s transient), with its Wilson 95 % interval. "
+        "Percentiles over the samples that did not diverge.",
         "",
     ]
     with_params = any("params" in r for r in rows)
     head = "| params " if with_params else ""
-    cols = "| position | attitude | samples | success | diverged | max pos. error p50 / p90 / p99 / worst (m) | max att. error p50 / p90 / p99 / worst (deg) |"
+    cols = "| position | attitude | samples | success (95 % interval) | diverged | max pos. error p50 / p90 / p99 / worst (m) | max att. error p50 / p90 / p99 / worst (deg) |"
     lines += [
         f"{head}{cols}",
         "|---" * (7 + with_params) + "|",
@@ -263,13 +270,36 @@ def table(camp: Campaign, rows: list[dict]) -> str:
             for preset, pair in groups(camp, rows):
                 r = {"params": preset, "position": pair[0], "attitude": pair[1], **_stats(rows_of(rows, preset, pair, name))}
                 lines.append(f"| {name} " + _line(r, with_params))
-    return "\n".join(lines)
+    return "\n".join(lines + [""] + paired(camp, rows))
+
+
+def paired(camp: Campaign, rows: list[dict]) -> list[str]:
+    """Every two pairs of one preset compared on the same samples: exact McNemar on success, paired bootstrap of the max position error."""
+    lines = [
+        "Pairs compared sample by sample (the same samples): A only / B only = samples only A / only B met the bound; "
+        "McNemar's exact two-sided p on them; the median over the samples of A's max position error minus B's "
+        "(diverged: infinite) with its 95 % paired bootstrap interval (4000 resamples).",
+        "",
+        "| params | A | B | samples | A only | B only | McNemar p | median pos. error A - B (m), 95 % interval |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    presets = list(dict.fromkeys(r.get("params") for r in rows))
+    pairs = [tuple(p) for p in camp.spec.pairs]
+    for preset in presets:
+        for i, a in enumerate(pairs):
+            for b in pairs[i + 1 :]:
+                c = compare(rows_of(rows, preset, a), rows_of(rows, preset, b))
+                lines.append(
+                    f"| {preset or camp.spec.params} | {'+'.join(a)} | {'+'.join(b)} | {c['samples']} | {c['a_only']} | {c['b_only']} | {p_value(c['p'])} "
+                    f"| {c['median']:+.4f} ({c['lo']:+.4f} to {c['hi']:+.4f}) |"
+                )
+    return lines
 
 
 def _line(r: dict, with_params: bool) -> str:
     return (
         (f"| {r['params']} " if with_params else "")
-        + f"| {r['position']} | {r['attitude']} | {r['samples']} | {r['success']:.1%} | {r['diverged']} "
+        + f"| {r['position']} | {r['attitude']} | {r['samples']} | {rate(r['successes'], r['samples'])} | {r['diverged']} "
         f"| {r['pos_p50']:.4f} / {r['pos_p90']:.4f} / {r['pos_p99']:.4f} / {r['pos_worst']:.4f} "
         f"| {r['att_p50']:.3f} / {r['att_p90']:.3f} / {r['att_p99']:.3f} / {r['att_worst']:.3f} |"
     )
