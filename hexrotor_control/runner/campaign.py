@@ -236,7 +236,10 @@ def _stats(mine: list[dict]) -> dict:
 
 
 def summary(camp: Campaign, rows: list[dict]) -> list[dict]:
-    """Per pair (and preset, when the rows have one): samples, success rate (and its Wilson 95 % interval), diverged, error percentiles (of the samples that did not diverge)."""
+    """Per pair (and preset, when the rows have one): samples, success rate (and its Wilson 95 % interval), diverged, error percentiles.
+
+    The percentiles are over the samples that did not diverge.
+    """
     out = []
     for preset, pair in groups(camp, rows):
         head = {"position": pair[0], "attitude": pair[1]} if preset is None else {"params": preset, "position": pair[0], "attitude": pair[1]}
@@ -256,7 +259,8 @@ def table(camp: Campaign, rows: list[dict]) -> str:
     ]
     with_params = any("params" in r for r in rows)
     head = "| params " if with_params else ""
-    cols = "| position | attitude | samples | success (95 % interval) | diverged | max pos. error p50 / p90 / p99 / worst (m) | max att. error p50 / p90 / p99 / worst (deg) |"
+    cols = "| position | attitude | samples | success (95 % interval) | diverged "
+    cols += "| max pos. error p50 / p90 / p99 / worst (m) | max att. error p50 / p90 / p99 / worst (deg) |"
     lines += [
         f"{head}{cols}",
         "|---" * (7 + with_params) + "|",
