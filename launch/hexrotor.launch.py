@@ -8,7 +8,8 @@ for the same arguments::
 
 Arguments: ``scenario``, ``position_controller``, ``attitude_controller``, ``params``,
 ``namespace``, ``record`` (a folder: adds the recorder), ``real_time`` (``true``: 1x wall clock
-instead of lockstep). When the sim has flown its scenario, the launch shuts down: every node
+instead of lockstep). Each node runs in its SROS2 enclave (``/hexrotor[/<namespace>]/<node>``,
+used when ``ROS_SECURITY_ENABLE=true``: ``docs/ros.md``, secure mode). When the sim has flown its scenario, the launch shuts down: every node
 gets SIGINT and the recorder finishes its bag. The bringup's own extras (its monitor and
 metrics table, the figures, the keep-awake loop) are not part of it: ``hexrotor-analyze`` reads
 the bag.
@@ -48,6 +49,7 @@ def _nodes(context) -> list:  # noqa: ANN001
                 name=entry.name,
                 namespace=entry.namespace,
                 parameters=[*map(str, entry.parameter_files), str(overrides)],
+                ros_arguments=["--enclave", entry.enclave],  # its SROS2 identity and permissions when ROS_SECURITY_ENABLE=true
                 remappings=list(entry.remappings),
                 prefix=_prefix(entry.niceness, entry.cpus),
                 output="screen",

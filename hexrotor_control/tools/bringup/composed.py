@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 from hexrotor_control.tools.bringup.monitoring import drain, score
 from hexrotor_control.tools.bringup.processes import start_process, stop, stop_recorder
 from hexrotor_control.tools.bringup.report import Timeline, _mark, describe_exit, traffic
+from hexrotor_control.tools.bringup.security_policy import COMPOSITION
 from hexrotor_control.tools.bringup.spec import FOXGLOVE, RECORDER, RECORDER_STOP_GRACE, GraphSpec, namespace_args
 
 if TYPE_CHECKING:
@@ -60,7 +61,7 @@ class InProcessGraph:
                     continue
                 if name == "sim_node":
                     spec.parameters.setdefault(name, {})["exit_at_end"] = False  # this process keeps running
-                node = node_class(name)(context=context, cli_args=spec.ros_args(name))
+                node = node_class(name)(context=context, cli_args=spec.ros_args(name, enclave=False))
                 node.built_at = time.monotonic()
                 self.nodes.append(node)
                 if name == "sim_node":
@@ -124,7 +125,6 @@ class InProcessGraph:
             n.destroy_node()
 
 
-
 def run_single_process(
     spec: GraphSpec,
     domain_id: int,
@@ -165,7 +165,7 @@ def run_single_process(
     if recorder is not None:
         print(f"started {RECORDER} (pid {recorder.pid}) beside the graph's process", file=sys.stderr, flush=True)
     ctx = Context()
-    rclpy.init(context=ctx, domain_id=domain_id)
+    rclpy.init(context=ctx, domain_id=domain_id, args=spec.context_args(COMPOSITION))  # one participant: the composition's enclave
     graph = InProcessGraph([spec], ctx, executor, apart=(RECORDER,) if recorder else ())  # its monitor announces itself ready
     _mark(timeline, "nodes built in this process" + (f" ({RECORDER} beside it)" if recorder else ""))
     stats: list[dict] = []

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Protocol
 import yaml
 
 from hexrotor_control.laws.params import DEFAULT_PRESET, nest
+from hexrotor_control.tools.bringup.security_policy import enclave_name
 
 if TYPE_CHECKING:
     from hexrotor_control.tools.run_config import RunConfig
@@ -67,12 +68,15 @@ class NodeEntry:
     remappings: tuple[tuple[str, str], ...] = ()
     niceness: int = 0
     cpus: tuple[int, ...] | None = None  # None: wherever the scheduler puts it
+    enclave: str = ""  # its SROS2 enclave (:func:`~.security_policy.enclave_name`), used when ROS_SECURITY_ENABLE=true
 
-    def ros_args(self, overrides_file: Path) -> list[str]:
-        """``--ros-args ...``: namespace, remappings, the parameter files, then ``overrides_file`` (:func:`overrides_yaml`)."""
+    def ros_args(self, overrides_file: Path, enclave: bool = True) -> list[str]:
+        """``--ros-args ...``: namespace, ``--enclave`` (if ``enclave``), remappings, parameter files, then ``overrides_file`` (:func:`overrides_yaml`)."""
         args = ["--ros-args"]
         if self.namespace:
             args += ["-r", f"__ns:={self.namespace}"]
+        if enclave and self.enclave:
+            args += ["--enclave", self.enclave]
         for src, dst in self.remappings:
             args += ["-r", f"{src}:={dst}"]
         for f in self.parameter_files:
@@ -101,11 +105,10 @@ def node_entry(spec: GraphSpec, node: str, launcher: bool = False) -> NodeEntry:
     if launcher:
         params = {k: v for k, v in params.items() if k not in BRINGUP_ONLY}
     cpus = spec.cpus(node)
-    return NodeEntry(node, node, ns, files, params, (), spec.niceness(node), tuple(sorted(cpus)) if cpus else None)
+    placed = tuple(sorted(cpus)) if cpus else None
+    return NodeEntry(node, node, ns, files, params, (), spec.niceness(node), placed, enclave_name(spec.namespace, node))
 
 
 def node_entries(spec: GraphSpec, launcher: bool = False) -> list[NodeEntry]:
     """Every node process of ``spec`` (:meth:`GraphSpec.nodes`), in start order (:func:`node_entry`)."""
     return [node_entry(spec, node, launcher) for node in spec.nodes()]
-
-

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 
 from hexrotor_control.tools.bringup.monitoring import drain, score
 from hexrotor_control.tools.bringup.report import Timeline, _mark, describe_exit, sim_timing, wall_clock_summary
+from hexrotor_control.tools.bringup.security_policy import MONITOR
 from hexrotor_control.tools.bringup.spec import RECORDER, RECORDER_STOP_GRACE, GraphSpec, namespace_args
 
 if TYPE_CHECKING:
@@ -89,7 +90,6 @@ def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0, signal_first: b
             p.wait()
 
 
-
 def _cpu_list(cpus: set[int]) -> str:
     return ",".join(map(str, sorted(cpus)))
 
@@ -112,7 +112,7 @@ def run_multiprocess(
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain_id))
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     ctx = Context()
-    rclpy.init(context=ctx, domain_id=domain_id)
+    rclpy.init(context=ctx, domain_id=domain_id, args=spec.context_args(MONITOR))
     ns = namespace_args(spec.namespace)
     mon = Monitor(expected_topics(spec.loaded_scenario().is_attitude_only), context=ctx, cli_args=ns)
     ex = make_executor("events", ctx)  # the monitor hears every topic: the faster executor

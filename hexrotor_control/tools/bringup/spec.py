@@ -198,16 +198,23 @@ class GraphSpec:
         sets.update(self.parameters.get(node, {}))
         return sets
 
-    def ros_args(self, node: str) -> list[str]:
+    def ros_args(self, node: str, enclave: bool = True) -> list[str]:
         """``--ros-args ...`` for one node, as the launch file has it (:func:`.launch_entries.node_entry`).
 
-        Namespace, the preset's files, then the overrides in a generated file keyed
-        ``/**/<node>`` and passed last (:func:`.launch_entries.overrides_yaml`).
+        Namespace, the node's SROS2 enclave (a process's: not for a node composed in a
+        process, whose context has the composition's), the preset's files, then the overrides
+        in a generated file keyed ``/**/<node>`` and passed last (:func:`.launch_entries.overrides_yaml`).
         """
         entry = node_entry(self, node)
         path = self._dir() / f"{node}.yaml"
         path.write_text(overrides_yaml(entry), encoding="utf-8")
-        return entry.ros_args(path)
+        return entry.ros_args(path, enclave)
+
+    def context_args(self, process: str) -> list[str]:
+        """``rclpy.init`` arguments of a process of the bringup's own: its SROS2 enclave (``monitor``, or ``graph`` for the composition)."""
+        from hexrotor_control.tools.bringup.security_policy import enclave_name
+
+        return ["hexrotor-bringup", "--ros-args", "--enclave", enclave_name(self.namespace, process)]
 
 
 def namespace_args(namespace: str) -> list[str]:

@@ -79,6 +79,12 @@ def main(argv: list[str] | None = None) -> int:
         help="serve every topic live over the Foxglove WebSocket protocol on PORT (default 8765): open ws://localhost:PORT in Foxglove",
     )
     ap.add_argument("--bag-name", default="", help="name of the bag directory (default: <scenario>_<position>_<attitude>_<time>)")
+    ap.add_argument(
+        "--write-policy",
+        metavar="FILE",
+        help="write the graph's SROS2 access-control policy (sros2's policy format, one enclave per node) to FILE and exit, flying nothing",
+    )
+    ap.add_argument("--keystore", metavar="DIR", help="with --write-policy: also make an SROS2 keystore for it in DIR with openssl (where sros2 is not)")
     ap.add_argument("--timing", action="store_true", help="print where the wall time went, phase by phase, from the command's start to its exit")
     ap.add_argument("--timing-json", metavar="FILE", help="write those phases as JSON to FILE (hexrotor-bench)")
     a = ap.parse_args(argv)
@@ -116,7 +122,7 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
 
     try:
         run = resolve_run(a.scenario, a.params, a.position_controller, a.attitude_controller)
-        if a.record:
+        if a.record and not a.write_policy:
             check_output(Path(a.record), 50 * 2**20)
     except (ScenarioError, OSError, BagError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -131,17 +137,26 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
         command_line=shlex.join(["hexrotor-bringup", *(sys.argv[1:] if argv is None else argv)]),
         foxglove=a.foxglove,
     )
+    if a.write_policy:
+        return _write_policy(spec, a)
     if a.record:
         law = f"{run.position_law}_{run.attitude_law}"
         spec.bag_name = a.bag_name or f"{Path(run.scenario_source).stem}_{law}_{time.strftime('%Y%m%d_%H%M%S')}".replace("-_", "")
     timeline.mark("interpreter, imports, arguments, scenario and parameters")
     t0 = time.monotonic()
     reap: list[subprocess.Popen] = []  # the recorder's process, its bag complete, exiting while the figures are drawn
-    if not a.multi_process:
-        figures = workers.start if workers is not None else None  # the figure workers start once the first tick is out
-        code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline, not a.recorder_in_process, standby, reap, figures)
-    else:
-        code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace, timeline)
+    try:
+        if not a.multi_process:
+            figures = workers.start if workers is not None else None  # the figure workers start once the first tick is out
+            code, result, stats = run_single_process(spec, a.domain_id, a.executor, a.timeout, timeline, not a.recorder_in_process, standby, reap, figures)
+        else:
+            code, result, stats = run_multiprocess(spec, a.domain_id, a.timeout, a.failsafe_grace, timeline)
+    except RuntimeError as exc:  # rclpy's RCLError: this process's context or node refused (e.g. secure mode without its plugins)
+        if not str(exc).startswith(("error creating node", "failed to initialize rcl")):
+            raise
+        secure = os.environ.get("ROS_SECURITY_ENABLE", "").lower() == "true"
+        print(f"error: {exc}" + ("\n(ROS_SECURITY_ENABLE=true: docs/ros.md, secure mode)" if secure else ""), file=sys.stderr)
+        return 2
     wall = time.monotonic() - t0
     sim_s = 0.0
     if result is not None:
@@ -197,6 +212,27 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
             doc["mode"] = "multi-process" if a.multi_process else "single process"
             Path(a.timing_json).write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
     return code
+
+
+def _write_policy(spec, a: argparse.Namespace) -> int:  # noqa: ANN001
+    """``--write-policy FILE`` (and ``--keystore DIR``): the policy of the graph this command would start, and its keystore."""
+    from hexrotor_control.tools.bringup.security_policy import MONITOR, policy_xml
+    from hexrotor_control.tools.bringup.spec import RECORDER
+
+    composed = tuple(n for n in [*spec.nodes(), MONITOR] if a.recorder_in_process or n != RECORDER)
+    path = Path(a.write_policy)
+    path.write_text(policy_xml(spec, composed), encoding="utf-8")
+    print(f"policy: {path}")
+    if a.keystore:
+        from hexrotor_control.tools.bringup.keystore import KeystoreError, generate_artifacts
+
+        try:
+            names = generate_artifacts(Path(a.keystore), path, a.domain_id)
+        except KeystoreError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        print(f"keystore: {a.keystore} (enclaves {', '.join(names)}, domain {a.domain_id})")
+    return 0
 
 
 if __name__ == "__main__":
