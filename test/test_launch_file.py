@@ -1,4 +1,4 @@
-"""launch/hexrotor.launch.py starts what hexrotor-bringup starts: the same nodes, parameter files, overrides and remappings.
+"""launch/hexrotor.launch.py starts what hexrotor-bringup starts: the same nodes, enclaves, parameter files, overrides and remappings.
 
 ``launch`` and ``launch_ros`` are not on PyPI: the launch file runs here against stand-ins that
 capture its actions' arguments, and is compared with the bringup's ``--ros-args`` for the
@@ -57,22 +57,24 @@ def launched(module, **arguments):
 
 
 def bringup_args(spec, node):
-    """What the bringup passes a node: (namespace, remappings, parameter files, overrides without its own plumbing)."""
+    """What the bringup passes a node: (namespace, enclave, remappings, parameter files, overrides without its own plumbing)."""
     args = spec.ros_args(node)
     assert args[0] == "--ros-args"
-    ns, remaps, files, i = "", [], [], 1
+    ns, enclave, remaps, files, i = "", "", [], [], 1
     while i < len(args):
         flag, value = args[i], args[i + 1]
         if flag == "-r" and value.startswith("__ns:="):
             ns = value.split(":=", 1)[1]
         elif flag == "-r":
             remaps.append(tuple(value.split(":=", 1)))
+        elif flag == "--enclave":
+            enclave = value
         else:
             assert flag == "--params-file"
             files.append(value)
         i += 2
     (entry,) = yaml.safe_load(Path(files[-1]).read_text()).values()
-    return ns, remaps, files[:-1], entry["ros__parameters"]
+    return ns, enclave, remaps, files[:-1], entry["ros__parameters"]
 
 
 def launch_overrides(kwargs):
@@ -112,9 +114,11 @@ def test_same_nodes_parameter_files_and_remappings_as_the_bringup(launch_file, a
     )
     assert [n["name"] for n in nodes] == spec.nodes()
     for kw in nodes:
-        ns, remaps, files, overrides = bringup_args(spec, kw["name"])
+        ns, enclave, remaps, files, overrides = bringup_args(spec, kw["name"])
         assert kw["executable"] == kw["name"]
         assert kw["namespace"] == ns
+        # one SROS2 enclave per node, under the namespace (the policy's: hexrotor-bringup --write-policy)
+        assert kw["ros_arguments"] == ["--enclave", enclave] and enclave == f"/hexrotor{ns}/{kw['name']}"
         assert [tuple(r) for r in kw["remappings"]] == remaps
         assert kw["parameters"][:-1] == files and len(files) >= 1
         mine = launch_overrides(kw)
