@@ -10,10 +10,10 @@ import time
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
+from hexrotor_control.tools.bringup.launch_entries import COMPOSITION
 from hexrotor_control.tools.bringup.monitoring import drain, score
 from hexrotor_control.tools.bringup.processes import start_process, stop, stop_recorder
 from hexrotor_control.tools.bringup.report import Timeline, _mark, describe_exit, traffic
-from hexrotor_control.tools.bringup.security_policy import COMPOSITION
 from hexrotor_control.tools.bringup.spec import FOXGLOVE, RECORDER, RECORDER_STOP_GRACE, GraphSpec, namespace_args
 
 if TYPE_CHECKING:

@@ -14,7 +14,6 @@ from typing import TYPE_CHECKING, Protocol
 import yaml
 
 from hexrotor_control.laws.params import DEFAULT_PRESET, nest
-from hexrotor_control.tools.bringup.security_policy import enclave_name
 
 if TYPE_CHECKING:
     from hexrotor_control.tools.run_config import RunConfig
@@ -42,6 +41,9 @@ class GraphSpec(Protocol):
 
 
 PACKAGE = "hexrotor_control"
+ENCLAVE_ROOT = "/hexrotor"
+MONITOR = "monitor"  # the bringup's monitor node (its own process's enclave with --multi-process)
+COMPOSITION = "graph"  # the enclave of the one-process composition (one DDS participant for every node in it)
 #: Overrides only the bringup sets: where a node writes its counts and where the recorder reads the stopper's.
 BRINGUP_ONLY = ("stats_file", "stop_counts_file")
 #: The launch file's arguments (``ros2 launch ... name:=value``): the bringup's, with their defaults and help.
@@ -68,7 +70,7 @@ class NodeEntry:
     remappings: tuple[tuple[str, str], ...] = ()
     niceness: int = 0
     cpus: tuple[int, ...] | None = None  # None: wherever the scheduler puts it
-    enclave: str = ""  # its SROS2 enclave (:func:`~.security_policy.enclave_name`), used when ROS_SECURITY_ENABLE=true
+    enclave: str = ""  # its SROS2 enclave (:func:`enclave_name`), used when ROS_SECURITY_ENABLE=true
 
     def ros_args(self, overrides_file: Path, enclave: bool = True) -> list[str]:
         """``--ros-args ...``: namespace, ``--enclave`` (if ``enclave``), remappings, parameter files, then ``overrides_file`` (:func:`overrides_yaml`)."""
@@ -82,6 +84,12 @@ class NodeEntry:
         for f in self.parameter_files:
             args += ["--params-file", str(f)]
         return [*args, "--params-file", str(overrides_file)]
+
+
+def enclave_name(namespace: str, node: str) -> str:
+    """``/hexrotor[/<namespace>]/<node>``: the SROS2 enclave of one node process (``--enclave``; the policy: :mod:`.security_policy`)."""
+    ns = namespace.strip("/")
+    return "/".join([ENCLAVE_ROOT, *([ns] if ns else []), node])
 
 
 def overrides_yaml(entry: NodeEntry) -> str:

@@ -14,9 +14,9 @@ import sys
 import time
 from typing import TYPE_CHECKING
 
+from hexrotor_control.tools.bringup.launch_entries import MONITOR
 from hexrotor_control.tools.bringup.monitoring import drain, score
 from hexrotor_control.tools.bringup.report import Timeline, _mark, describe_exit, sim_timing, wall_clock_summary
-from hexrotor_control.tools.bringup.security_policy import MONITOR
 from hexrotor_control.tools.bringup.spec import RECORDER, RECORDER_STOP_GRACE, GraphSpec, namespace_args
 
 if TYPE_CHECKING:

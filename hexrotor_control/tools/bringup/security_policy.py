@@ -23,12 +23,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from hexrotor_control.tools.bringup.launch_entries import COMPOSITION, MONITOR, enclave_name
+
 if TYPE_CHECKING:
     from hexrotor_control.tools.bringup.spec import GraphSpec
 
-ENCLAVE_ROOT = "/hexrotor"
-MONITOR = "monitor"  # the bringup's monitor node (its own process's enclave with --multi-process)
-COMPOSITION = "graph"  # the enclave of the one-process composition
+
 POLICY_VERSION = "0.2.0"
 #: What every rclpy node serves (``start_parameter_services``, ``start_type_description_service``).
 NODE_SERVICES = tuple(
@@ -75,12 +75,6 @@ def resolve(name: str, namespace: str, node: str) -> str:
     if name.startswith("~"):
         return f"{ns}/{node}{name[1:]}"
     return f"{ns}/{name}"
-
-
-def enclave_name(namespace: str, node: str) -> str:
-    """``/hexrotor[/<namespace>]/<node>``: the enclave of one node process (``--enclave``)."""
-    ns = namespace.strip("/")
-    return "/".join([ENCLAVE_ROOT, *([ns] if ns else []), node])
 
 
 def _sorted(names: set[str]) -> tuple[str, ...]:

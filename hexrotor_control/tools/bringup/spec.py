@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from hexrotor_control.tools.bringup.launch_entries import LAUNCH_ARGUMENTS, node_entry, overrides_yaml
+from hexrotor_control.tools.bringup.launch_entries import LAUNCH_ARGUMENTS, enclave_name, node_entry, overrides_yaml
 
 if TYPE_CHECKING:
     from hexrotor_control.tools.run_config import RunConfig
@@ -212,8 +212,6 @@ class GraphSpec:
 
     def context_args(self, process: str) -> list[str]:
         """``rclpy.init`` arguments of a process of the bringup's own: its SROS2 enclave (``monitor``, or ``graph`` for the composition)."""
-        from hexrotor_control.tools.bringup.security_policy import enclave_name
-
         return ["hexrotor-bringup", "--ros-args", "--enclave", enclave_name(self.namespace, process)]
 
 
