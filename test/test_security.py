@@ -192,7 +192,8 @@ def test_policy_is_what_the_live_graph_does(ros_context, tmp_path):
     # after a flight under a namespace, against the policy made from the same spec
     from hexrotor_control.tools.bringup.composed import InProcessGraph
 
-    spec = GraphSpec(namespace="uav1", record=str(tmp_path))
+    pytest.importorskip("foxglove")
+    spec = GraphSpec(namespace="uav1", record=str(tmp_path), foxglove=0)
     graph = InProcessGraph([spec], ros_context, "events")
     try:
         assert graph.spin_until_done(timeout=300)
@@ -210,9 +211,9 @@ def test_policy_is_what_the_live_graph_does(ros_context, tmp_path):
     finally:
         graph.close()
     policy = {node: i.resolved("/uav1", node) for node, i in interfaces(spec).items()}
-    assert set(live) == set(policy) == {*HELIX, "recorder_node", "monitor"}
+    assert set(live) == set(policy) == {*HELIX, "recorder_node", "monitor", "foxglove_node"}
     for node, kinds in live.items():
         want = policy[node]
-        if node == "recorder_node":  # it subscribes to what has a publisher: no one sent a goal
+        if node in ("recorder_node", "foxglove_node"):  # they subscribe to what has a publisher: no one sent a goal
             want = {**want, "subscribe": want["subscribe"] - {"/uav1/command/pose"}}
         assert kinds == want, node
