@@ -49,7 +49,7 @@ def position_law_arrays(law: object, n: int) -> tuple:
     has none; a law without a compiled kernel: :data:`~hexrotor_control.laws.registry.NO_KERNEL` and zeros.
     """
     pf, state, frozen = np.zeros(11), np.zeros((n, 3)), np.zeros(n, dtype=bool)
-    gains = (0.5, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0)
+    gains = (0.5, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
     code = registry.get(registry.POSITION, law.name).code
     if code is None:
         code = registry.NO_KERNEL
@@ -66,7 +66,7 @@ def position_law_arrays(law: object, n: int) -> tuple:
 
 #: :func:`position_tick`'s constants, packed by :func:`position_constants` (offsets into one float array)
 _DT, _GOV_ON, _CODE, _STOP = range(4)
-_GOV_GAINS, _PF, _TA_GAINS, _CALC, _ANTI_WINDUP, _N_CONSTANTS = 4, 10, 21, 28, 33, 34
+_GOV_GAINS, _PF, _TA_GAINS, _CALC, _ANTI_WINDUP, _N_CONSTANTS = 4, 10, 21, 29, 34, 35
 
 
 def position_constants(dt: float, governor: object, law_arrays: tuple, calc: object, stop: bool, anti_windup: bool) -> np.ndarray:
@@ -167,7 +167,7 @@ def position_tick(c, p, v, rp, rv, ra, yaw, gov_offset, gov_started, gov_clipped
     position_reference(c, p, v, rp, rv, ra, gov_offset, gov_started, gov_clipped, out)
     rows = out[0 : 15 * nb].reshape((5, nb, 3))
     t, pf = c[_TA_GAINS:_CALC], c[_PF:_TA_GAINS]
-    u, surface = position_law(int(c[_CODE]), c[_DT], p, v, rows[0], rows[1], rows[2], pf, state, frozen, (t[0], t[1], t[2], t[3], t[4], t[5], t[6]))
+    u, surface = position_law(int(c[_CODE]), c[_DT], p, v, rows[0], rows[1], rows[2], pf, state, frozen, (t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7]))
     return position_output(c, u, surface, yaw, frozen, gov_clipped, out)
 
 

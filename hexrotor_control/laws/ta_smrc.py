@@ -7,6 +7,8 @@ Paper §3.2, eqs. 16-20, as read in ``docs/controllers.md``:
 * adaptive law (eq. 20 read) ``d(d_hat)/dt = k S`` (per axis; the printed ``k S^T sgn(S)``
   is a non-negative scalar and cannot track a sinusoid; the Lyapunov proof eqs. 39-42 needs
   the gradient law), with optional leakage ``-sigma d_hat`` and a bound ``|d_hat| <= d_max``.
+  ``adaptation: sign`` is the other reading of eq. 20, ``d(d_hat)/dt = k sgn(S)`` per axis
+  (the sentence before it: "a sign function of the sliding surface is introduced").
 
 ``e = p - p_d``. ``u`` is the desired specific force (gravity compensated), m/s^2, world
 frame. The term ``phi'(e) = (p/q)|e|^(p/q - 1)`` is singular at ``e = 0`` (exponent -0.4).
@@ -29,13 +31,22 @@ from hexrotor_control.laws.params import ParamSpec, resolve
 from hexrotor_control.laws.types import PositionReference
 from hexrotor_sim._jit import njit
 
+#: eq. 20's readings, by their code in the kernel's gains (0, 1)
+ADAPTATION_LAWS = ("gradient", "sign")
+
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("c1", (4.0, 4.0, 5.0), 0.0, 1e3, "1/s", "linear surface gain c1 (eq. 16, Table 3)"),
     ParamSpec("c2", (4.0, 5.0, 1.0), 0.0, 1e3, "m^(1-p/q)/s", "terminal surface gain c2 (eq. 16, Table 3)"),
     ParamSpec("p", 3, 1, 99, "", "numerator of the terminal exponent p/q (Table 3)"),
     ParamSpec("q", 5, 1, 99, "", "denominator of the terminal exponent p/q, q > p (Table 3)"),
     ParamSpec("a", (6.0, 3.0, 2.0), 0.0, 1e3, "m^(1-p/q)/s^(2-p/q)", "reaching gain a (eq. 19, Table 3)"),
-    ParamSpec("k", 2.0, 0.0, 1e3, "1/s", "adaptive gain k of d_hat_dot = k S (eq. 20, Table 3)"),
+    ParamSpec("k", 2.0, 0.0, 1e3, "1/s", "adaptive gain k of d_hat_dot = k S (eq. 20, Table 3; m/s^3 with adaptation 'sign')"),
+    ParamSpec(
+        "adaptation",
+        "gradient",
+        description="eq. 20's law: 'gradient' d_hat_dot = k S (our reading), 'sign' d_hat_dot = k sgn(S) per axis",
+        choices=ADAPTATION_LAWS,
+    ),
     ParamSpec("leakage", 0.0, 0.0, 1e3, "1/s", "sigma-modification: d_hat_dot = k S - leakage d_hat (0 = paper)"),
     ParamSpec("d_hat_max", 10.0, 0.0, 1e3, "m/s^2", "bound on each component of the disturbance estimate"),
     ParamSpec("singularity_eps", 0.01, 1e-9, 10.0, "m", "|e| below which the C1 blend replaces sig(e)^(p/q)"),
@@ -73,9 +84,10 @@ def sig_blend(x: np.ndarray, r: float, eps: float) -> tuple[np.ndarray, np.ndarr
 def _ta_smrc_step(dt, position, velocity, ref_p, ref_v, ref_a, c1, c2, a, d_hat, frozen, gains):  # noqa: ANN001, ANN201
     """Eqs. 16, 19, 20 for a batch: arrays (B, 3), ``frozen`` (B,); ``d_hat`` updated in place.
 
-    ``gains`` = (r, eps, reaching_eps, k, leakage, d_hat_max, g). Returns ``u`` and ``S``, (B, 3) each.
+    ``gains`` = (r, eps, reaching_eps, k, leakage, d_hat_max, g, sign): ``sign`` non-zero
+    adapts with ``k sgn(S)`` instead of ``k S``. Returns ``u`` and ``S``, (B, 3) each.
     """
-    r, eps, reaching_eps, k, leakage, d_max, g = gains
+    r, eps, reaching_eps, k, leakage, d_max, g, sign = gains
     nb = position.shape[0]
     u = np.empty((nb, 3))
     surface = np.empty((nb, 3))
@@ -90,7 +102,8 @@ def _ta_smrc_step(dt, position, velocity, ref_p, ref_v, ref_a, c1, c2, a, d_hat,
             dh = d_hat[b, i]
             u[b, i] = -a[i] * reach - dh + ref_a[b, i] - c1[i] * de - c2[i] * dphi * de + (g if i == 2 else 0.0)
             if not frozen[b]:
-                d = dh + dt * (k * s - leakage * dh)
+                drive = (1.0 if s > 0.0 else (-1.0 if s < 0.0 else 0.0)) if sign != 0.0 else s
+                d = dh + dt * (k * drive - leakage * dh)
                 d_hat[b, i] = min(max(d, -d_max), d_max)
     return u, surface
 
@@ -123,8 +136,10 @@ class TaSmrc:
         self.d_hat_max = p["d_hat_max"]
         self.eps = p["singularity_eps"]
         self.reaching_eps = p["reaching_eps"]
+        self.adaptation = p["adaptation"]
         self.g = gravity
-        self._gains = (self.r, self.eps, self.reaching_eps, float(self.k), float(self.leakage), float(self.d_hat_max), float(gravity))
+        sign = float(ADAPTATION_LAWS.index(self.adaptation))
+        self._gains = (self.r, self.eps, self.reaching_eps, float(self.k), float(self.leakage), float(self.d_hat_max), float(gravity), sign)
         self.reset()
 
     def reset(self) -> None:
