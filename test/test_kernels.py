@@ -26,7 +26,8 @@ def _batch_plant(n: int):
     eff = np.ones((n, 6))
     eff[1, 0] = 0.0
     alloc = np.stack([af.allocation_matrix for af in afs])
-    phys = np.array([[af.mass, af.gravity, *af.inertia, d, tau] for af, d, tau in zip(afs, RNG.uniform(0, 0.2, n), [0.0, 0.02, 0.05, 0.0][:n])])
+    lags, dv_scales = [0.0, 0.02, 0.05, 0.0][:n], [1.0, 0.5, 1.0, 2.0][:n]
+    phys = np.array([[af.mass, af.gravity, *af.inertia, d, tau, s] for af, d, tau, s in zip(afs, RNG.uniform(0, 0.2, n), lags, dv_scales)])
     dist = RNG.normal(size=(n, 9, 9))
     return state, rotor, cmd, eff, alloc, phys, dist
 

@@ -11,6 +11,9 @@ Equations (no small-angle shortcut, no R ~ I)::
 
     m dv/dt = R(q) [0, 0, T] - m g e3 + m d_v(t)        (d_v is an acceleration, m/s^2)
               + c_d (v_wind(t) - v)                     (linear drag against the wind, if set)
+
+or, with ``disturbance_per_mass`` (eq. 2 as printed, d_v a force in N), ``+ d_v(t)`` in
+place of ``+ m d_v(t)``.
     dq/dt   = 1/2 q (x) [w, 0]
     I dw/dt = tau - w x I w + I d_w(t)                  (d_w is an angular acceleration, rad/s^2)
 
@@ -54,7 +57,7 @@ class RotorFault:
 
 
 #: Columns of the per-vehicle physical parameters handed to :func:`rk4_advance`.
-PHYS_COLUMNS = ("mass", "gravity", "ixx", "iyy", "izz", "drag_per_mass", "motor_time_constant")
+PHYS_COLUMNS = ("mass", "gravity", "ixx", "iyy", "izz", "drag_per_mass", "motor_time_constant", "linear_disturbance_scale")
 
 
 @njit
@@ -103,8 +106,8 @@ def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # 
         Per-rotor thrust/drag efficiency.
     alloc : ndarray, (B, 4, 6)
         Allocation matrix M of each vehicle.
-    phys : ndarray, (B, 7)
-        :data:`PHYS_COLUMNS` per vehicle.
+    phys : ndarray, (B, 8)
+        :data:`PHYS_COLUMNS` per vehicle (``linear_disturbance_scale`` multiplies ``d_v``: 1, or 1/m for a force).
     dist : ndarray, (B, 9, 2 n + 1)
         ``d_v, d_w, wind`` (component-major) on the half-step grid from the first step's start.
     h : float
@@ -119,6 +122,7 @@ def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # 
     u = np.empty((3, 4))
     for b in range(nb):
         mass, g, ixx, iyy, izz, drag, tau_m = phys[b, 0], phys[b, 1], phys[b, 2], phys[b, 3], phys[b, 4], phys[b, 5], phys[b, 6]
+        dv_scale = phys[b, 7]
         e_half = math.exp(-0.5 * h / tau_m) if tau_m > 0.0 else 0.0
         e_full = math.exp(-h / tau_m) if tau_m > 0.0 else 0.0
         for step in range(n):
@@ -137,7 +141,7 @@ def rk4_advance(state, rotor, command, efficiency, alloc, phys, dist, h, n):  # 
                 vx, vy, vz = st[3], st[4], st[5]
                 qx, qy, qz, qw = st[6], st[7], st[8], st[9]
                 wx, wy, wz = st[10], st[11], st[12]
-                dvx, dvy, dvz = dist[b, 0, jd], dist[b, 1, jd], dist[b, 2, jd]
+                dvx, dvy, dvz = dv_scale * dist[b, 0, jd], dv_scale * dist[b, 1, jd], dv_scale * dist[b, 2, jd]
                 if drag != 0.0:
                     dvx = dvx + drag * (dist[b, 6, jd] - vx)
                     dvy = dvy + drag * (dist[b, 7, jd] - vy)
@@ -200,6 +204,9 @@ class Plant:
         First-order rotor lag, s; 0 means the rotor speed equals the command.
     drag_coefficient : float
         Linear drag against the wind, N s/m: adds ``c / m (v_wind - v)`` to the acceleration.
+    disturbance_per_mass : bool
+        Eq. 2 as printed: ``d_v`` is a force (N) and the plant adds ``d_v / m``; False (the
+        default) adds ``d_v`` as an acceleration (m/s^2).
     faults : sequence of RotorFault
         Rotor failures or efficiency losses.
 
@@ -226,6 +233,7 @@ class Plant:
         motor_time_constant: float = 0.0,
         faults: Sequence[RotorFault] = (),
         drag_coefficient: float = 0.0,
+        disturbance_per_mass: bool = False,
     ) -> None:
         if not (0.0 < dt <= 4e-3):
             raise ValueError(f"dt must be in (0, 4 ms], got {dt}")
@@ -237,7 +245,8 @@ class Plant:
         self.motor_time_constant = float(motor_time_constant)
         self.faults = sorted(faults, key=lambda f: f.time)
         ixx, iyy, izz = airframe.inertia
-        self._phys = np.array([[airframe.mass, airframe.gravity, ixx, iyy, izz, float(drag_coefficient) / airframe.mass, self.motor_time_constant]])
+        dv_scale = 1.0 / airframe.mass if disturbance_per_mass else 1.0
+        self._phys = np.array([[airframe.mass, airframe.gravity, ixx, iyy, izz, float(drag_coefficient) / airframe.mass, self.motor_time_constant, dv_scale]])
         self._alloc = np.ascontiguousarray(airframe.allocation_matrix, dtype=float)[None]
         self._s = np.zeros((1, 13))
         self._rotor = np.zeros((1, 6))

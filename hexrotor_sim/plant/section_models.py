@@ -12,7 +12,7 @@ to test (``docs/scenarios.md``) is that each flew one loop on a model of its own
     50 Hz zero-order hold, with the attitude calculation's limits in it as the position node
     applied them (``limits.enabled: false`` in the parameters takes them out)::
 
-        dp/dt = v,   dv/dt = T / m  R(q_d) e3 - g e3 + d_v(t)   (+ drag against the wind)
+        dp/dt = v,   dv/dt = T / m  R(q_d) e3 - g e3 + d_v(t)   (+ drag against the wind; d_v / m for a force)
 
     The rotor commands are taken (the graph and its lockstep are unchanged) and ignored.
     Odometry carries the held setpoint attitude and zero body rates.
@@ -61,7 +61,7 @@ def point_mass_advance(state, thrust, phys, dist, h, n):  # noqa: ANN001, ANN201
     k = np.empty((4, 6))
     st = np.empty(6)
     for b in range(state.shape[0]):
-        mass, g, drag = phys[b, 0], phys[b, 1], phys[b, 5]
+        mass, g, drag, dv_scale = phys[b, 0], phys[b, 1], phys[b, 5], phys[b, 7]
         qx, qy, qz, qw = state[b, 6], state[b, 7], state[b, 8], state[b, 9]
         a = thrust[b, 0] / mass
         # third column of R(q) times T/m, as in the rigid body
@@ -79,7 +79,7 @@ def point_mass_advance(state, thrust, phys, dist, h, n):  # noqa: ANN001, ANN201
                         st[i] = state[b, i] + f * k[stage - 1, i]
                 jd = 2 * step + (0 if stage == 0 else (2 if stage == 3 else 1))
                 vx, vy, vz = st[3], st[4], st[5]
-                dvx, dvy, dvz = dist[b, 0, jd], dist[b, 1, jd], dist[b, 2, jd]
+                dvx, dvy, dvz = dv_scale * dist[b, 0, jd], dv_scale * dist[b, 1, jd], dv_scale * dist[b, 2, jd]
                 if drag != 0.0:
                     dvx = dvx + drag * (dist[b, 6, jd] - vx)
                     dvy = dvy + drag * (dist[b, 7, jd] - vy)

@@ -105,6 +105,7 @@ class SimulatedVehicle:
             motor_time_constant=sc.vehicle.motor_time_constant,
             faults=[RotorFault(f.rotor, f.time, f.efficiency) for f in sc.faults],
             drag_coefficient=c.drag_coefficient,
+            disturbance_per_mass=sc.disturbance.divide_by_mass,
         )
         ini = sc.initial_state
         self.plant.reset(ini.position, ini.velocity, euler_to_quat(*ini.attitude), ini.angular_velocity)

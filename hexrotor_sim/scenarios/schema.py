@@ -51,10 +51,15 @@ class AttitudeReferenceSpec(_Strict):
 
 
 class DisturbanceSpec(_Strict):
-    """``d_v`` as an acceleration (m/s^2, world) and ``d_w`` as an angular acceleration (rad/s^2, body)."""
+    """``d_v`` as an acceleration (m/s^2, world) and ``d_w`` as an angular acceleration (rad/s^2, body).
+
+    ``divide_by_mass`` reads ``d_v`` as eq. 2 prints it, a force (N): the plant adds ``d_v / m``
+    (the true mass) instead of ``d_v``.
+    """
 
     acceleration: Expr3 = [0.0, 0.0, 0.0]
     angular_acceleration: Expr3 = [0.0, 0.0, 0.0]
+    divide_by_mass: bool = False
 
 
 class DrydenSpec(_Strict):

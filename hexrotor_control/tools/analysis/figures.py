@@ -25,7 +25,7 @@ import numpy as np
 
 from hexrotor_control.tools.analysis.bag_metrics import BagRun
 from hexrotor_sim import paper_statistics as ps
-from hexrotor_sim.plant.vehicle import nominal_airframe
+from hexrotor_sim.plant.vehicle import nominal_airframe, true_airframe
 
 AXES = ("x", "y", "z")
 ATT = ("roll", "pitch", "yaw")
@@ -143,11 +143,14 @@ def figures(runs: list[BagRun], out: Path, names: tuple[str, ...] | list[str] = 
     if position and want("disturbance.png"):
         smrc = [r for r in position if np.isfinite(r.series["disturbance_estimate"]).any()]
         if smrc:
-            sc = smrc[0].scenario_spec.compile()
+            spec = smrc[0].scenario_spec
+            sc = spec.compile()
+            # what the plant adds to the acceleration: d_v, or d_v / m when the scenario reads it as a force
+            per_mass = 1.0 / true_airframe(spec).mass if spec.disturbance.divide_by_mass else 1.0
             fig, ax = plt.subplots(3, 1, figsize=(9, 6), sharex=True)
             for j, a in enumerate(AXES):
                 t = smrc[0].series["t"]
-                ax[j].plot(t, sc.acceleration.sample(t)[:, j], "k--", lw=1.3, label="d_v (scenario)")
+                ax[j].plot(t, per_mass * sc.acceleration.sample(t)[:, j], "k--", lw=1.3, label="d_v (scenario)" if per_mass == 1.0 else "d_v / m (scenario)")
                 for r in smrc:
                     ax[j].plot(r.series["t"], r.series["disturbance_estimate"][:, j], lw=1.1, label=f"d_hat {r.label}")
                 ax[j].set_ylabel(f"{a} (m/s$^2$)")
@@ -210,4 +213,3 @@ def figures(runs: list[BagRun], out: Path, names: tuple[str, ...] | list[str] = 
         ax[-1, 0].set_xlabel("t (s)")
         save(fig, "rotors.png")
     return paths
-
