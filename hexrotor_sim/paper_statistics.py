@@ -13,6 +13,20 @@ import numpy as np
 
 from hexrotor_sim.metrics import AXES_A, AXES_P, after
 
+#: The spans (s, from the start) the whiskers are also taken over: the paper does not give the
+#: span its box plots cover, and Tukey's whiskers depend on it (the whole run is the default).
+WHISKER_WINDOWS: tuple[tuple[float, float], ...] = ((0.0, 1.0), (0.0, 2.0), (0.0, 5.0), (2.0, 10.0))
+
+
+def window_suffix(window: tuple[float, float]) -> str:
+    """The metric-key suffix of a whisker window: ``(0, 2)`` -> ``_w0_2``."""
+    return f"_w{window[0]:g}_{window[1]:g}"
+
+
+def in_window(t: np.ndarray, window: tuple[float, float]) -> np.ndarray:
+    """Boolean mask of the samples with ``t0 <= t <= t1`` (to within a nanosecond)."""
+    return (t >= window[0] - 1e-9) & (t <= window[1] + 1e-9)
+
 
 def quartiles(x: np.ndarray) -> tuple[float, float, float]:
     """First quartile, median and third quartile of ``x``, MATLAB's ``prctile`` convention.
@@ -100,7 +114,8 @@ def paper_statistics(series: dict[str, np.ndarray], attitude_only: bool, transie
     """The paper's statistics of one run (keys in ``docs/metrics.md``): box plot, median, kurtosis, delay.
 
     Whole run for the box plot, the median and the kurtosis (the paper's box plots span it;
-    ``..._kurtosis_after_...`` is the kurtosis after ``transient`` too); the tracking delay
+    ``..._kurtosis_after_...`` is the kurtosis after ``transient`` too), and the whiskers over
+    each of :data:`WHISKER_WINDOWS` too (keys with :func:`window_suffix`); the tracking delay
     after ``transient`` (the initial offset would dominate the correlation).
     Attitude errors in degrees, position errors in m.
     """
@@ -126,6 +141,13 @@ def paper_statistics(series: dict[str, np.ndarray], attitude_only: bool, transie
             tail = tail[np.isfinite(tail)]
             out[f"{prefix}_kurtosis_after_{name}"] = kurtosis(tail) if len(tail) >= 4 else math.nan
             out[f"{prefix}_max_abs_all_{name}{unit}"] = float(np.abs(e).max())
+            for window in WHISKER_WINDOWS:
+                w = err[in_window(t, window), j]
+                w = w[np.isfinite(w)]
+                if len(w) >= 4:
+                    lo, hi = box_whiskers(w)
+                    out[f"{prefix}_whisker_lo_{name}{unit}{window_suffix(window)}"] = lo
+                    out[f"{prefix}_whisker_hi_{name}{unit}{window_suffix(window)}"] = hi
     if not attitude_only:
         mask = after(t, transient) & np.isfinite(series["ref_position"]).all(axis=1) & np.isfinite(series["position"]).all(axis=1)
         if mask.sum() > 10:

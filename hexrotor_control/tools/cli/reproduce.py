@@ -25,7 +25,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default="docs/results", help="report is <out>.md, figures in <out>/")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--domain-base", type=int, default=120, help="ROS domain ids used: base .. base + workers - 1 (one per worker)")
-    ap.add_argument("--only", help="run only jobs whose name contains this (no report; for checks)")
+    ap.add_argument("--only", help="run only jobs whose name contains this, or one of several comma-separated (no report; for checks)")
     a = ap.parse_args(argv)
     return reproduce(Path(a.out), a.workers, a.domain_base, a.only)
 

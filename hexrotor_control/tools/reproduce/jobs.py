@@ -15,6 +15,7 @@ from concurrent.futures import ProcessPoolExecutor
 from multiprocessing import get_context
 from pathlib import Path
 
+from hexrotor_control.tools.reproduce import readings
 from hexrotor_control.tools.reproduce.report import PAIRS, ROBUSTNESS, SCENARIOS, Job, Outcome, report
 
 
@@ -71,6 +72,9 @@ def jobs() -> list[Job]:
         if scenario == "attitude_rotors_unbounded":
             e = {"position_node": dict(rotors["position_node"]), "attitude_node": {**e["attitude_node"], **rotors["attitude_node"]}}
         out.append(Job(f"need_eswitch__{scenario}__ta_smrc_ga_stsmc", "needs", scenario, "paper", None, "ga_stsmc", e, "ga_stsmc, k1 switch on e"))
+    # the readings the text leaves open (readings.RUN_READINGS), every combination on both models
+    for name, scenario, pc, ac, params, label in readings.job_specs():
+        out.append(Job(name, "readings", scenario, "paper", pc, ac, params, label))
     ab = "bounded"
     abl = [
         ("adaptation on (bounded preset)", {}),
@@ -174,7 +178,7 @@ def run_job(job: Job, bags: str) -> Outcome:
 
 
 def reproduce(out: Path, workers: int = 2, domain_base: int = 120, only: str | None = None) -> int:
-    """Fly every job (or those whose name contains ``only``) on ``workers`` processes; the exit code.
+    """Fly every job (or those whose name contains one of the comma-separated ``only``) on ``workers`` processes; the exit code.
 
     Writes the bags, ``runs.json``, the figures and the report ``<out>.md``.
     With ``only``: the jobs and ``runs.json``, no report.
@@ -184,7 +188,8 @@ def reproduce(out: Path, workers: int = 2, domain_base: int = 120, only: str | N
 
     bags = out / "bags"
     bags.mkdir(parents=True, exist_ok=True)
-    todo = [j for j in jobs() if not only or only in j.name]
+    wanted = [w for w in (only or "").split(",") if w]
+    todo = [j for j in jobs() if not wanted or any(w in j.name for w in wanted)]
     for j in todo:
         old = bags / j.name
         if old.exists():

@@ -13,6 +13,7 @@ from pathlib import Path
 
 from hexrotor_control.laws.registry import PAPER_PAIRS
 from hexrotor_control.tools.reproduce.claims import claims_table, needs_table
+from hexrotor_control.tools.reproduce.readings import pitch_range_recheck, readings_table, smallest_sets
 
 PAIRS = PAPER_PAIRS
 SCENARIOS = ("position", "attitude", "helix")
@@ -114,8 +115,8 @@ def report(outcomes: list[Outcome], out: Path, wall: float, figure_groups: dict[
         + (" and `tuned` (where the preset has the pair's overlay)" if any(k == "tuned" for k, _ in columns) else " (no `tuned` preset flown)")
         + ". The statistic of each row is named; the whisker",
         "ends are Tukey's (1.5 IQR, quartiles as MATLAB's `prctile`) over the whole run, as the paper's box plots",
-        "(Figs. 6-8, 11-13) show them; the attitude box-plot figures print 'm' and are read as degrees (the pitch whisker",
-        "range -1.03 .. 0.1 only fits a 30 deg step in degrees). Kurtosis is Pearson's (normal = 3), per axis.",
+        "(Figs. 6-8, 11-13) show them (other spans: the readings below); the attitude box-plot figures print 'm' and are",
+        "read as degrees. Kurtosis is Pearson's (normal = 3), per axis.",
         "Definitions: [`metrics.md`](metrics.md); the claims and their rules: `hexrotor_control/tools/reproduce/claims.py`.",
         "",
         _table(*claims_table(metrics, columns, status)),
@@ -137,6 +138,26 @@ def report(outcomes: list[Outcome], out: Path, wall: float, figure_groups: dict[
         "as printed (`ga_stsmc.k1_switch: e`) instead of our `|s|`, on the truthful plant and on R ~ I. A claim marked",
         "'none of those tried' is brought within reach by none of them; the section-model runs are in the figures below",
         "(`position_section_model`, `attitude_section_model`).",
+        "",
+        "### The readings the text leaves open",
+        "",
+        "Each reading is named in [`controllers.md`](controllers.md) (law parameters), [`scenarios.md`](scenarios.md)",
+        "(scenario variants) or [`metrics.md`](metrics.md) (statistics). Run readings: eq. 20 as `d_hat_dot = k sgn(S)`",
+        "(`ta_smrc.adaptation: sign`; TA-SMRC's runs only), eq. 2's `d_v / m` (`disturbance.divide_by_mass`; every pair),",
+        "the §4.1 step as 6 deg per axis (`attitude_6deg`); every combination is flown with Table 3 on the truthful plant and",
+        "on the section model (`paper` preset), each pair through the graph and scored from its bag. Statistic readings,",
+        "from the same bags: the whiskers over other spans from the start (the paper gives none) and §4.2's maximum as",
+        "max |e| after the 2 s transient. Rows: a claim, per statistic and model; columns: the run readings' combinations;",
+        "verdicts in brackets as above.",
+        "",
+        _table(*readings_table(metrics, status)),
+        "",
+        "The smallest set of readings that reproduces each claim (the fewest readings of run, model and statistic; the",
+        "first found on a tie, in the table's order):",
+        "",
+        *(f"* {claim}: {need}" for claim, need in smallest_sets(metrics, status)),
+        "",
+        pitch_range_recheck(metrics, status),
         "",
     ]
     lines += ["## All scenario runs", ""]
