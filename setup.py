@@ -58,6 +58,7 @@ setup(
             "hexrotor-bench = hexrotor_control.tools.cli.bench:main",
             "hexrotor-campaign = hexrotor_control.tools.cli.campaign:main",
             "hexrotor-tune = hexrotor_control.tools.cli.tune:main",
+            "hexrotor-margins = hexrotor_control.tools.cli.margins:main",
         ],
     },
 )

@@ -32,6 +32,7 @@ LAYERS = (
     ("hexrotor_control.tools.bench", "tools.bench"),
     ("hexrotor_control.tools.reproduce", "tools.reproduce"),
     ("hexrotor_control.tools.tuning", "tools.tuning"),
+    ("hexrotor_control.tools.margins", "tools.margins"),
     ("hexrotor_control.tools.analysis", "tools.analysis"),
     ("hexrotor_control.tools", "tools"),
 )
@@ -53,10 +54,11 @@ ALLOWED = {
     "tools": _BELOW_TOOLS,  # tools/*.py: what every command family shares
     "tools.analysis": _BELOW_TOOLS | {"tools"},
     "tools.tuning": _BELOW_TOOLS | {"tools"},
+    "tools.margins": _BELOW_TOOLS | {"tools"},
     "tools.bringup": _BELOW_TOOLS | {"tools", "tools.analysis"},  # the figure workers draw analysis's figures
     "tools.bench": _BELOW_TOOLS | {"tools", "tools.bringup"},
     "tools.reproduce": _BELOW_TOOLS | {"tools", "tools.bringup", "tools.analysis"},
-    "tools.cli": _BELOW_TOOLS | {"tools", "tools.analysis", "tools.tuning", "tools.bringup", "tools.bench", "tools.reproduce"},
+    "tools.cli": _BELOW_TOOLS | {"tools", "tools.analysis", "tools.tuning", "tools.margins", "tools.bringup", "tools.bench", "tools.reproduce"},
 }
 #: The front ends: a console script's module is never imported, not even by another front end.
 CLI = "hexrotor_control.tools.cli"

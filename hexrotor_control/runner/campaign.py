@@ -118,8 +118,11 @@ def _row(camp: Campaign, i: int, pair: tuple[str, str], res: RunResult, preset: 
 
 
 def tasks(camp: Campaign) -> list[list[int]]:
-    """The campaign's sample indices cut into batches of ``batch_size``, each within one base (one reference)."""
+    """The campaign's sample indices cut into batches of ``batch_size``, each within one base (one reference) unless ``mix_bases``."""
     size = camp.spec.batch_size
+    if camp.spec.mix_bases:
+        n = camp.spec.samples
+        return [list(range(a, min(a + size, n))) for a in range(0, n, size)]
     return [list(range(a, min(a + size, first + n))) for _, first, n, _, _ in camp.bases for a in range(first, first + n, size)]
 
 

@@ -102,6 +102,9 @@ class BaseSpec(_Strict):
     scenario: str
     samples: int = Field(ge=1, le=1_000_000)
     set: dict[str, Any] = {}
+    #: sample j of this base draws from ``default_rng([seed, seed_index + j])`` (default: its campaign index): bases with one
+    #: seed_index share their draws (common random numbers, e.g. the levels of a margin search)
+    seed_index: int | None = Field(None, ge=0)
 
 
 class CampaignSpec(_Strict):
@@ -119,6 +122,8 @@ class CampaignSpec(_Strict):
     set: dict[str, Any] = {}
     vary: dict[str, Distribution] = {}
     batch_size: int = Field(250, ge=1, le=100_000)
+    #: batches may hold samples of several bases (which must then share the reference and the duration)
+    mix_bases: bool = False
 
     @field_validator("pairs")
     @classmethod
@@ -146,10 +151,16 @@ class CampaignSpec(_Strict):
 def _set_path(d: dict, path: str, value: Any) -> None:
     keys = path.split(".")
     for k in keys[:-1]:
-        d = d.setdefault(k, {})
-        if not isinstance(d, dict):
-            raise ScenarioError(f"campaign: {path!r} goes through a value that is not a mapping")
-    d[keys[-1]] = value
+        d = d[int(k)] if isinstance(d, list) and k.isdigit() and int(k) < len(d) else d.setdefault(k, {}) if isinstance(d, dict) else None
+        if not isinstance(d, (dict, list)):
+            raise ScenarioError(f"campaign: {path!r} goes through a value that is not a mapping or a list")
+    last = keys[-1]
+    if isinstance(d, list):  # an item of a list (``faults.0.rotor``)
+        if not (last.isdigit() and int(last) < len(d)):
+            raise ScenarioError(f"campaign: {path!r} names no item of a list of {len(d)}")
+        d[int(last)] = value
+    else:
+        d[last] = value
 
 
 class Campaign:
@@ -169,13 +180,16 @@ class Campaign:
         entries = spec.bases or [BaseSpec(scenario=spec.base, samples=spec.samples)]
         #: per base: (name, first sample, number of samples, scenario mapping, its own ``set``)
         self.bases: list[tuple[str, int, int, dict, dict]] = []
+        self._draws: dict[int, int | None] = {}  # per base's first sample: its seed_index
         first = 0
         for entry in entries:
             self.bases.append((entry.scenario, first, entry.samples, self._read(entry.scenario, folder), entry.set))
+            self._draws[first] = entry.seed_index
             first += entry.samples
         self.base = self.bases[0][3]
-        for _, first, _, _, _ in self.bases:
-            self.scenario(first)  # a sample must be a valid scenario: refuse a bad path or value now
+        firsts = [self.scenario(first) for _, first, _, _, _ in self.bases]  # a sample must be a valid scenario: refuse a bad path or value now
+        if spec.mix_bases and any((sc.reference, sc.duration) != (firsts[0].reference, firsts[0].duration) for sc in firsts):
+            raise ScenarioError(f"campaign {spec.name!r}: mix_bases needs bases of one reference and one duration")
 
     def _read(self, name: str, folder: Path) -> dict:
         base = Path(name)
@@ -205,8 +219,9 @@ class Campaign:
 
     def sample_dict(self, i: int) -> dict:
         """Sample ``i`` as a scenario mapping (its base with ``set``, the base's ``set`` and one draw of ``vary``)."""
-        name, _, _, base, own = self._entry(i)
-        rng = np.random.default_rng([self.spec.seed, i])
+        name, first, _, base, own = self._entry(i)
+        draws = self._draws[first] if self.multi_base else None
+        rng = np.random.default_rng([self.spec.seed, i if draws is None else draws + i - first])
         d = copy.deepcopy(base)
         for path, value in (*self.spec.set.items(), *own.items()):
             _set_path(d, path, copy.deepcopy(value))
