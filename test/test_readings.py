@@ -163,3 +163,30 @@ def test_reproduce_flies_every_combination_of_the_run_readings():
     # the sign law is TA-SMRC's: the other pairs read their runs without it
     assert readings.job_name("position", readings.RUN_READINGS["position"], False, "smc_smc") == "reading__position_dv_force__none__smc_smc"
     assert names["reading__attitude_6deg__none__pid_pid"].position_controller is None
+
+
+def test_span_whiskers_are_the_whiskers_of_each_prefix():
+    t = np.arange(0.0, 3.0, 0.004)
+    e = -6.0 * np.exp(-2.0 * t)
+    scan = readings.span_whiskers(t, e, step=0.5)
+    assert [x[0] for x in scan] == [0.5, 1.0, 1.5, 2.0, 2.5]
+    for T, lo, hi in scan:
+        assert (lo, hi) == ps.box_whiskers(e[t <= T + 1e-9])
+
+
+def test_the_pitch_recheck_names_the_spans_that_give_the_printed_lower_end():
+    t = np.arange(0.0, 10.0, 0.004)
+    decay = lambda e0, c: e0 * np.exp(-c * t)  # noqa: E731
+    runs = {
+        "reading__attitude_6deg__none__ta_smrc_ga_stsmc": (t, decay(-6.0, 5.0)),
+        "reading__attitude_6deg__none__smc_smc": (t, decay(-6.0, 3.0)),
+        "paper__attitude__ta_smrc_ga_stsmc": (t, np.zeros_like(t)),  # never off: no span gives -1.03
+    }
+    text = readings.pitch_range_recheck(runs.get)
+    six = next(line for line in text.splitlines() if line.startswith("* 6 deg step, truthful plant"))
+    assert "over 0-T s with T in" in six and "SMC" in six
+    T = float(six.split("at T = ")[1].split(" s")[0])
+    lo, _ = ps.box_whiskers(decay(-6.0, 5.0)[t <= T + 1e-9])
+    assert rules.close(lo, -1.03) == "reproduced"
+    assert "* 30 deg step, truthful plant: no span 0-T gives it" in text
+    assert "section model" not in text  # not flown here

@@ -24,9 +24,11 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from itertools import combinations
 
+import numpy as np
+
 from hexrotor_control.tools.reproduce.claim_rules import PAIRS, PROP, Claim, Getter, Metrics, ok
 from hexrotor_control.tools.reproduce.claims import _cell, _reading, claims
-from hexrotor_sim.paper_statistics import WHISKER_WINDOWS, window_suffix
+from hexrotor_sim.paper_statistics import WHISKER_WINDOWS, box_whiskers, window_suffix
 
 
 @dataclass(frozen=True)
@@ -191,61 +193,152 @@ def smallest_sets(results: Mapping[str, Metrics], status: Mapping[str, str] | No
         for c in claims():
             if c.section != section or c.paper == "-":
                 continue
-            found, verdicts = [], []
+            found, tried = [], []
             for stat in statistics(c):
                 for section_model in (False, True):
                     for readings in subsets(section):
-                        _, good, v = _score(c, results, status, section, readings, section_model, stat)
-                        verdicts.append(v)
+                        text, good, v = _score(c, results, status, section, readings, section_model, stat)
+                        names = [r.name for r in readings] + ([SECTION_MODEL] if section_model else []) + ([stat.name] if stat.name else [])
+                        tried.append((v, text, names))
                         if good:
-                            names = [r.name for r in readings] + ([SECTION_MODEL] if section_model else []) + ([stat.name] if stat.name else [])
                             found.append(names)
             if found:
                 best = min(found, key=len)
                 out.append((c.claim, "{" + ", ".join(best) + "}" if best else "{} (no reading needed)"))
             else:
-                out.append((c.claim, "none: " + why_none(c, verdicts)))
+                out.append((c.claim, "none: " + why_none(c, tried)))
     return out
 
 
-def why_none(c: Claim, verdicts: list[str]) -> str:
-    """Why no combination reproduces a claim, from what every combination gave."""
-    heads = [v.split(";")[0] for v in verdicts]
-    n = len(verdicts)
+def _distance(v: str) -> float:
+    """How far a verdict is from reproducing: its ratio (``worse (2.0x)``), a percentage over 2 % (``worse (13 %)``), else infinite."""
+    head = v.split(";")[0]
+    for close_, scale in (("x)", 1.0), (" %)", 0.01)):
+        if head.endswith(close_) and "(" in head:
+            try:
+                return float(head.rsplit("(", 1)[1].removesuffix(close_)) * scale
+            except ValueError:
+                return math.inf
+    return math.inf
+
+
+def why_none(c: Claim, tried: list[tuple[str, str, list[str]]]) -> str:
+    """Why no combination reproduces a claim: what every combination gave ``(verdict, text, readings)``, the nearest named."""
+    heads = [v.split(";")[0] for v, _, _ in tried]
     if all(h.startswith("not comparable") for h in heads):
-        return f"not comparable in any of the {n} combinations ({heads[0].removeprefix('not comparable').strip(' ()')})"
-    quals = sorted({q.strip() for v in verdicts for q in v.split(";")[1:] if "not " in q})
-    if quals and all(h.startswith(("reproduced", "better")) for h in heads if not h.startswith("not comparable")):
-        return f"the figures reach the paper's but {', '.join(quals)} in every combination"
-    return f"no combination of the {n} measured (run readings x models x statistics) is within the verdict rule"
+        return f"not comparable in any of the {len(tried)} combinations ({heads[0].removeprefix('not comparable').strip(' ()')})"
+    quals = sorted({q.strip() for v, _, _ in tried for q in v.split(";")[1:] if "not " in q})
+    why = f"no combination of the {len(tried)} measured (run readings x models x statistics) is within the verdict rule"
+    if quals:
+        why += f" ({', '.join(quals)} in some)"
+    v, text, names = min(tried, key=lambda x: _distance(x[0]))
+    if math.isfinite(_distance(v)):
+        why += f"; the nearest: {{{', '.join(names)}}}, {text}"
+    if c.claim == "§4.3 GA-STSMC settles within 1 s":
+        why += "; " + settling_bound()
+    return why
 
 
-def pitch_range_recheck(results: Mapping[str, Metrics], status: Mapping[str, str] | None = None) -> str:
-    """Which step, model and whisker span give GA-STSMC's printed pitch whisker range (-1.03 .. 0.1 deg), each end within a factor 1.25."""
-    from hexrotor_control.tools.reproduce.claim_rules import close, fmt
+def settling_bound() -> str:
+    """The printed surface's own limit on the settling time: reach ``s = 0`` from rest at the rotors' largest angular acceleration, then ``e^(-c3 t)``.
+
+    Per axis, the largest angular acceleration the rotors give at hover thrust with the other
+    two torques zero (a linear programme over the squared rotor speeds, the nominal airframe),
+    and ``c3`` of the ``paper`` preset; for each step, the time to 2 % of it.
+    """
+    from scipy.optimize import linprog
+
+    from hexrotor_control.laws.params import load_ros_params, preset_paths
+    from hexrotor_sim.plant.vehicle import nominal_airframe
+
+    af = nominal_airframe()
+    m, w2 = af.allocation_matrix, af.rotor_speed_max**2
+    c3 = load_ros_params(preset_paths("paper"), "attitude_node")["ga_stsmc"]["c3"]
+    parts, slowest = [], 0.0
+    for step, e0 in (("30 deg", math.pi / 6), ("6 deg", math.pi / 30)):
+        times = []
+        for ax in range(3):
+            others = [r for r in (1, 2, 3) if r != ax + 1]
+            lp = linprog(-m[ax + 1], A_eq=m[[0, *others]], b_eq=[af.mass * af.gravity, 0.0, 0.0], bounds=[(0.0, w2)] * 6)
+            alpha, c = -lp.fun / af.inertia[ax], float(c3[ax])
+            t_r = (-alpha + math.sqrt(alpha * alpha + 2.0 * c * c * alpha * e0)) / (c * alpha)  # alpha t + c alpha t^2 / 2 = c e0
+            e_r = e0 - 0.5 * alpha * t_r * t_r
+            times.append(t_r + max(0.0, math.log(e_r / (0.02 * e0))) / c)
+        parts.append(f"{step} {' / '.join(f'{x:.2f}' for x in times)} s")
+        slowest = max(slowest, *times)
+    verb = "does not forbid 1 s" if slowest < 1.0 else "forbids 1 s"
+    return (
+        f"the printed surface's own limit {verb}: reaching s = 0 from rest at the rotors' largest angular acceleration,"
+        f" then e^(-c3 t) on it, settles roll / pitch / yaw in {'; '.join(parts)}"
+    )
+
+
+#: the spans 0-T (s) the pitch recheck scans: every 50 ms up to the end of the run
+SPAN_STEP = 0.05
+#: the printed pitch whisker ranges, GA-STSMC and SMC (deg)
+PRINTED_PITCH = ((-1.03, 0.1), (-1.7, 1.02))
+
+#: the pitch error of a job's run, ``(t, e_pitch in deg)``, or None when it was not flown
+PitchSeries = Callable[[str], "tuple[np.ndarray, np.ndarray] | None"]
+
+
+def pitch_series_from_bags(bags: Mapping[str, str]) -> PitchSeries:
+    """:data:`PitchSeries` read from each job's bag (a job name -> its bag directory)."""
+
+    def f(name: str) -> tuple[np.ndarray, np.ndarray] | None:
+        from hexrotor_control.tools.analysis.bag_metrics import read_bag
+
+        if name not in bags:
+            return None
+        series = read_bag(bags[name]).series
+        return series["t"], np.degrees(series["att_error"][:, 1])
+
+    return f
+
+
+def span_whiskers(t: np.ndarray, e: np.ndarray, step: float = SPAN_STEP) -> list[tuple[float, float, float]]:
+    """``(T, lower, upper)``: the whisker ends over the samples ``0 <= t <= T``, for ``T`` every ``step`` to the run's end."""
+    ok_ = np.isfinite(e)
+    t, e = t[ok_], e[ok_]
+    out = []
+    for k in range(1, int(math.floor(t[-1] / step + 1e-9)) + 1):
+        sel = e[t <= k * step + 1e-9]
+        if len(sel) >= 4:
+            out.append((k * step, *box_whiskers(sel)))
+    return out
+
+
+def pitch_range_recheck(series: PitchSeries, status: Mapping[str, str] | None = None) -> str:
+    """Over which spans 0-T each step and model give GA-STSMC's printed pitch whisker range (lower end within a factor 1.25), and SMC's there."""
+    from hexrotor_control.tools.reproduce.claim_rules import SMC, close, fmt
 
     status = status or {}
-    fits, lows = [], []
+    (ga_lo, ga_hi), (smc_lo, smc_hi) = PRINTED_PITCH
+    lines = []
     for readings in subsets("attitude"):
         step = "6 deg" if any(r.key == "step_6deg" for r in readings) else "30 deg"
         for section_model in (False, True):
-            name = job_name("attitude", readings, section_model, PROP)
-            m = results.get(name)
-            if m is None or status.get(name, "ok") != "ok":
+            where = f"{step} step, {SECTION_MODEL if section_model else 'truthful plant'}"
+            names = [job_name("attitude", readings, section_model, pair) for pair in (PROP, SMC)]
+            runs = [None if status.get(n, "ok") != "ok" else series(n) for n in names]
+            if runs[0] is None:
                 continue
-            for w in (None, *WHISKER_WINDOWS):
-                suffix = "" if w is None else window_suffix(w)
-                lo, hi = m.get(f"att_whisker_lo_pitch_deg{suffix}", math.nan), m.get(f"att_whisker_hi_pitch_deg{suffix}", math.nan)
-                where = f"{step} step, {SECTION_MODEL if section_model else 'truthful'}, {'whole run' if w is None else f'{w[0]:g}-{w[1]:g} s'}"
-                lows.append((abs(lo + 1.03) if math.isfinite(lo) else math.inf, where, lo, hi))
-                if close(lo, -1.03) == "reproduced":
-                    fits.append(f"{where} ({fmt(lo)} .. {fmt(hi)}{'' if close(hi, 0.1) == 'reproduced' else ', upper end off'})")
-    if not lows:
-        return "The pitch whisker range: no attitude run to read."
-    if fits:
-        return "GA-STSMC's printed pitch whisker range -1.03 .. 0.1 deg: the lower end is within a factor 1.25 on " + "; ".join(fits) + "."
-    _, where, lo, hi = min(lows)
-    return (
-        "GA-STSMC's printed pitch whisker range -1.03 .. 0.1 deg: no step, model and span measured gives the lower end"
-        f" within a factor 1.25; the nearest is {where} ({fmt(lo)} .. {fmt(hi)})."
+            scan = span_whiskers(*runs[0])
+            fit = [x for x in scan if close(x[1], ga_lo) == "reproduced"]
+            if not fit:
+                T, lo, hi = min(scan, key=lambda x: abs(x[1] - ga_lo))
+                lines.append(f"* {where}: no span 0-T gives it; the nearest, 0-{T:.2f} s: {fmt(lo)} .. {fmt(hi)}")
+                continue
+            T, lo, hi = min(fit, key=lambda x: abs(x[1] - ga_lo))
+            text = f"* {where}: over 0-T s with T in {fit[0][0]:.2f}-{fit[-1][0]:.2f} s; at T = {T:.2f} s GA-STSMC {fmt(lo)} .. {fmt(hi)}"
+            if runs[1] is not None:
+                t, e = runs[1]
+                slo, shi = box_whiskers(e[np.isfinite(e) & (t <= T + 1e-9)])
+                narrower = (1.0 - (hi - lo) / (shi - slo)) * 100.0 if shi > slo else math.nan
+                text += f", SMC {fmt(slo)} .. {fmt(shi)} (printed {smc_lo} .. {smc_hi}), {fmt(narrower, 0)} % narrower"
+            lines.append(text)
+    head = (
+        f"GA-STSMC's printed pitch whisker range {ga_lo} .. {ga_hi} deg, rechecked over every span 0-T of the run"
+        f" (T every {SPAN_STEP * 1000:.0f} ms; the lower end within a factor 1.25), from the bags:"
     )
+    return "\n".join([head, "", *lines]) if lines else "The pitch whisker range: no attitude run to read."

@@ -13,7 +13,7 @@ from pathlib import Path
 
 from hexrotor_control.laws.registry import PAPER_PAIRS
 from hexrotor_control.tools.reproduce.claims import claims_table, needs_table
-from hexrotor_control.tools.reproduce.readings import pitch_range_recheck, readings_table, smallest_sets
+from hexrotor_control.tools.reproduce.readings import pitch_range_recheck, pitch_series_from_bags, readings_table, smallest_sets
 
 PAIRS = PAPER_PAIRS
 SCENARIOS = ("position", "attitude", "helix")
@@ -157,7 +157,7 @@ def report(outcomes: list[Outcome], out: Path, wall: float, figure_groups: dict[
         "",
         *(f"* {claim}: {need}" for claim, need in smallest_sets(metrics, status)),
         "",
-        pitch_range_recheck(metrics, status),
+        pitch_range_recheck(pitch_series_from_bags({name: o.bag for name, o in res.items()}), status),
         "",
     ]
     lines += ["## All scenario runs", ""]
