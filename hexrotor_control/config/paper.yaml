@@ -15,6 +15,7 @@
       q: 5
       a: [6.0, 3.0, 2.0]
       k: 2.0                     # 1/s, adaptive gain of d_hat
+      adaptation: gradient       # eq. 20 read as d_hat_dot = k S (sign: k sgn(S), the other reading)
       leakage: 0.0               # 1/s (paper: none)
       d_hat_max: 10.0            # m/s^2
       singularity_eps: 0.01      # m
