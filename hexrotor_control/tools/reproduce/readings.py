@@ -23,6 +23,7 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from itertools import combinations
+from pathlib import Path
 
 import numpy as np
 
@@ -119,9 +120,9 @@ class StatisticReading:
     remap: Callable[[str], str]
 
 
-def _window(w: tuple[float, float]) -> StatisticReading:
+def _window(c: Claim, w: tuple[float, float]) -> StatisticReading:
     suffix, span = window_suffix(w), f"{w[0]:g}-{w[1]:g} s"
-    return StatisticReading(f"whiskers over {span}", f"whisker ends, 1.5 IQR, {span}", lambda k: k + suffix if "_whisker_" in k else k)
+    return StatisticReading(f"whiskers over {span}", c.statistic.replace("whole run", span), lambda k: k + suffix if "_whisker_" in k else k)
 
 
 MAX_AFTER = StatisticReading("maximum as max |e| after 2 s", "max |e| after the 2 s transient", lambda k: k.replace("pos_whisker_hi_", "pos_max_"))
@@ -131,7 +132,7 @@ def statistics(c: Claim) -> list[StatisticReading]:
     """The claim's statistic as the claims table reads it, then the other readings of it."""
     out = [StatisticReading(None, c.statistic, lambda k: k)]
     if "whisker" in c.statistic:
-        out += [_window(w) for w in WHISKER_WINDOWS]
+        out += [_window(c, w) for w in WHISKER_WINDOWS]
     if c.claim.startswith("§4.2 box-plot maximum"):
         out.append(MAX_AFTER)
     return out
@@ -288,7 +289,7 @@ def pitch_series_from_bags(bags: Mapping[str, str]) -> PitchSeries:
     def f(name: str) -> tuple[np.ndarray, np.ndarray] | None:
         from hexrotor_control.tools.analysis.bag_metrics import read_bag
 
-        if name not in bags:
+        if name not in bags or not (Path(bags[name]) / "metadata.yaml").exists():
             return None
         series = read_bag(bags[name]).series
         return series["t"], np.degrees(series["att_error"][:, 1])
