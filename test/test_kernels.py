@@ -50,7 +50,12 @@ def test_plant_batch_equals_each_vehicle_alone_and_python():
 
 @pytest.mark.parametrize(
     "params",
-    [{"integral_form": "paper"}, {"integral_form": "standard"}, {"integral_form": "standard", "adaptation": "shtessel2012", "noise_gain": 3.0, "k1_min": 1.0}],
+    [
+        {"integral_form": "paper"},
+        {"integral_form": "standard"},
+        {"integral_form": "standard", "adaptation": "shtessel2012", "noise_gain": 3.0, "k1_min": 1.0},
+        {"kinematics": "body_rates", "adaptive_gains": "scalar", "noise_gain": 2.0},
+    ],
 )
 def test_attitude_law_batch_equals_single_laws(params):
     n, steps = 5, 200
@@ -103,10 +108,11 @@ def test_attitude_kernel_python_equals_numba():
     args = (np.array([5.0, 5.0, 7.0]), np.array([0.035, 0.035, 0.06]))
     noise = np.full((n, 6), np.nan)
     noise[:, 3:] = 0.0
-    paper = (4.0, 6.0, 0.01, 1e3, 1e6, 1.05, 0.0, 0.0, 4.0, 1.25, 2.0, 0.5, 0.0, 1.0, 0.0, 0.0)
-    printed = (*paper[:15], 1.0)  # k1_switch 'e'
-    shtessel = (4.0, 6.0, 0.01, 1e3, 1e6, 1.05, 1.0, 1.0, 4.0, 1.25, 2.0, 0.5, 3.0, 1.0, 10.0, 0.0)
-    for gains in (paper, printed, shtessel):
+    paper = (4.0, 6.0, 0.01, 1e3, 1e6, 1.05, 0.0, 0.0, 4.0, 1.25, 2.0, 0.5, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0)
+    printed = (*paper[:15], 1.0, 1.0, 0.0)  # k1_switch 'e'
+    shtessel = (4.0, 6.0, 0.01, 1e3, 1e6, 1.05, 1.0, 1.0, 4.0, 1.25, 2.0, 0.5, 3.0, 1.0, 10.0, 0.0, 1.0, 0.0)
+    body_rates, scalar = (*paper[:16], 0.0, 0.0), (*shtessel[:16], 1.0, 1.0)
+    for gains in (paper, printed, shtessel, body_rates, scalar):
         st = [np.full((n, 3), 2.0), np.full((n, 3), 5.0), np.zeros((n, 3)), noise.copy()]
         st_py = [a.copy() for a in st]
         fr = np.zeros(n, dtype=bool)

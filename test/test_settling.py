@@ -145,10 +145,13 @@ def test_linear_gain_and_acceleration_feedforward_act_as_stated():
     from hexrotor_control.laws.command_filter import CommandFilter
 
     eta, omega, eta_d, rate_d, acc_d = (RNG.normal(scale=0.2, size=3) for _ in range(5))
-    plain, linear = GaStsmc(), GaStsmc({"linear_gain": 7.0})
-    tau0 = plain.update(DT, eta, omega, eta_d, rate_d, acc_d)
-    tau1 = linear.update(DT, eta, omega, eta_d, rate_d, acc_d)
-    np.testing.assert_allclose(tau1 - tau0, -linear.inertia * 7.0 * linear.sliding_surface, rtol=1e-12, atol=1e-15)
+    sp, cp, st, ct = np.sin(eta[0]), np.cos(eta[0]), np.sin(eta[1]), np.cos(eta[1])
+    r_inv = np.array([[1.0, 0.0, -st], [0.0, cp, sp * ct], [0.0, -sp, cp * ct]])  # the term in Euler-angle units, to the body by R^-1
+    for kinematics, to_body in (("euler_rates", r_inv), ("body_rates", np.eye(3))):
+        plain, linear = GaStsmc({"kinematics": kinematics}), GaStsmc({"linear_gain": 7.0, "kinematics": kinematics})
+        tau0 = plain.update(DT, eta, omega, eta_d, rate_d, acc_d)
+        tau1 = linear.update(DT, eta, omega, eta_d, rate_d, acc_d)
+        np.testing.assert_allclose(tau1 - tau0, -linear.inertia * (to_body @ (7.0 * linear.sliding_surface)), rtol=1e-12, atol=1e-15)
     full, half = CommandFilter(DT), CommandFilter(DT, {"acceleration_feedforward": 0.5})
     for r in (np.zeros(3), np.full(3, 0.3), np.full(3, 0.3)):
         a, b = full.update(r), half.update(r)

@@ -48,16 +48,20 @@
       k2_max: 1000000.0
       k2_margin: 1.05
       integral_form: paper
+      kinematics: euler_rates    # R(eta) of eq. 6 in the law, as eqs. 30-35 print it (body_rates: R ~ I)
+      adaptive_gains: per_axis   # scalar: one k1, k2 on ||s|| (the proof's form, eqs. 54-56)
     smc:
       c: [5.0, 5.0, 7.0]         # 1/s (= c3)
       ks: [5.0, 5.0, 5.0]        # 1/s
       K: [4.0, 4.0, 4.0]         # rad/s^2
       boundary: 0.05             # rad/s
+      kinematics: euler_rates    # as GA-STSMC's: the comparison flies the same kinematics
     pid:
       kp: [25.0, 25.0, 49.0]     # 1/s^2
       ki: [10.0, 10.0, 10.0]     # 1/s^3
       kd: [10.0, 10.0, 14.0]     # 1/s
       integral_max: 1.0          # rad s
+      kinematics: euler_rates
     command_filter:
       natural_frequency: 30.0    # rad/s
       damping: 1.0

@@ -35,9 +35,9 @@ def attitude_law(code, dt, eta, w, ed, edd, eddd, af, inertia, k1, k2, integral,
     if code == _GA_STSMC:
         return _ga_stsmc_step(dt, eta, w, ed, edd, eddd, af[0:3], inertia, k1, k2, integral, noise, frozen, ga_gains)
     if code == _SMC:
-        return smc_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia)
+        return smc_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia, af[10] != 0.0)
     if code == _PID:
-        tau = pid_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia, integral, frozen)
+        tau = pid_attitude_step(dt, eta, w, ed, edd, eddd, af[0:3], af[3:6], af[6:9], af[9], inertia, integral, frozen, af[10] != 0.0)
         return tau, np.full(tau.shape, np.nan)
     return np.full(eta.shape, np.nan), np.full(eta.shape, np.nan)
 
@@ -50,11 +50,11 @@ def attitude_law_arrays(law: object, n: int) -> tuple:
     ones, so take them again after it), zeros where it has none; a law without a compiled
     kernel: :data:`~hexrotor_control.laws.registry.NO_KERNEL` and zeros.
     """
-    af = np.zeros(10)
+    af = np.zeros(11)  # the law's gains, then (slot 10) its kinematics: 1.0 for R(eta)
     zeros3, never = np.zeros((n, 3)), np.zeros(n, dtype=bool)
     k1 = k2 = integral = zeros3
     noise, frozen = np.zeros((n, 6)), never
-    gains = (0.0,) * 16
+    gains = (0.0,) * 18
     code = registry.get(registry.ATTITUDE, law.name).code
     if code is None:
         code = registry.NO_KERNEL
@@ -62,17 +62,18 @@ def attitude_law_arrays(law: object, n: int) -> tuple:
         af[0:3] = law.c3
         k1, k2, integral = law.k1.reshape(n, 3), law.k2.reshape(n, 3), law.integral.reshape(n, 3)
         noise, frozen, gains = law.noise, law._frozen, law._gains
+        af[10] = gains[16]
     elif code == _SMC:
-        af[:] = [*_v3(law.c), *_v3(law.ks), *_v3(law.K), law.phi]
+        af[:] = [*_v3(law.c), *_v3(law.ks), *_v3(law.K), law.phi, float(law.euler)]
     elif code == _PID:
-        af[:] = [*_v3(law.kp), *_v3(law.ki), *_v3(law.kd), law.integral_max]
+        af[:] = [*_v3(law.kp), *_v3(law.ki), *_v3(law.kd), law.integral_max, float(law.euler)]
         integral, frozen = law.integral.reshape(n, 3), law._frozen
     return (code, af, _v3(law.inertia), k1, k2, integral, noise, frozen, tuple(float(x) for x in gains))
 
 
 #: :func:`attitude_tick`'s constants, packed by :func:`attitude_constants` (offsets into one float array)
 _DT, _FILT_ON, _FILT_FF, _CODE, _STOP, _W2_MIN, _W2_MAX, _W2_UNIT = range(8)
-_COEF, _AF, _INERTIA, _GA_GAINS, _MIX_M, _ANTI_WINDUP, _N_CONSTANTS = 8, 18, 28, 31, 47, 71, 72
+_COEF, _AF, _INERTIA, _GA_GAINS, _MIX_M, _ANTI_WINDUP, _N_CONSTANTS = 8, 18, 29, 32, 50, 74, 75
 
 
 def attitude_constants(dt: float, filt: object, law_arrays: tuple, mixer: object, stop: bool, anti_windup: bool) -> np.ndarray:
@@ -177,7 +178,7 @@ def attitude_tick(c, r, rd, thrust, eta, w, filt_x, filt_v, k1, k2, integral, no
     attitude_reference(c, r, rd, filt_x, filt_v, out)
     rows = out[0 : 15 * nb].reshape((5, nb, 3))
     g = c[_GA_GAINS:_MIX_M]
-    ga_gains = (g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8], g[9], g[10], g[11], g[12], g[13], g[14], g[15])
+    ga_gains = (g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[8], g[9], g[10], g[11], g[12], g[13], g[14], g[15], g[16], g[17])
     af, inertia = c[_AF:_INERTIA], c[_INERTIA:_GA_GAINS]
     tau, surface = attitude_law(int(c[_CODE]), c[_DT], eta, w, rows[0], rows[1], rows[2], af, inertia, k1, k2, integral, noise, frozen, ga_gains)
     return attitude_output(c, tau, surface, thrust, frozen, mix_eff, mix_pinv, out)

@@ -9,9 +9,14 @@ attitude + setpoint -> torque), so the graph swaps them by name. Gains are state
   ``u = g e3 + a_d - lam de - ks S - K sat(S / phi)``.
 * ``PidPosition``: ``u = g e3 + a_d - kp e - ki int e - kd de``, integral clamped and held
   while the output is limited.
-* ``SmcAttitude``: ``s = c e + de``; ``tau = I (-c de + eta_dd_d - ks s - K sat(s / phi)) + w x I w``.
-* ``PidAttitude``: ``tau = -I (kp e + ki int e + kd de)``: a plain PID in angular
+* ``SmcAttitude``: ``s = c e + de``, ``de = R omega - eta_d_dot``;
+  ``tau = I R^-1 (-c de + eta_dd_d - Rdot omega - ks s - K sat(s / phi)) + w x I w``.
+* ``PidAttitude``: ``tau = -I R^-1 (kp e + ki int e + kd de)``: a plain PID in angular
   acceleration units, no model terms.
+
+Both attitude baselines take GA-STSMC's ``kinematics`` (:data:`~hexrotor_control.laws.ga_stsmc.KINEMATICS`):
+``R(eta)`` of eq. 6 as above, or ``body_rates`` (R ~ I: ``de = omega - eta_d_dot``, no
+``Rdot omega``, ``R^-1 = I``), so a comparison flies all three laws on the same kinematics.
 """
 
 from __future__ import annotations
@@ -22,9 +27,11 @@ from typing import Any
 
 import numpy as np
 
+from hexrotor_control.laws import ga_stsmc
+from hexrotor_control.laws.ga_stsmc import KINEMATICS, euler_kinematics
 from hexrotor_control.laws.params import ParamSpec, resolve
 from hexrotor_control.laws.types import PositionReference
-from hexrotor_sim._jit import njit
+from hexrotor_sim._jit import cache_depends_on, njit
 
 V3 = (1.0, 1.0, 1.0)
 _TWO_PI = 2.0 * math.pi
@@ -83,25 +90,67 @@ def pid_position_step(dt, position, velocity, ref_p, ref_v, ref_a, kp, ki, kd, i
     return u
 
 
+@njit(inline=True)
+def _attitude_rates(b, eta, omega, euler, rates):  # noqa: ANN001, ANN202
+    """Vehicle ``b``'s Euler rates (``R omega``; ``omega`` with R ~ I) into ``rates[0]``, ``Rdot omega`` into ``rates[1]``.
+
+    Returns what ``R^-1`` needs: (sin phi, cos phi, sin theta, cos theta).
+    """
+    wx, wy, wz = omega[b, 0], omega[b, 1], omega[b, 2]
+    if euler:
+        rates[0, 0], rates[0, 1], rates[0, 2], rates[1, 0], rates[1, 1], rates[1, 2], sp, cp, st, ct = euler_kinematics(eta[b, 0], eta[b, 1], wx, wy, wz)
+        return sp, cp, st, ct
+    rates[0, 0], rates[0, 1], rates[0, 2] = wx, wy, wz
+    rates[1, 0] = rates[1, 1] = rates[1, 2] = 0.0
+    return 0.0, 1.0, 0.0, 1.0
+
+
+@njit(inline=True)
+def _body(v0, v1, v2, sp, cp, st, ct):  # noqa: ANN001, ANN202
+    """``R^-1 v``: an Euler-angle acceleration as a body angular acceleration (``v`` itself with R ~ I: ``sp = st = 0``, ``cp = ct = 1``)."""
+    return v0 - st * v2, cp * v1 + sp * ct * v2, -sp * v1 + cp * ct * v2
+
+
 @njit
-def smc_attitude_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c, ks, big_k, phi, inertia):  # noqa: ANN001, ANN201
-    """:class:`SmcAttitude` for a batch (arrays (B, 3)): torque and surface, (B, 3) each."""
-    e, de = _errors(eta, eta_d, omega, eta_d_dot, True)
-    s = c * e + de
+def smc_attitude_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c, ks, big_k, phi, inertia, euler):  # noqa: ANN001, ANN201
+    """:class:`SmcAttitude` for a batch (arrays (B, 3)): torque and surface, (B, 3) each; ``euler``: R(eta) in the law."""
+    nb = eta.shape[0]
+    tau, surface, rates, v = np.empty((nb, 3)), np.empty((nb, 3)), np.empty((2, 3)), np.empty(3)
     ix, iy, iz = inertia[0], inertia[1], inertia[2]
-    gyro = np.empty(omega.shape)  # omega x I omega
-    gyro[:, 0] = (iz - iy) * omega[:, 1] * omega[:, 2]
-    gyro[:, 1] = (ix - iz) * omega[:, 2] * omega[:, 0]
-    gyro[:, 2] = (iy - ix) * omega[:, 0] * omega[:, 1]
-    return inertia * (-c * de + eta_d_ddot - ks * s - big_k * _sat(s / phi)) + gyro, s
+    for b in range(nb):
+        sp, cp, st, ct = _attitude_rates(b, eta, omega, euler, rates)
+        for i in range(3):
+            e = (eta[b, i] - eta_d[b, i] + math.pi) % _TWO_PI - math.pi
+            de = rates[0, i] - eta_d_dot[b, i]
+            s = c[i] * e + de
+            surface[b, i] = s
+            x = s / phi
+            sat = 1.0 if x > 1.0 else (-1.0 if x < -1.0 else x)
+            v[i] = -c[i] * de + (eta_d_ddot[b, i] - rates[1, i]) - ks[i] * s - big_k[i] * sat
+        v0, v1, v2 = _body(v[0], v[1], v[2], sp, cp, st, ct) if euler else (v[0], v[1], v[2])
+        wx, wy, wz = omega[b, 0], omega[b, 1], omega[b, 2]
+        tau[b, 0], tau[b, 1], tau[b, 2] = ix * v0 + (iz - iy) * wy * wz, iy * v1 + (ix - iz) * wz * wx, iz * v2 + (iy - ix) * wx * wy
+    return tau, surface
 
 
 @njit
-def pid_attitude_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, kp, ki, kd, imax, inertia, integral, frozen):  # noqa: ANN001, ANN201
-    """:class:`PidAttitude` for a batch: torque (B, 3) from the integral before this step; ``integral`` updated in place unless ``frozen``."""
-    e, de = _errors(eta, eta_d, omega, eta_d_dot, True)
-    tau = -inertia * (kp * e + ki * integral + kd * de)
-    _integrate(dt, e, integral, frozen, imax)
+def pid_attitude_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, kp, ki, kd, imax, inertia, integral, frozen, euler):  # noqa: ANN001, ANN201
+    """:class:`PidAttitude` for a batch: torque (B, 3) from the integral before this step; ``integral`` updated in place unless ``frozen``.
+
+    ``euler``: the derivative on the Euler-rate error ``R omega - eta_d_dot`` and the output
+    mapped to the body axes by ``R^-1`` (kinematics only: no model terms).
+    """
+    nb = eta.shape[0]
+    tau, err, rates, v = np.empty((nb, 3)), np.empty((nb, 3)), np.empty((2, 3)), np.empty(3)
+    for b in range(nb):
+        sp, cp, st, ct = _attitude_rates(b, eta, omega, euler, rates)
+        for i in range(3):
+            e = (eta[b, i] - eta_d[b, i] + math.pi) % _TWO_PI - math.pi
+            err[b, i] = e
+            v[i] = kp[i] * e + ki[i] * integral[b, i] + kd[i] * (rates[0, i] - eta_d_dot[b, i])
+        v0, v1, v2 = _body(v[0], v[1], v[2], sp, cp, st, ct) if euler else (v[0], v[1], v[2])
+        tau[b, 0], tau[b, 1], tau[b, 2] = -inertia[0] * v0, -inertia[1] * v1, -inertia[2] * v2
+    _integrate(dt, err, integral, frozen, imax)
     return tau
 
 
@@ -209,6 +258,7 @@ class SmcAttitude:
         ParamSpec("ks", (5.0, 5.0, 5.0), 0.0, 1e4, "1/s", "linear reaching gain"),
         ParamSpec("K", (4.0, 4.0, 4.0), 0.0, 1e4, "rad/s^2", "switching gain, above the disturbance bound"),
         ParamSpec("boundary", 0.05, 1e-6, 10.0, "rad/s", "boundary layer width phi"),
+        KINEMATICS,
     )
 
     def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06), batch: int | None = None) -> None:
@@ -217,6 +267,7 @@ class SmcAttitude:
         self.c, self.ks, self.K = (_v3(p[k]) for k in ("c", "ks", "K"))
         self.phi = float(p["boundary"])
         self.inertia = _v3(inertia)
+        self.euler = p["kinematics"] == "euler_rates"
         self.reset()
 
     def reset(self) -> None:
@@ -228,7 +279,7 @@ class SmcAttitude:
 
     def update(self, dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot) -> np.ndarray:  # noqa: ANN001
         """Body torque (N m): :func:`smc_attitude_step`."""
-        tau, s = smc_attitude_step(dt, *_rows(eta, omega, eta_d, eta_d_dot, eta_d_ddot), self.c, self.ks, self.K, self.phi, self.inertia)
+        tau, s = smc_attitude_step(dt, *_rows(eta, omega, eta_d, eta_d_dot, eta_d_ddot), self.c, self.ks, self.K, self.phi, self.inertia, self.euler)
         if self.batch is None:
             tau, s = tau[0], s[0]
         self.sliding_surface = s
@@ -248,6 +299,7 @@ class PidAttitude(_Integrating):
         ParamSpec("ki", (10.0, 10.0, 10.0), 0.0, 1e5, "1/s^3", "integral gain"),
         ParamSpec("kd", (10.0, 10.0, 14.0), 0.0, 1e4, "1/s", "derivative gain (zeta = 1)"),
         ParamSpec("integral_max", 1.0, 0.0, 1e3, "rad s", "clamp on each integral component"),
+        KINEMATICS,
     )
 
     def __init__(self, params: Mapping[str, Any] | None = None, inertia: Sequence[float] = (0.035, 0.035, 0.06), batch: int | None = None) -> None:
@@ -256,14 +308,19 @@ class PidAttitude(_Integrating):
         self.kp, self.ki, self.kd = (_v3(p[k]) for k in ("kp", "ki", "kd"))
         self.integral_max = float(p["integral_max"])
         self.inertia = _v3(inertia)
+        self.euler = p["kinematics"] == "euler_rates"
         self.reset()
 
     def update(self, dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot) -> np.ndarray:  # noqa: ANN001
         """Body torque (N m): :func:`pid_attitude_step`."""
         args = _rows(eta, omega, eta_d, eta_d_dot, eta_d_ddot)
-        tau = pid_attitude_step(dt, *args, self.kp, self.ki, self.kd, self.integral_max, self.inertia, self.integral.reshape(-1, 3), self._frozen)
+        tau = pid_attitude_step(dt, *args, self.kp, self.ki, self.kd, self.integral_max, self.inertia, self.integral.reshape(-1, 3), self._frozen, self.euler)
         return tau[0] if self.batch is None else tau
 
     def debug(self) -> dict[str, np.ndarray]:
         """Internals: integral state."""
         return {"integral": self.integral.copy()}
+
+
+#: the attitude steps inline GA-STSMC's kinematics: an edit there recompiles them
+cache_depends_on((smc_attitude_step, pid_attitude_step), (ga_stsmc,))

@@ -1,15 +1,26 @@
 """GA-STSMC: gain-adaptive super-twisting sliding-mode attitude control (§3.4, eqs. 29-36).
 
-As read in ``docs/controllers.md``, with ``e = eta - eta_d`` (yaw error wrapped) and the
-paper's simplification ``d(eta)/dt = omega`` (R ~ I; the plant does not simplify)::
+As read in ``docs/controllers.md``, with ``e = eta - eta_d`` (yaw error wrapped) and ``R(eta)``
+the Euler-rate matrix of eq. 6 (``d(eta)/dt = R omega``)::
 
+    de  = R omega - eta_d_dot                                        (eq. 30)
     s   = c3 e + de                                                  (eq. 33)
-    tau = I (-c3 de - f - k1 sig(s)^(1/2) - k2 z),  z = int sgn(s) dt  (eq. 35)
-    f   = -I^-1 (omega x I omega) - eta_dd_d                         (eq. 31, R ~ I)
+    f   = Rdot omega - R I^-1 (omega x I omega) - eta_dd_d,  g = R I^-1  (eq. 31)
+    tau = g^-1 (-c3 de - f - k1 sig(s)^(1/2) - z),  z = k2 int sgn(s) dt  (eq. 35)
+        = I R^-1 (eta_dd_d - Rdot omega - c3 de - k1 sig(s)^(1/2) - z) + omega x I omega
     dk1/dt = gamma1 if |s| > delta else 0                            (eq. 36, read; k1_switch "e": |e| as printed)
     dk2/dt = gamma2 |s|,   k2 > k1^2 / 4 kept                        (eq. 36)
 
-Gains are per axis. ``integral_form = "paper"`` multiplies the running integral by the
+``R^-1`` has no singularity; ``R`` and ``Rdot`` divide by ``cos(theta)``, kept at least
+:data:`COS_PITCH_MIN` in magnitude, its sign kept: within 0.6 deg of theta = +-90 deg the
+torque stays finite (large; the mixer bounds it). The tilt limit keeps flight far from there.
+``kinematics = "body_rates"`` is the simplification R ~ I (the body rates stand for the Euler
+rates, ``Rdot omega = 0``, ``R^-1 = I``): a reading to compare, not the law as printed.
+
+Gains are per axis (``adaptive_gains = "per_axis"``, on ``|s_i|``); ``"scalar"`` is the
+proof's form (eqs. 54-56): one ``k1``, ``k2`` adapted on ``||s||`` (the switch on ``||e||``,
+the dead band on the norm of the per-axis noise estimates) and the term
+``k1 ||s||^(1/2) sgn(s)``; the integral stays per axis. ``integral_form = "paper"`` multiplies the running integral by the
 current k2 (as printed); ``"standard"`` integrates ``k2 sgn(s)`` (the usual adaptive
 super-twisting form, which does not rescale the stored disturbance compensation when k2
 changes). Adaptive gains are clamped to ``k1_max``/``k2_max`` and frozen, together with
@@ -58,6 +69,18 @@ import numpy as np
 from hexrotor_control.laws.params import ParamSpec, resolve
 from hexrotor_sim._jit import njit
 
+#: ``|cos(theta)|`` is kept at least this in ``R(eta)`` and its derivative: finite at theta = +-90 deg
+COS_PITCH_MIN = 0.01
+
+#: the laws' attitude kinematics (GA-STSMC and both attitude baselines)
+KINEMATICS = ParamSpec(
+    "kinematics",
+    "euler_rates",
+    description="'euler_rates': R(eta) of eq. 6 and its derivative in the law (eqs. 30-35 as printed); 'body_rates': R ~ I, body rates for Euler rates",
+    choices=("euler_rates", "body_rates"),
+)
+
+
 PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("c3", (5.0, 5.0, 7.0), 0.0, 1e4, "1/s", "sliding surface gain c3 (eq. 33, Table 3)"),
     ParamSpec("k1_init", 2.0, 0.0, 1e4, "rad^(1/2)/s^(3/2)", "initial k1 (Table 3)"),
@@ -83,6 +106,13 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("noise_window", 1.0, 1e-3, 1e3, "s", "time constant of the online estimate sigma_s"),
     ParamSpec("linear_gain", 0.0, 0.0, 1e4, "1/s", "k3 of the linear correction term -k3 s in the torque (Moreno & Osorio 2008; 0 = paper)"),
     ParamSpec("k1_switch", "s", unit="", description="eq. 36's k1 switch: 's' |s| > delta (our reading), 'e' |e| > delta (as printed)", choices=("s", "e")),
+    KINEMATICS,
+    ParamSpec(
+        "adaptive_gains",
+        "per_axis",
+        description="'per_axis': k1, k2 per axis on |s_i|; 'scalar': one k1, k2 on ||s|| (||e||), k1 ||s||^(1/2) sgn(s) (the proof's form, eqs. 54-56)",
+        choices=("per_axis", "scalar"),
+    ),
 )
 
 
@@ -111,45 +141,81 @@ def hold(frozen: bool | np.ndarray, old: np.ndarray, new: np.ndarray) -> np.ndar
     return np.where(np.asarray(frozen)[..., None], old, new)
 
 
+@njit(inline=True)
+def euler_kinematics(phi, theta, p, q, r):  # noqa: ANN001, ANN201
+    """Eq. 6's ``R(eta) omega`` and ``Rdot(eta, eta_dot) omega``, and what ``R^-1`` needs, as scalars.
+
+    Returns ``(phi_dot, theta_dot, psi_dot, rdw0, rdw1, rdw2, sin phi, cos phi, sin theta,
+    cos theta)``, ``cos theta`` kept at least :data:`COS_PITCH_MIN` in magnitude (sign kept).
+    ``R^-1 = [[1, 0, -s_th], [0, c_ph, s_ph c_th], [0, -s_ph, c_ph c_th]]`` has no singularity.
+    """
+    sp, cp, st, ct = math.sin(phi), math.cos(phi), math.sin(theta), math.cos(theta)
+    if abs(ct) < COS_PITCH_MIN:
+        ct = COS_PITCH_MIN if ct >= 0.0 else -COS_PITCH_MIN
+    a = cp * q - sp * r  # theta_dot
+    bb = sp * q + cp * r  # cos(theta) psi_dot
+    tt = st / ct
+    phi_dot = p + tt * bb
+    ct2 = ct * ct
+    return phi_dot, a, bb / ct, tt * a * phi_dot + bb * a / ct2, -bb * phi_dot, a * phi_dot / ct + bb * st * a / ct2, sp, cp, st, ct
+
+
 @njit
 def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1, k2, integral, noise, frozen, gains):  # noqa: ANN001, ANN201
     """Eq. 35 and the gain law for a batch: arrays (B, 3), ``frozen`` (B,); gains, integral and ``noise`` updated in place.
 
     ``gains`` = (gamma1, gamma2, delta, k1_max, k2_max, k2_margin, standard_integral,
-    shtessel, shtessel_rate, epsilon, k1_min, eta, noise_gain, noise_window, linear_gain, switch_on_e).
-    ``noise`` (B, 6): previous ``s`` (NaN before the first step) and the running mean of
-    ``(s_k - s_(k-1))^2``. Returns the torque and the sliding surface, (B, 3) each.
+    shtessel, shtessel_rate, epsilon, k1_min, eta, noise_gain, noise_window, linear_gain,
+    switch_on_e, euler_rates, scalar_gains). ``noise`` (B, 6): previous ``s`` (NaN before the
+    first step) and the running mean of ``(s_k - s_(k-1))^2``. Returns the torque and the
+    sliding surface, (B, 3) each.
     """
     gamma1, gamma2, delta, k1_max, k2_max, margin, standard = gains[0], gains[1], gains[2], gains[3], gains[4], gains[5], gains[6]
     shtessel, rate, epsilon, k1_min, grow_min, noise_gain, window = gains[7], gains[8], gains[9], gains[10], gains[11], gains[12], gains[13]
     alpha = min(1.0, dt / window)
     k3 = gains[14]
     on_e = gains[15] != 0.0  # k1_switch 'e': the paper adaptation switches on |e| (eq. 36 as printed)
+    euler, scalar = gains[16] != 0.0, gains[17] != 0.0
     nb = eta.shape[0]
     tau = np.empty((nb, 3))
     surface = np.empty((nb, 3))
-    gyro = np.empty(3)
+    work = np.empty((5, 3))  # rows: eta_dot (or omega), Rdot omega, e, de, the law's angular acceleration v
     ix, iy, iz = inertia[0], inertia[1], inertia[2]
     for b in range(nb):
         wx, wy, wz = omega[b, 0], omega[b, 1], omega[b, 2]
-        gyro[0], gyro[1], gyro[2] = (iz - iy) * wy * wz, (ix - iz) * wz * wx, (iy - ix) * wx * wy
+        gx, gy, gz = (iz - iy) * wy * wz, (ix - iz) * wz * wx, (iy - ix) * wx * wy
+        sp = cp = st = ct = 0.0
+        if euler:
+            work[0, 0], work[0, 1], work[0, 2], work[1, 0], work[1, 1], work[1, 2], sp, cp, st, ct = euler_kinematics(eta[b, 0], eta[b, 1], wx, wy, wz)
+        else:
+            work[0, 0], work[0, 1], work[0, 2] = wx, wy, wz
+        s2 = e2 = 0.0
         for i in range(3):
             e = (eta[b, i] - eta_d[b, i] + math.pi) % _TWO_PI - math.pi
-            de = omega[b, i] - eta_d_dot[b, i]
+            de = work[0, i] - eta_d_dot[b, i]
             s = c3[i] * e + de
-            surface[b, i] = s
-            sg = 1.0 if s > 0.0 else (-1.0 if s < 0.0 else 0.0)
-            abs_s = abs(s)
-            z = integral[b, i] if standard else k2[b, i] * integral[b, i]
-            tau[b, i] = inertia[i] * (eta_d_ddot[b, i] - c3[i] * de - k1[b, i] * (sg * math.sqrt(abs_s)) - k3 * s - z) + gyro[i]
-            mu = delta
+            surface[b, i], work[2, i], work[3, i] = s, e, de
+            s2 += s * s
+            e2 += e * e
             if noise_gain > 0.0:
                 prev = noise[b, i]
                 if prev == prev:  # not NaN: a previous sample exists
                     d = s - prev
                     noise[b, 3 + i] += alpha * (d * d - noise[b, 3 + i])
                 noise[b, i] = s
-                mu += noise_gain * math.sqrt(0.5 * noise[b, 3 + i])
+        norm_s, norm_e = math.sqrt(s2), math.sqrt(e2)
+        mu_all = delta + noise_gain * math.sqrt(0.5 * (noise[b, 3] + noise[b, 4] + noise[b, 5])) if noise_gain > 0.0 else delta
+        for i in range(3):
+            s, e, de = surface[b, i], work[2, i], work[3, i]
+            sg = 1.0 if s > 0.0 else (-1.0 if s < 0.0 else 0.0)
+            abs_s = norm_s if scalar else abs(s)  # scalar gains: the proof's ||s|| (eqs. 54-56)
+            z = integral[b, i] if standard else k2[b, i] * integral[b, i]
+            acc = eta_d_ddot[b, i] - work[1, i] if euler else eta_d_ddot[b, i]
+            work[4, i] = acc - c3[i] * de - k1[b, i] * (sg * math.sqrt(abs_s)) - k3 * s - z
+            if scalar:
+                mu, abs_e = mu_all, norm_e
+            else:
+                mu, abs_e = (delta + noise_gain * math.sqrt(0.5 * noise[b, 3 + i]) if noise_gain > 0.0 else delta), abs(e)
             if not frozen[b]:
                 integral[b, i] += dt * (k2[b, i] * sg if standard else sg)
                 if shtessel:
@@ -161,10 +227,14 @@ def _ga_stsmc_step(dt, eta, omega, eta_d, eta_d_dot, eta_d_ddot, c3, inertia, k1
                     k1[b, i] = k1n
                     k2[b, i] = min(max(2.0 * epsilon * k1n, margin * k1n * k1n / 4.0), k2_max)
                 else:
-                    k1n = k1[b, i] + gamma1 * dt if (abs(e) if on_e else abs_s) > mu else k1[b, i]
+                    k1n = k1[b, i] + gamma1 * dt if (abs_e if on_e else abs_s) > mu else k1[b, i]
                     k1n = min(k1n, k1_max)
                     k1[b, i] = k1n
                     k2[b, i] = min(max(k2[b, i] + gamma2 * dt * abs_s, margin * k1n * k1n / 4.0), k2_max)
+        v0, v1, v2 = work[4, 0], work[4, 1], work[4, 2]
+        if euler:  # tau = g^-1 (...) = I R^-1 (...) + w x I w
+            v0, v1, v2 = v0 - st * v2, cp * v1 + sp * ct * v2, -sp * v1 + cp * ct * v2
+        tau[b, 0], tau[b, 1], tau[b, 2] = ix * v0 + gx, iy * v1 + gy, iz * v2 + gz
     return tau, surface
 
 
@@ -202,6 +272,8 @@ class GaStsmc:
             *(float(x) for x in (self.gamma1, self.gamma2, self.delta, self.k1_max, self.k2_max, self.k2_margin, self.standard_integral, shtessel)),
             *(float(p[k]) for k in ("shtessel_rate", "shtessel_epsilon", "k1_min", "shtessel_eta", "noise_gain", "noise_window", "linear_gain")),
             float(self.switch_on_e),
+            float(p["kinematics"] == "euler_rates"),
+            float(p["adaptive_gains"] == "scalar"),
         )
         self.reset()
 
@@ -246,7 +318,10 @@ class GaStsmc:
     @property
     def dead_band(self) -> np.ndarray:
         """The dead band ``mu = delta + noise_gain * sigma_s`` per axis (rad/s), as the last update used it."""
-        mu = self.delta + self._gains[12] * np.sqrt(0.5 * self.noise[:, 3:])
+        var = 0.5 * self.noise[:, 3:]
+        if self._gains[17]:  # scalar gains: one dead band on ||s||
+            var = np.repeat(var.sum(axis=1, keepdims=True), 3, axis=1)
+        mu = self.delta + self._gains[12] * np.sqrt(var)
         return mu[0] if self.batch is None else mu
 
     def debug(self) -> dict[str, np.ndarray]:
