@@ -217,3 +217,47 @@ def test_policy_is_what_the_live_graph_does(ros_context, tmp_path):
         if node in ("recorder_node", "foxglove_node"):  # they subscribe to what has a publisher: no one sent a goal
             want = {**want, "subscribe": want["subscribe"] - {"/uav1/command/pose"}}
         assert kinds == want, node
+
+
+def _rules(dds):
+    """A permissions document's grants as sets (sros2 orders topics by group, this module by name: the same grants)."""
+    out = {}
+    for grant in dds.find("permissions"):
+        rules = sorted(
+            (
+                r.tag,
+                tuple(i.text for i in r.iter("id")),
+                tuple(sorted(t.text for t in r.findall("publish/topics/topic"))),
+                tuple(sorted(t.text for t in r.findall("subscribe/topics/topic"))),
+            )
+            for r in grant
+            if r.tag.endswith("_rule")
+        )
+        out[grant.get("name")] = (grant.findtext("subject_name"), grant.findtext("validity/not_before"), rules, grant.findtext("default"))
+    return out
+
+
+@pytest.mark.parametrize("ns", ["uav1", ""])
+def test_sros2_reads_the_policy_and_writes_the_same_permissions(ns, tmp_path):
+    # on a ROS machine: sros2's own schema check and transform, against this module's
+    sros2_policy = pytest.importorskip("sros2.policy")
+    from lxml import etree
+
+    path = tmp_path / "policy.xml"
+    path.write_text(policy_xml(GraphSpec(namespace=ns, record=str(tmp_path), foxglove=0)))
+    tree = sros2_policy.load_policy(path)  # raises unless valid against sros2's policy.xsd
+    xsl = etree.XSLT(etree.parse(str(sros2_policy.get_transport_template("dds", "permissions.xsl"))))
+    xsd = etree.XMLSchema(etree.parse(str(sros2_policy.get_transport_schema("dds", "permissions.xsd"))))
+    ours = read_policy(path)
+    dates = ("2026-01-01T00:00:00", "2036-01-01T00:00:00")
+    for enclave in tree.getroot().find("enclaves"):
+        policy = etree.Element("policy")
+        etree.SubElement(policy, "enclaves").append(enclave.__copy__())
+        params = {"not_valid_before": etree.XSLT.strparam(dates[0]), "not_valid_after": etree.XSLT.strparam(dates[1])}
+        theirs = xsl(policy, allow_ros_discovery_topic=etree.XSLT.strparam("1"), **params)
+        for domain in theirs.findall("permissions/grant/*/domains/id"):
+            domain.text = "7"
+        xsd.assertValid(theirs)
+        mine = ET.fromstring(permissions_xml(ours, enclave.get("path"), 7, dates))
+        xsd.assertValid(etree.fromstring(ET.tostring(mine)))
+        assert _rules(mine) == _rules(ET.fromstring(etree.tostring(theirs))), enclave.get("path")
