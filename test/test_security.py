@@ -178,12 +178,12 @@ def test_pypi_fast_dds_refuses_a_secure_participant(keystore, domain_id):
     # participant in Enforce mode with a valid enclave is refused at creation; once it is not,
     # the graph can fly in secure mode here and this test should become that flight
     ks, _ = keystore
-    code = "import rclpy; rclpy.init(args=['x', '--ros-args', '--enclave', '/hexrotor/sim_node']); rclpy.create_node('sim_node'); print('created')"
+    cmd = [sys.executable, "-m", "hexrotor_control.graph.nodes.sim_node", "--ros-args", "--enclave", "/hexrotor/sim_node", "-p", "scenario:=attitude"]
     env = dict(os.environ, ROS_SECURITY_ENABLE="true", ROS_SECURITY_STRATEGY="Enforce", ROS_SECURITY_KEYSTORE=str(ks), ROS_DOMAIN_ID=str(domain_id))
-    done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
+    done = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=120)
     assert "Found security directory" in done.stderr  # rcl found the enclave: the keystore is accepted up to the middleware
-    assert "doesn't have the security libraries" in done.stderr, done.stdout + done.stderr
-    assert "created" not in done.stdout
+    assert "[ERROR] cannot start: error creating node: This Fast DDS version doesn't have the security libraries" in done.stderr, done.stderr
+    assert done.returncode == 2 and "Traceback" not in done.stderr
 
 
 @pytest.mark.slow

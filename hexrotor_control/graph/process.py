@@ -115,12 +115,16 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
         code = 2
     except (KeyboardInterrupt, ExternalShutdownException):
         code = 0
-    except Exception:
-        if rclpy.ok():
+    except Exception as exc:
+        if str(exc).startswith("error creating node"):  # the middleware refused the participant (secure mode without its plugins)
+            print(f"[ERROR] cannot start: {exc}", file=sys.stderr)
+            code = 2
+        elif rclpy.ok():
             raise
-        # SIGINT/SIGTERM during start-up: rclpy's handler shut the context down under the
-        # constructor (its next create_timer or create_publisher fails); that is a stop, not a crash
-        code = 0
+        else:
+            # SIGINT/SIGTERM during start-up: rclpy's handler shut the context down under the
+            # constructor (its next create_timer or create_publisher fails); that is a stop, not a crash
+            code = 0
     finally:
         if node is not None:
             if hasattr(node, "write_stats"):
