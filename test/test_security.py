@@ -1,6 +1,5 @@
 """Secure mode: the SROS2 policy made from the graph spec, the keystore, the enclaves, and what the PyPI Fast DDS does with them."""
 
-import os
 import shutil
 import subprocess
 import sys
@@ -173,17 +172,32 @@ def test_keystore_has_sros2s_layout_and_verifies(keystore):
         assert subject.strip().replace(" ", "") == f"subject=CN={name}"
 
 
-def test_pypi_fast_dds_refuses_a_secure_participant(keystore, domain_id):
-    # the PyPI Fast DDS is built without its security plugins (docs/ros.md, secure mode): a
-    # participant in Enforce mode with a valid enclave is refused at creation; once it is not,
-    # the graph can fly in secure mode here and this test should become that flight
-    ks, _ = keystore
-    cmd = [sys.executable, "-m", "hexrotor_control.graph.nodes.sim_node", "--ros-args", "--enclave", "/hexrotor/sim_node", "-p", "scenario:=attitude"]
-    env = dict(os.environ, ROS_SECURITY_ENABLE="true", ROS_SECURITY_STRATEGY="Enforce", ROS_SECURITY_KEYSTORE=str(ks), ROS_DOMAIN_ID=str(domain_id))
-    done = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=120)
+def test_secure_mode_as_far_as_this_machine_allows(processes, tmp_path):
+    # with the PyPI wheels (built without DDS Security: docs/ros.md, secure mode) a participant in
+    # Enforce mode with a valid enclave is refused at creation, and a node process says so; where
+    # the middleware has its plugins (a ROS machine), the graph flies in Enforce mode instead
+    if shutil.which("openssl") is None:
+        pytest.skip("no openssl command")
+    from hexrotor_control.tools.bringup.keystore import generate_artifacts
+
+    policy = tmp_path / "policy.xml"
+    policy.write_text(policy_xml(GraphSpec(scenario="attitude")))
+    generate_artifacts(tmp_path / "keystore", policy, processes.domain_id)
+    env = processes.env(ROS_SECURITY_ENABLE="true", ROS_SECURITY_STRATEGY="Enforce", ROS_SECURITY_KEYSTORE=str(tmp_path / "keystore"))
+    probe = "import rclpy; rclpy.init(args=['x', '--ros-args', '--enclave', '/hexrotor/sim_node']); rclpy.create_node('sim_node'); print('created')"
+    done = processes.run([sys.executable, "-c", probe], env=env)
     assert "Found security directory" in done.stderr  # rcl found the enclave: the keystore is accepted up to the middleware
-    assert "[ERROR] cannot start: error creating node: This Fast DDS version doesn't have the security libraries" in done.stderr, done.stderr
-    assert done.returncode == 2 and "Traceback" not in done.stderr
+    if "doesn't have the security libraries" in done.stderr:
+        assert "created" not in done.stdout
+        cmd = [sys.executable, "-m", "hexrotor_control.graph.nodes.sim_node", "--ros-args", "--enclave", "/hexrotor/sim_node", "-p", "scenario:=attitude"]
+        node = processes.run(cmd, timeout=120, env=env)
+        assert "[ERROR] cannot start: error creating node: This Fast DDS version doesn't have the security libraries" in node.stderr, node.stderr
+        assert node.returncode == 2 and "Traceback" not in node.stderr
+        return
+    assert "created" in done.stdout, done.stderr
+    args = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--multi-process", "--scenario", "attitude", "--domain-id", str(processes.domain_id)]
+    flight = processes.run(args, timeout=600, env=env)
+    assert flight.returncode == 0 and "| ok |" in flight.stdout, flight.stdout + flight.stderr
 
 
 @pytest.mark.slow
