@@ -17,7 +17,7 @@ setup(
     packages=find_packages(exclude=["test", "test.*"]),
     package_data={
         "hexrotor_control": ["config/*.yaml", "config/tuned/*.yaml"],
-        "hexrotor_sim.scenarios": ["*.yaml", "robustness/*.yaml", "train/*.yaml", "validate/*.yaml"],
+        "hexrotor_sim.scenarios": ["*.yaml", "robustness/*.yaml", "train/*.yaml", "validate/*.yaml", "stress/*.yaml"],
         "hexrotor_sim": ["campaigns/*.yaml"],
     },
     data_files=[
@@ -30,6 +30,7 @@ setup(
         ("share/" + package_name + "/scenarios/robustness", glob("hexrotor_sim/scenarios/robustness/*.yaml")),
         ("share/" + package_name + "/scenarios/train", glob("hexrotor_sim/scenarios/train/*.yaml")),
         ("share/" + package_name + "/scenarios/validate", glob("hexrotor_sim/scenarios/validate/*.yaml")),
+        ("share/" + package_name + "/scenarios/stress", glob("hexrotor_sim/scenarios/stress/*.yaml")),
     ],
     install_requires=["setuptools", "numpy", "scipy", "numba", "tqdm", "PyYAML", "sympy", "pydantic"],
     extras_require={"dask": ["dask[distributed]"], "ray": ["ray"], "foxglove": ["foxglove-sdk"], "tune": ["optuna>=4.0"]},

@@ -58,25 +58,44 @@ def _chol2(m: np.ndarray) -> np.ndarray:
     return np.array([[l00, 0.0], [l10, math.sqrt(max(m[1, 1] - l10 * l10, 0.0))]])
 
 
-def _discretise(sigma: float, length: float, airspeed: float, h: float, second_order: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """(transition, Cholesky of the covariance one step adds, output row, Cholesky of the stationary covariance) of one shaping filter at step ``h``."""
-    from scipy.linalg import expm, solve_continuous_lyapunov
+def _moments(c: float, h: float) -> tuple[float, float, float]:
+    """``I_n = integral_0^h s^n exp(-c s) ds`` for n = 0, 1, 2 (``h = inf``: the stationary ones); a series where ``c h`` is small."""
+    if math.isinf(h):
+        return 1.0 / c, 1.0 / c**2, 2.0 / c**3
+    x = c * h
+    if x < 0.1:  # the closed forms cancel: sum (-c)^k h^(k+n+1) / (k! (k+n+1))
+        terms = [(-x) ** k / math.factorial(k) for k in range(14)]
+        return tuple(h ** (n + 1) * sum(t / (k + n + 1) for k, t in enumerate(terms)) for n in range(3))
+    e = math.exp(-x)
+    return (1.0 - e) / c, (1.0 - e * (1.0 + x)) / c**2, (2.0 - e * (2.0 + 2.0 * x + x * x)) / c**3
 
+
+def _discretise(sigma: float, length: float, airspeed: float, h: float, second_order: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """(transition, Cholesky of the covariance one step adds, output row, Cholesky of the stationary covariance) of one shaping filter at step ``h``.
+
+    In closed form: the filters' poles are real (``-1/tau``, double for ``v`` and ``w``), so
+    ``exp(A s) B`` is ``exp(-s/tau)`` times a polynomial in ``s`` and the covariances are
+    integrals of ``s^n exp(-2 s / tau)``.
+    """
     tau = length / airspeed
-    if second_order:  # (1 + sqrt(3) tau s) / (1 + tau s)^2, controllable canonical form
-        a = np.array([[0.0, 1.0], [-1.0 / tau**2, -2.0 / tau]])
+    c2 = 2.0 / tau
+    if second_order:  # (1 + sqrt(3) tau s) / (1 + tau s)^2, controllable canonical form, B = [0, 1]
+        e = math.exp(-h / tau)
+        ad = e * np.array([[1.0 + h / tau, h], [-h / tau**2, 1.0 - h / tau]])
         c = np.array([1.0 / tau**2, math.sqrt(3.0) / tau])
-        bb = np.diag([0.0, 1.0])
+
+        def cov(i0: float, i1: float, i2: float) -> np.ndarray:  # exp(A s) B = exp(-s/tau) [s, 1 - s/tau]
+            off = i1 - i2 / tau
+            return np.array([[i2, off], [off, i0 - 2.0 * i1 / tau + i2 / tau**2]])
+
+        p, q = cov(*_moments(c2, math.inf)), cov(*_moments(c2, h))
     else:  # 1 / (1 + tau s); the second state is idle
-        a = np.array([[-1.0 / tau, 0.0], [0.0, -1.0]])
+        ad = np.array([[math.exp(-h / tau), 0.0], [0.0, 0.0]])
         c = np.array([1.0 / tau, 0.0])
-        bb = np.diag([1.0, 0.0])
-    p = solve_continuous_lyapunov(a, -bb)
+        p = np.array([[tau / 2.0, 0.0], [0.0, 0.0]])
+        q = np.array([[-tau / 2.0 * math.expm1(-2.0 * h / tau), 0.0], [0.0, 0.0]])
     scale = sigma / math.sqrt(float(c @ p @ c))  # the output's variance is sigma^2
-    f = expm(np.block([[-a, bb], [np.zeros((2, 2)), a.T]]) * h)  # Van Loan: the added covariance without cancellation
-    ad = f[2:, 2:].T
-    q = ad @ f[:2, 2:]
-    return ad, _chol2(0.5 * (q + q.T)), c * scale, _chol2(p)
+    return ad, _chol2(q), c * scale, _chol2(p)
 
 
 @njit
