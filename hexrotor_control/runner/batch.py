@@ -26,6 +26,7 @@ from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, 
 from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
 from hexrotor_control.laws.types import AttitudeSetpoint, PositionReference
 from hexrotor_control.runner.compiled import fly, supported
+from hexrotor_control.runner.odometry_delay import DelayLine, delay_ticks
 from hexrotor_control.runner.recorder import Recorder
 from hexrotor_control.runner.run import RunResult, score_series, score_series_batch
 from hexrotor_sim.plant.batch_vehicle import BatchVehicle
@@ -83,9 +84,7 @@ def simulate_batch(
     scenarios = list(scenarios)
     if not scenarios:
         return []
-    for sc in scenarios:
-        if sc.message_faults:
-            raise ScenarioError(f"scenario {sc.name!r} has message_faults: they act on the node graph's topics, which this runner does not have")
+    late = [delay_ticks(sc, 1.0 / config.attitude_rate) for sc in scenarios]  # refuses message faults this runner does not fly
     _same_reference(scenarios)
     if compiled is None:
         compiled = supported(scenarios, config) is None
@@ -105,6 +104,7 @@ def simulate_batch(
     status = ["ok"] * n
     alive = np.ones(n, dtype=bool)
     ref = None
+    delayed = DelayLine(late) if any(late) else None
     efficiency: list[list[float] | None] = [None] * n
     # the instants a sample's mixer may learn of a fault: t = 0 (the single runner asks from the first tick) and each detection
     told = [sc for sc in scenarios if sc.allocation.reallocate and sc.faults]
@@ -120,7 +120,7 @@ def simulate_batch(
             if not alive.any():
                 break
             t = veh.t
-            p, v, q, w = veh.measure()
+            p, v, q, w = veh.measure() if delayed is None else delayed(*veh.measure())
             eta = quat_to_euler_batch(q)
             bad = np.zeros(n, dtype=bool)
             if k % every == 0:

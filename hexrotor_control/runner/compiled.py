@@ -43,6 +43,7 @@ from hexrotor_control.runner.loop_kernel import (
     ROTOR_COMMAND,
     fly_block,
 )
+from hexrotor_control.runner.odometry_delay import delay_ticks
 from hexrotor_control.runner.recorder import Recorder
 from hexrotor_sim.plant.batch_vehicle import BatchVehicle
 from hexrotor_sim.plant.disturbances import fill_many
@@ -112,7 +113,7 @@ def fly(
         while k0 < f.ticks:
             f.tell_mixer(k0)
             k1 = min(f.ticks, k0 + span, *(f.eff_ticks[:1] or [f.ticks]))
-            going = fly_block(k0, k1, *f.head, *f.block_inputs(k0, k1, noise, shared), *f.position, *f.attitude, *f.mixing(), *f.recording)
+            going = fly_block(k0, k1, *f.head, *f.block_inputs(k0, k1, noise, shared), *f.position, *f.attitude, *f.mixing(), *f.recording, *f.late)
             k0 = k1
             if not going:
                 break
@@ -176,6 +177,8 @@ class _Flight:
         big, live = self.rec.big, set(self.rec.live)
         fields = ("state", "ref", "force", "setpoint", "filtered", "torque", "rotor_cmd", "saturated", "att_surface", "pos_surface", "d_hat")
         flags = np.array([k in live for k in ("ref", "att_surface", "pos_surface", "d_hat", "gains")])
+        late = np.array([delay_ticks(sc, veh.period) for sc in scenarios], dtype=np.int64)
+        self.late = (np.zeros((n, int(late.max()) + 1, 13)), late)  # the odometry's delay line (depth 1: none)
         self.recording = (*(big[k] for k in fields), big.get("gains", np.zeros((1, 1, 6))), flags, self.alive, self.end_tick, self.end_code, self.fail_vec)
 
     def tell_mixer(self, k: int) -> None:

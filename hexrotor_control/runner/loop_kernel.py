@@ -95,13 +95,15 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
     mix_eff, mix_pinv,
     rec_state, rec_ref, rec_force, rec_sp, rec_filt, rec_torque, rec_cmd, rec_sat, rec_asurf, rec_psurf, rec_dhat, rec_gains, rec_flags,
     alive, end_tick, end_code, fail_vec,
+    late_buf, late_ticks,
 ):  # fmt: skip
     """Fly ticks ``k0 .. k1 - 1`` of a batch (arrays with a leading batch axis B, updated in place); False once no row is alive.
 
     Per tick ``k`` (time ``k / attitude_rate``), as :func:`~hexrotor_control.runner.run.simulate`
     and :func:`~hexrotor_control.runner.batch.simulate_batch` do it:
 
-    1. odometry: the true ``state`` plus ``noise_std`` (B, 4) times ``noise_z[:, k - k0]`` (12 per row);
+    1. odometry: the true ``state`` plus ``noise_std`` (B, 4) times ``noise_z[:, k - k0]`` (12 per row),
+       ``late_ticks[b]`` ticks late when ``late_buf`` (B, S, 13) keeps more than one tick (a ring of the last S samples);
     2. on a position tick, the reference ``refs[k // every - ref_base]`` (p, v, a, yaw, yaw rate;
        an attitude-only scenario: roll, pitch, yaw, thrust) into ``cur_ref``, then the position
        loop's period (:func:`~hexrotor_control.laws.position_kernel.position_tick` with its
@@ -141,6 +143,15 @@ def fly_block(  # noqa: ANN201, PLR0913, PLR0915
             for i in range(13):
                 meas[b, i] = state[b, i]
         add_noise(meas, noise_std, noise_z, k - k0)
+        depth = late_buf.shape[1]
+        if depth > 1:  # a late odometry: the sample of tick k - late_ticks[b] (before the first: the first)
+            for b in range(nb):
+                for j in range(depth if k == 0 else 1):
+                    for i in range(13):
+                        late_buf[b, (k + j) % depth, i] = meas[b, i]
+                src = max(k - late_ticks[b], 0) % depth
+                for i in range(13):
+                    meas[b, i] = late_buf[b, src, i]
         for b in range(nb):
             eta[b, 0], eta[b, 1], eta[b, 2] = quat_to_euler(meas[b, 6], meas[b, 7], meas[b, 8], meas[b, 9])
         # 2. position loop

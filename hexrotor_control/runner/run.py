@@ -32,12 +32,13 @@ from hexrotor_control.laws.loops import AttitudeLoop, LoopConfig, PositionLoop, 
 from hexrotor_control.laws.trajectory import ScenarioReference, attitude_setpoint
 from hexrotor_control.laws.types import AttitudeSetpoint
 from hexrotor_control.runner.compiled import fly, supported
+from hexrotor_control.runner.odometry_delay import DelayLine, delay_ticks
 from hexrotor_control.runner.recorder import Recorder, _errors  # noqa: F401 (_errors: the recorder's compiled pass, tested from here)
 from hexrotor_sim import metrics as mt
 from hexrotor_sim.plant.health import DIVERGENCE_ERROR
 from hexrotor_sim.plant.rotation import euler_to_quat, quat_to_euler
 from hexrotor_sim.plant.vehicle import SimulatedVehicle, nominal_airframe
-from hexrotor_sim.scenarios.schema import Scenario, ScenarioError
+from hexrotor_sim.scenarios.schema import Scenario
 
 
 @dataclass
@@ -135,11 +136,7 @@ def simulate(
     -------
     RunResult
     """
-    if sc.message_faults:
-        raise ScenarioError(
-            f"scenario {sc.name!r} has message_faults: they act on the node graph's topics, which this runner does not have;"
-            f" fly it with hexrotor-bringup --scenario {sc.name}"
-        )
+    late = delay_ticks(sc, 1.0 / config.attitude_rate)  # refuses message faults this runner does not fly
     if compiled is None:
         compiled = supported([sc], config) is None
     if compiled:
@@ -160,9 +157,10 @@ def simulate(
     status = "ok"
     ref = None
     efficiency = None
+    delayed = DelayLine([late]) if late else None
     for k in range(veh.ticks):
         t = veh.t
-        p, v, q, w = veh.measure()
+        p, v, q, w = veh.measure() if delayed is None else delayed(*veh.measure())
         eta = np.array(quat_to_euler(*q))
         try:
             if k % every == 0:

@@ -84,6 +84,13 @@ AXES: dict[str, Axis] = {
             lambda x: [{"faults": [{"rotor": 1, "time": 4.0, "efficiency": round(1.0 - float(x), 6)}]}],
             {"faults.0.rotor": {"choice": [1, 2, 3, 4, 5, 6]}, "faults.0.time": {"uniform": [3.0, 6.0]}},
         ),
+        Axis(
+            "delay",
+            "odometry delay at both controllers (ticks of 4 ms)",
+            "ms",
+            (0.0, 8.0, 16.0, 24.0, 32.0, 40.0, 52.0, 68.0),
+            lambda x: [{"message_faults": [{"topic": "odometry", "delay": x / 1000.0}] if x > 0 else []}],
+        ),
         Axis("noise", "odometry noise, multiples of 1 cm, 2 cm/s, 0.2 deg, 0.01 rad/s", "x", (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0), _noise),
         Axis(
             "dryden",
