@@ -190,3 +190,13 @@ def test_the_pitch_recheck_names_the_spans_that_give_the_printed_lower_end():
     assert rules.close(lo, -1.03) == "reproduced"
     assert "* 30 deg step, truthful plant: no span 0-T gives it" in text
     assert "section model" not in text  # not flown here
+
+
+def test_the_attitude_law_readings_change_the_pairs_they_belong_to():
+    names = {j.name: j for j in reproduce.jobs()}
+    r_identity = names["reading__attitude__r_identity__smc_smc"].parameters["attitude_node"]
+    assert r_identity == {"ga_stsmc.kinematics": "body_rates", "smc.kinematics": "body_rates", "pid.kinematics": "body_rates"}
+    both = names["reading__attitude_rotational_only_6deg__r_identity+scalar_gains__ta_smrc_ga_stsmc"]
+    assert both.scenario == "attitude_rotational_only_6deg" and both.parameters["attitude_node"]["ga_stsmc.adaptive_gains"] == "scalar"
+    # scalar gains are GA-STSMC's: the baselines read their runs without them
+    assert readings.job_name("attitude", readings.RUN_READINGS["attitude"], False, "pid_pid") == "reading__attitude_6deg__r_identity__pid_pid"

@@ -4,8 +4,9 @@ A *reading* is one way to read a passage the text leaves open (``docs/controller
 ``docs/scenarios.md``, ``docs/metrics.md``). Three kinds:
 
 * a *run* reading changes what is flown: a law parameter (eq. 20's ``d_hat_dot = k sgn(S)``:
-  ``ta_smrc.adaptation: sign``) or a scenario variant (the step of §4.1 as 6 deg per axis:
-  ``attitude_6deg``; eq. 2's ``d_v / m``: ``disturbance.divide_by_mass``);
+  ``ta_smrc.adaptation: sign``; R ~ I in the attitude laws: ``kinematics: body_rates``; scalar
+  adaptive gains on ``||s||``: ``ga_stsmc.adaptive_gains: scalar``) or a scenario variant (the
+  step of §4.1 as 6 deg per axis: ``attitude_6deg``; eq. 2's ``d_v / m``: ``disturbance.divide_by_mass``);
 * the *model* reading flies the paper's section model instead of the truthful plant
   (``position_point_mass`` with the attitude calculation's limits off, ``attitude_rotational_only``);
 * a *statistic* reading scores the same bags another way (§4.2's "maximum" as max ``|e|`` after
@@ -49,7 +50,11 @@ RUN_READINGS: dict[str, tuple[RunReading, ...]] = {
         RunReading("sign", "eq. 20 as d_hat_dot = k sgn(S)", {"position_node": {"ta_smrc.adaptation": "sign"}}, PROP),
         RunReading("dv_force", "eq. 2's d_v / m (d_v a force)", scenario=True),
     ),
-    "attitude": (RunReading("step_6deg", "the §4.1 step as 6 deg per axis", scenario=True),),
+    "attitude": (
+        RunReading("step_6deg", "the §4.1 step as 6 deg per axis", scenario=True),
+        RunReading("r_identity", "R ~ I in the attitude laws", {"attitude_node": {f"{law}.kinematics": "body_rates" for law in ("ga_stsmc", "smc", "pid")}}),
+        RunReading("scalar_gains", "scalar adaptive gains on ||s||", {"attitude_node": {"ga_stsmc.adaptive_gains": "scalar"}}, PROP),
+    ),
 }
 #: the model reading: the section model's parameters (the scenario is in :data:`SCENARIOS`)
 SECTION_MODEL = "section model"
@@ -318,8 +323,9 @@ def pitch_range_recheck(series: PitchSeries, status: Mapping[str, str] | None = 
     lines = []
     for readings in subsets("attitude"):
         step = "6 deg" if any(r.key == "step_6deg" for r in readings) else "30 deg"
+        laws = "".join(f", {r.name}" for r in readings if not r.scenario)
         for section_model in (False, True):
-            where = f"{step} step, {SECTION_MODEL if section_model else 'truthful plant'}"
+            where = f"{step} step{laws}, {SECTION_MODEL if section_model else 'truthful plant'}"
             names = [job_name("attitude", readings, section_model, pair) for pair in (PROP, SMC)]
             runs = [None if status.get(n, "ok") != "ok" else series(n) for n in names]
             if runs[0] is None:
