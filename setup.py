@@ -51,6 +51,7 @@ setup(
             "foxglove_node = hexrotor_control.graph.nodes.foxglove_node:main",
             # tools
             "hexrotor-bringup = hexrotor_control.tools.cli.bringup:main",
+            "hexrotor-attack = hexrotor_control.tools.cli.attack:main",
             "hexrotor-run = hexrotor_control.tools.cli.run:main",
             "hexrotor-compare = hexrotor_control.tools.cli.compare:main",
             "hexrotor-analyze = hexrotor_control.tools.cli.analyze:main",

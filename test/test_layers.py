@@ -34,6 +34,7 @@ LAYERS = (
     ("hexrotor_control.tools.tuning", "tools.tuning"),
     ("hexrotor_control.tools.margins", "tools.margins"),
     ("hexrotor_control.tools.analysis", "tools.analysis"),
+    ("hexrotor_control.tools.attack", "tools.attack"),
     ("hexrotor_control.tools", "tools"),
 )
 #: The two top-level packages' own ``__init__`` (a docstring each).
@@ -58,7 +59,8 @@ ALLOWED = {
     "tools.bringup": _BELOW_TOOLS | {"tools", "tools.analysis"},  # the figure workers draw analysis's figures
     "tools.bench": _BELOW_TOOLS | {"tools", "tools.bringup"},
     "tools.reproduce": _BELOW_TOOLS | {"tools", "tools.bringup", "tools.analysis"},
-    "tools.cli": _BELOW_TOOLS | {"tools", "tools.analysis", "tools.tuning", "tools.margins", "tools.bringup", "tools.bench", "tools.reproduce"},
+    "tools.attack": _BELOW_TOOLS | {"tools"},
+    "tools.cli": _BELOW_TOOLS | {"tools", "tools.analysis", "tools.tuning", "tools.margins", "tools.bringup", "tools.bench", "tools.reproduce", "tools.attack"},
 }
 #: The front ends: a console script's module is never imported, not even by another front end.
 CLI = "hexrotor_control.tools.cli"

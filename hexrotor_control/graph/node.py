@@ -19,6 +19,7 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile
 
 from hexrotor_control.graph import cdr
+from hexrotor_control.graph.admission import Gate, GuardedSubscription
 from hexrotor_control.graph.checks import odometry_values_problem, stamp_problem
 from hexrotor_control.graph.lockstep import TickCache
 from hexrotor_control.graph.messages import NS_PER_S, to_msg_time
@@ -30,6 +31,8 @@ from hexrotor_control.laws.failsafe import INPUT_PARAMS, NOMINAL
 
 #: a node logs a dropped message at most once in this period (:meth:`GraphNode.accept`)
 DROP_LOG_PERIOD_NS = 2 * NS_PER_S
+#: wall time between two looks at the guarded topics' publishers in the graph (:meth:`GraphNode.guarded_subscription`)
+ADMISSION_REFRESH_S = 0.2
 
 
 # ------------------------------------------------------------------ counting
@@ -87,8 +90,45 @@ class GraphNode(Node):
         self._warned_ns: int | None = None  # when accept() last logged a dropped message (time.monotonic_ns)
         self.diag_pub: _CountedPublisher | None = None
         self._diag_last: tuple[int, str] | None = None
+        desc = ParameterDescriptor(
+            description="comma-separated nodes admitted on every guarded input besides the graph's own (a teleop node), relative to this namespace",
+            type=ParameterType.PARAMETER_STRING,
+        )
+        extra = self.declare_parameter("extra_publishers", "", desc).value
+        desc = ParameterDescriptor(
+            description="guarded inputs admit only the graph's publishers and extra_publishers (false: any; hexrotor-bench measures the cost)",
+            type=ParameterType.PARAMETER_BOOL,
+        )
+        self.admission = self.declare_parameter("admission", True, desc).value
+        self.gate = Gate(self, (n.strip() for n in extra.split(",")))
+        self._guarded: list[GuardedSubscription] = []
 
     # ------------------------------------------------------------- inputs
+    def guarded_subscription(self, msg_type, topic: str, callback, qos: QoSProfile, publishers: tuple[str, ...], raw: bool = False):  # noqa: ANN001, ANN201
+        """A subscription admitting only the publishers of ``publishers`` (node names in this namespace) and ``extra_publishers``.
+
+        A sample from any other publisher is refused by its GID before it is read
+        (:mod:`hexrotor_control.graph.admission`), counted per publisher and reported on
+        ``/diagnostics``; the graph is looked at every :data:`ADMISSION_REFRESH_S` of wall
+        time, so an intruder is warned about (once) as soon as it is discovered.
+        """
+        if not self.admission:
+            return self.create_subscription(msg_type, topic, callback, qos, raw=raw)
+        self.gate.guard(topic, publishers)
+        sub = GuardedSubscription(self, msg_type, topic, qos, callback, self.gate, raw)
+        if not self._guarded:
+            self.create_timer(ADMISSION_REFRESH_S, self.gate.refresh, clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._guarded.append(sub)
+        return sub
+
+    def destroy_node(self) -> None:
+        """The guarded subscriptions go first (they are rcl subscriptions of this node)."""
+        for sub in self._guarded:
+            self.remove_waitable(sub)
+            sub.destroy()
+        self._guarded = []
+        super().destroy_node()
+
     def declare_inputs(self, q: QoSProfile, limits: dict[str, Any] | None = None) -> None:
         """The ``inputs.*`` limits (declared here unless given) and the diagnostics publisher."""
         self.limits = limits if limits is not None else declare(self, INPUT_PARAMS, "inputs.")
@@ -169,6 +209,7 @@ class GraphNode(Node):
         kv = {"mode": mode, **self.diagnostic_values(ns)}
         kv.update({f"received {t}": n for t, n in sorted(self.received.items())})
         kv.update({f"dropped {t}: {k}": n for t, per in sorted(self.dropped.items()) for k, n in sorted(per.items())})
+        kv.update(self.gate.diagnostic_values())
         st.values = [KeyValue(key=k, value=str(v)) for k, v in kv.items()]
         arr = DiagnosticArray(status=[st])
         arr.header.stamp = to_msg_time(ns)
@@ -244,6 +285,8 @@ class GraphNode(Node):
             out["timing"] = timing
         if self.dropped:
             out["dropped"] = {t: dict(per) for t, per in self.dropped.items()}
+        if self.gate.refused:
+            out["refused"] = {t: dict(per) for t, per in self.gate.refused.items()}
         return out
 
     def write_stats(self, stats: dict | None = None) -> None:
@@ -314,7 +357,7 @@ class ControllerNode(GraphNode):
 
     def subscribe_odometry(self, q: QoSProfile) -> None:
         """``odometry`` taken as bytes and read by :func:`hexrotor_control.graph.cdr.read_odometry_values` (every sample, a fraction of rclpy's cost)."""
-        self.create_subscription(Odometry, "odometry", self._on_odometry_data, q, raw=True)
+        self.guarded_subscription(Odometry, "odometry", self._on_odometry_data, q, ("sim_node",), raw=True)
 
     def _on_odometry_data(self, data: bytes) -> None:
         sample = self.decoded("odometry", cdr.read_odometry_values, data)

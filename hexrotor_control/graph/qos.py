@@ -30,6 +30,25 @@ DIAGNOSTICS_TOPIC = "/diagnostics"
 DIAGNOSTICS_PERIOD_NS = 1_000_000_000  # every second of graph time, and on every mode change
 
 
+#: the graph's nodes (names in a vehicle's namespace)
+GRAPH_NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
+
+
+def publishers_of(topic: str) -> tuple[str, ...]:
+    """The graph's nodes that publish ``topic`` (a vehicle's topic, as the nodes name it): whom a reader of it admits."""
+    if topic in ("odometry", "/clock"):
+        return ("sim_node",)
+    if topic in ("command/trajectory", "reference_path"):
+        return ("trajectory_node",)
+    if topic in ("command/attitude", "command/thrust"):
+        return ("position_node", "trajectory_node")  # (the trajectory node's in an attitude-only scenario)
+    if topic == "command/motor_speed" or topic.startswith("debug/attitude/"):
+        return ("attitude_node",)
+    if topic.startswith("debug/position/"):
+        return ("position_node",)
+    return ()
+
+
 def status_name(fully_qualified: str) -> str:
     """A node's status name on :data:`DIAGNOSTICS_TOPIC`: its namespace and name, ``uav1/position_node`` (every vehicle shares the topic)."""
     return fully_qualified.lstrip("/")

@@ -100,8 +100,9 @@ class AttitudeNode(ControllerNode):
         self.law_debug = tuple(k for k in ("sliding_surface", "k1", "k2") if k in self.loop.law.debug())
         self.declare_inputs(q, groups["inputs"])
         self.subscribe_odometry(q)
-        self.create_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q)
-        self.create_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q)
+        setpoints = ("position_node", "trajectory_node")  # (the trajectory node's in an attitude-only scenario)
+        self.guarded_subscription(QuaternionStamped, "command/attitude", self._on_attitude, q, setpoints)
+        self.guarded_subscription(Vector3Stamped, "command/thrust", self._on_thrust, q, setpoints)
         self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
         self.start_ticks(cfg.attitude_rate)
         law = cfg.attitude["controller"]

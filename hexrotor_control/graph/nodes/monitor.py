@@ -22,9 +22,10 @@ from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Header
 
+from hexrotor_control.graph.admission import Gate, GuardedSubscription
 from hexrotor_control.graph.cdr import DecodeError
 from hexrotor_control.graph.messages import message_class
-from hexrotor_control.graph.qos import DIAGNOSTICS_TOPIC, LATCHED_QOS, READY_TOPIC, status_namespace
+from hexrotor_control.graph.qos import DIAGNOSTICS_TOPIC, LATCHED_QOS, READY_TOPIC, publishers_of, status_namespace
 from hexrotor_control.graph.series import BYTES_TOPICS, SERIES_TOPICS, from_msg_time, message_values, sample_values, series_from_values
 
 RECORD_QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_ALL)
@@ -58,7 +59,12 @@ class Monitor(Node):
         self.by_stamp: dict[str, dict[int, object]] = defaultdict(dict)
         self.counts: dict[str, int] = defaultdict(int)
         self.undecodable: dict[str, int] = defaultdict(int)
-        self.subs = {topic: self.create_subscription(kind, topic, self._make(topic), RECORD_QOS, raw=topic in BYTES_TOPICS) for topic, kind in TOPICS.items()}
+        # the graph's own publishers only (an intruder's sample stamped like a tick would take its row)
+        self.gate = Gate(self)
+        for topic in TOPICS:
+            self.gate.guard(topic, publishers_of(topic))
+        self.subs = {t: GuardedSubscription(self, kind, t, RECORD_QOS, self._make(t), self.gate, t in BYTES_TOPICS) for t, kind in TOPICS.items()}
+        self.create_timer(0.2, self.gate.refresh, clock=Clock(clock_type=ClockType.STEADY_TIME))
         # an observer hears every topic of the graph (the lockstep start relies on it), so the
         # monitor also takes /clock and the latched reference path, counting them only
         for topic, kind, q in (

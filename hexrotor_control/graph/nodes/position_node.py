@@ -102,7 +102,7 @@ class PositionNode(ControllerNode):
         self.declare_inputs(q, groups["inputs"])
         self.lockstep = lockstep
         self.subscribe_odometry(q)
-        self.create_subscription(MultiDOFJointTrajectory, "command/trajectory", self._on_reference, q)
+        self.guarded_subscription(MultiDOFJointTrajectory, "command/trajectory", self._on_reference, q, ("trajectory_node",))
         self.odometry_timeout = groups["failsafe"]["odometry_timeout"]
         self.start_ticks(cfg.position_rate)
         law = cfg.position["controller"]

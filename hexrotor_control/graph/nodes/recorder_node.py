@@ -71,6 +71,11 @@ PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec("command_line", "", description="command line stored in the bag (empty = this process's)"),
     ParamSpec("parameters_wait", 2.0, 0.0, 60.0, "s", "before announcing ready, wait at most this long (wall time) for the nodes' parameters"),
     ParamSpec(
+        "graph_nodes",
+        "",
+        description="comma-separated nodes whose publications are recorded (relative to this namespace); others' are counted, not recorded (empty: all)",
+    ),
+    ParamSpec(
         "stop_counts_file",
         "",
         description="read on a stop request if it exists: JSON {topic: messages published}; the bag is finished once it holds them (else on a quiet spell)",
@@ -183,6 +188,7 @@ class RecorderNode(GraphNode):
         self._topics_matched_at: float | None = None
         self.record_tf = p["record_tf"]
         self.expect = [self.resolve_topic_name(t.strip()) for t in p["expect_topics"].split(",") if t.strip()]
+        self.graph_nodes = tuple(n.strip() for n in p["graph_nodes"].split(",") if n.strip())
         self.subs: dict[str, object] = {}
         self.recorded: dict[str, int] = {}
         self._tf_topic = None
@@ -332,7 +338,10 @@ class RecorderNode(GraphNode):
         entry = self.bag.add_topic(topic, type_name, offered, type_hash, definition)
         self.recorded[topic] = 0
         tf = self.record_tf and type_name == "nav_msgs/msg/Odometry"
-        self.subs[topic] = self.create_subscription(cls, topic, self._make_callback(entry, tf), qos, raw=True)
+        if self.graph_nodes:  # an intruder's samples would stand in the bag for the graph's (same topic, same stamps)
+            self.subs[topic] = self.guarded_subscription(cls, topic, self._make_callback(entry, tf), qos, self.graph_nodes, raw=True)
+        else:
+            self.subs[topic] = self.create_subscription(cls, topic, self._make_callback(entry, tf), qos, raw=True)
 
     # ------------------------------------------------------------- writing
     def _make_callback(self, entry, tf: bool):  # noqa: ANN001, ANN202

@@ -120,7 +120,7 @@ class SimNode(GraphNode):
         self.clock_pub = self.counted_publisher(ClockMsg, "/clock", q) if p["publish_clock"] else None
         self.declare_inputs(q)
         self.command_link = Link("command/motor_speed", sc.message_faults)
-        self.create_subscription(JointState, "command/motor_speed", self._on_command_data, q, raw=True)
+        self.guarded_subscription(JointState, "command/motor_speed", self._on_command_data, q, ("attitude_node",), raw=True)
         # a plant model that takes the attitude setpoint (the ideal-attitude point mass) hears the position node too
         self.takes_setpoint = self.vehicle.uses_attitude_command
         self.setpoint_period_ns = round(1e9 / p["position_rate"])
@@ -129,8 +129,8 @@ class SimNode(GraphNode):
         self._held: tuple[tuple[float, float, float, float], float] | None = None
         self._commanded_ns: int | None = None  # lockstep: the tick whose rotor command is in
         if self.takes_setpoint:
-            self.create_subscription(QuaternionStamped, "command/attitude", lambda m: self._on_setpoint_part("attitude", m), q)
-            self.create_subscription(Vector3Stamped, "command/thrust", lambda m: self._on_setpoint_part("thrust", m), q)
+            self.guarded_subscription(QuaternionStamped, "command/attitude", lambda m: self._on_setpoint_part("attitude", m), q, ("position_node",))
+            self.guarded_subscription(Vector3Stamped, "command/thrust", lambda m: self._on_setpoint_part("thrust", m), q, ("position_node",))
         self.resends = 0
         self.latency = Histogram()  # odometry published -> the tick's command received, wall time
         self.late_commands = 0  # wall clock: ticks integrated before their own command had arrived

@@ -71,10 +71,10 @@ class TrajectoryNode(GraphNode):
             self.path_pub = self.counted_publisher(Path, "reference_path", LATCHED_QOS)
             self.path_pub.publish(self._path())
         self.declare_inputs(q)
-        self.create_subscription(PoseStamped, "command/pose", self._on_goal, q)
+        self.guarded_subscription(PoseStamped, "command/pose", self._on_goal, q, ())  # a user's goals: admitted by extra_publishers
         # both time modes: the odometry ticks of the position grid (on the wall clock too, so
         # that tick 0 has a reference and the graph starts closed-loop)
-        self.create_subscription(Odometry, "odometry", self._on_odometry_data, q, raw=True)  # only its stamp is read
+        self.guarded_subscription(Odometry, "odometry", self._on_odometry_data, q, ("sim_node",), raw=True)  # only its stamp is read
         what = "attitude setpoints" if self.attitude_only else "reference"
         sim = "sim time (/clock)" if self.get_parameter("use_sim_time").value else "system time"
         mode = "lockstep" if self.lockstep else "wall clock"

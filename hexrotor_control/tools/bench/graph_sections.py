@@ -24,8 +24,8 @@ from hexrotor_sim.scenarios.schema import load
 MAX_DOMAIN_ID = 232
 #: Lockstep repeats (graph and floor alternate, a domain each)
 LOCKSTEP_REPEATS = 5
-#: Domain ids the benchmark takes from its first one on: the lockstep section's 2 x 3 layouts x repeats, then the main job's
-DOMAIN_SPAN = 2 * 3 * LOCKSTEP_REPEATS + 4
+#: Domain ids the benchmark takes from its first one on: the lockstep section's 2 x 3 layouts x repeats, the main job's (+30), admission's (+40, 2 x 3)
+DOMAIN_SPAN = 2 * 3 * LOCKSTEP_REPEATS + 16
 
 
 def check_domains(first: int, span: int = DOMAIN_SPAN) -> str | None:
@@ -37,14 +37,14 @@ def check_domains(first: int, span: int = DOMAIN_SPAN) -> str | None:
 
 
 # --------------------------------------------------------- b, c. node graph
-def _graph_spec(scenario: str, lockstep: bool = True):  # noqa: ANN202
+def _graph_spec(scenario: str, lockstep: bool = True, parameters: dict | None = None):  # noqa: ANN202
     from hexrotor_control.tools.bringup.spec import GraphSpec
 
-    return GraphSpec(scenario, "ta_smrc", "ga_stsmc", "bounded", lockstep=lockstep, monitor=False)
+    return GraphSpec(scenario, "ta_smrc", "ga_stsmc", "bounded", lockstep=lockstep, monitor=False, parameters=dict(parameters or {}))
 
 
-def graph_in_process(scenario: str, executor: str, domain_id: int, lockstep: bool = True, context=None) -> list[dict]:  # noqa: ANN001
-    """The four flight nodes in this process on one executor (of ``context``, else a new one); their stats."""
+def graph_in_process(scenario: str, executor: str, domain_id: int, lockstep: bool = True, context=None, parameters: dict | None = None) -> list[dict]:  # noqa: ANN001
+    """The four flight nodes in this process on one executor (of ``context``, else a new one), ``parameters`` per node on top; their stats."""
     import rclpy
     from rclpy.context import Context
 
@@ -54,7 +54,7 @@ def graph_in_process(scenario: str, executor: str, domain_id: int, lockstep: boo
     if ctx is None:
         ctx = Context()
         rclpy.init(context=ctx, domain_id=domain_id)
-    graph = InProcessGraph([_graph_spec(scenario, lockstep)], ctx, executor, monitor=False)
+    graph = InProcessGraph([_graph_spec(scenario, lockstep, parameters)], ctx, executor, monitor=False)
     try:
         if not graph.spin_until_done(timeout=1800.0):
             raise RuntimeError("the graph did not finish")

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from hexrotor_control.tools.bench.admission_cost import admission_section
 from hexrotor_control.tools.bench.main_job import main_job_section, main_job_summary
 
 #: The report's last section: a link to the decision records (``--notes``), not a copy of them.
@@ -232,6 +233,8 @@ def report(m: dict) -> str:
     lines += _campaign_lines(m)
     if "main_job" in m:  # g. the README's main job, start to exit
         lines += main_job_section(m["main_job"])
+    if "admission" in m:  # h. what publisher admission costs the lockstep graph
+        lines += ["", *admission_section(m["admission"])]
     lines += ["", *notes_section(m.get("notes")), ""]
     return "\n".join(lines)
 

@@ -6,6 +6,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from hexrotor_control.tools.bench.admission_cost import bench_admission
 from hexrotor_control.tools.bench.graph_sections import bench_lockstep, bench_scaling, bench_wall_clock
 from hexrotor_control.tools.bench.main_job import bench_main_job
 from hexrotor_control.tools.bench.measuring import machine
@@ -26,6 +27,9 @@ def measure(domain: int, quick: bool = False) -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         print("b, c. lockstep graph and floor", flush=True)
         m["lockstep"] = bench_lockstep(domain, Path(tmp))
+        print("h. publisher admission, on against off", flush=True)
+        m["admission"] = bench_admission(domain + 40, Path(tmp), 1 if quick else 3)
+        print(f"  on / off {m['admission']['ratio']:.3f}", flush=True)
         print("g. the main job, start to exit", flush=True)
         m["main_job"] = bench_main_job(domain + 30, Path(tmp), 1 if quick else 3)
         print("d. wall clock", flush=True)

@@ -94,6 +94,25 @@ def _counts(stats: list[dict]) -> tuple[dict[str, int], dict[str, int] | None, d
     return published, received, written, bag
 
 
+def refused_publishers(stats: list[dict]) -> list[str]:
+    """One line per publisher a node refused (:mod:`hexrotor_control.graph.admission`): who, on which topic, how many, refused by whom.
+
+    ``refused: /rogue on command/motor_speed: 2500 messages (sim_node 2500)``; empty when
+    every sample came from the graph's own publishers.
+    """
+    by: dict[tuple[str, str], dict[str, int]] = {}
+    for st in stats:
+        node = st.get("node", "?").rsplit("/", 1)[-1]
+        for topic, per in st.get("refused", {}).items():
+            for who, n in per.items():
+                by.setdefault((who, topic), {})[node] = n
+    lines = []
+    for (who, topic), nodes in sorted(by.items()):
+        each = ", ".join(f"{k} {v}" for k, v in sorted(nodes.items()))
+        lines.append(f"refused: {who} on {topic}: {max(nodes.values())} messages ({each})")
+    return lines
+
+
 def traffic(stats: list[dict]) -> tuple[str, bool, str | None]:
     """Published vs recorded per topic as a markdown table; True when they are all equal.
 

@@ -175,6 +175,7 @@ class GraphSpec:
             sets["stop_counts_file"] = str(self.stop_counts_file())
             sc = self.loaded_scenario()
             sets["expect_topics"] = ",".join(expected_topics(sc.is_attitude_only))
+            sets["graph_nodes"] = ",".join([*self.control_nodes(), RECORDER, "monitor"])  # the bag holds the graph's messages, an intruder's are counted
             run = self.resolved()
             info = {"scenario": sc.name, "position_controller": run.position_law, "attitude_controller": run.attitude_law, "params": self.preset_label}
             sets["run_info"] = ",".join(f"{k}={v}" for k, v in info.items())

@@ -45,6 +45,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument(
         "--foxglove", action="store_true", help="only: the lockstep graph with a live Foxglove viewer against without (bench_foxglove), the ratio"
     )
+    ap.add_argument(
+        "--admission",
+        action="store_true",
+        help="only: the lockstep graph with publisher admission against without (section h), the ratio; with --out, that section of the report rewritten",
+    )
     ap.add_argument("--main-job", action="store_true", help="only: the README's main job from its start to its exit, in each layout (section g), its table")
     a = ap.parse_args(argv)
     if a.notes and not Path(a.notes).is_file():
@@ -57,6 +62,18 @@ def main(argv: list[str] | None = None) -> int:
             fx = bench_foxglove(a.domain_id, Path(tmp), 5.0 if a.quick else 10.0)
         print(json.dumps(fx, indent=1))
         print(f"lockstep flight with a live Foxglove viewer / without: {fx['with_s']:.2f} s / {fx['without_s']:.2f} s = {fx['ratio']:.3f}")
+        return 0
+    if a.admission:
+        from hexrotor_control.tools.bench.admission_cost import admission_section, bench_admission, replace_section
+
+        with tempfile.TemporaryDirectory() as tmp:
+            adm = bench_admission(a.domain_id, Path(tmp), 1 if a.quick else 3)
+        section = admission_section(adm)
+        print("\n".join(section))
+        if a.out:
+            out = Path(a.out)
+            out.write_text(replace_section(out.read_text(encoding="utf-8") if out.exists() else "", section), encoding="utf-8")
+            print(f"written: {out}")
         return 0
     if a.memory_probe:
         print(json.dumps(memory_probe(a.memory_probe, a.domain_id)))

@@ -30,7 +30,7 @@ import sys
 import time
 from pathlib import Path
 
-from hexrotor_control.tools.bringup.report import Timeline, describe_exit, sim_timing, traffic, traffic_error
+from hexrotor_control.tools.bringup.report import Timeline, describe_exit, refused_publishers, sim_timing, traffic, traffic_error
 from hexrotor_control.tools.cli import add_law_arguments
 
 # rclpy, numba's kernels and scipy are imported inside the functions: a recording bringup starts its recorder first
@@ -174,6 +174,9 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
         if not result.ok:
             print(f"error: {result.status}", file=sys.stderr)
             code = code or 1
+    intruders = refused_publishers(stats)
+    if intruders:  # the graph's nodes took nothing from them (docs/reliability.md)
+        print("\npublishers outside the graph, refused by its nodes:\n" + "\n".join(intruders))
     table, same, bag = traffic(stats)
     if bag and code != 0 and not result:
         print(f"\nbag (what was published until the graph stopped): {bag}")
