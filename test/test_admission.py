@@ -44,17 +44,17 @@ def test_a_foreign_publisher_is_refused_counted_named_and_warned_once(ros_contex
         for i in range(50):
             for name, pub in pubs.items():
                 pub.publish(motor_bytes(i + 1 if name == "attitude_node" else 10_000 + i, [100.0] * 6))
-        assert _spin(ex, lambda: len(rx.got) >= 50 and rx.gate.refused.get("command/motor_speed", {}).get("/rogue", 0) >= 50)
+        assert _spin(ex, lambda: len(rx.got) >= 50 and rx.gate.refused.get("/command/motor_speed", {}).get("/rogue", 0) >= 50)
         ex.spin_once(timeout_sec=0.2)
         from hexrotor_control.graph.cdr import read_joint_velocity
 
         assert [read_joint_velocity(d)[0] for d in rx.got] == list(range(1, 51))  # the graph's own, every one, in order
-        refused = rx.gate.refused["command/motor_speed"]
+        refused = rx.gate.refused["/command/motor_speed"]
         assert refused == {"/rogue": 50, "/teleop": 50}, refused
         assert sum("/rogue" in w for w in warnings) == 1 and sum("/teleop" in w for w in warnings) == 1, warnings
         values = {kv.key: kv.value for kv in rx.diagnostic_array(0, "running").status[0].values}
-        assert values["refused command/motor_speed from /rogue"] == "50"
-        assert rx.stats()["refused"] == {"command/motor_speed": {"/rogue": 50, "/teleop": 50}}
+        assert values["refused /command/motor_speed from /rogue"] == "50"
+        assert rx.stats()["refused"] == {"/command/motor_speed": {"/rogue": 50, "/teleop": 50}}
     finally:
         ex.shutdown()
         for n in (rx, own, rogue, teleop):
@@ -89,7 +89,7 @@ def test_extra_publishers_admits_a_teleop_node(ros_context):
         for p in pubs:
             p.publish(goal)
         assert _spin(ex, lambda: rx.got and rx.gate.refused)
-        assert [m.pose.position.x for m in rx.got] == [3.0] and rx.gate.refused == {"command/pose": {"/rogue": 1}}
+        assert [m.pose.position.x for m in rx.got] == [3.0] and rx.gate.refused == {"/command/pose": {"/rogue": 1}}
     finally:
         ex.shutdown()
         for n in (rx, teleop, other):
@@ -102,7 +102,7 @@ def test_a_refusal_costs_microseconds():
 
     from hexrotor_control.graph.admission import Gate
 
-    node = SimpleNamespace(get_namespace=lambda: "/", get_logger=None)
+    node = SimpleNamespace(get_namespace=lambda: "/", get_logger=None, resolve_topic_name=lambda t: "/" + t)
     gate = Gate(node)
     gate.guard("command/motor_speed", ("attitude_node",))
     own, foreign = b"\x01" * 16, b"\x02" * 16
@@ -113,5 +113,40 @@ def test_a_refusal_costs_microseconds():
     for _ in range(n):
         gate.admits("command/motor_speed", foreign)
     per = (time.perf_counter() - t) / n
-    assert gate.refused["command/motor_speed"]["/rogue"] == n
+    assert gate.refused["/command/motor_speed"]["/rogue"] == n
     assert per < 5e-6, f"{per * 1e6:.2f} us per refused sample"
+
+
+FLIGHTS = [
+    ("valid", ("command/motor_speed",), "lockstep", "--single-process"),
+    ("valid", ("command/motor_speed",), "wall clock", "--multi-process"),
+    ("flood", None, "lockstep", "--multi-process"),
+    ("flood", None, "wall clock", "--single-process"),
+]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("kind", "topics", "mode", "layout"), FLIGHTS)
+def test_an_intruder_is_refused_and_named_and_the_flight_holds(domain_id, tmp_path, kind, topics, mode, layout):
+    """Helix, tuned: within 0.05 m after 2 s, exit 0, the intruder named in the output and the bag's /diagnostics, analyze's table the bringup's."""
+    from hexrotor_control.tools.attack.intruder import TOPICS
+    from hexrotor_control.tools.attack.table import fly
+
+    f = fly(kind, topics or TOPICS, mode, domain_id, tmp_path, extra=(layout,))
+    assert f.code == 0 and f.status == "ok", f.output[-4000:]
+    assert f.error <= 0.05, f.table
+    assert f.sent > 1000 and f.refused > 1000, (f.sent, f.refused)
+    assert f.named_in_output and f.named_in_diagnostics, f.output[-4000:]
+    assert f.same_table, f.output[-4000:]
+
+
+@pytest.mark.slow
+def test_lockstep_with_an_intruder_flies_the_flight_without_it(domain_id, run_bringup, tmp_path):
+    """Lockstep determinism: the same scenario gives the same table with a valid-looking intruder on the rotor command as without."""
+    from hexrotor_control.tools.attack.table import fly, metrics_table
+
+    clean = run_bringup(["--params", "tuned"], timeout=900)
+    assert clean.returncode == 0, clean.stderr[-3000:]
+    f = fly("valid", ("command/motor_speed",), "lockstep", domain_id, tmp_path)  # (the clean graph is gone: the same domain)
+    assert f.code == 0 and f.refused > 0, f.output[-3000:]
+    assert f.table == metrics_table(clean.stdout)

@@ -102,7 +102,7 @@ class Gate:
         self.expected: dict[str, set[str]] = {}  # guarded topic (as the node names it) -> admitted nodes
         self.admitted: dict[str, set[bytes]] = {}  # topic -> GIDs of admitted publishers
         self.foreign: dict[str, dict[bytes, str]] = {}  # topic -> GID -> refused publisher's node
-        #: messages refused per topic and publisher node (``unresolved`` while the graph does not know it yet)
+        #: messages refused per topic (its full name) and publisher node (``unresolved`` while the graph does not know it yet)
         self.refused: dict[str, dict[str, int]] = {}
         self._resolved_name: dict[str, str] = {}
         self._looked_up: dict[str, float] = {}
@@ -118,6 +118,7 @@ class Gate:
     def guard(self, topic: str, nodes: Iterable[str]) -> None:
         """Admit ``topic`` from ``nodes`` (names in the node's namespace, or fully qualified) and :attr:`extra`."""
         self.expected[topic] = {self.qualify(n) for n in nodes} | self.extra
+        self._resolved_name[topic] = self.node.resolve_topic_name(topic)
         self.admitted.setdefault(topic, set())
         self.foreign.setdefault(topic, {})
 
@@ -131,9 +132,7 @@ class Gate:
         self._lookup(topic)
 
     def _lookup(self, topic: str) -> None:
-        name = self._resolved_name.get(topic)
-        if name is None:
-            name = self._resolved_name[topic] = self.node.resolve_topic_name(topic)
+        name = self._resolved_name[topic]
         self._looked_up[topic] = time.monotonic()
         admitted, foreign, expected = self.admitted[topic], self.foreign[topic], self.expected[topic]
         for info in self.node.get_publishers_info_by_topic(name):
@@ -155,7 +154,8 @@ class Gate:
         self._warned.add((topic, who))
         allowed = ", ".join(sorted(self.expected[topic])) or "none"
         self.node.get_logger().warning(
-            f"publisher {who} on {topic} is not one this node admits ({allowed}): its messages are refused and counted (parameter extra_publishers admits more)"
+            f"publisher {who} on {self._resolved_name[topic]} is not one this node admits ({allowed}): its messages are refused and counted"
+            " (parameter extra_publishers admits more)"
         )
 
     def admits(self, topic: str, gid: bytes) -> bool:
@@ -170,7 +170,7 @@ class Gate:
                     return True
                 who = self.foreign[topic].get(gid)
             who = who or "unresolved"
-        per = self.refused.setdefault(topic, {})
+        per = self.refused.setdefault(self._resolved_name[topic], {})
         per[who] = per.get(who, 0) + 1
         return False
 

@@ -88,8 +88,8 @@ def diagnostics_name(bag: Path, who: str) -> bool:
     return False
 
 
-def fly(kind: str, topics: tuple[str, ...], mode: str, domain: int, folder: Path, timeout: float = 900.0) -> Flight:
-    """One flight with an intruder (see module docstring)."""
+def fly(kind: str, topics: tuple[str, ...], mode: str, domain: int, folder: Path, timeout: float = 900.0, extra: tuple[str, ...] = ()) -> Flight:
+    """One flight with an intruder (see module docstring); ``extra``: more bringup arguments (``--multi-process``)."""
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     name = f"{kind}_{'_'.join(t.replace('/', '-') for t in topics) if kind == 'valid' else 'all'}_{mode.replace(' ', '_')}"
     intruder = subprocess.Popen(
@@ -103,7 +103,7 @@ def fly(kind: str, topics: tuple[str, ...], mode: str, domain: int, folder: Path
     try:
         time.sleep(1.0)  # it is in the domain before the graph starts
         cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--params", "tuned", "--record", str(folder), "--no-figures"]
-        cmd += ["--bag-name", name, "--domain-id", str(domain), *(["--real-time"] if mode == "wall clock" else [])]
+        cmd += ["--bag-name", name, "--domain-id", str(domain), *(["--real-time"] if mode == "wall clock" else []), *extra]
         p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=timeout)
     finally:
         intruder.send_signal(signal.SIGINT)
