@@ -28,8 +28,8 @@ def test_controller_started_alone_logs_its_law_and_reports_what_it_waits_for(nod
 
     from hexrotor_control.tools.bringup.composed import node_class
 
-    # the bringup's parameters without the bringup: no sim, no observers (as `ros2 run` with the preset files)
-    spec = GraphSpec("helix", params="bounded", parameters={node_name: {"observers": 0}})
+    # the bringup's parameters without the bringup: no sim, no observers (as `ros2 run` with the preset files); the probe stands in for the sim
+    spec = GraphSpec("helix", params="bounded", parameters={node_name: {"observers": 0, "extra_publishers": "probe"}})
     node = node_class(node_name)(context=ros_context, cli_args=spec.ros_args(node_name))
     probe = Node("probe", context=ros_context)
     heard: list[tuple[int, str, str]] = []

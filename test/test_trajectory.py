@@ -31,7 +31,8 @@ def test_trajectory_node_flies_to_a_command_pose_goal(ros_context):
     from hexrotor_control.graph.qos import LOCKSTEP_QOS
     from hexrotor_control.graph.series import trajectory_reference
 
-    traj = TrajectoryNode(context=ros_context, cli_args=["--ros-args", "-p", "scenario:=helix"])
+    # the probe is the sim (odometry) and a user's teleop node (goals): admitted by name
+    traj = TrajectoryNode(context=ros_context, cli_args=["--ros-args", "-p", "scenario:=helix", "-p", "extra_publishers:=probe"])
     probe = Node("probe", context=ros_context)
     refs = {}
     probe.create_subscription(
