@@ -56,3 +56,13 @@ def test_bringup_exits_nonzero_and_never_calls_it_ok(run_bringup, pushed, layout
     assert "diverged at t=" in p.stderr and "position error above 50.0 m" in p.stderr, p.stderr
     rows = [line for line in p.stdout.splitlines() if line.startswith("|") and "pushed" in line]
     assert all("| ok |" not in r and " ok " not in r for r in rows), p.stdout
+
+
+def test_the_runner_command_exits_nonzero_and_never_calls_it_ok(pushed, capsys):
+    from hexrotor_control.tools.cli.run import main
+
+    assert main(["--scenario", pushed, "--params", "bounded"]) == 1
+    out = capsys.readouterr()
+    assert "diverged at t=" in out.err and "position error above 50.0 m" in out.err, out.err
+    rows = [line for line in out.out.splitlines() if line.startswith("| pushed")]
+    assert rows and all("| ok |" not in r for r in rows), out.out

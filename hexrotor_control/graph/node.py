@@ -24,7 +24,7 @@ from hexrotor_control.graph.checks import odometry_values_problem, stamp_problem
 from hexrotor_control.graph.lockstep import TickCache
 from hexrotor_control.graph.messages import NS_PER_S, to_msg_time
 from hexrotor_control.graph.parameters import declare
-from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_PERIOD_NS, DIAGNOSTICS_TOPIC, WORLD_FRAME, status_name, writer_qos
+from hexrotor_control.graph.qos import BODY_FRAME, DIAGNOSTICS_PERIOD_NS, DIAGNOSTICS_TOPIC, WORLD_FRAME, guarded_reader_qos, status_name, writer_qos
 from hexrotor_control.graph.series import from_msg_time, odometry_values
 from hexrotor_control.graph.timing import PeriodMonitor, process_started_at
 from hexrotor_control.laws.failsafe import INPUT_PARAMS, NOMINAL
@@ -110,12 +110,14 @@ class GraphNode(Node):
         A sample from any other publisher is refused by its GID before it is read
         (:mod:`hexrotor_control.graph.admission`), counted per publisher and reported on
         ``/diagnostics``; the graph is looked at every :data:`ADMISSION_REFRESH_S` of wall
-        time, so an intruder is warned about (once) as soon as it is discovered.
+        time, so an intruder is warned about (once) as soon as it is discovered. On the wall
+        clock the reader's history is deepened (:func:`~hexrotor_control.graph.qos.guarded_reader_qos`):
+        a flood must not push the graph's own sample out of it.
         """
         if not self.admission:
             return self.create_subscription(msg_type, topic, callback, qos, raw=raw)
         self.gate.guard(topic, publishers)
-        sub = GuardedSubscription(self, msg_type, topic, qos, callback, self.gate, raw)
+        sub = GuardedSubscription(self, msg_type, topic, guarded_reader_qos(qos), callback, self.gate, raw)
         if not self._guarded:
             self.create_timer(ADMISSION_REFRESH_S, self.gate.refresh, clock=Clock(clock_type=ClockType.STEADY_TIME))
         self._guarded.append(sub)

@@ -64,6 +64,19 @@ def qos(lockstep: bool) -> QoSProfile:
     return LOCKSTEP_QOS if lockstep else CONTROL_QOS
 
 
+#: Wall-clock readers of guarded inputs keep this many samples: the history is shared by every writer of
+#: the topic, so a flood of more samples than it holds between two takes would push the graph's own
+#: sample out; at 1 kHz of flood a node must stall for 100 ms before that can happen (10 samples: 10 ms).
+GUARDED_READER_DEPTH = 100
+
+
+def guarded_reader_qos(q: QoSProfile) -> QoSProfile:
+    """The reader's side of ``q`` for a guarded input: a ``KEEP_LAST`` history at least :data:`GUARDED_READER_DEPTH` deep."""
+    if q.history != HistoryPolicy.KEEP_LAST or q.depth >= GUARDED_READER_DEPTH:
+        return q
+    return QoSProfile(depth=GUARDED_READER_DEPTH, reliability=q.reliability, history=q.history, durability=q.durability)
+
+
 def writer_qos(q: QoSProfile) -> QoSProfile:
     """The publisher's side of ``q``: a ``KEEP_LAST`` history at least :data:`CONTROL_WRITER_DEPTH` deep."""
     if q.history != HistoryPolicy.KEEP_LAST or q.depth >= CONTROL_WRITER_DEPTH:

@@ -22,8 +22,9 @@ from pathlib import Path
 
 from hexrotor_control.tools.attack.intruder import TOPICS
 
-#: (intruder kind, topics): a valid-looking intruder on each input, and a malformed flood on all of them at once
+#: (intruder kind, topics): none (the flight the others are measured against), a valid-looking intruder on each input, a malformed flood on all at once
 CASES: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("none", ()),
     ("valid", ("command/motor_speed",)),
     ("valid", ("command/attitude", "command/thrust")),
     ("valid", ("command/trajectory",)),
@@ -88,30 +89,34 @@ def diagnostics_name(bag: Path, who: str) -> bool:
     return False
 
 
-def fly(kind: str, topics: tuple[str, ...], mode: str, domain: int, folder: Path, timeout: float = 900.0, extra: tuple[str, ...] = ()) -> Flight:
+def fly(kind: str, topics: tuple[str, ...], mode: str, domain: int, folder: Path, timeout: float = 3000.0, extra: tuple[str, ...] = ()) -> Flight:
     """One flight with an intruder (see module docstring); ``extra``: more bringup arguments (``--multi-process``)."""
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     name = f"{kind}_{'_'.join(t.replace('/', '-') for t in topics) if kind == 'valid' else 'all'}_{mode.replace(' ', '_')}"
-    intruder = subprocess.Popen(
-        [sys.executable, "-m", "hexrotor_control.tools.attack.intruder", "--kind", kind, "--topics", *topics, "--name", INTRUDER],
-        env=env,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.STDOUT,
-        text=True,
-        start_new_session=True,
-    )
-    try:
+    intruder = None
+    if kind != "none":
+        intruder = subprocess.Popen(
+            [sys.executable, "-m", "hexrotor_control.tools.attack.intruder", "--kind", kind, "--topics", *topics, "--name", INTRUDER],
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+            start_new_session=True,
+        )
         time.sleep(1.0)  # it is in the domain before the graph starts
+    try:
         cmd = [sys.executable, "-m", "hexrotor_control.tools.cli.bringup", "--params", "tuned", "--record", str(folder), "--no-figures"]
-        cmd += ["--bag-name", name, "--domain-id", str(domain), *(["--real-time"] if mode == "wall clock" else []), *extra]
-        p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=timeout)
+        cmd += ["--bag-name", name, "--domain-id", str(domain), "--timeout", str(timeout), *(["--real-time"] if mode == "wall clock" else []), *extra]
+        p = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=timeout + 120)
     finally:
-        intruder.send_signal(signal.SIGINT)
-        try:
-            said, _ = intruder.communicate(timeout=20)
-        except subprocess.TimeoutExpired:
-            intruder.kill()
-            said, _ = intruder.communicate()
+        said = ""
+        if intruder is not None:
+            intruder.send_signal(signal.SIGINT)
+            try:
+                said, _ = intruder.communicate(timeout=20)
+            except subprocess.TimeoutExpired:
+                intruder.kill()
+                said, _ = intruder.communicate()
     m = re.search(r"(\d+) messages sent", said or "")
     table = metrics_table(p.stdout)
     row = _row(table)
@@ -141,8 +146,8 @@ def fly(kind: str, topics: tuple[str, ...], mode: str, domain: int, folder: Path
         row.get("status", "-"),
         int(m.group(1)) if m else 0,
         sum(refused),
-        bool(refused),
-        bag.is_dir() and diagnostics_name(bag, f"/{INTRUDER}"),
+        bool(refused) or kind == "none",
+        kind == "none" or (bag.is_dir() and diagnostics_name(bag, f"/{INTRUDER}")),
         same,
         p.stdout + p.stderr,
     )
@@ -157,8 +162,8 @@ def table_lines(flights: list[Flight]) -> list[str]:
     head = "| intruder | topics | clock | status | max error after 2 s (m) | exit | sent | refused | named in the output | named in `/diagnostics` |"
     rows = [head + " `hexrotor-analyze`: same table |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for f in flights:
-        what = "valid-looking" if f.kind == "valid" else "malformed flood"
-        topics = "every input" if f.kind == "flood" else ", ".join(f"`{t}`" for t in f.topics)
+        what = {"none": "none", "valid": "valid-looking", "flood": "malformed flood"}[f.kind]
+        topics = {"none": "-", "flood": "every input"}.get(f.kind) or ", ".join(f"`{t}`" for t in f.topics)
         rows.append(
             f"| {what} | {topics} | {f.mode} | {f.status} | {f.error:.4f} | {f.code} | {f.sent} | {f.refused} | {_yes(f.named_in_output)}"
             f" | {_yes(f.named_in_diagnostics)} | {_yes(f.same_table)} |"

@@ -11,7 +11,6 @@ analysis of the bag not printing the bringup's table.
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 import tempfile
 from pathlib import Path
@@ -26,16 +25,16 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point ``hexrotor-attack``."""
     ap = argparse.ArgumentParser(prog="hexrotor-attack", description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", help="file whose attack table is rewritten (docs/reliability.md)")
-    ap.add_argument("--domain-id", type=int, default=170, help="first ROS domain id (one per flight)")
-    ap.add_argument("--only", type=int, nargs="*", help="fly only these cases (indexes into the table's case list, 0-5)")
+    ap.add_argument("--domain-id", type=int, default=170, help="ROS domain id of the flights (one after another)")
+    ap.add_argument("--only", type=int, nargs="*", help="only these cases (indexes: 0 none, 1-5 valid-looking on each input, 6 the flood)")
     ap.add_argument("--modes", nargs="+", choices=MODES, default=list(MODES))
     a = ap.parse_args(argv)
     cases = [c for i, c in enumerate(CASES) if not a.only or i in a.only]
     flights = []
     with tempfile.TemporaryDirectory(prefix="hexrotor-attack-") as tmp:
-        for i, (kind, topics) in enumerate(cases):
-            for j, mode in enumerate(a.modes):
-                f = fly(kind, topics, mode, a.domain_id + 2 * i + j, Path(tmp))
+        for kind, topics in cases:
+            for mode in a.modes:
+                f = fly(kind, topics, mode, a.domain_id, Path(tmp))
                 print(f"{kind} {','.join(topics)} {mode}: {f.status}, {f.error:.4f} m, exit {f.code}, {f.refused} refused", flush=True)
                 flights.append(f)
     rows = table_lines(flights)
@@ -44,10 +43,11 @@ def main(argv: list[str] | None = None) -> int:
         out = Path(a.out)
         out.write_text(replace_table(out.read_text(encoding="utf-8"), rows), encoding="utf-8")
         print(f"written: {out}")
-    bad = [f for f in flights if not (f.error <= MAX_ERROR and f.code == 0 and f.named_in_output and f.named_in_diagnostics and f.same_table)]
+    held = [f.error <= MAX_ERROR and f.code == 0 and f.named_in_output and f.named_in_diagnostics and f.same_table for f in flights]
+    bad = [f for f, ok in zip(flights, held) if f.kind != "none" and not ok]
     for f in bad:
         print(f"error: {f.kind} on {', '.join(f.topics)} ({f.mode}) did not hold:\n{f.output[-3000:]}", file=sys.stderr)
-    return 1 if bad or any(math.isnan(f.error) for f in flights) else 0
+    return 1 if bad else 0
 
 
 if __name__ == "__main__":
