@@ -356,6 +356,8 @@ def _bounded_rows(m, eff, pinv, thrust, torque, flagged, w2_min, w2_max, w2_unit
     """:func:`_bounded` for the flagged vehicles of a batch (their rows of ``w2`` replaced); saturated per vehicle."""
     nb = thrust.shape[0]
     saturated = np.zeros(nb, dtype=np.bool_)
+    if not flagged.any():  # the usual tick: no work arrays to allocate
+        return saturated
     wv, wm, wi = _workspace()
     met = np.empty(4, dtype=np.bool_)
     last = -1  # the row whose problem the work arrays hold
