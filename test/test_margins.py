@@ -61,3 +61,12 @@ def test_the_margins_command_writes_its_report(tmp_path):
     assert "| tuned | ta_smrc + ga_stsmc |" in text and "noise" in text
     assert Path(tmp_path / "margins" / "success.png").stat().st_size > 10_000
     assert (tmp_path / "margins" / "campaigns" / "margins_noise.yaml").exists()
+
+
+@pytest.mark.slow
+def test_a_margin_search_on_a_local_dask_cluster_equals_the_process_pool(tmp_path):
+    pytest.importorskip("distributed")
+    pairs = [["pid", "pid"]]
+    pool, _ = search(["tuned"], ["mass"], 4, tmp_path / "a", workers=2, pairs=pairs)
+    dask, _ = search(["tuned"], ["mass"], 4, tmp_path / "b", workers=2, backend="dask", pairs=pairs)
+    np.testing.assert_array_equal(pool[0].passed, dask[0].passed)
