@@ -353,11 +353,11 @@ def _bounded_into(m, eff, eb, pinv, pb, thrust, tx, ty, tz, w2_min, w2_max, w2_u
 
 @njit
 def _bounded_rows(m, eff, pinv, thrust, torque, flagged, w2_min, w2_max, w2_unit, w2):  # noqa: ANN001, ANN201
-    """:func:`_bounded` for the flagged vehicles of a batch (their rows of ``w2`` replaced); saturated per vehicle."""
+    """:func:`_bounded` for the flagged vehicles of a batch (their rows of ``w2`` replaced); saturated per vehicle (``flagged`` itself when none is)."""
     nb = thrust.shape[0]
+    if not flagged.any():  # the usual tick: no work arrays, and no row saturated
+        return flagged
     saturated = np.zeros(nb, dtype=np.bool_)
-    if not flagged.any():  # the usual tick: no work arrays to allocate
-        return saturated
     wv, wm, wi = _workspace()
     met = np.empty(4, dtype=np.bool_)
     last = -1  # the row whose problem the work arrays hold
