@@ -1,6 +1,6 @@
 name: margins_inertia
-description: 'margin search on the helix: inertia error (four sign patterns over the
-  axes), levels 0, 0.15, 0.3, 0.45, 0.6, 0.7, 0.8, 0.88 fraction'
+description: 'margin search on the helix: inertia error: each axis times or over 1
+  + level, levels 0, 0.25, 0.5, 1, 1.5, 2, 3, 4 fraction'
 bases:
 - scenario: helix
   samples: 10
@@ -39,105 +39,105 @@ bases:
   seed_index: 0
   set:
     vehicle.inertia_scale:
-    - 1.15
-    - 1.15
-    - 1.15
+    - 1.25
+    - 1.25
+    - 1.25
 - scenario: helix
   samples: 10
   seed_index: 10
   set:
     vehicle.inertia_scale:
-    - 0.85
-    - 0.85
-    - 0.85
+    - 0.8
+    - 0.8
+    - 0.8
 - scenario: helix
   samples: 10
   seed_index: 20
   set:
     vehicle.inertia_scale:
-    - 1.15
-    - 0.85
-    - 1.15
+    - 1.25
+    - 0.8
+    - 1.25
 - scenario: helix
   samples: 10
   seed_index: 30
   set:
     vehicle.inertia_scale:
-    - 0.85
-    - 1.15
-    - 0.85
+    - 0.8
+    - 1.25
+    - 0.8
 - scenario: helix
   samples: 10
   seed_index: 0
   set:
     vehicle.inertia_scale:
-    - 1.3
-    - 1.3
-    - 1.3
+    - 1.5
+    - 1.5
+    - 1.5
 - scenario: helix
   samples: 10
   seed_index: 10
   set:
     vehicle.inertia_scale:
-    - 0.7
-    - 0.7
-    - 0.7
+    - 0.666666667
+    - 0.666666667
+    - 0.666666667
 - scenario: helix
   samples: 10
   seed_index: 20
   set:
     vehicle.inertia_scale:
-    - 1.3
-    - 0.7
-    - 1.3
+    - 1.5
+    - 0.666666667
+    - 1.5
 - scenario: helix
   samples: 10
   seed_index: 30
   set:
     vehicle.inertia_scale:
-    - 0.7
-    - 1.3
-    - 0.7
+    - 0.666666667
+    - 1.5
+    - 0.666666667
 - scenario: helix
   samples: 10
   seed_index: 0
   set:
     vehicle.inertia_scale:
-    - 1.45
-    - 1.45
-    - 1.45
+    - 2.0
+    - 2.0
+    - 2.0
 - scenario: helix
   samples: 10
   seed_index: 10
   set:
     vehicle.inertia_scale:
-    - 0.55
-    - 0.55
-    - 0.55
+    - 0.5
+    - 0.5
+    - 0.5
 - scenario: helix
   samples: 10
   seed_index: 20
   set:
     vehicle.inertia_scale:
-    - 1.45
-    - 0.55
-    - 1.45
+    - 2.0
+    - 0.5
+    - 2.0
 - scenario: helix
   samples: 10
   seed_index: 30
   set:
     vehicle.inertia_scale:
-    - 0.55
-    - 1.45
-    - 0.55
+    - 0.5
+    - 2.0
+    - 0.5
 - scenario: helix
   samples: 10
   seed_index: 0
   set:
     vehicle.inertia_scale:
-    - 1.6
-    - 1.6
-    - 1.6
+    - 2.5
+    - 2.5
+    - 2.5
 - scenario: helix
   samples: 10
   seed_index: 10
@@ -151,113 +151,113 @@ bases:
   seed_index: 20
   set:
     vehicle.inertia_scale:
-    - 1.6
+    - 2.5
     - 0.4
-    - 1.6
+    - 2.5
 - scenario: helix
   samples: 10
   seed_index: 30
   set:
     vehicle.inertia_scale:
     - 0.4
-    - 1.6
+    - 2.5
     - 0.4
 - scenario: helix
   samples: 10
   seed_index: 0
   set:
     vehicle.inertia_scale:
-    - 1.7
-    - 1.7
-    - 1.7
+    - 3.0
+    - 3.0
+    - 3.0
 - scenario: helix
   samples: 10
   seed_index: 10
   set:
     vehicle.inertia_scale:
-    - 0.30000000000000004
-    - 0.30000000000000004
-    - 0.30000000000000004
+    - 0.333333333
+    - 0.333333333
+    - 0.333333333
 - scenario: helix
   samples: 10
   seed_index: 20
   set:
     vehicle.inertia_scale:
-    - 1.7
-    - 0.30000000000000004
-    - 1.7
+    - 3.0
+    - 0.333333333
+    - 3.0
 - scenario: helix
   samples: 10
   seed_index: 30
   set:
     vehicle.inertia_scale:
-    - 0.30000000000000004
-    - 1.7
-    - 0.30000000000000004
+    - 0.333333333
+    - 3.0
+    - 0.333333333
 - scenario: helix
   samples: 10
   seed_index: 0
   set:
     vehicle.inertia_scale:
-    - 1.8
-    - 1.8
-    - 1.8
+    - 4.0
+    - 4.0
+    - 4.0
 - scenario: helix
   samples: 10
   seed_index: 10
   set:
     vehicle.inertia_scale:
-    - 0.19999999999999996
-    - 0.19999999999999996
-    - 0.19999999999999996
+    - 0.25
+    - 0.25
+    - 0.25
 - scenario: helix
   samples: 10
   seed_index: 20
   set:
     vehicle.inertia_scale:
-    - 1.8
-    - 0.19999999999999996
-    - 1.8
+    - 4.0
+    - 0.25
+    - 4.0
 - scenario: helix
   samples: 10
   seed_index: 30
   set:
     vehicle.inertia_scale:
-    - 0.19999999999999996
-    - 1.8
-    - 0.19999999999999996
+    - 0.25
+    - 4.0
+    - 0.25
 - scenario: helix
   samples: 10
   seed_index: 0
   set:
     vehicle.inertia_scale:
-    - 1.88
-    - 1.88
-    - 1.88
+    - 5.0
+    - 5.0
+    - 5.0
 - scenario: helix
   samples: 10
   seed_index: 10
   set:
     vehicle.inertia_scale:
-    - 0.12
-    - 0.12
-    - 0.12
+    - 0.2
+    - 0.2
+    - 0.2
 - scenario: helix
   samples: 10
   seed_index: 20
   set:
     vehicle.inertia_scale:
-    - 1.88
-    - 0.12
-    - 1.88
+    - 5.0
+    - 0.2
+    - 5.0
 - scenario: helix
   samples: 10
   seed_index: 30
   set:
     vehicle.inertia_scale:
-    - 0.12
-    - 1.88
-    - 0.12
+    - 0.2
+    - 5.0
+    - 0.2
 seed: 11
 pairs:
 - - ta_smrc

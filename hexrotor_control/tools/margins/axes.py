@@ -59,8 +59,8 @@ def _mass(x: float) -> list[dict]:
     return [{"vehicle.mass_scale": 1.0 + x}, {"vehicle.mass_scale": 1.0 - x}]
 
 
-def _inertia(x: float) -> list[dict]:
-    return [{"vehicle.inertia_scale": [1.0 + s * x for s in signs]} for signs in ((1, 1, 1), (-1, -1, -1), (1, -1, 1), (-1, 1, -1))]
+def _inertia(x: float) -> list[dict]:  # times or divided by 1 + x per axis: the plant's inertia stays positive at any level
+    return [{"vehicle.inertia_scale": [round((1.0 + x) ** s, 9) for s in signs]} for signs in ((1, 1, 1), (-1, -1, -1), (1, -1, 1), (-1, 1, -1))]
 
 
 def _noise(x: float) -> list[dict]:
@@ -75,7 +75,7 @@ AXES: dict[str, Axis] = {
             "angular_gust", "1 s gust, d_w", "rad/s^2", (0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 16.0), lambda x: _gust(x, "disturbance.angular_acceleration", _DW)
         ),
         Axis("mass", "mass error (half the samples heavier, half lighter)", "fraction", (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7), _mass),
-        Axis("inertia", "inertia error (four sign patterns over the axes)", "fraction", (0.0, 0.15, 0.3, 0.45, 0.6, 0.7, 0.8, 0.88), _inertia),
+        Axis("inertia", "inertia error: each axis times or over 1 + level", "fraction", (0.0, 0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0), _inertia),
         Axis(
             "rotor_loss",
             "thrust lost by one rotor from 3-6 s (not told to the mixer)",
