@@ -146,8 +146,8 @@ def fly(kind: str, topics: tuple[str, ...], mode: str, domain: int, folder: Path
         row.get("status", "-"),
         int(m.group(1)) if m else 0,
         sum(refused),
-        bool(refused) or kind == "none",
-        kind == "none" or (bag.is_dir() and diagnostics_name(bag, f"/{INTRUDER}")),
+        bool(refused) != (kind == "none"),  # without an intruder: nothing refused, nobody named
+        (bag.is_dir() and diagnostics_name(bag, f"/{INTRUDER}")) != (kind == "none"),
         same,
         p.stdout + p.stderr,
     )

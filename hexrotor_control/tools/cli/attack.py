@@ -37,12 +37,12 @@ def main(argv: list[str] | None = None) -> int:
                 f = fly(kind, topics, mode, a.domain_id, Path(tmp))
                 print(f"{kind} {','.join(topics)} {mode}: {f.status}, {f.error:.4f} m, exit {f.code}, {f.refused} refused", flush=True)
                 flights.append(f)
-    rows = table_lines(flights)
-    print("\n".join(rows))
+                if a.out:  # after each flight: a long run stopped part way keeps the rows it flew
+                    out = Path(a.out)
+                    out.write_text(replace_table(out.read_text(encoding="utf-8"), table_lines(flights)), encoding="utf-8")
+    print("\n".join(table_lines(flights)))
     if a.out:
-        out = Path(a.out)
-        out.write_text(replace_table(out.read_text(encoding="utf-8"), rows), encoding="utf-8")
-        print(f"written: {out}")
+        print(f"written: {a.out}")
     held = [f.error <= MAX_ERROR and f.code == 0 and f.named_in_output and f.named_in_diagnostics and f.same_table for f in flights]
     bad = [f for f, ok in zip(flights, held) if f.kind != "none" and not ok]
     for f in bad:
