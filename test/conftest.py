@@ -69,10 +69,12 @@ def run_node(processes):
 
 
 def pytest_collection_modifyitems(config, items):
-    """Leave the `ray` tests out unless ``-m`` names them: an addopts ``-m`` would be replaced by the user's (``-m "not slow"``)."""
-    if re.search(r"\bray\b", config.getoption("markexpr", "") or ""):
-        return
-    ray = [item for item in items if item.get_closest_marker("ray")]
-    if ray:
-        config.hook.pytest_deselected(items=ray)
-        items[:] = [item for item in items if not item.get_closest_marker("ray")]
+    """Leave the `ray` and `attack` tests out unless ``-m`` names them: an addopts ``-m`` would be replaced by the user's (``-m "not slow"``)."""
+    expr = config.getoption("markexpr", "") or ""
+    for marker in ("ray", "attack"):
+        if re.search(rf"\b{marker}\b", expr):
+            continue
+        out = [item for item in items if item.get_closest_marker(marker)]
+        if out:
+            config.hook.pytest_deselected(items=out)
+            items[:] = [item for item in items if not item.get_closest_marker(marker)]

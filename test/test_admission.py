@@ -119,9 +119,9 @@ def test_a_refusal_costs_microseconds():
 
 FLIGHTS = [
     ("valid", ("command/motor_speed",), "lockstep", "--single-process"),
-    ("valid", ("command/motor_speed",), "wall clock", "--multi-process"),
-    ("flood", None, "lockstep", "--multi-process"),
-    ("flood", None, "wall clock", "--single-process"),
+    pytest.param("valid", ("command/motor_speed",), "wall clock", "--multi-process", marks=pytest.mark.attack),
+    pytest.param("flood", None, "lockstep", "--multi-process", marks=pytest.mark.attack),
+    pytest.param("flood", None, "wall clock", "--single-process", marks=pytest.mark.attack),
 ]
 
 
