@@ -268,6 +268,30 @@ def test_wall_clock_recorder_stalled_mid_flight_loses_nothing(start_bringup, tmp
     assert read_metadata(out / "stall").counts["/command/motor_speed"] >= 0.9 * 750
 
 
+@pytest.mark.slow
+def test_recorder_starved_over_the_end_of_a_multiprocess_flight_loses_nothing(start_bringup, tmp_path):
+    """--multi-process: the recorder stopped for 3 s from early in the flight to past its end (a loaded machine) still holds every message.
+
+    The sim ends its process at the end of the scenario and the other nodes are stopped before
+    the recorder: each waits for its readers' acknowledgements before it leaves, and the
+    recorder, told what they published, finishes the bag once it holds all of it.
+    """
+    from hexrotor_control.tools.bench.measuring import scenario_file
+
+    out = tmp_path / "bags"
+    p = start_bringup(["--scenario", scenario_file(tmp_path, 0.4), "--multi-process", "--record", str(out), "--bag-name", "starved", "--no-figures"])
+    recorder = wait_for_pids(p, 5)[-1]
+    err = []
+    while not any("flying" in line for line in err) and p.poll() is None:
+        err.append(p.stderr.readline())
+    os.kill(recorder, signal.SIGSTOP)
+    time.sleep(3.0)  # the 0.4 s flight ends meanwhile: the sim's process leaves, the graph is stopped
+    os.kill(recorder, signal.SIGCONT)
+    stdout, rest = p.communicate(timeout=120)
+    assert p.returncode == 0 and "MISMATCH" not in stdout, stdout + "".join(err) + rest
+    assert read_metadata(out / "starved").counts["/odometry"] >= 100
+
+
 @pytest.mark.parametrize(
     "setup, message",
     [

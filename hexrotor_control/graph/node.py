@@ -15,6 +15,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import IntegerRange, ParameterDescriptor, ParameterType
 from rclpy.clock import Clock, ClockType
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 
@@ -33,9 +34,12 @@ from hexrotor_control.laws.failsafe import INPUT_PARAMS, NOMINAL
 DROP_LOG_PERIOD_NS = 2 * NS_PER_S
 #: wall time between two looks at the guarded topics' publishers in the graph (:meth:`GraphNode.guarded_subscription`)
 ADMISSION_REFRESH_S = 0.2
+#: A node process leaving waits at most this long (s, wall time) for its readers to acknowledge what it published (:meth:`GraphNode.wait_delivered`)
+DELIVERY_WAIT = 10.0
 
 
 # ------------------------------------------------------------------ counting
+
 
 class _CountedPublisher:
     """A publisher that counts what it publishes (for 'messages in the bag = messages published')."""
@@ -54,12 +58,17 @@ class _CountedPublisher:
     def get_subscription_count(self) -> int:
         return self._pub.get_subscription_count()
 
+    def wait_for_all_acked(self, timeout: Duration) -> bool:
+        """True once every matched reliable reader has acknowledged every sample published (False after ``timeout``)."""
+        return self._pub.wait_for_all_acked(timeout)
+
 
 class GraphNode(Node):
     """A node of the graph: counts its publications per topic and can write them to ``stats_file``."""
 
     lockstep = False  # set by a node that answers lockstep ticks ...
     tick: TickCache | None = None  # ... with this cache of the last tick answered
+    drains_on_stop = True  # run_node hands SIGINT/SIGTERM to request_stop(): the process leaves once its samples are delivered
 
     def __init__(self, name: str, **kwargs) -> None:  # noqa: ANN003
         self.created_at = time.monotonic()  # start-up phases (``hexrotor-bringup --timing``)
@@ -290,6 +299,22 @@ class GraphNode(Node):
         if self.gate.refused:
             out["refused"] = {t: dict(per) for t, per in self.gate.refused.items()}
         return out
+
+    def request_stop(self) -> None:
+        """SIGINT/SIGTERM in a node process (``run_node``): end the run; the process then waits for :meth:`wait_delivered` and leaves."""
+        if getattr(self, "exit_code", None) is None:
+            self.exit_code = 0
+
+    def wait_delivered(self, timeout: float = DELIVERY_WAIT) -> bool:
+        """Wait until every reliable reader matched has acknowledged every sample this node published; False after ``timeout`` s.
+
+        A writer that goes takes with it what its readers have not acknowledged yet: a
+        recorder starved of CPU (a loaded machine) that had not taken the last ticks before
+        the sim's process ended never got them. Once acknowledged, a sample is in the
+        reader's own history and survives its writer.
+        """
+        end = time.monotonic() + timeout
+        return all(p.wait_for_all_acked(Duration(seconds=max(0.0, end - time.monotonic()))) for p in self._counted)
 
     def write_stats(self, stats: dict | None = None) -> None:
         """Write ``stats`` (default: :meth:`stats` now) to ``stats_file`` if one was given."""

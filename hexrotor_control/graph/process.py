@@ -75,10 +75,13 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
     waits for its arguments as a JSON list on stdin: ``hexrotor-bringup --single-process``
     starts the recorder so at its own start, while it imports and builds the graph.
 
-    A node class with ``drains_on_stop`` (the recorder) takes SIGINT and SIGTERM itself instead
+    A node class with ``drains_on_stop`` (every graph node) takes SIGINT and SIGTERM itself instead
     of through rclpy's shutdown: its ``request_stop()`` is called (a second signal: again), and
-    the node ends its own run by setting ``exit_code``, once it has taken what was still on its
-    way to it (:class:`hexrotor_control.graph.nodes.recorder_node.RecorderNode`).
+    the node ends its own run by setting ``exit_code`` (the recorder once it has taken what was
+    still on its way to it: :class:`hexrotor_control.graph.nodes.recorder_node.RecorderNode`).
+    Before the node is destroyed, while its context is still up, a node with
+    ``wait_delivered()`` waits until its readers have acknowledged what it published
+    (:meth:`hexrotor_control.graph.node.GraphNode.wait_delivered`).
     """
     args = sys.argv if argv is None else argv
     drains = bool(getattr(factory, "drains_on_stop", False))
@@ -127,6 +130,8 @@ def run_node(factory: Callable[..., Node], argv: list[str] | None = None) -> int
             code = 0
     finally:
         if node is not None:
+            if rclpy.ok() and hasattr(node, "wait_delivered") and not node.wait_delivered():
+                print(f"[WARN] {node.get_name()}: left with samples its readers had not acknowledged", file=sys.stderr)
             if hasattr(node, "write_stats"):
                 node.write_stats()
             node.destroy_node()

@@ -16,12 +16,14 @@
   it is discovered (``ready`` waits up to ``parameters_wait`` s for those answers);
 * on SIGINT or SIGTERM it first takes what is still on its way to it (until it holds the
   counts of ``stop_counts_file`` when the stopper wrote one, at most ``DRAIN_CAP_COUNTED`` s;
-  else until ``DRAIN_QUIET`` s pass without a message, at most ``DRAIN_CAP`` s; a second
+  else until ``DRAIN_QUIET`` s pass without a message after the request, at most ``DRAIN_CAP`` s; a second
   signal: at once), then finishes the
   bag (summary, indexes, ``metadata.yaml``) and only then writes its ``stats_file``, so that
-  file's appearance says the bag can be read: the bringup stops it first, while every writer
-  is still up, so a recorder that fell behind (a loaded machine) still holds every message
-  published; after a SIGKILL every chunk written before the kill is on disk and
+  file's appearance says the bag can be read. The bringup gives it the counts: composed, it
+  stops the recorder first, while every writer is up; one process per node, the nodes leave
+  first, each once its readers acknowledged what it published (a writer that goes takes its
+  unacknowledged samples with it). Either way a recorder that fell behind (a loaded machine)
+  still holds every message published; after a SIGKILL every chunk written before the kill is on disk and
   ``hexrotor-bag recover`` rebuilds a complete bag from them.
 
 Bad output (missing and uncreatable, unwritable, or less than ``min_free_mb`` free) stops
@@ -40,6 +42,7 @@ from dataclasses import dataclass
 
 from rcl_interfaces.srv import GetParameters, ListParameters
 from rclpy.clock import Clock, ClockType
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.parameter import parameter_value_to_python
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -88,7 +91,7 @@ DRAIN_QUIET = 0.25
 #: ... or this long after the request, whatever still comes (a graph that keeps flying)
 DRAIN_CAP = 3.0
 #: With the stopper's counts (``stop_counts_file``) no quiet spell ends the drain, only the counts or this (s)
-DRAIN_CAP_COUNTED = 10.0
+DRAIN_CAP_COUNTED = 30.0
 
 
 def _policy(p) -> str:  # noqa: ANN001
@@ -162,8 +165,6 @@ class OdometryTf:
 class RecorderNode(GraphNode):
     """Bag recorder (see module docstring)."""
 
-    drains_on_stop = True  # run_node hands SIGINT/SIGTERM to request_stop()
-
     def __init__(self, **kwargs) -> None:  # noqa: ANN003
         super().__init__("recorder_node", **kwargs)
         p = declare(self, PARAMS)
@@ -191,6 +192,7 @@ class RecorderNode(GraphNode):
         self.graph_nodes = tuple(n.strip() for n in p["graph_nodes"].split(",") if n.strip())
         self.subs: dict[str, object] = {}
         self.recorded: dict[str, int] = {}
+        self.lost: dict[str, int] = {}  # messages the middleware says never reached a subscription (rosbag2's messages-lost event)
         self._tf_topic = None
         self._tf_encode = None
         self.ready = False
@@ -291,7 +293,8 @@ class RecorderNode(GraphNode):
         now = time.monotonic()
         if self._expected is not None:  # everything published is in the bag, whatever the gaps between messages (a starved process)
             return all(self.recorded.get(t, 0) >= n for t, n in self._expected.items()) or now - self._stop_requested >= DRAIN_CAP_COUNTED
-        return now - self._last_message >= DRAIN_QUIET or now - self._stop_requested >= DRAIN_CAP
+        # quiet since the request, not only since the last message: a starved recorder handles the signal before its queued messages
+        return now - max(self._last_message, self._stop_requested) >= DRAIN_QUIET or now - self._stop_requested >= DRAIN_CAP
 
     # ------------------------------------------------------------ discovery
     def _discover(self) -> None:
@@ -341,7 +344,12 @@ class RecorderNode(GraphNode):
         if self.graph_nodes:  # an intruder's samples would stand in the bag for the graph's (same topic, same stamps)
             self.subs[topic] = self.guarded_subscription(cls, topic, self._make_callback(entry, tf), qos, self.graph_nodes, raw=True)
         else:
-            self.subs[topic] = self.create_subscription(cls, topic, self._make_callback(entry, tf), qos, raw=True)
+            events = SubscriptionEventCallbacks(message_lost=lambda info, t=topic: self._on_lost(t, info.total_count_change))
+            self.subs[topic] = self.create_subscription(cls, topic, self._make_callback(entry, tf), qos, raw=True, event_callbacks=events)
+
+    def _on_lost(self, topic: str, n: int) -> None:
+        self.lost[topic] = self.lost.get(topic, 0) + n
+        self.get_logger().warning(f"the middleware lost {n} message(s) on {topic} before the recorder ({self.lost[topic]} in all)")
 
     # ------------------------------------------------------------- writing
     def _make_callback(self, entry, tf: bool):  # noqa: ANN001, ANN202
@@ -366,9 +374,9 @@ class RecorderNode(GraphNode):
         self.recorded["/tf"] += 1
 
     def stats(self) -> dict:
-        """Publication counts plus, per topic, the messages received (``recorded``) and written to the bag (``written``), and the bag's path."""
+        """Publication counts plus, per topic, messages received (``recorded``), written to the bag (``written``), lost on the way (``lost``); the bag."""
         written = {name: t.count for name, t in self.bag.topics.items()}
-        return {**super().stats(), "recorded": dict(self.recorded), "written": written, "bag": str(self.bag.path)}
+        return {**super().stats(), "recorded": dict(self.recorded), "written": written, "lost": dict(self.lost), "bag": str(self.bag.path)}
 
     def write_stats(self) -> None:
         """Keep :meth:`stats` to write once the bag is complete (:meth:`destroy_node`): the file's appearance tells the bringup it can read the bag."""

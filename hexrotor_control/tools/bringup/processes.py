@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 from hexrotor_control.tools.bringup.launch_entries import MONITOR
 from hexrotor_control.tools.bringup.monitoring import drain, score
 from hexrotor_control.tools.bringup.report import Timeline, _mark, describe_exit, sim_timing, wall_clock_summary
-from hexrotor_control.tools.bringup.spec import RECORDER, RECORDER_STOP_GRACE, GraphSpec, namespace_args
+from hexrotor_control.tools.bringup.spec import NODE_STOP_GRACE, RECORDER, RECORDER_STOP_GRACE, GraphSpec, namespace_args
 
 if TYPE_CHECKING:
     from hexrotor_control.runner.run import RunResult
@@ -88,6 +88,19 @@ def stop(procs: dict[str, subprocess.Popen], grace: float = 5.0, signal_first: b
         except subprocess.TimeoutExpired:
             p.kill()
             p.wait()
+
+
+def _published(spec: GraphSpec, nodes: list[str]) -> dict[str, int]:
+    """Messages published per topic by ``nodes``, from the stats files they wrote as they left (a node killed wrote none)."""
+    out: dict[str, int] = {}
+    for name in nodes:
+        try:
+            st = json.loads(spec.stats_file(name).read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            continue
+        for topic, n in st.get("published", {}).items():
+            out[topic] = out.get(topic, 0) + n
+    return out
 
 
 def _cpu_list(cpus: set[int]) -> str:
@@ -172,9 +185,14 @@ def run_multiprocess(
         print("interrupted: stopping the graph", file=sys.stderr)
         code = 130
     finally:
-        if RECORDER in procs:  # first, while every writer is up: it takes what is still on its way, then finishes the bag
-            stop({RECORDER: procs[RECORDER]}, grace=RECORDER_STOP_GRACE)
-        stop({**procs, **helpers})
+        # the flight's nodes first: each leaves once its readers acknowledged what it published,
+        # and its stats say how much that was; then the recorder, told those counts, finishes
+        # the bag once it holds them all (the sim left at its end the same way)
+        stop({n: p for n, p in procs.items() if n != RECORDER}, grace=NODE_STOP_GRACE)
+        if RECORDER in procs:
+            complete = stop_recorder(spec, procs[RECORDER], _published(spec, [n for n in procs if n != RECORDER]))
+            stop({RECORDER: procs[RECORDER]}, grace=RECORDER_STOP_GRACE, signal_first=not complete)
+        stop(helpers)
         os.sched_setaffinity(0, own_cpus)
         _mark(timeline, "graph stopped: node processes exited, bag closed")
     stats = []

@@ -25,8 +25,10 @@ if TYPE_CHECKING:
 
 NODES = ("sim_node", "trajectory_node", "position_node", "attitude_node")
 RECORDER = "recorder_node"
-#: How long a stopped recorder may take before it is killed: it drains up to ``recorder_node.DRAIN_CAP_COUNTED`` (10 s), then finishes the bag
-RECORDER_STOP_GRACE = 15.0
+#: How long a stopped recorder may take before it is killed: it drains up to ``recorder_node.DRAIN_CAP_COUNTED`` (30 s), then finishes the bag
+RECORDER_STOP_GRACE = 40.0
+#: How long a stopped node process may take before it is killed: it waits up to ``graph.node.DELIVERY_WAIT`` (10 s) for its readers' acknowledgements
+NODE_STOP_GRACE = 20.0
 FOXGLOVE = "foxglove_node"
 #: Niceness of the nodes below the 250 Hz loop's rate, on the wall clock (:meth:`GraphSpec.niceness`).
 SLOW_NODE_NICENESS = {"trajectory_node": 10, "position_node": 10, RECORDER: 10, FOXGLOVE: 19}  # the viewer yields to every node of the flight
