@@ -137,3 +137,28 @@ def test_the_main_job_bench_compiles_the_package_first():
         f.unlink(missing_ok=True)
     compile_package()
     assert all(f.exists() for f in cached)
+
+
+def test_the_soak_section_counts_flights_with_a_loss_and_distinct_bags():
+    from hexrotor_control.tools.bench.soak import SOAK_HEADING, section_of, soak_section, soak_summary, with_section
+
+    def flight(layout, written, digest):
+        return {
+            "layout": layout,
+            "code": 0,
+            "loss": written < 10,
+            "digest": digest,
+            "counts": {"/odometry": {"published": 10, "received": written, "written": written, "lost": 0}},
+        }
+
+    m = soak_summary([flight("a", 10, "x"), flight("a", 9, "x"), flight("b", 10, "y")], 1)
+    lines = soak_section(m)
+    assert lines[0] == SOAK_HEADING
+    assert "| a | 2 | 1 | 20 | 19 (95.0000%) | 0 | all identical |" in lines
+    assert "| b | 1 | 0 | 10 | 10 (100.0000%) | 0 | 1 different |" in lines
+    assert lines[-1] == "The bags' series: 2 different ones."
+    report = "# Performance\n\n## g. x\n\ng\n\n## What was tried, and why\n\nnotes\n"
+    once = with_section(report, SOAK_HEADING, lines, "## What was tried")
+    assert once.index(SOAK_HEADING) < once.index("## What was tried") and once.count(SOAK_HEADING) == 1
+    assert with_section(once, SOAK_HEADING, lines, "## What was tried") == once  # replaced in place, not added again
+    assert section_of(once, SOAK_HEADING)[: len(lines)] == lines

@@ -87,6 +87,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--keystore", metavar="DIR", help="with --write-policy: also make an SROS2 keystore for it in DIR with openssl (where sros2 is not)")
     ap.add_argument("--timing", action="store_true", help="print where the wall time went, phase by phase, from the command's start to its exit")
     ap.add_argument("--timing-json", metavar="FILE", help="write those phases as JSON to FILE (hexrotor-bench)")
+    ap.add_argument("--stats-json", metavar="FILE", help="write every node's counts (published; the recorder's received, written, lost) as JSON to FILE")
     a = ap.parse_args(argv)
     signal.signal(signal.SIGINT, signal.default_int_handler)  # stopped by SIGINT as ros2 launch is, even if a shell started it with SIGINT ignored
     timeline = Timeline()
@@ -177,6 +178,8 @@ def _bringup(a: argparse.Namespace, argv: list[str] | None, timeline: Timeline, 
     intruders = refused_publishers(stats)
     if intruders:  # the graph's nodes took nothing from them (docs/reliability.md)
         print("\npublishers outside the graph, refused by its nodes:\n" + "\n".join(intruders))
+    if a.stats_json:
+        Path(a.stats_json).write_text(json.dumps(stats, indent=1) + "\n", encoding="utf-8")
     table, same, bag = traffic(stats)
     if bag and code != 0 and not result:
         print(f"\nbag (what was published until the graph stopped): {bag}")
