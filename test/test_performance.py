@@ -144,6 +144,7 @@ def test_the_soak_section_counts_flights_with_a_loss_and_distinct_bags():
 
     def flight(layout, written, digest):
         return {
+            "round": len(layout),
             "layout": layout,
             "code": 0,
             "loss": written < 10,
@@ -151,7 +152,7 @@ def test_the_soak_section_counts_flights_with_a_loss_and_distinct_bags():
             "counts": {"/odometry": {"published": 10, "received": written, "written": written, "lost": 0}},
         }
 
-    m = soak_summary([flight("a", 10, "x"), flight("a", 9, "x"), flight("b", 10, "y")], 1)
+    m = soak_summary([flight("a", 10, "x"), flight("a", 9, "x"), flight("b", 10, "y")])
     lines = soak_section(m)
     assert lines[0] == SOAK_HEADING
     assert "| a | 2 | 1 | 20 | 19 (95.0000%) | 0 | all identical |" in lines

@@ -31,7 +31,7 @@ from pathlib import Path
 from hexrotor_control.tools.bench.graph_sections import bench_foxglove, check_domains, memory_probe
 from hexrotor_control.tools.bench.main_job import bench_main_job, main_job_section, main_job_summary
 from hexrotor_control.tools.bench.report import NOTES_HEADING, _verdict, report
-from hexrotor_control.tools.bench.soak import SOAK_HEADING, section_of, soak, soak_section, with_section
+from hexrotor_control.tools.bench.soak import AT_ONCE, SOAK_HEADING, section_of, soak, soak_section, with_section
 from hexrotor_control.tools.bench.suite import measure
 from hexrotor_sim.scenarios.schema import ScenarioError
 
@@ -54,6 +54,7 @@ def main(argv: list[str] | None = None) -> int:
         action="store_true",
         help="only: the lockstep graph with publisher admission against without (section h), the ratio; with --out, that section of the report rewritten",
     )
+    ap.add_argument("--soak-at-once", type=int, default=AT_ONCE, help="--soak: flights of each layout flown at once (each graph on a domain of its own)")
     ap.add_argument("--soak-log", help="--soak: each flight's result as JSON lines here; the flights it holds are not flown again")
     ap.add_argument("--main-job", action="store_true", help="only: the README's main job from its start to its exit, in each layout (section g), its table")
     a = ap.parse_args(argv)
@@ -121,7 +122,7 @@ def _soak(a: argparse.Namespace) -> int:
     with tempfile.TemporaryDirectory(prefix="hexrotor-soak-") as tmp:
         folder = Path(a.json).with_suffix(".flights") if a.json else Path(tmp)
         folder.mkdir(parents=True, exist_ok=True)
-        m = soak(a.soak, a.domain_id, folder, Path(a.soak_log) if a.soak_log else None)
+        m = soak(a.soak, a.domain_id, folder, Path(a.soak_log) if a.soak_log else None, at_once=a.soak_at_once)
     m["date"] = time.strftime("%Y-%m-%d")
     section = soak_section(m)
     print("\n".join(section))
