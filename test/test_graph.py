@@ -84,3 +84,17 @@ def test_two_vehicles_under_namespaces_do_not_talk(ros_context):
     assert_same_metrics(r2.metrics, simulate(load("attitude"), LoopConfig.from_file("bounded", None, "smc")).metrics)
     # each monitor heard exactly its own vehicle: one odometry message per tick
     assert counts == [2500, 2500]
+
+
+def test_an_input_wait_expires_at_the_second_check_past_its_limit():
+    """A stalled process's timer comes before the input queued meanwhile: the first check past the limit leaves it a cycle to arrive."""
+    from hexrotor_control.graph.lockstep import InputWait
+
+    wait = InputWait(0.0)
+    wait.arrived()
+    assert wait.blocks(False)
+    assert not wait.expired()  # past the limit once: the input may be in the queue
+    assert not wait.blocks(True) and not wait.expired()  # it was: no failsafe, the tick goes on with it
+    assert wait.blocks(False)
+    assert not wait.expired() and wait.expired()  # still missing at the next check: absent
+    assert wait.absent and not wait.blocks(False)

@@ -68,6 +68,7 @@ class InputWait:
         self.flowing = False
         self.absent = False
         self._since: float | None = None
+        self._overdue = False  # the last check found the wait past its limit
 
     def arrived(self) -> bool:
         """A message of the input came; True when it had been given up on (it is back)."""
@@ -78,15 +79,26 @@ class InputWait:
     def blocks(self, present: bool) -> bool:
         """True while the tick must wait (the input for this tick is not ``present`` and not given up on)."""
         if present or self.absent:
-            self._since = None
+            self._since, self._overdue = None, False
             return False
         if self._since is None:
             self._since = time.monotonic()
         return True
 
     def expired(self) -> bool:
-        """True (once) when the current wait has lasted ``limit``: the input is now absent."""
+        """True (once) when the current wait has lasted ``limit`` at two checks in a row: the input is now absent.
+
+        The first check past the limit only marks the wait: a process that was not run for
+        longer than ``limit`` (a loaded machine) has its timers served before the messages
+        that came meanwhile, so the input may be waiting in the queue; the executor takes it
+        before the next check, and lockstep stays deterministic.
+        """
         if self._since is None or not self.flowing or time.monotonic() - self._since < self.limit:
+            self._overdue = False
             return False
+        if not self._overdue:
+            self._overdue = True
+            return False
+        self._overdue = False
         self.absent = True
         return True
