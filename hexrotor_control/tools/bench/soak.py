@@ -1,4 +1,4 @@
-"""The recording soak (section h of ``hexrotor-bench``, ``--soak N``): recorded lockstep flights in every layout, under load.
+"""The recording soak (section i of ``hexrotor-bench``, ``--soak N``): recorded lockstep flights in every layout, under load.
 
 Each round flies the same short helix :data:`AT_ONCE` times in every layout of
 :data:`SOAK_LAYOUTS`, all at once, each on a ROS domain of its own (the others are the
@@ -203,7 +203,7 @@ def soak_summary(flights: list[dict]) -> dict:
 
 
 def soak_section(m: dict) -> list[str]:
-    """The report's section h: the recording soak's table, per layout, and whether every lockstep bag was the same."""
+    """The report's section i: the recording soak's table, per layout, and whether every lockstep bag was the same."""
     per = m["layouts"]
     n = min((s["flights"] for s in per.values()), default=0)
     graphs = m["at_once"] * len(per)
@@ -232,8 +232,8 @@ def soak_section(m: dict) -> list[str]:
     return lines
 
 
-#: The heading of section h in ``docs/performance.md``
-SOAK_HEADING = "## h. Recording soak under load"
+#: The heading of section i in ``docs/performance.md``
+SOAK_HEADING = "## i. Recording soak under load"
 
 
 def section_of(text: str, heading: str) -> list[str]:

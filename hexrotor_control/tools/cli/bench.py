@@ -12,7 +12,7 @@ c. The floor (:mod:`hexrotor_control.tools.bench.transport_floor`): a bare rclpy
 d. Wall clock: period jitter of the attitude and position loops and steps missed, 30 s.
 e. Scaling: run time against scenario length (10, 60, 600 s) and memory after 60 s and
    600 s of the node graph (no recorder, no monitor).
-h. The recording soak (``--soak N``, on its own): N recorded flights in each layout under load,
+i. The recording soak (``--soak N``, on its own): N recorded flights in each layout under load,
    the share of messages recorded, flights with any loss, whether every lockstep bag is the same.
 
 The graph here is the four flight nodes (sim, trajectory, position, attitude); the bringup's
@@ -47,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--memory-probe", type=float, help=argparse.SUPPRESS)
     ap.add_argument("--foxglove", action="store_true", help="only: the lockstep graph with a live Foxglove viewer against without (bench_foxglove), the ratio")
     ap.add_argument(
-        "--soak", type=int, metavar="N", help="only: the recording soak (section h), N recorded flights in each layout, under load; its section into --out"
+        "--soak", type=int, metavar="N", help="only: the recording soak (section i), N recorded flights in each layout, under load; its section into --out"
     )
     ap.add_argument(
         "--admission",
@@ -102,7 +102,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.notes:  # linked from the report's folder
         m["notes"] = os.path.relpath(a.notes, Path(a.out).resolve().parent if a.out else Path.cwd())
     text = report(m)
-    if a.out and Path(a.out).exists():  # section h (the soak) is measured on its own: kept as it was
+    if a.out and Path(a.out).exists():  # section i (the soak) is measured on its own: kept as it was
         kept = section_of(Path(a.out).read_text(encoding="utf-8"), SOAK_HEADING)
         text = with_section(text, SOAK_HEADING, kept, NOTES_HEADING) if kept else text
     print(text)
@@ -116,7 +116,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _soak(a: argparse.Namespace) -> int:
-    """``--soak N``: the recording soak, its section h printed and written into ``--out``."""
+    """``--soak N``: the recording soak, its section i printed and written into ``--out``."""
     import time
 
     with tempfile.TemporaryDirectory(prefix="hexrotor-soak-") as tmp:
