@@ -79,8 +79,12 @@ def check_rates(position_rate: float, attitude_rate: float) -> int:
     return every
 
 
+#: every graph node's publisher admission (``hexrotor_control.graph.node``): a ROS-free loop has no inputs to guard, so a bag's values are passed over
+GRAPH_ONLY_PARAMS = ("admission", "extra_publishers")
+
+
 def _split(tree: Mapping[str, Any], own: tuple[ParamSpec, ...], groups: Mapping[str, tuple[ParamSpec, ...]], where: str) -> tuple[dict, dict]:
-    tree = dict(tree or {})
+    tree = {k: v for k, v in (tree or {}).items() if k not in GRAPH_ONLY_PARAMS}
     top = {k: v for k, v in tree.items() if not isinstance(v, Mapping)}
     nested = {k: v for k, v in tree.items() if isinstance(v, Mapping)}
     unknown = sorted(set(nested) - set(groups))

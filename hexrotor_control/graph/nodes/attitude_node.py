@@ -33,7 +33,7 @@ from sensor_msgs.msg import JointState
 from hexrotor_control.graph.checks import Link, attitude_setpoint_problem, safe_rotor_command, sample_age, thrust_problem
 from hexrotor_control.graph.lockstep import InputWait, TickCache
 from hexrotor_control.graph.messages import NS_PER_S, motor_bytes, vector_bytes
-from hexrotor_control.graph.node import ControllerNode
+from hexrotor_control.graph.nodes.controller import ControllerNode
 from hexrotor_control.graph.parameters import StartupError, declare, declare_groups
 from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import BODY_FRAME, WORLD_FRAME, qos

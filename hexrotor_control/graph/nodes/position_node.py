@@ -32,7 +32,7 @@ from trajectory_msgs.msg import MultiDOFJointTrajectory
 from hexrotor_control.graph.checks import Link, sample_age, trajectory_problem
 from hexrotor_control.graph.lockstep import InputWait, TickCache
 from hexrotor_control.graph.messages import NS_PER_S, setpoint_bytes, vector_bytes
-from hexrotor_control.graph.node import ControllerNode
+from hexrotor_control.graph.nodes.controller import ControllerNode
 from hexrotor_control.graph.parameters import StartupError, declare, declare_groups
 from hexrotor_control.graph.process import run_node
 from hexrotor_control.graph.qos import WORLD_FRAME, qos
