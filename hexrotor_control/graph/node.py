@@ -32,6 +32,8 @@ from hexrotor_control.laws.failsafe import INPUT_PARAMS
 DROP_LOG_PERIOD_NS = 2 * NS_PER_S
 #: wall time between two looks at the guarded topics' publishers in the graph (:meth:`GraphNode.guarded_subscription`)
 ADMISSION_REFRESH_S = 0.2
+#: The status before the ticks goes out this long (s, wall time) after the writer has matched every observer, so the readers have matched it too
+STATUS_MATCH_SETTLE_S = 0.5
 #: A node process leaving waits at most this long (s, wall time) for its readers to acknowledge what it published (:meth:`GraphNode.wait_delivered`)
 DELIVERY_WAIT = 10.0
 
@@ -249,7 +251,13 @@ class GraphNode(Node):
             self._status_timer.cancel()
             return
         if self.diag_pub.get_subscription_count() < self.observers + self.viewers:
+            self._status_matched_at = None
             return  # not every observer would get it (the bag would miss a published message)
+        now = time.monotonic()
+        if getattr(self, "_status_matched_at", None) is None:
+            self._status_matched_at = now
+        if now - self._status_matched_at < STATUS_MATCH_SETTLE_S:
+            return  # matched on this writer's side; a VOLATILE reader drops what comes before it has matched the writer on its own
         ns = self.now_ns()
         if ns is None:
             ns = max(self.get_clock().now().nanoseconds, 0)
