@@ -256,7 +256,7 @@ class GraphNode(Node):
         now = time.monotonic()
         if getattr(self, "_status_matched_at", None) is None:
             self._status_matched_at = now
-        if now - self._status_matched_at < STATUS_MATCH_SETTLE_S:
+        if self.observers + self.viewers and now - self._status_matched_at < STATUS_MATCH_SETTLE_S:
             return  # matched on this writer's side; a VOLATILE reader drops what comes before it has matched the writer on its own
         ns = self.now_ns()
         if ns is None:
